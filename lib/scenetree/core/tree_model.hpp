@@ -19,6 +19,17 @@ struct AxisSplit {
   double at = 0;
 };
 
+/// A cut along an arbitrary line a*x + b*y = c (BSP tree): the back side is
+/// a*x + b*y < c, the front side a*x + b*y > c.
+struct LineSplit {
+  double a = 1;
+  double b = 0;
+  double c = 0;
+
+  /// a*x + b*y - c: < 0 behind the line, > 0 in front of it.
+  constexpr double side(Vec2 p) const { return a * p.x + b * p.y - c; }
+};
+
 struct TreeNode {
   int id = 0;                      ///< preorder index, root = 0
   std::string label;               ///< inner: "1", "2", ... in preorder; leaf: object ids or "∅"
@@ -26,6 +37,10 @@ struct TreeNode {
   int depth = 0;                   ///< root = 0
   int parent = -1;                 ///< -1 for the root
   std::optional<AxisSplit> split;  ///< kdtree
+  std::optional<LineSplit> line;   ///< bsp: the cut of an inner node
+  /// bsp: the node's cell, a convex polygon counter-clockwise (`cell` is its
+  /// bounding box); empty for the other structures.
+  std::vector<Vec2> region;
   std::vector<int> children;       ///< node ids, in the structure's order
   std::vector<int> objects;        ///< leaves: indices into Scene::objects
 
