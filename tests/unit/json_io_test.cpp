@@ -586,8 +586,13 @@ TEST(JsonIoTree, IdsMustBeThePreorderIndex) {
 TEST(JsonIoTree, OtherStructuresAreNotSupportedYet) {
   const Scene scene = lecture_scene();
   json j = hand_tree_json();
-  j["structure"] = "bvh";
-  EXPECT_EQ(tree_error(j, scene), "tree.json: /structure: structure \"bvh\" is not supported yet");
+  j["structure"] = "circletree";
+  EXPECT_EQ(tree_error(j, scene),
+            "tree.json: /structure: structure \"circletree\" is not supported yet");
+  j["structure"] = "bvh";  // a BVH node has a box and no split
+  EXPECT_EQ(tree_error(j, scene),
+            "tree.json: /root/split: unknown member \"split\" (allowed here: id, label, box, "
+            "children, objects)");
   j["structure"] = "quadtree";  // a kD-tree's nodes are not a quadtree's
   EXPECT_EQ(tree_error(j, scene),
             "tree.json: /root/split: a quadtree node splits at its cell's centre: no \"split\"");
@@ -830,7 +835,8 @@ TEST(JsonIoTrace, ReaderChecksEmbeddedDocumentsAndSteps) {
   j = good;
   j["steps"][1]["action"] = "jump";
   EXPECT_EQ(trace_error(j),
-            "trace.json: /steps/1/action: expected \"start\", \"inner\", \"leaf\" or \"done\", got "
+            "trace.json: /steps/1/action: expected \"start\", \"inner\", \"leaf\", \"prune\" or "
+            "\"done\", got "
             "\"jump\"");
   j = good;
   j["mode"] = "fast";
@@ -891,7 +897,7 @@ TEST(JsonIoTrace, ReaderChecksEmbeddedDocumentsAndSteps) {
             "trace.json: /steps/" + std::to_string(inner) +
                 "/pushd: unknown member \"pushd\" (allowed here: index, action, stack, caption, "
                 "node, label, t_enter, t_exit, t_split, case, reason, near, far, pushed, points, "
-                "tested, accepted, best, hit_outside_cell, stack_blocks, crossed)");
+                "tested, accepted, best, hit_outside_cell, stack_blocks, crossed, boxes, grid)");
 }
 
 // ---------------------------------------------------------------------------

@@ -18,8 +18,8 @@ struct BuildOptions {
 
 int run_build(const BuildOptions& options) {
   const Scene scene = load_scene(options.scene);
-  const KdTree tree = make_kdtree(scene, "", options.structure);
-  const TreeModel model = tree.to_model(scene);
+  const Structure structure = options.structure.build(scene);
+  const TreeModel model = structure.to_model(scene);
   io::write_json_file(io::tree_to_json(model, scene),
                       options.output.empty() ? "-" : options.output);
   if (!options.output.empty())

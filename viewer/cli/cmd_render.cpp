@@ -53,8 +53,8 @@ int run_render(const RenderOptions& options) {
       throw InputError(options.input, "",
                        "a tree file is drawn over its scene: add --scene SCENE.json");
     const Scene scene = load_scene(options.scene);
-    const KdTree tree = make_kdtree(scene, options.input, {});
-    render::render_tree(scene, tree.to_model(scene), theme, options.output);
+    const Structure structure = make_structure(scene, options.input, {});
+    render::render_tree(scene, structure.to_model(scene), theme, options.output);
     return 0;
   }
   if (format == io::kTraceFormat) {

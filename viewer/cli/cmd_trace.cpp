@@ -22,9 +22,9 @@ struct TraceOptions {
 
 int run_trace(const TraceOptions& options) {
   const Scene scene = load_scene(options.scene);
-  const KdTree tree = make_kdtree(scene, options.traversal.tree_path, options.structure);
+  const Structure structure = make_structure(scene, options.traversal.tree_path, options.structure);
   const Ray ray = select_ray(scene, options.scene, options.traversal.ray);
-  const Trace trace = record_trace(tree, "kdtree", scene, ray, options.traversal.options());
+  const Trace trace = structure.trace(scene, ray, options.traversal.options());
   if (!options.output.empty() || !options.text)
     io::write_json_file(io::trace_to_json(trace), options.output.empty() ? "-" : options.output);
   if (options.text) std::cout << format_trace_table(trace, options.lang);

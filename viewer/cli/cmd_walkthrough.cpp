@@ -24,20 +24,18 @@ struct WalkthroughOptions {
 /// Casts the exercise's ray through its tree (or one built by its params);
 /// the command line's --mode, --mailbox and --ray win over the exercise's.
 Trace exercise_trace(const io::Exercise& ex, const TraversalArgs& args) {
-  KdTree tree = [&] {
-    if (ex.tree) {
-      try {
-        return KdTree::from_model(*ex.tree, ex.scene, ex.leaf_objects_given);
-      } catch (InputError& e) {
-        e.set_file(ex.tree_file);
-        throw;
-      }
-    }
-    KdBuildOptions build;
+  const Structure structure = [&] {
+    if (ex.tree)
+      return structure_from_model(*ex.tree, ex.scene, ex.leaf_objects_given, ex.tree_file);
+    StructureArgs build;
+    build.structure = io::structure_of(ex);
     build.max_depth = ex.params.max_depth;
     build.max_objects = ex.params.max_objects;
-    parse_split_rule(ex.params.split, build.split);
-    return KdTree::build(ex.scene, build);
+    build.split = ex.params.split;
+    build.method = ex.params.method;
+    if (ex.params.nx > 0)
+      build.cells = std::to_string(ex.params.nx) + "," + std::to_string(ex.params.ny);
+    return build.build(ex.scene);
   }();
   TraversalOptions options{ex.params.mode, ex.params.mailbox};
   if (args.mode_option && args.mode_option->count()) options.mode = args.options().mode;
@@ -45,7 +43,7 @@ Trace exercise_trace(const io::Exercise& ex, const TraversalArgs& args) {
   const Ray ray = args.ray_option && args.ray_option->count()
                       ? select_ray(ex.scene, ex.scene_file, args.ray)
                       : ex.scene.rays.at(ex.ray);
-  return record_trace(tree, "kdtree", ex.scene, ray, options);
+  return structure.trace(ex.scene, ray, options);
 }
 
 int run_walkthrough(const WalkthroughOptions& options) {
@@ -59,9 +57,10 @@ int run_walkthrough(const WalkthroughOptions& options) {
     title = ex.id + ": " + (theme.language == "cs" ? ex.title.cs : ex.title.en);
   } else {
     const Scene scene = io::scene_from_json(document, options.input);
-    const KdTree tree = make_kdtree(scene, options.traversal.tree_path, options.structure);
+    const Structure structure =
+        make_structure(scene, options.traversal.tree_path, options.structure);
     const Ray ray = select_ray(scene, options.input, options.traversal.ray);
-    trace = record_trace(tree, "kdtree", scene, ray, options.traversal.options());
+    trace = structure.trace(scene, ray, options.traversal.options());
     title = scene.name.empty() ? options.input : scene.name;
   }
   write_walkthrough(trace, theme, options.output, title, options.png);

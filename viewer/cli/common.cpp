@@ -15,27 +15,119 @@
 
 namespace scenetree::cli {
 
+namespace {
+
+// The whole text is one number, as JSON would write it: no spaces, no hex,
+// no "inf"; a leading "+" is allowed.
+bool parse_number(std::string_view text, double& value) {
+  if (text.starts_with('+')) text.remove_prefix(1);
+  if (text.empty() || text.front() == '+') return false;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc{} && end == text.data() + text.size() && std::isfinite(value);
+}
+
+bool parse_index(std::string_view text, long& value) {
+  if (text.empty() || text.front() < '0' || text.front() > '9') return false;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc{} && end == text.data() + text.size();
+}
+
+// A whole number of digits only.
+bool parse_count(std::string_view text, long& value) {
+  return parse_index(text, value);
+}
+
+}  // namespace
+
 void StructureArgs::add_to(CLI::App& app) {
-  app.add_option("--structure", structure, "The structure to build")
-      ->check(CLI::IsMember({"kdtree"}))
+  app.add_option("--structure", structure, "The structure to build: kdtree, quadtree, bvh, grid")
+      ->check(CLI::IsMember({"kdtree", "quadtree", "bvh", "grid"}))
       ->default_str("kdtree");
-  app.add_option("--max-depth", max_depth, "A node at this depth is a leaf (root = 0)")
-      ->check(CLI::Range(0, 64))
-      ->default_val(8);
+  max_depth_option =
+      app.add_option("--max-depth", max_depth,
+                     "A node at this depth is a leaf (root = 0); default: kdtree 8, quadtree 6, "
+                     "bvh 64")
+          ->check(CLI::Range(0, 64));
   app.add_option("--max-objects", max_objects, "A cell with at most this many objects is a leaf")
       ->check(CLI::Range(0, 1000000))
       ->default_val(1);
   app.add_option("--split", split, "kD-tree cut rule: midpoint, median or sah")
       ->check(CLI::IsMember({"midpoint", "median", "sah"}))
       ->default_str("midpoint");
+  app.add_option("--method", method, "BVH build: bottom-up (the lecture's), median or sah")
+      ->check(CLI::IsMember({"bottom-up", "median", "sah"}))
+      ->default_str("bottom-up");
+  app.add_option("--cells", cells, "Grid size NX,NY (default: from the object count)");
+  app.add_option("--density", density, "Grid: cells per object when --cells is not given")
+      ->check(CLI::Range(1e-6, 1e6))
+      ->default_val(2.0);
 }
+
+namespace {
+
+bool depth_given(const StructureArgs& args) {
+  return args.max_depth_option != nullptr && args.max_depth_option->count() > 0;
+}
+
+}  // namespace
 
 KdBuildOptions StructureArgs::kd_options() const {
   KdBuildOptions options;
-  options.max_depth = max_depth;
+  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
   options.max_objects = max_objects;
   parse_split_rule(split, options.split);
   return options;
+}
+
+QuadBuildOptions StructureArgs::quad_options() const {
+  QuadBuildOptions options;
+  if (depth_given(*this)) options.max_depth = max_depth;
+  options.max_objects = max_objects;
+  return options;
+}
+
+BvhBuildOptions StructureArgs::bvh_options() const {
+  BvhBuildOptions options;
+  if (depth_given(*this)) options.max_depth = max_depth;
+  options.max_objects = max_objects;
+  parse_bvh_build_method(method, options.method);
+  return options;
+}
+
+GridBuildOptions StructureArgs::grid_options() const {
+  GridBuildOptions options;
+  options.density = density;
+  if (!cells.empty()) {
+    const std::size_t comma = cells.find(',');
+    long nx = 0;
+    long ny = 0;
+    const bool ok = comma != std::string::npos &&
+                    parse_count(std::string_view(cells).substr(0, comma), nx) &&
+                    parse_count(std::string_view(cells).substr(comma + 1), ny);
+    if (!ok || nx < 1 || ny < 1 || nx > kMaxGridCellsPerAxis || ny > kMaxGridCellsPerAxis)
+      throw InputError("--cells", "",
+                       "expected NX,NY (whole numbers from 1 to " +
+                           std::to_string(kMaxGridCellsPerAxis) + "), got \"" + cells + "\"");
+    options.nx = static_cast<int>(nx);
+    options.ny = static_cast<int>(ny);
+  }
+  return options;
+}
+
+Structure StructureArgs::build(const Scene& scene) const {
+  if (structure == "quadtree") return {structure, QuadTree::build(scene, quad_options())};
+  if (structure == "bvh") return {structure, Bvh::build(scene, bvh_options())};
+  if (structure == "grid") return {structure, Grid::build(scene, grid_options())};
+  return {"kdtree", KdTree::build(scene, kd_options())};
+}
+
+TreeModel Structure::to_model(const Scene& scene) const {
+  return std::visit([&](const auto& s) { return s.to_model(scene); }, value);
+}
+
+Trace Structure::trace(const Scene& scene, const Ray& ray, const TraversalOptions& options) const {
+  return std::visit([&](const auto& s) { return record_trace(s, name, scene, ray, options); },
+                    value);
 }
 
 void TraversalArgs::add_to(CLI::App& app) {
@@ -77,38 +169,40 @@ Scene load_scene(const std::string& path) {
   return io::scene_from_json(document, path);
 }
 
-KdTree make_kdtree(const Scene& scene, const std::string& tree_path, const StructureArgs& args) {
-  if (tree_path.empty()) return KdTree::build(scene, args.kd_options());
+Structure structure_from_model(const TreeModel& model, const Scene& scene,
+                               const std::vector<bool>& given, const std::string& file,
+                               const std::vector<std::string>& node_pointers) {
+  try {
+    if (model.structure == "quadtree")
+      return {model.structure, QuadTree::from_model(model, scene, given)};
+    if (model.structure == "bvh") return {model.structure, Bvh::from_model(model, scene)};
+    if (model.structure == "grid") return {model.structure, Grid::from_model(model, scene, given)};
+    if (model.structure == "kdtree")
+      return {model.structure, KdTree::from_model(model, scene, given)};
+  } catch (const InputError& e) {
+    // The structures name a node by its preorder index: point at it in the file.
+    std::string where = e.where();
+    if (where.starts_with("node ")) {
+      long node = -1;
+      if (parse_index(std::string_view(where).substr(5), node) && node >= 0 &&
+          node < static_cast<long>(node_pointers.size()))
+        where = node_pointers[static_cast<std::size_t>(node)];
+    }
+    throw InputError(file, where, e.what());
+  }
+  throw InputError(file, "/structure",
+                   "structure \"" + model.structure + "\" cannot be traversed yet");
+}
+
+Structure make_structure(const Scene& scene, const std::string& tree_path,
+                         const StructureArgs& args) {
+  if (tree_path.empty()) return args.build(scene);
   const io::json document = io::read_json_file(tree_path);
   std::vector<bool> given;
   std::vector<std::string> pointers;
   const TreeModel model = io::tree_from_json(document, scene, tree_path, "", &given, &pointers);
-  try {
-    return KdTree::from_model(model, scene, given);
-  } catch (InputError& e) {
-    e.set_file(tree_path);
-    throw;
-  }
+  return structure_from_model(model, scene, given, tree_path, pointers);
 }
-
-namespace {
-
-// The whole text is one number, as JSON would write it: no spaces, no hex,
-// no "inf"; a leading "+" is allowed.
-bool parse_number(std::string_view text, double& value) {
-  if (text.starts_with('+')) text.remove_prefix(1);
-  if (text.empty() || text.front() == '+') return false;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return error == std::errc{} && end == text.data() + text.size() && std::isfinite(value);
-}
-
-bool parse_index(std::string_view text, long& value) {
-  if (text.empty() || text.front() < '0' || text.front() > '9') return false;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return error == std::errc{} && end == text.data() + text.size();
-}
-
-}  // namespace
 
 Ray select_ray(const Scene& scene, const std::string& scene_file, const std::string& ray_arg) {
   if (ray_arg.find(',') != std::string::npos) {

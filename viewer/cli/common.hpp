@@ -4,16 +4,34 @@
 
 #include <optional>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include <scenetree/core/scene.hpp>
 #include <scenetree/io/exercise_io.hpp>
 #include <scenetree/render/render.hpp>
+#include <scenetree/structures/bvh.hpp>
+#include <scenetree/structures/grid.hpp>
 #include <scenetree/structures/kdtree.hpp>
+#include <scenetree/structures/quadtree.hpp>
 #include <scenetree/trace/trace.hpp>
 
 namespace scenetree::cli {
+
+/// Every structure the command builds and traverses.
+using AnyStructure = std::variant<KdTree, QuadTree, Bvh, Grid>;
+
+/// A structure with its name ("kdtree", ...), as `build` and `trace` use it.
+struct Structure {
+  std::string name;
+  AnyStructure value;
+
+  TreeModel to_model(const Scene& scene) const;
+  /// Casts the ray and records every step.
+  Trace trace(const Scene& scene, const Ray& ray, const TraversalOptions& options) const;
+};
 
 /// The build options of `build`, `trace` and `walkthrough`.
 struct StructureArgs {
@@ -21,9 +39,18 @@ struct StructureArgs {
   int max_depth = 8;
   int max_objects = 1;
   std::string split = "midpoint";
+  std::string method = "bottom-up";
+  std::string cells;  ///< grid: "NX,NY"; empty: chosen from the object count
+  double density = 2.0;
+  CLI::Option* max_depth_option = nullptr;
 
   void add_to(CLI::App& app);
   KdBuildOptions kd_options() const;
+  QuadBuildOptions quad_options() const;
+  BvhBuildOptions bvh_options() const;
+  GridBuildOptions grid_options() const;
+  /// Builds args.structure over the scene.
+  Structure build(const Scene& scene) const;
 };
 
 /// The traversal options of `trace` and `walkthrough`.
@@ -54,8 +81,14 @@ struct ThemeArgs {
 const CLI::Validator& non_empty_path();
 
 Scene load_scene(const std::string& path);
-/// The structure over the scene: read from a tree file, or built.
-KdTree make_kdtree(const Scene& scene, const std::string& tree_path, const StructureArgs& args);
+/// The structure a tree model describes (its `structure`), errors of the
+/// structure's checks pointed at the node in `file` (by `node_pointers`).
+Structure structure_from_model(const TreeModel& model, const Scene& scene,
+                               const std::vector<bool>& leaf_objects_given, const std::string& file,
+                               const std::vector<std::string>& node_pointers = {});
+/// Read from a tree file (its own structure), or built by the args.
+Structure make_structure(const Scene& scene, const std::string& tree_path,
+                         const StructureArgs& args);
 /// "I" (the scene's ray number I) or "ox,oy,dx,dy".
 Ray select_ray(const Scene& scene, const std::string& scene_file, const std::string& ray_arg);
 /// The stats line that `build` prints.

@@ -41,8 +41,8 @@ Embedded resolve(const Reader& r, const std::string& base_dir) {
 
 const std::vector<std::string>& exercise_kinds() {
   static const std::vector<std::string> kinds = {
-      "kdtree-build",       "quadtree-build", "bvh-build",      "kdtree-traversal",
-      "quadtree-traversal", "bvh-traversal",  "bvh-point-query"};
+      "kdtree-build",       "quadtree-build", "bvh-build",       "kdtree-traversal",
+      "quadtree-traversal", "bvh-traversal",  "bvh-point-query", "grid-traversal"};
   return kinds;
 }
 
@@ -81,7 +81,19 @@ Exercise exercise_from_json(const json& value, const std::string& file,
     ex.ray = r->integer(0, count - 1);
   }
   if (auto p = o.optional("params")) {
-    ObjectReader params(*p, {"max_depth", "max_objects", "split", "mode", "mailbox"});
+    ObjectReader params(
+        *p, {"max_depth", "max_objects", "split", "mode", "mailbox", "method", "cells"});
+    if (auto v = params.optional("method")) {
+      ex.params.method = v->string();
+      if (ex.params.method != "bottom-up" && ex.params.method != "median" &&
+          ex.params.method != "sah")
+        v->fail("method must be \"bottom-up\", \"median\" or \"sah\"");
+    }
+    if (auto v = params.optional("cells")) {
+      v->array(2, 2);
+      ex.params.nx = v->element(0).integer(1, 4096);
+      ex.params.ny = v->element(1).integer(1, 4096);
+    }
     if (auto v = params.optional("max_depth")) ex.params.max_depth = v->integer(0, 64);
     if (auto v = params.optional("max_objects")) ex.params.max_objects = v->integer(0, 1000000);
     if (auto v = params.optional("split")) {
@@ -102,6 +114,10 @@ Exercise exercise_from_json(const json& value, const std::string& file,
   }
   if (auto v = o.optional("points")) ex.points = v->number_at_least(0);
   return ex;
+}
+
+std::string structure_of(const Exercise& ex) {
+  return ex.kind.substr(0, ex.kind.find('-'));
 }
 
 Exercise read_exercise(const std::string& path) {

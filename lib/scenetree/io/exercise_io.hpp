@@ -23,6 +23,9 @@ struct ExerciseParams {
   std::string split = "midpoint";
   TraversalMode mode = TraversalMode::lecture;
   bool mailbox = false;
+  std::string method = "bottom-up";  ///< bvh: bottom-up, median or sah
+  int nx = 0;                        ///< grid: cells per axis; 0: chosen from the object count
+  int ny = 0;
 };
 
 struct Exercise {
@@ -50,5 +53,7 @@ const std::vector<std::string>& exercise_kinds();
 Exercise exercise_from_json(const nlohmann::ordered_json& value, const std::string& file,
                             const std::string& base_dir);
 Exercise read_exercise(const std::string& path);
+/// The structure an exercise is about: its kind up to the first "-" ("kdtree", "bvh", ...).
+std::string structure_of(const Exercise& ex);
 
 }  // namespace scenetree::io

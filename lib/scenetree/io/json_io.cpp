@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string_view>
@@ -13,6 +14,7 @@
 #include <unordered_map>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/structures/grid.hpp>
 #include <scenetree/structures/quadtree.hpp>
 
 namespace scenetree::io {
@@ -715,9 +717,9 @@ json ray_to_json(const Ray& ray) {
 namespace {
 
 const std::string& read_structure(const Reader& at) {
-  static constexpr const char* kPlanned[] = {"bvh", "grid", "bsp", "circletree", "obbtree"};
+  static constexpr const char* kPlanned[] = {"bsp", "circletree", "obbtree"};
   const std::string& s = at.string();
-  if (s == "kdtree" || s == "quadtree") return s;
+  if (s == "kdtree" || s == "quadtree" || s == "bvh" || s == "grid") return s;
   for (const char* p : kPlanned) {
     if (s == p) at.fail("structure " + quote(s) + " is not supported yet");
   }
@@ -732,6 +734,137 @@ struct TreeReading {
   std::vector<bool> given;
   std::vector<std::string> pointers;
 };
+
+// A leaf's "objects": each an id of the scene, none twice.
+std::vector<int> read_leaf_objects(const Reader& objects, const TreeReading& reading) {
+  const std::size_t n = objects.array();
+  std::unordered_map<int, std::size_t> seen;  // object -> its first position in this list
+  std::vector<int> list;
+  list.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Reader element = objects.element(i);
+    const int object = object_index(element, reading.ids);
+    if (auto [it, inserted] = seen.emplace(object, i); !inserted) {
+      element.fail("duplicate object " + quote(element.string()) + " (first at " +
+                   pointer_append(objects.pointer(), it->second) + ")");
+    }
+    list.push_back(object);
+  }
+  return list;
+}
+
+// The id a file may give a node: it must be the preorder index.
+void check_node_id(const ObjectReader& r, int id) {
+  if (auto given_id = r.optional("id")) {
+    const int got = given_id->integer(INT_MIN, INT_MAX);
+    if (got != id) {
+      given_id->fail("expected " + std::to_string(id) +
+                     " (the node's index in preorder, root = 0), got " + std::to_string(got));
+    }
+  }
+}
+
+void check_tree_depth(const Reader& at, int depth) {
+  if (depth > kMaxTreeDepth) {
+    at.fail("the tree is deeper than " + std::to_string(kMaxTreeDepth) +
+            " levels (the root has depth 0)");
+  }
+}
+
+// A BVH node: its "box" (required: it is the node's bounding volume) and
+// either "children" (any number, at least one) or the leaf's "objects".
+void read_bvh_node(const Reader& at, int depth, int parent, TreeReading& reading) {
+  check_tree_depth(at, depth);
+  const ObjectReader r(at, {"id", "label", "box", "children", "objects"});
+  const int id = static_cast<int>(reading.tree.nodes.size());
+  check_node_id(r, id);
+  if (auto label = r.optional("label")) label->string();  // recomputed below
+  TreeNode node;
+  node.id = id;
+  node.cell = r.required("box").rect();
+  node.depth = depth;
+  node.parent = parent;
+  reading.tree.nodes.push_back(std::move(node));
+  reading.given.push_back(false);
+  reading.pointers.push_back(at.pointer());
+  if (auto children = r.optional("children")) {
+    if (auto objects = r.optional("objects"))
+      objects->fail("only leaves list objects; this node has children");
+    const std::size_t n = children->array(1);
+    for (std::size_t k = 0; k < n; ++k) {
+      const int child = static_cast<int>(reading.tree.nodes.size());
+      reading.tree.nodes[static_cast<std::size_t>(id)].children.push_back(child);
+      read_bvh_node(children->element(k), depth + 1, id, reading);
+    }
+    return;
+  }
+  const auto objects = r.optional("objects");
+  if (!objects) at.fail("a BVH leaf lists its \"objects\" (or the node has \"children\")");
+  reading.tree.nodes[static_cast<std::size_t>(id)].objects = read_leaf_objects(*objects, reading);
+  reading.given[static_cast<std::size_t>(id)] = true;
+}
+
+// A grid: the root is the whole grid, its children the nx*ny cells, row by
+// row from the bottom-left; a root without "children" leaves every cell to
+// the overlap rule.
+void read_grid_root(const Reader& at, GridSize size, TreeReading& reading) {
+  const ObjectReader r(at, {"id", "label", "cell", "children"});
+  check_node_id(r, 0);
+  if (auto label = r.optional("label")) label->string();
+  if (auto given_cell = r.optional("cell")) given_cell->rect();
+  TreeNode root;
+  root.cell = reading.tree.bounds;
+  reading.tree.nodes.push_back(std::move(root));
+  reading.given.push_back(false);
+  reading.pointers.push_back(at.pointer());
+  const auto children = r.optional("children");
+  const std::size_t cells = static_cast<std::size_t>(size.nx) * static_cast<std::size_t>(size.ny);
+  if (children) {
+    const std::size_t n = children->array();
+    if (n != cells) {
+      children->fail("a " + std::to_string(size.nx) + " x " + std::to_string(size.ny) +
+                     " grid has " + std::to_string(cells) + " cells, got " + std::to_string(n));
+    }
+  }
+  for (std::size_t c = 0; c < cells; ++c) {
+    const int ix = static_cast<int>(c % static_cast<std::size_t>(size.nx));
+    const int iy = static_cast<int>(c / static_cast<std::size_t>(size.nx));
+    TreeNode cell;
+    cell.id = static_cast<int>(c) + 1;
+    cell.cell = grid_cell_rect(reading.tree.bounds, size, ix, iy);
+    cell.depth = 1;
+    cell.parent = 0;
+    reading.tree.nodes[0].children.push_back(cell.id);
+    bool given = false;
+    std::string where = pointer_append(at.pointer(), "children");
+    if (children) {
+      const Reader element = children->element(c);
+      where = element.pointer();
+      const ObjectReader e(element, {"id", "label", "cell", "at", "objects"});
+      check_node_id(e, cell.id);
+      if (auto label = e.optional("label")) label->string();
+      if (auto given_cell = e.optional("cell")) given_cell->rect();
+      if (auto position = e.optional("at")) {  // [ix, iy], an extension for readers: checked
+        const std::size_t k = position->array(2, 2);
+        const int got_x = position->element(0).integer(INT_MIN, INT_MAX);
+        const int got_y = position->element(1).integer(INT_MIN, INT_MAX);
+        (void)k;
+        if (got_x != ix || got_y != iy) {
+          position->fail("cell " + std::to_string(c) + " (row by row from the bottom-left) is [" +
+                         std::to_string(ix) + ", " + std::to_string(iy) + "], got [" +
+                         std::to_string(got_x) + ", " + std::to_string(got_y) + "]");
+        }
+      }
+      if (auto objects = e.optional("objects")) {
+        cell.objects = read_leaf_objects(*objects, reading);
+        given = true;
+      }
+    }
+    reading.tree.nodes.push_back(std::move(cell));
+    reading.given.push_back(given);
+    reading.pointers.push_back(where);
+  }
+}
 
 // Reads one node and, depth first, its children: nodes come out in preorder,
 // each cell cut from its parent's (kD-tree: by the split; quadtree: at the centre).
@@ -792,20 +925,7 @@ void read_kd_node(const Reader& at, int depth, int parent, const Rect& cell, Tre
   if (!split_at) {  // a leaf
     const auto objects = r.optional("objects");
     if (!objects) return;  // the kD-tree assigns them by the overlap rule
-    const std::size_t n = objects->array();
-    std::unordered_map<int, std::size_t> seen;  // object -> its first position in this list
-    std::vector<int> list;
-    list.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Reader element = objects->element(i);
-      const int object = object_index(element, reading.ids);
-      if (auto [it, inserted] = seen.emplace(object, i); !inserted) {
-        element.fail("duplicate object " + quote(element.string()) + " (first at " +
-                     pointer_append(objects->pointer(), it->second) + ")");
-      }
-      list.push_back(object);
-    }
-    reading.tree.nodes[static_cast<std::size_t>(id)].objects = std::move(list);
+    reading.tree.nodes[static_cast<std::size_t>(id)].objects = read_leaf_objects(*objects, reading);
     reading.given[static_cast<std::size_t>(id)] = true;
     return;
   }
@@ -850,7 +970,8 @@ json node_to_json(const TreeModel& tree, const Scene& scene, int id) {
   json j = json::object();
   j["id"] = node.id;
   j["label"] = node.label;
-  j["cell"] = rect_to_json(node.cell);
+  // A BVH node's cell is its bounding volume, the contract's "box".
+  j[tree.structure == "bvh" ? "box" : "cell"] = rect_to_json(node.cell);
   if (node.split)
     j["split"] = {{"axis", axis_name(node.split->axis)}, {"at", number_to_json(node.split->at)}};
   if (!node.is_leaf()) {
@@ -886,16 +1007,35 @@ TreeModel tree_from_json(const json& value, const Scene& scene, const std::strin
                          std::vector<std::string>* node_pointers) {
   const Reader document(value, file, pointer);
   check_format(document, kTreeFormat);
-  const ObjectReader r(document, {"format", "structure", "bounds", "root", "stats"});
+  const ObjectReader r(document, {"format", "structure", "bounds", "cells", "root", "stats"});
   TreeReading reading{scene, index_ids(scene), {}, {}, {}};
   reading.tree.structure = read_structure(r.required("structure"));
+  const bool grid = reading.tree.structure == "grid";
   const auto bounds = r.optional("bounds");
   reading.tree.bounds = bounds ? bounds->rect() : scene.bounds;
   if (auto stats = r.optional("stats")) {  // ignored: recomputed from the nodes
     if (!stats->value().is_object())
       stats->fail("expected an object, got " + describe(stats->value()));
   }
-  read_kd_node(r.required("root"), 0, -1, reading.tree.bounds, reading);
+  if (auto cells = r.optional("cells")) {
+    if (!grid) cells->fail("only a grid has \"cells\"");
+  }
+  if (grid) {
+    const Reader cells = r.required("cells");
+    cells.array(2, 2);
+    GridSize size;
+    size.nx = cells.element(0).integer(1, kMaxGridCellsPerAxis);
+    size.ny = cells.element(1).integer(1, kMaxGridCellsPerAxis);
+    if (static_cast<long long>(size.nx) * size.ny > kMaxGridFileCells) {
+      cells.fail("a grid in a file has at most " + std::to_string(kMaxGridFileCells) +
+                 " cells, got " + std::to_string(static_cast<long long>(size.nx) * size.ny));
+    }
+    read_grid_root(r.required("root"), size, reading);
+  } else if (reading.tree.structure == "bvh") {
+    read_bvh_node(r.required("root"), 0, -1, reading);
+  } else {
+    read_kd_node(r.required("root"), 0, -1, reading.tree.bounds, reading);
+  }
   assign_labels(reading.tree, scene);
   if (leaf_objects_given != nullptr) *leaf_objects_given = std::move(reading.given);
   if (node_pointers != nullptr) *node_pointers = std::move(reading.pointers);
@@ -907,6 +1047,10 @@ json tree_to_json(const TreeModel& tree, const Scene& scene) {
   j["format"] = kTreeFormat;
   j["structure"] = tree.structure;
   j["bounds"] = rect_to_json(tree.bounds);
+  if (tree.structure == "grid" && !tree.nodes.empty()) {
+    const GridSize size = infer_grid_size(tree);
+    j["cells"] = {size.nx, size.ny};
+  }
   j["root"] = tree.nodes.empty() ? json(nullptr) : node_to_json(tree, scene, 0);
   j["stats"] = stats_to_json(compute_stats(tree, static_cast<int>(scene.objects.size())));
   return j;
@@ -926,6 +1070,8 @@ const char* action_name(StepAction a) {
       return "inner";
     case StepAction::leaf:
       return "leaf";
+    case StepAction::prune:
+      return "prune";
     case StepAction::done:
       return "done";
   }
@@ -986,6 +1132,7 @@ Enum read_name(const Reader& at, const std::pair<const char*, Enum> (&names)[N])
 constexpr std::pair<const char*, StepAction> kActions[] = {{"start", StepAction::start},
                                                            {"inner", StepAction::inner},
                                                            {"leaf", StepAction::leaf},
+                                                           {"prune", StepAction::prune},
                                                            {"done", StepAction::done}};
 constexpr std::pair<const char*, KdCase> kCases[] = {
     {"near", KdCase::near}, {"far", KdCase::far}, {"both", KdCase::both}};
@@ -1010,6 +1157,22 @@ json hit_to_json(const RayHit& hit, const Scene& scene) {
   j["object"] = object_id(scene, hit.object);
   j["t"] = number_to_json(hit.t);
   j["point"] = point_to_json(hit.point);
+  return j;
+}
+
+// t of the grid walk's state: infinite (the ray parallel to those lines) as null.
+json walk_t_to_json(double t) {
+  return std::isfinite(t) ? number_to_json(t) : json(nullptr);
+}
+
+json grid_step_to_json(const GridStepEvent& g) {
+  json j = json::object();
+  j["cell"] = {g.cell.ix, g.cell.iy};
+  j["entry"] = to_string(g.entry);
+  j["along_line"] = g.along_line;
+  j["t_max"] = {walk_t_to_json(g.t_max_x), walk_t_to_json(g.t_max_y)};
+  j["t_delta"] = {walk_t_to_json(g.t_delta_x), walk_t_to_json(g.t_delta_y)};
+  j["next"] = g.next.valid() ? json{g.next.ix, g.next.iy} : json(nullptr);
   return j;
 }
 
@@ -1041,7 +1204,20 @@ json step_to_json(const TraceStep& step, const Trace& trace) {
     }
     j["crossed"] = std::move(crossed);
   }
-  if (inner && step.interval) {
+  if (!step.box_tests.empty()) {
+    json boxes = json::array();
+    for (const BvhBoxTest& b : step.box_tests) {
+      json box = {{"node", b.node}, {"position", b.position}, {"hit", b.hit}};
+      if (b.hit) {
+        box["t_enter"] = number_to_json(b.interval.t_enter);
+        box["t_exit"] = number_to_json(b.interval.t_exit);
+      }
+      boxes.push_back(std::move(box));
+    }
+    j["boxes"] = std::move(boxes);
+  }
+  if (step.grid) j["grid"] = grid_step_to_json(*step.grid);
+  if (inner && step.interval && trace.structure != "bvh") {
     // The lecture's points, so that readers need not compute them.
     json points = json::object();
     if (step.t_split) points["P"] = point_to_json(trace.ray.at(*step.t_split));
@@ -1066,7 +1242,7 @@ json step_to_json(const TraceStep& step, const Trace& trace) {
                         ? json(object_id(trace.scene, step.accepted))
                         : json(nullptr);
   }
-  if (leaf || step.best.hit()) {
+  if (leaf || step.action == StepAction::prune || step.best.hit()) {
     if (step.best.hit()) {
       j["best"] = {{"object", object_id(trace.scene, step.best.object)},
                    {"t", number_to_json(step.best.t)},
@@ -1130,11 +1306,11 @@ RayHit hit_from_json(const Reader& at, const Trace& trace, const IdIndex& ids) {
 
 TraceStep step_from_json(const Reader& at, std::size_t position, const Trace& trace,
                          const IdIndex& ids) {
-  const ObjectReader r(at, {"index",  "action",   "stack",  "caption",          "node",
-                            "label",  "t_enter",  "t_exit", "t_split",          "case",
-                            "reason", "near",     "far",    "pushed",           "points",
-                            "tested", "accepted", "best",   "hit_outside_cell", "stack_blocks",
-                            "crossed"});
+  const ObjectReader r(at, {"index",   "action",   "stack",  "caption",          "node",
+                            "label",   "t_enter",  "t_exit", "t_split",          "case",
+                            "reason",  "near",     "far",    "pushed",           "points",
+                            "tested",  "accepted", "best",   "hit_outside_cell", "stack_blocks",
+                            "crossed", "boxes",    "grid"});
   const TreeModel& tree = trace.tree;
   TraceStep step;
   const Reader index = r.required("index");
@@ -1146,6 +1322,7 @@ TraceStep step_from_json(const Reader& at, std::size_t position, const Trace& tr
   step.action = read_name(r.required("action"), kActions);
   const bool inner = step.action == StepAction::inner;
   const bool leaf = step.action == StepAction::leaf;
+  const bool prune = step.action == StepAction::prune;
 
   if (auto stack = step.action == StepAction::done ? r.optional("stack") : r.required("stack")) {
     step.stack = node_list(*stack, tree);
@@ -1157,7 +1334,7 @@ TraceStep step_from_json(const Reader& at, std::size_t position, const Trace& tr
   }
 
   // The node popped: inner steps need an inner node, leaf steps a leaf.
-  if (auto node = inner || leaf ? r.required("node") : r.optional("node")) {
+  if (auto node = inner || leaf || prune ? r.required("node") : r.optional("node")) {
     step.node = node_id(*node, tree);
     const bool is_leaf = tree.nodes[static_cast<std::size_t>(step.node)].is_leaf();
     if (inner && is_leaf)
@@ -1170,8 +1347,8 @@ TraceStep step_from_json(const Reader& at, std::size_t position, const Trace& tr
   if (step.node >= 0) step.label = tree.nodes[static_cast<std::size_t>(step.node)].label;
 
   // [t_enter, t_exit]: the part of the ray in the node's cell.
-  const auto t_enter = inner || leaf ? r.required("t_enter") : r.optional("t_enter");
-  const auto t_exit = inner || leaf ? r.required("t_exit") : r.optional("t_exit");
+  const auto t_enter = inner || leaf || prune ? r.required("t_enter") : r.optional("t_enter");
+  const auto t_exit = inner || leaf || prune ? r.required("t_exit") : r.optional("t_exit");
   if (t_enter && !t_exit) at.fail("missing member \"t_exit\" (it goes with \"t_enter\")");
   if (t_exit && !t_enter) at.fail("missing member \"t_enter\" (it goes with \"t_exit\")");
   if (t_enter) {
@@ -1220,6 +1397,61 @@ TraceStep step_from_json(const Reader& at, std::size_t position, const Trace& tr
       crossing.interval.t_exit = c.required("t_exit").number_at_least(0);
       step.crossed.push_back(crossing);
     }
+  }
+  if (auto boxes = r.optional("boxes")) {
+    if (step.node < 0 || !inner) boxes->fail("only an inner step tests its children's boxes");
+    const auto& children = tree.nodes[static_cast<std::size_t>(step.node)].children;
+    const std::size_t n = boxes->array(0, children.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      const ObjectReader b(boxes->element(i), {"node", "position", "hit", "t_enter", "t_exit"});
+      BvhBoxTest test;
+      const Reader node = b.required("node");
+      test.node = node_id(node, tree);
+      if (tree.nodes[static_cast<std::size_t>(test.node)].parent != step.node)
+        node.fail("node " + std::to_string(test.node) + " is not a child of node " +
+                  std::to_string(step.node));
+      test.position = b.required("position").integer(0, static_cast<int>(children.size()) - 1);
+      test.hit = b.required("hit").boolean();
+      if (test.hit) {
+        test.interval.t_enter = b.required("t_enter").number_at_least(0);
+        test.interval.t_exit = b.required("t_exit").number_at_least(0);
+      } else {
+        for (const char* key : {"t_enter", "t_exit"})
+          if (auto extra = b.optional(key)) extra->fail("a box that is missed has no t");
+      }
+      step.box_tests.push_back(test);
+    }
+  }
+  if (auto grid = r.optional("grid")) {
+    if (!leaf) grid->fail("only a leaf step of a grid has \"grid\"");
+    const ObjectReader g(*grid, {"cell", "entry", "along_line", "t_max", "t_delta", "next"});
+    GridStepEvent event;
+    event.node = step.node;
+    auto read_cell = [](const Reader& at) {
+      at.array(2, 2);
+      return GridCell{at.element(0).integer(0, kMaxGridCellsPerAxis - 1),
+                      at.element(1).integer(0, kMaxGridCellsPerAxis - 1)};
+    };
+    event.cell = read_cell(g.required("cell"));
+    const Reader entry = g.required("entry");
+    if (!parse_grid_entry(entry.string(), event.entry))
+      entry.fail(
+          "expected \"start\", \"start-touch\", \"x\", \"y\", \"corner\" or "
+          "\"corner-touch\", got " +
+          quote(entry.string()));
+    if (auto along = g.optional("along_line")) event.along_line = along->boolean();
+    auto read_pair = [](const Reader& at, double& x, double& y) {
+      at.array(2, 2);
+      const Reader a = at.element(0);
+      const Reader b = at.element(1);
+      x = a.is_null() ? std::numeric_limits<double>::infinity() : a.number_at_least(0);
+      y = b.is_null() ? std::numeric_limits<double>::infinity() : b.number_at_least(0);
+    };
+    if (auto t_max = g.optional("t_max")) read_pair(*t_max, event.t_max_x, event.t_max_y);
+    if (auto t_delta = g.optional("t_delta")) read_pair(*t_delta, event.t_delta_x, event.t_delta_y);
+    if (auto next = g.optional("next"); next && !next->is_null()) event.next = read_cell(*next);
+    if (step.interval) event.interval = *step.interval;
+    step.grid = event;
   }
   if (auto points = r.optional("points")) {  // derived from the ray: checked, not stored
     const ObjectReader p(*points, {"P", "P_N", "P_F"});

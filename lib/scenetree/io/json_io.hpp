@@ -27,6 +27,7 @@ inline constexpr const char* kTraceFormat = "scenetree/trace@1";
 /// Sanity limits of the readers (hostile input must never crash or hang).
 inline constexpr int kMaxJsonDepth = 512;                ///< nested arrays/objects in a document
 inline constexpr int kMaxTreeDepth = 64;                 ///< a tree node's depth (root = 0)
+inline constexpr int kMaxGridFileCells = 1 << 20;        ///< nx * ny of a grid in a tree file
 inline constexpr std::size_t kMaxFileBytes = 64u << 20;  ///< 64 MiB
 
 /// Parses JSON text; broken syntax throws InputError(file, "line L, column C", ...).
@@ -77,8 +78,11 @@ json ray_to_json(const Ray& ray);
 /// missing (they are the preorder index); labels are recomputed. When
 /// `leaf_objects_given` is not null it receives, per node, whether the file
 /// listed the node's objects. `node_pointers` (optional) receives each node's
-/// JSON pointer, for errors found later (by KdTree::from_model). Only
-/// "kdtree" for now; trees deeper than kMaxTreeDepth are rejected.
+/// JSON pointer, for errors found later (by KdTree::from_model). Structures
+/// "kdtree", "quadtree", "bvh" (every node its "box", leaves their
+/// "objects") and "grid" ("cells": [nx, ny]; the root's children are the
+/// cells row by row from the bottom-left); trees deeper than kMaxTreeDepth
+/// are rejected.
 TreeModel tree_from_json(const json& value, const Scene& scene, const std::string& file,
                          const std::string& pointer = "",
                          std::vector<bool>* leaf_objects_given = nullptr,
@@ -88,7 +92,7 @@ TreeModel tree_from_json(const json& value, const Scene& scene, const std::strin
 json tree_to_json(const TreeModel& tree, const Scene& scene);
 
 /// The trace file, with the scene and the tree embedded; reading it back and
-/// writing it again gives the same JSON. Only "kdtree" traces for now.
+/// writing it again gives the same JSON.
 json trace_to_json(const Trace& trace);
 Trace trace_from_json(const json& value, const std::string& file, const std::string& pointer = "");
 

@@ -174,6 +174,10 @@ std::string action_text(const Theme& theme, const Trace& trace, const TraceStep&
       }
       return out;
     }
+    case StepAction::prune:
+      return std::string(tr(theme, "pruned ", "zahozeno ")) + "<b>" + label + "</b>" + dot +
+             tr(theme, "its box begins beyond the nearest hit",
+                "obálka začíná za nejbližším zásahem");
     case StepAction::done: {
       std::string out = tr(theme, "done", "konec");
       if (trace.result.hit()) {
@@ -275,6 +279,12 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
       scene.current_node = step.node;
       scene.interval = step.interval;
       scene.tested = step.tested;
+      if (step.best.hit()) scene.best = step.best;
+      tree.current = step.node;
+      break;
+    case StepAction::prune:
+      scene.current_node = step.node;
+      scene.interval = step.interval;
       if (step.best.hit()) scene.best = step.best;
       tree.current = step.node;
       break;

@@ -11,6 +11,77 @@ namespace {
 using captions::node_name;
 using captions::number;
 
+/// "cell (2, 3)"; Czech in the nominative or, after "do", the genitive.
+std::string cell_name(GridCell c, bool czech, bool genitive = false) {
+  std::string out = czech ? (genitive ? "buňky (" : "buňka (") : "cell (";
+  out += std::to_string(c.ix);
+  out += ", ";
+  out += std::to_string(c.iy);
+  out += ')';
+  return out;
+}
+
+/// How the walk came to a cell, with the state of the walk (Amanatides-Woo).
+Caption grid_intro(const GridStepEvent& e) {
+  const std::string t_en = number(e.interval.t_enter, false);
+  const std::string t_cs = number(e.interval.t_enter, true);
+  Caption c;
+  switch (e.entry) {
+    case GridEntry::start:
+      if (e.interval.t_enter == 0) {
+        c.en = "The ray starts in " + cell_name(e.cell, false) + ".";
+        c.cs = "Paprsek začíná v buňce (" + std::to_string(e.cell.ix) + ", " +
+               std::to_string(e.cell.iy) + ").";
+      } else {
+        c.en = "The ray enters the grid at t = " + t_en + ", in " + cell_name(e.cell, false) + ".";
+        c.cs = "Paprsek vstupuje do mřížky v t = " + t_cs + ", do " +
+               cell_name(e.cell, true, true) + ".";
+      }
+      break;
+    case GridEntry::start_touch:
+      c.en = "The ray's first point lies on the edge of " + cell_name(e.cell, false) +
+             ", which it touches only there (t = " + t_en +
+             "): a body touching that point from this cell is hit there.";
+      c.cs = "První bod paprsku leží na hraně " + cell_name(e.cell, true, true) +
+             ", které se dotkne jen v něm (t = " + t_cs +
+             "): těleso, které se ho z této buňky dotýká, je protnuto tam.";
+      break;
+    case GridEntry::crossed_x:
+      c.en = "The ray crosses a vertical grid line at t = " + t_en +
+             " (t_max_x came before t_max_y) into " + cell_name(e.cell, false) + ".";
+      c.cs = "Paprsek protne svislou čáru mřížky v t = " + t_cs +
+             " (t_max_x je menší než t_max_y) a vstoupí do " + cell_name(e.cell, true, true) + ".";
+      break;
+    case GridEntry::crossed_y:
+      c.en = "The ray crosses a horizontal grid line at t = " + t_en +
+             " (t_max_y came before t_max_x) into " + cell_name(e.cell, false) + ".";
+      c.cs = "Paprsek protne vodorovnou čáru mřížky v t = " + t_cs +
+             " (t_max_y je menší než t_max_x) a vstoupí do " + cell_name(e.cell, true, true) + ".";
+      break;
+    case GridEntry::crossed_corner:
+      c.en = "The ray passes through a grid corner at t = " + t_en +
+             " (t_max_x equals t_max_y) diagonally into " + cell_name(e.cell, false) + ".";
+      c.cs = "Paprsek projde rohem mřížky v t = " + t_cs + " (t_max_x je rovno t_max_y) šikmo do " +
+             cell_name(e.cell, true, true) + ".";
+      break;
+    case GridEntry::corner_touch:
+      c.en = "At the grid corner (t = " + t_en + ") the ray touches " + cell_name(e.cell, false) +
+             " in that one point: a body touching the corner from this cell is hit there.";
+      c.cs = "V rohu mřížky (t = " + t_cs + ") se paprsek dotkne " + cell_name(e.cell, true, true) +
+             " jen v tomto bodě: těleso, které se rohu z této buňky dotýká, je protnuto tam.";
+      break;
+  }
+  if (e.along_line) {
+    c.en +=
+        " The ray runs along a grid line on this cell's edge: the cell across it holds the "
+        "same part of the ray and is visited too.";
+    c.cs +=
+        " Paprsek běží po čáře mřížky na hraně této buňky: buňka za ní obsahuje tutéž část "
+        "paprsku a navštívíme ji také.";
+  }
+  return c;
+}
+
 }  // namespace
 
 TraceRecorder::TraceRecorder(const Scene& scene, const TreeModel& tree, const Ray& ray,
@@ -271,6 +342,15 @@ void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> sta
   const bool exact = options_.mode == TraversalMode::exact;
   std::string en = "Pop " + node_name(step.label, true, false) + ".";
   std::string cs = "Ze zásobníku vezmeme " + node_name(step.label, true, true) + ".";
+  // A grid has no stack: the walk steps from cell to cell.
+  const bool grid = pending_grid_ && pending_grid_->node == event.node;
+  if (grid) {
+    step.grid = pending_grid_;
+    const Caption intro = grid_intro(*pending_grid_);
+    en = intro.en;
+    cs = intro.cs;
+  }
+  pending_grid_.reset();
   if (event.tested.empty()) {
     en += " It holds no bodies: there is nothing to test.";
     cs += " Neobsahuje žádná tělesa: není co testovat.";
@@ -299,18 +379,25 @@ void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> sta
     cs += ".";
   }
 
-  const std::string next_en = stack.empty()
-                                  ? " The stack is empty."
-                                  : " Next comes the top of the stack, " +
-                                        node_name(label(stack.back().node),
-                                                  tree_.nodes[stack.back().node].is_leaf(), false) +
-                                        ".";
-  const std::string next_cs = stack.empty()
-                                  ? " Zásobník je prázdný."
-                                  : " Pokračujeme vrcholem zásobníku, " +
-                                        node_name(label(stack.back().node),
-                                                  tree_.nodes[stack.back().node].is_leaf(), true) +
-                                        ".";
+  std::string next_en = stack.empty()
+                            ? " The stack is empty."
+                            : " Next comes the top of the stack, " +
+                                  node_name(label(stack.back().node),
+                                            tree_.nodes[stack.back().node].is_leaf(), false) +
+                                  ".";
+  std::string next_cs = stack.empty()
+                            ? " Zásobník je prázdný."
+                            : " Pokračujeme vrcholem zásobníku, " +
+                                  node_name(label(stack.back().node),
+                                            tree_.nodes[stack.back().node].is_leaf(), true) +
+                                  ".";
+  if (grid) {
+    const GridCell next = step.grid->next;
+    next_en = next.valid() ? " The walk goes on to " + cell_name(next, false) + "."
+                           : " The ray leaves the grid here.";
+    next_cs = next.valid() ? " Procházení pokračuje do " + cell_name(next, true, true) + "."
+                           : " Zde paprsek opouští mřížku.";
+  }
   const RayHit& best = event.best;
   const std::string t_en = best.hit() ? number(best.t, false) : "";
   const std::string t_cs = best.hit() ? number(best.t, true) : "";
@@ -341,6 +428,15 @@ void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> sta
             ", leží mimo tuto buňku (za P_F v t = " + exit_cs +
             "): bližší těleso může ležet v buňce, kterou jsme ještě nenavštívili, proto "
             "pokračujeme." +
+            next_cs;
+    } else if (grid) {
+      en += " The nearest hit so far, " + id + " at t = " + t_en +
+            ", lies in this cell, but the ray runs along a grid line and the cell across it "
+            "holds the same part of the ray, so it is visited too." +
+            next_en;
+      cs += " Zatím nejbližší průsečík, " + id + " v t = " + t_cs +
+            ", leží v této buňce, paprsek ale běží po čáře mřížky a buňka za ní obsahuje tutéž "
+            "část paprsku, proto ji navštívíme také." +
             next_cs;
     } else {
       en += " The nearest hit so far, " + id + " at t = " + t_en +
@@ -382,6 +478,188 @@ void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> sta
         cs +=
             ": bližší těleso by mohlo ležet v dosud nenavštívené buňce; zde žádné není, takže "
             "odpověď je náhodou správná.";
+      }
+    }
+  }
+  step.caption = {en, cs};
+  steps_.push_back(std::move(step));
+}
+
+void TraceRecorder::grid_step(const GridStepEvent& event, std::span<const StackEntry>) {
+  pending_grid_ = event;
+}
+
+void TraceRecorder::bvh_node(const BvhNodeEvent& event, std::span<const StackEntry> stack) {
+  TraceStep step;
+  step.index = static_cast<int>(steps_.size());
+  step.node = event.node;
+  step.label = label(event.node);
+  step.interval = event.interval;
+  step.stack = stack_nodes(stack);
+  step.best = event.best;
+  const bool leaf = tree_.nodes.at(event.node).is_leaf();
+  const std::string name_en = node_name(step.label, leaf, false);
+  const std::string name_cs = node_name(step.label, leaf, true);
+  std::string en = "Pop " + name_en + ".";
+  std::string cs = "Ze zásobníku vezmeme " + name_cs + ".";
+  if (event.pruned) {
+    step.action = StepAction::prune;
+    const std::string id = object_id(event.best.object);
+    en += " Its box begins at t = " + number(event.interval.t_enter, false) +
+          ", beyond the nearest hit so far (" + id + " at t = " + number(event.best.t, false) +
+          "): nothing inside it can be nearer, so it is dropped without a look (pruned).";
+    cs += " Jeho obálka začíná v t = " + number(event.interval.t_enter, true) +
+          ", až za zatím nejbližším průsečíkem (" + id + " v t = " + number(event.best.t, true) +
+          "): nic uvnitř nemůže být blíž, proto ho zahodíme, aniž bychom do něj nahlédli.";
+  } else {
+    step.action = StepAction::inner;
+    step.box_tests = event.children;
+    step.pushed = event.pushed;
+    en += " We test the boxes of its children:";
+    cs += " Testujeme obálky jeho potomků:";
+    bool first = true;
+    for (const BvhBoxTest& test : event.children) {
+      const bool child_leaf = tree_.nodes.at(test.node).is_leaf();
+      en += first ? " " : "; ";
+      cs += first ? " " : "; ";
+      first = false;
+      en += "the box of " + node_name(label(test.node), child_leaf, false);
+      cs += (child_leaf ? "obálka listu " : "obálka uzlu ") + label(test.node);
+      if (test.hit) {
+        en += " is hit (t " + number(test.interval.t_enter, false) + "–" +
+              number(test.interval.t_exit, false) + ")";
+        cs += " je protnuta (t " + number(test.interval.t_enter, true) + "–" +
+              number(test.interval.t_exit, true) + ")";
+      } else {
+        en += " is missed, so nothing below it can be hit";
+        cs += " protnuta není, nic pod ní tedy nemůže být zasaženo";
+      }
+    }
+    en += ".";
+    cs += ".";
+    if (event.pushed.size() == 1) {
+      en += " We push the one that is hit.";
+      cs += " Protnutou obálku vložíme na zásobník.";
+    } else if (event.pushed.size() > 1) {
+      en +=
+          " We push those that are hit, the farther first, so that the box the ray enters first "
+          "is on top of the stack.";
+      cs +=
+          " Protnuté vložíme na zásobník, vzdálenější dříve, aby obálka, do které paprsek "
+          "vstoupí nejdříve, byla na vrcholu zásobníku.";
+    } else {
+      en += " No child's box is hit: nothing is pushed.";
+      cs += " Žádná obálka potomka protnuta není: nic nevkládáme.";
+    }
+  }
+  step.caption = {en, cs};
+  steps_.push_back(std::move(step));
+}
+
+void TraceRecorder::bvh_leaf(const BvhLeafEvent& event, std::span<const StackEntry> stack) {
+  TraceStep step;
+  step.index = static_cast<int>(steps_.size());
+  step.action = StepAction::leaf;
+  step.node = event.node;
+  step.label = label(event.node);
+  step.interval = event.interval;
+  step.tested = event.tested;
+  step.has_accepted = true;
+  step.accepted = event.accepted;
+  step.best = event.best;
+  step.best_outside_cell = event.best_outside_cell;
+  step.stack_blocks = event.stack_blocks;
+  step.stack = stack_nodes(stack);
+
+  std::string en = "Pop " + node_name(step.label, true, false) + ".";
+  std::string cs = "Ze zásobníku vezmeme " + node_name(step.label, true, true) + ".";
+  if (event.tested.empty()) {
+    en += " It holds no bodies.";
+    cs += " Neobsahuje žádná tělesa.";
+  } else {
+    en += " We test its bodies:";
+    cs += " Testujeme jeho tělesa:";
+    bool first = true;
+    for (const ObjectTest& test : event.tested) {
+      const std::string id = object_id(test.object);
+      en += first ? " " : "; ";
+      cs += first ? " " : "; ";
+      first = false;
+      en += test.hit ? id + " is hit at t = " + number(test.t, false) : id + " is missed";
+      cs += test.hit ? "těleso " + id + " je protnuto v t = " + number(test.t, true)
+                     : "těleso " + id + " protnuto není";
+      if (test.cached) {
+        en += " (tested before: the mailbox remembers it)";
+        cs += " (testováno dříve: pamatujeme si výsledek)";
+      }
+    }
+    en += ".";
+    cs += ".";
+  }
+  const RayHit& best = event.best;
+  const bool exact = options_.mode == TraversalMode::exact;
+  const std::string top_en =
+      stack.empty()
+          ? std::string()
+          : node_name(label(stack.back().node), tree_.nodes[stack.back().node].is_leaf(), false);
+  const std::string top_cs =
+      stack.empty()
+          ? std::string()
+          : node_name(label(stack.back().node), tree_.nodes[stack.back().node].is_leaf(), true);
+  if (!best.hit()) {
+    en += stack.empty() ? " Nothing is hit and the stack is empty."
+                        : " Nothing is hit yet; next comes the top of the stack, " + top_en + ".";
+    cs += stack.empty()
+              ? " Nic není protnuto a zásobník je prázdný."
+              : " Zatím nic není protnuto; pokračujeme vrcholem zásobníku, " + top_cs + ".";
+  } else if (exact) {
+    const std::string id = object_id(best.object);
+    if (event.accepted >= 0) {
+      en += " The stack is empty: the nearest hit, " + id + " at t = " + number(best.t, false) +
+            ", is the answer.";
+      cs += " Zásobník je prázdný: nejbližší průsečík, " + id + " v t = " + number(best.t, true) +
+            ", je výsledkem.";
+    } else if (event.stack_blocks) {
+      en += " The nearest hit so far is " + id + " at t = " + number(best.t, false) +
+            ". Boxes overlap: a box still on the stack begins before it and may hold a nearer "
+            "body, so the traversal goes on (boxes beginning beyond t = " +
+            number(best.t, false) + " will be pruned). Next: " + top_en + ".";
+      cs += " Zatím nejbližší průsečík je " + id + " v t = " + number(best.t, true) +
+            ". Obálky se překrývají: obálka na zásobníku začíná před ním a může obsahovat bližší "
+            "těleso, proto pokračujeme (obálky začínající za t = " +
+            number(best.t, true) + " zahodíme). Dále: " + top_cs + ".";
+    } else {
+      en += " The nearest hit so far is " + id + " at t = " + number(best.t, false) +
+            "; every box left on the stack begins beyond it and will be pruned. Next: " + top_en +
+            ".";
+      cs += " Zatím nejbližší průsečík je " + id + " v t = " + number(best.t, true) +
+            "; každá obálka na zásobníku začíná až za ním a bude zahozena. Dále: " + top_cs + ".";
+    }
+  } else {
+    const std::string id = object_id(best.object);
+    en += " The nearest hit in this leaf is " + id + " at t = " + number(best.t, false) +
+          "; by the lecture's rule the first leaf with a hit ends the traversal.";
+    cs += " Nejbližší průsečík v tomto listu je " + id + " v t = " + number(best.t, true) +
+          "; podle pravidla z přednášky první list s průsečíkem procházení ukončí.";
+    if (event.stack_blocks) {
+      const bool wrong =
+          exact_result_ && (exact_result_->object != best.object || exact_result_->t != best.t);
+      en += " But boxes overlap and a box still on the stack begins before t = " +
+            number(best.t, false);
+      cs +=
+          " Obálky se ale překrývají a obálka na zásobníku začíná před t = " + number(best.t, true);
+      if (wrong && exact_result_->hit()) {
+        en += ": it holds a nearer body, " + object_id(exact_result_->object) +
+              " at t = " + number(exact_result_->t, false) +
+              ", so the lecture's answer is wrong here.";
+        cs += ": obsahuje bližší těleso, " + object_id(exact_result_->object) +
+              " v t = " + number(exact_result_->t, true) +
+              ", takže odpověď podle přednášky je zde chybná.";
+      } else {
+        en += ": it could hold a nearer body; here none does, so the answer happens to be right.";
+        cs +=
+            ": mohla by obsahovat bližší těleso; zde žádné není, takže odpověď je náhodou "
+            "správná.";
       }
     }
   }
@@ -458,6 +736,8 @@ std::string to_string(StepAction action) {
       return "inner";
     case StepAction::leaf:
       return "leaf";
+    case StepAction::prune:
+      return "prune";
     case StepAction::done:
       return "done";
   }
@@ -494,16 +774,21 @@ std::string format_trace_table(const Trace& trace, const std::string& lang) {
     }
     return out + "]";
   };
+  // Pads to a width in characters (labels hold "∅", three bytes in UTF-8).
+  auto pad = [](std::string text, std::size_t width) {
+    std::size_t chars = 0;
+    for (const unsigned char c : text) chars += (c & 0xC0) != 0x80;
+    if (chars < width) text.append(width - chars, ' ');
+    return text + ' ';
+  };
   std::ostringstream out;
   out << (cs ? "krok  akce   uzel   t_N     t_F     t_P     případ  vloženo   zásobník    "
                "testováno\n"
              : "step  action node   t_N     t_F     t_P     case    pushed    stack       "
                "tested\n");
   for (const TraceStep& s : trace.steps) {
-    char head[128];
-    std::snprintf(head, sizeof head, "%-5d %-6s %-6s ", s.index, to_string(s.action).c_str(),
-                  s.node >= 0 ? s.label.c_str() : "-");
-    out << head;
+    out << pad(std::to_string(s.index), 5) << pad(to_string(s.action), 6)
+        << pad(s.node >= 0 ? s.label : "-", 6);
     auto num = [&](const std::optional<double>& v) {
       char b[32];
       if (v)
@@ -515,12 +800,25 @@ std::string format_trace_table(const Trace& trace, const std::string& lang) {
     out << num(s.interval ? std::optional<double>(s.interval->t_enter) : std::nullopt)
         << num(s.interval ? std::optional<double>(s.interval->t_exit) : std::nullopt)
         << num(s.t_split);
-    char mid[96];
-    std::snprintf(mid, sizeof mid, "%-7s %-9s %-11s ",
-                  s.kd_case ? to_string(*s.kd_case).c_str() : "-",
-                  s.pushed.empty() ? "-" : list(s.pushed).c_str(), list(s.stack).c_str());
-    out << mid;
+    out << pad(s.kd_case ? to_string(*s.kd_case) : "-", 7)
+        << pad(s.pushed.empty() ? "-" : list(s.pushed), 9) << pad(list(s.stack), 11);
     std::string tested;
+    if (s.grid) {
+      tested += cs ? "buňka (" : "cell (";
+      tested += std::to_string(s.grid->cell.ix) + "," + std::to_string(s.grid->cell.iy) + ") ";
+    }
+    for (const BvhBoxTest& b : s.box_tests) {
+      if (!tested.empty()) tested += " ";
+      tested += cs ? "obálka " : "box ";
+      tested += node_label(b.node);
+      if (b.hit) {
+        tested += '@';
+        tested += number(b.interval.t_enter, cs);
+      } else {
+        tested += cs ? ":ne" : ":miss";
+      }
+    }
+    if (s.action == StepAction::prune) tested += cs ? "zahozeno" : "pruned";
     for (const ObjectTest& t : s.tested) {
       if (!tested.empty()) tested += " ";
       tested += (t.object >= 0 && t.object < static_cast<int>(trace.scene.objects.size())

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <scenetree/core/bvh_events.hpp>
+#include <scenetree/core/grid_events.hpp>
 #include <scenetree/core/query.hpp>
 #include <scenetree/core/scene.hpp>
 #include <scenetree/core/tree_model.hpp>
@@ -21,7 +23,9 @@ struct Caption {
   std::string cs;
 };
 
-enum class StepAction { start, inner, leaf, done };
+/// `prune`: a BVH node popped and dropped, its box beginning beyond the
+/// nearest hit so far.
+enum class StepAction { start, inner, leaf, prune, done };
 
 struct TraceStep {
   int index = 0;
@@ -36,6 +40,8 @@ struct TraceStep {
   int far_child = -1;
   std::vector<int> pushed;             ///< push order
   std::vector<ChildCrossing> crossed;  ///< quadtree inner: children the ray enters, in order
+  std::vector<BvhBoxTest> box_tests;   ///< bvh inner: every child's box test, in child order
+  std::optional<GridStepEvent> grid;   ///< grid leaf: the cell and the walk's state there
   std::vector<int> stack;              ///< after the step, bottom first
   std::vector<ObjectTest> tested;
   bool has_accepted = false;  ///< leaf: whether "accepted" is meaningful (null otherwise)
@@ -72,6 +78,15 @@ class TraceRecorder {
   void kd_inner(const KdInnerEvent& event, std::span<const StackEntry> stack);
   void quad_inner(const QuadInnerEvent& event, std::span<const StackEntry> stack);
   void leaf(const LeafEvent& event, std::span<const StackEntry> stack);
+  /// BSP: the kD-tree's near/far step along a general line.
+  void bsp_inner(const KdInnerEvent& event, std::span<const StackEntry> stack) {
+    kd_inner(event, stack);
+  }
+  /// BVH: a node opened (its children's boxes tested) or pruned.
+  void bvh_node(const BvhNodeEvent& event, std::span<const StackEntry> stack);
+  void bvh_leaf(const BvhLeafEvent& event, std::span<const StackEntry> stack);
+  /// Grid: the walk reached a cell; the leaf() that follows becomes its step.
+  void grid_step(const GridStepEvent& event, std::span<const StackEntry> stack);
   void done(const RayHit& result, const TraversalStats& stats);
 
   /// Lecture mode: tell the recorder the true closest hit, so the final
@@ -96,7 +111,8 @@ class TraceRecorder {
   // Which ancestor's split point became a node's P_N or P_F (by node id).
   std::map<int, std::string> enter_from_;
   std::map<int, std::string> exit_from_;
-  std::set<int> fresh_;  ///< nodes whose P_N or P_F is their parent's P
+  std::set<int> fresh_;                        ///< nodes whose P_N or P_F is their parent's P
+  std::optional<GridStepEvent> pending_grid_;  ///< grid: the cell whose leaf step comes next
   RayHit result_;
   TraversalStats stats_;
 };
