@@ -12,6 +12,8 @@
 #include <scenetree/structures/quadtree.hpp>
 #include <scenetree/trace/trace.hpp>
 
+#include "golden/golden.hpp"
+
 namespace scenetree {
 namespace {
 
@@ -148,19 +150,7 @@ TEST(KD1, ExactModeVisitsTheSecondLeafOfCAndTheMailboxSavesItsTest) {
   EXPECT_EQ(plain.result.t, mailbox.result.t);
 }
 
-// Golden traces: the whole trace file, captions included. After a deliberate
-// change, regenerate with SCENETREE_UPDATE_GOLDEN=1 and review the diff.
-void check_golden(const Trace& trace, const std::string& name) {
-  const std::string path = std::string(SCENETREE_SOURCE_DIR) + "/tests/golden/data/" + name;
-  const io::json actual = io::trace_to_json(trace);
-  if (std::getenv("SCENETREE_UPDATE_GOLDEN")) {
-    io::write_json_file(actual, path);
-    GTEST_SKIP() << "rewrote " << path;
-  }
-  const io::json expected = io::read_json_file(path);
-  EXPECT_EQ(actual, expected) << "the trace differs from " << path << ":\n"
-                              << io::json::diff(expected, actual).dump(2);
-}
+using testing::check_golden;
 
 TEST(KD1, GoldenTraceLecture) {
   const io::Exercise ex = kd1();

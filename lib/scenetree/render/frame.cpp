@@ -274,6 +274,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
       tree.near_child = step.near_child;
       tree.far_child = step.far_child;
       stack.pushed = step.pushed;
+      scene.box_tests = step.box_tests;
       break;
     case StepAction::leaf:
       scene.current_node = step.node;
@@ -283,6 +284,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
       tree.current = step.node;
       break;
     case StepAction::prune:
+      scene.pruned = true;
       scene.current_node = step.node;
       scene.interval = step.interval;
       if (step.best.hit()) scene.best = step.best;

@@ -41,6 +41,8 @@ struct SceneMarks {
   std::vector<ObjectTest> tested;  ///< leaf step: outlined hit or miss, with tags
   RayHit best;                     ///< a hit to mark, when hit()
   bool final_result = false;       ///< done step: emphasise the result
+  std::vector<BvhBoxTest> box_tests;  ///< bvh inner step: children's boxes, hit or missed
+  bool pruned = false;                ///< bvh prune step: the current box is dropped
 };
 
 /// The part of `box` the scene panel uses (the fitted world and its tick

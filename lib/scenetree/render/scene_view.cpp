@@ -406,6 +406,30 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     }
   }
 
+  // A BVH node opened: its children's boxes in the colour of their test,
+  // a missed one dashed; a pruned box dashed and grey.
+  const double box_dash[] = {6, 4};
+  for (const BvhBoxTest& test : marks.box_tests) {
+    if (!valid_node(test.node)) continue;
+    const Box b = page_box_of(v, tree->nodes[test.node].cell);
+    cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+    canvas.set_color(test.hit ? hit : miss);
+    cairo_set_line_width(cr, test.hit ? 2.6 : 2.2);
+    if (!test.hit) cairo_set_dash(cr, box_dash, 2, 0);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
+  if (marks.pruned && valid_node(marks.current_node)) {
+    const Box b = page_box_of(v, tree->nodes[marks.current_node].cell);
+    canvas.fill_box(b, parse_color(theme.cell_done), 0.7);
+    cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+    canvas.set_color(mix(cell_line, black, 0.3));
+    cairo_set_line_width(cr, 2.4);
+    cairo_set_dash(cr, box_dash, 2, 0);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
+
   // The tested objects, outlined in the colour of their answer.
   const int object_count = static_cast<int>(scene.objects.size());
   for (const ObjectTest& test : marks.tested) {
