@@ -65,6 +65,20 @@ for ex in BV1 BV2 QT1; do
   expect_player "$TMP/wt-$ex" en
 done
 
+# locate: the lecture's BVH point query ("near A: test A and BCD, not B, C and D").
+CASE="locate"
+expect_exit 0 "$ST" locate "$BV1" --structure bvh --point 2,7 -o "$TMP/near-a.json"
+expect_json_value "objects" "$TMP/near-a.json" 'd["objects"]' '["A"]'
+expect_json_value "BCD tested, not entered" "$TMP/near-a.json" 'd["nodes_tested"]' '[0, 1, 2, 3, 8]'
+expect_json_value "entered" "$TMP/near-a.json" 'd["nodes_entered"]' '[0, 1, 2]'
+expect_exit 0 "$ST" locate "$SD1" --tree "$TMP/quad.json" --point 9,8 --text --lang cs
+expect_stdout_match '^bod leží v: D$'
+expect_exit 0 "$ST" locate "$SD1" --tree "$TMP/grid.json" --point 0.5,0.5 --text
+expect_stdout_match '^the point lies in: -$'
+expect_error 2 '^scenetree: error: --point: expected x,y' "$ST" locate "$SD1" --point 1,2,3
+expect_error 2 '^scenetree: error: --point: ' "$ST" locate "$SD1" --point nan,2
+expect_error 2 'point' "$ST" locate "$SD1"
+
 # wrong options and tree files: one line, exit 2.
 CASE="bad options"
 expect_error 2 'structure' "$ST" build "$SD1" --structure octree

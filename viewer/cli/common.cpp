@@ -252,6 +252,19 @@ Ray select_ray(const Scene& scene, const std::string& scene_file, const std::str
   return scene.rays[static_cast<std::size_t>(index)];
 }
 
+Vec2 parse_point(const std::string& text, const std::string& option) {
+  const std::size_t comma = text.find(',');
+  double x = 0;
+  double y = 0;
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos ||
+      !parse_number(std::string_view(text).substr(0, comma), x) ||
+      !parse_number(std::string_view(text).substr(comma + 1), y))
+    throw InputError(option, "", "expected x,y (two finite numbers), got \"" + text + "\"");
+  if (std::fabs(x) > io::kMaxCoordinate || std::fabs(y) > io::kMaxCoordinate)
+    throw InputError(option, "", "every number must lie between -1e15 and 1e15");
+  return {x, y};
+}
+
 std::string describe_stats(const TreeStats& s) {
   return std::to_string(s.nodes) + " nodes (" + std::to_string(s.inner) + " inner, " +
          std::to_string(s.leaves) + " leaves, " + std::to_string(s.empty_leaves) + " empty), " +

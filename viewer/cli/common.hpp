@@ -91,6 +91,8 @@ Structure make_structure(const Scene& scene, const std::string& tree_path,
                          const StructureArgs& args);
 /// "I" (the scene's ray number I) or "ox,oy,dx,dy".
 Ray select_ray(const Scene& scene, const std::string& scene_file, const std::string& ray_arg);
+/// "x,y": a finite point within the coordinate limits; errors name `option`.
+Vec2 parse_point(const std::string& text, const std::string& option);
 /// The stats line that `build` prints.
 std::string describe_stats(const TreeStats& stats);
 

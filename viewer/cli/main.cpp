@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
   add(cli::register_build, "build",
       "Build a structure over a scene's objects and write the tree file");
   add(cli::register_trace, "trace", "Cast a ray and record every step of the traversal");
+  add(cli::register_locate, "locate",
+      "Point location: the leaves whose cells hold a point and the bodies that contain it");
   add(cli::register_render, "render", "Draw a scene, tree or trace file as SVG, PDF or PNG");
   add(cli::register_walkthrough, "walkthrough", "Frames, PDF, trace and index.html of a traversal");
 
