@@ -314,7 +314,10 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
     draw_rule(canvas, layout.tree.x - 7, layout.tree.y, layout.tree.x - 7, layout.stack.bottom());
     draw_rule(canvas, layout.stack.x, layout.stack.y - 4, layout.stack.right(), layout.stack.y - 4);
   }
-  draw_tree_panel(canvas, theme, trace.tree, tree, layout.tree);
+  if (trace.structure == "grid")
+    draw_walk_panel(canvas, theme, trace, index, layout.tree);
+  else
+    draw_tree_panel(canvas, theme, trace.tree, tree, layout.tree);
   draw_stack_panel(canvas, theme, trace.tree, stack, layout.stack);
 
   draw_rule(canvas, layout.caption.x, layout.caption.y - 5, layout.caption.right(),

@@ -37,10 +37,10 @@ struct SceneMarks {
   std::optional<RayInterval> interval;  ///< marks P_N and P_F, and the band between them
   bool show_split = false;              ///< inner step: mark P too
   std::optional<double> t_split;
-  std::string split_label;         ///< the inner node's label: P with it as subscript
-  std::vector<ObjectTest> tested;  ///< leaf step: outlined hit or miss, with tags
-  RayHit best;                     ///< a hit to mark, when hit()
-  bool final_result = false;       ///< done step: emphasise the result
+  std::string split_label;            ///< the inner node's label: P with it as subscript
+  std::vector<ObjectTest> tested;     ///< leaf step: outlined hit or miss, with tags
+  RayHit best;                        ///< a hit to mark, when hit()
+  bool final_result = false;          ///< done step: emphasise the result
   std::vector<BvhBoxTest> box_tests;  ///< bvh inner step: children's boxes, hit or missed
   bool pruned = false;                ///< bvh prune step: the current box is dropped
 };
@@ -78,6 +78,10 @@ struct StackMarks {
 };
 void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
                       const StackMarks& marks, const Box& box);
+
+/// The grid's side panel instead of the tree diagram: the walk's state at step `index`.
+void draw_walk_panel(const Canvas& canvas, const Theme& theme, const Trace& trace, int index,
+                     const Box& box);
 
 /// The label of a node as the diagrams draw it ("?" for a bad id).
 std::string node_label(const TreeModel& tree, int node);
