@@ -97,7 +97,8 @@ void draw_walk_panel(const Canvas& canvas, const Theme& theme, const Trace& trac
     const GridStepEvent& g = *step->grid;
     row(tr(theme, "cell", "buňka"), "<b>" + cell_text(g.cell) + "</b>");
     row(tr(theme, "entered", "vstup"), escape_markup(entry_text(theme, g.entry)) +
-                                           ", t = " + format_number(g.interval.t_enter, cs));
+                                           ", t\u00A0=\u00A0" +
+                                           format_number(g.interval.t_enter, cs));
     row("t_max (x, y)", t_text(g.t_max_x, cs) + ", " + t_text(g.t_max_y, cs));
     row("t_delta (x, y)", t_text(g.t_delta_x, cs) + ", " + t_text(g.t_delta_y, cs));
     row(tr(theme, "next", "další"),
