@@ -316,13 +316,13 @@ TEST(JsonIoScene, ShapeValuesAreChecked) {
   j["objects"][2]["polygon"] = json::parse("[[0, 0], [1, 1], [2]]");
   EXPECT_EQ(
       scene_error(j),
-      "scene.json: /objects/2/polygon/2: expected a point [x, y], got an array of 1 elements");
+      "scene.json: /objects/2/polygon/2: expected a point [x, y], got an array of 1 element");
 
   j = lecture_scene_json();
   j["objects"][3]["segment"] = json::parse("[[0, 0]]");
   EXPECT_EQ(scene_error(j),
             "scene.json: /objects/3/segment: expected a segment [[x, y], [x, y]], got an array of "
-            "1 elements");
+            "1 element");
 }
 
 TEST(JsonIoScene, ExactlyOneShapePerObject) {

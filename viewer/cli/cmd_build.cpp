@@ -24,7 +24,8 @@ int run_build(const BuildOptions& options) {
                       options.output.empty() ? "-" : options.output);
   if (!options.output.empty())
     std::cerr << options.structure.structure << ": "
-              << describe_stats(compute_stats(model, static_cast<int>(scene.objects.size())))
+              << describe_stats(compute_stats(model, static_cast<int>(scene.objects.size())),
+                                model.structure)
               << " -> " << options.output << "\n";
   return 0;
 }

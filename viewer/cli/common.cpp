@@ -81,14 +81,14 @@ KdBuildOptions StructureArgs::kd_options() const {
 
 QuadBuildOptions StructureArgs::quad_options() const {
   QuadBuildOptions options;
-  if (depth_given(*this)) options.max_depth = max_depth;
+  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
   options.max_objects = max_objects;
   return options;
 }
 
 BvhBuildOptions StructureArgs::bvh_options() const {
   BvhBuildOptions options;
-  if (depth_given(*this)) options.max_depth = max_depth;
+  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
   options.max_objects = max_objects;
   parse_bvh_build_method(method, options.method);
   return options;
@@ -265,11 +265,14 @@ Vec2 parse_point(const std::string& text, const std::string& option) {
   return {x, y};
 }
 
-std::string describe_stats(const TreeStats& s) {
+std::string describe_stats(const TreeStats& s, const std::string& structure) {
   return std::to_string(s.nodes) + " nodes (" + std::to_string(s.inner) + " inner, " +
          std::to_string(s.leaves) + " leaves, " + std::to_string(s.empty_leaves) + " empty), " +
          std::to_string(s.references) + " references, " + std::to_string(s.cut_objects) +
-         " cut objects, depth " + std::to_string(s.depth);
+         " cut objects, depth " + std::to_string(s.depth) +
+         (structure == "bvh" ? ", box area " + io::format_number(s.total_area) +
+                                   ", sibling overlap " + io::format_number(s.sibling_overlap)
+                             : std::string());
 }
 
 void create_directories(const std::string& dir) {

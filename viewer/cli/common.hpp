@@ -94,7 +94,8 @@ Ray select_ray(const Scene& scene, const std::string& scene_file, const std::str
 /// "x,y": a finite point within the coordinate limits; errors name `option`.
 Vec2 parse_point(const std::string& text, const std::string& option);
 /// The stats line that `build` prints.
-std::string describe_stats(const TreeStats& stats);
+/// For a BVH also its space redundancy (box area, sibling overlap).
+std::string describe_stats(const TreeStats& stats, const std::string& structure = "");
 
 void create_directories(const std::string& dir);
 void write_text_file(const std::string& path, const std::string& text);

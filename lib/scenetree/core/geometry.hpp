@@ -3,6 +3,7 @@
 // y points up; every function is total (no NaN comes out for finite input).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -118,6 +119,13 @@ bool has_no_area(const Shape& shape);
 /// An object lies in a cell when it overlaps the cell's open interior; a shape
 /// without area when it touches the closed cell.
 bool overlaps_cell(const Shape& shape, const Rect& cell);
+
+/// The area where two rectangles overlap (0 when they only touch or are apart).
+inline double intersection_area(const Rect& a, const Rect& b) {
+  const double w = std::min(a.max.x, b.max.x) - std::max(a.min.x, b.min.x);
+  const double h = std::min(a.max.y, b.max.y) - std::max(a.min.y, b.min.y);
+  return w > 0 && h > 0 ? w * h : 0.0;
+}
 
 /// Point-in-shape, boundary included.
 bool contains(const Shape& shape, Vec2 p);

@@ -6,14 +6,32 @@
 
 namespace scenetree {
 
+namespace {
+
+// Over the pairs of a node's children (a BVH node has a few).
+double children_overlap(const TreeModel& tree, const TreeNode& node) {
+  double sum = 0;
+  const auto& kids = node.children;
+  for (std::size_t i = 0; i < kids.size(); ++i)
+    for (std::size_t j = i + 1; j < kids.size(); ++j)
+      sum += intersection_area(tree.nodes.at(static_cast<std::size_t>(kids[i])).cell,
+                               tree.nodes.at(static_cast<std::size_t>(kids[j])).cell);
+  return sum;
+}
+
+}  // namespace
+
 TreeStats compute_stats(const TreeModel& tree, int object_count) {
   TreeStats stats;
   std::vector<int> leaves_holding(std::max(object_count, 0), 0);
+  const bool boxes = tree.structure == "bvh";  // volumes that may overlap
   for (const TreeNode& node : tree.nodes) {
     ++stats.nodes;
     stats.depth = std::max(stats.depth, node.depth);
+    stats.total_area += node.cell.area();
     if (!node.is_leaf()) {
       ++stats.inner;
+      if (boxes) stats.sibling_overlap += children_overlap(tree, node);
       continue;
     }
     ++stats.leaves;

@@ -41,8 +41,8 @@ struct TreeNode {
   /// bsp: the node's cell, a convex polygon counter-clockwise (`cell` is its
   /// bounding box); empty for the other structures.
   std::vector<Vec2> region;
-  std::vector<int> children;       ///< node ids, in the structure's order
-  std::vector<int> objects;        ///< leaves: indices into Scene::objects
+  std::vector<int> children;  ///< node ids, in the structure's order
+  std::vector<int> objects;   ///< leaves: indices into Scene::objects
 
   bool is_leaf() const { return children.empty(); }
 };
@@ -56,6 +56,11 @@ struct TreeStats {
   int references = 0;   ///< object references in all leaves
   int cut_objects = 0;  ///< objects referenced by more than one leaf
   int depth = 0;        ///< the deepest node's depth
+  /// Space redundancy: the area of every node's cell (a BVH: box) summed,
+  /// and the area where two children of one node overlap, summed over the
+  /// pairs (0 for a subdivision, whose children share only their edges).
+  double total_area = 0;
+  double sibling_overlap = 0;
 };
 
 struct TreeModel {

@@ -605,9 +605,9 @@ Shape shape_from_json(const ObjectReader& object) {
   }
   if (!at.value().is_array() || at.value().size() != 2) {
     at.fail("expected a segment [[x, y], [x, y]], got " +
-            (at.value().is_array()
-                 ? "an array of " + std::to_string(at.value().size()) + " elements"
-                 : describe(at.value())));
+            (at.value().is_array() ? "an array of " + std::to_string(at.value().size()) +
+                                         (at.value().size() == 1 ? " element" : " elements")
+                                   : describe(at.value())));
   }
   return Segment{at.element(0).point(), at.element(1).point()};
 }
@@ -790,7 +790,7 @@ void read_bvh_node(const Reader& at, int depth, int parent, TreeReading& reading
   if (auto children = r.optional("children")) {
     if (auto objects = r.optional("objects"))
       objects->fail("only leaves list objects; this node has children");
-    const std::size_t n = children->array(1);
+    const std::size_t n = children->array(1, kMaxBvhChildren);
     for (std::size_t k = 0; k < n; ++k) {
       const int child = static_cast<int>(reading.tree.nodes.size());
       reading.tree.nodes[static_cast<std::size_t>(id)].children.push_back(child);
@@ -990,14 +990,20 @@ json node_to_json(const TreeModel& tree, const Scene& scene, int id) {
   return j;
 }
 
-json stats_to_json(const TreeStats& s) {
-  return {{"nodes", s.nodes},
-          {"inner", s.inner},
-          {"leaves", s.leaves},
-          {"empty_leaves", s.empty_leaves},
-          {"references", s.references},
-          {"cut_objects", s.cut_objects},
-          {"depth", s.depth}};
+json stats_to_json(const TreeStats& s, const std::string& structure) {
+  json j = {{"nodes", s.nodes},
+            {"inner", s.inner},
+            {"leaves", s.leaves},
+            {"empty_leaves", s.empty_leaves},
+            {"references", s.references},
+            {"cut_objects", s.cut_objects},
+            {"depth", s.depth}};
+  // The space redundancy of volumes that may overlap (a subdivision has none).
+  if (structure == "bvh") {
+    j["total_area"] = number_to_json(s.total_area);
+    j["sibling_overlap"] = number_to_json(s.sibling_overlap);
+  }
+  return j;
 }
 
 }  // namespace
@@ -1052,7 +1058,8 @@ json tree_to_json(const TreeModel& tree, const Scene& scene) {
     j["cells"] = {size.nx, size.ny};
   }
   j["root"] = tree.nodes.empty() ? json(nullptr) : node_to_json(tree, scene, 0);
-  j["stats"] = stats_to_json(compute_stats(tree, static_cast<int>(scene.objects.size())));
+  j["stats"] =
+      stats_to_json(compute_stats(tree, static_cast<int>(scene.objects.size())), tree.structure);
   return j;
 }
 

@@ -28,6 +28,7 @@ inline constexpr const char* kTraceFormat = "scenetree/trace@1";
 inline constexpr int kMaxJsonDepth = 512;                ///< nested arrays/objects in a document
 inline constexpr int kMaxTreeDepth = 64;                 ///< a tree node's depth (root = 0)
 inline constexpr int kMaxGridFileCells = 1 << 20;        ///< nx * ny of a grid in a tree file
+inline constexpr int kMaxBvhChildren = 64;               ///< children of one BVH node in a file
 inline constexpr std::size_t kMaxFileBytes = 64u << 20;  ///< 64 MiB
 
 /// Parses JSON text; broken syntax throws InputError(file, "line L, column C", ...).

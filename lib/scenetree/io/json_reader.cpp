@@ -164,7 +164,9 @@ std::size_t Reader::array(std::size_t min, std::size_t max) const {
                        : max >= kMaxArrayLength
                            ? "at least " + std::to_string(min)
                            : std::to_string(min) + " to " + std::to_string(max);
-    fail("expected an array of " + want + " elements, got " + std::to_string(n));
+    const std::size_t last = min == max || max >= kMaxArrayLength ? min : max;
+    fail("expected an array of " + want + (last == 1 ? " element" : " elements") + ", got " +
+         std::to_string(n));
   }
   return n;
 }
@@ -176,7 +178,8 @@ Reader Reader::element(std::size_t index) const {
 Vec2 Reader::point() const {
   if (!value_->is_array() || value_->size() != 2) {
     fail("expected a point [x, y], got " +
-         (value_->is_array() ? "an array of " + std::to_string(value_->size()) + " elements"
+         (value_->is_array() ? "an array of " + std::to_string(value_->size()) +
+                                   (value_->size() == 1 ? " element" : " elements")
                              : describe(*value_)));
   }
   return {element(0).coordinate(), element(1).coordinate()};
@@ -185,7 +188,8 @@ Vec2 Reader::point() const {
 Rect Reader::rect() const {
   if (!value_->is_array() || value_->size() != 4) {
     fail("expected a rectangle [xmin, ymin, xmax, ymax], got " +
-         (value_->is_array() ? "an array of " + std::to_string(value_->size()) + " elements"
+         (value_->is_array() ? "an array of " + std::to_string(value_->size()) +
+                                   (value_->size() == 1 ? " element" : " elements")
                              : describe(*value_)));
   }
   Rect r{{element(0).coordinate(), element(1).coordinate()},

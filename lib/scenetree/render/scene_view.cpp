@@ -368,7 +368,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     const TreeNode& node = tree->nodes[id];
     if (node.split && !node.is_leaf())
       cut_line(node);
-    else if (id > 0 && !node.split) {
+    else if ((id > 0 || tree->structure == "bvh") && !node.split) {
       const Box b = page_box_of(v, node.cell);
       cairo_rectangle(cr, b.x, b.y, b.w, b.h);
     }

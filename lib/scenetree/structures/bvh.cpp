@@ -509,12 +509,6 @@ std::string format_box(const Rect& r) {
   return "[" + num(r.min.x) + ", " + num(r.min.y) + ", " + num(r.max.x) + ", " + num(r.max.y) + "]";
 }
 
-double overlap_area(const Rect& a, const Rect& b) {
-  const double w = std::min(a.max.x, b.max.x) - std::max(a.min.x, b.min.x);
-  const double h = std::min(a.max.y, b.max.y) - std::max(a.min.y, b.min.y);
-  return w > 0 && h > 0 ? w * h : 0.0;
-}
-
 }  // namespace
 
 Bvh Bvh::build(const Scene& scene, const BvhBuildOptions& options) {
@@ -686,7 +680,8 @@ BvhStats bvh_stats(const Bvh& bvh) {
     for (std::size_t a_index = 0; a_index < kids.size(); ++a_index) {
       depth[kids[a_index]] = depth[i] + 1;
       for (std::size_t b_index = a_index + 1; b_index < kids.size(); ++b_index)
-        stats.sibling_overlap += overlap_area(nodes[kids[a_index]].box, nodes[kids[b_index]].box);
+        stats.sibling_overlap +=
+            intersection_area(nodes[kids[a_index]].box, nodes[kids[b_index]].box);
     }
   }
   return stats;

@@ -109,7 +109,35 @@ void TraceRecorder::start(std::span<const StackEntry> stack) {
   step.index = static_cast<int>(steps_.size());
   step.action = StepAction::start;
   step.stack = stack_nodes(stack);
-  if (!stack.empty()) {
+  const bool bvh = tree_.structure == "bvh";
+  const bool grid = tree_.structure == "grid";
+  if (!stack.empty() && (bvh || grid)) {
+    step.interval = stack.front().interval;
+    const std::string t0_en = number(step.interval->t_enter, false);
+    const std::string t1_en = number(step.interval->t_exit, false);
+    const std::string t0_cs = number(step.interval->t_enter, true);
+    const std::string t1_cs = number(step.interval->t_exit, true);
+    if (bvh) {
+      const std::string root_en = node_name(label(0), tree_.nodes[0].is_leaf(), false);
+      const std::string root_cs = node_name(label(0), tree_.nodes[0].is_leaf(), true);
+      step.caption.en =
+          "Start with the root's box, which holds every body: the ray meets it "
+          "between t = " +
+          t0_en + " and t = " + t1_en + ", so " + root_en + " goes on the stack.";
+      step.caption.cs =
+          "Začneme obálkou kořene, která obsahuje všechna tělesa: paprsek ji "
+          "protíná mezi t = " +
+          t0_cs + " a t = " + t1_cs + ", na zásobník vložíme " + root_cs + ".";
+    } else {
+      step.caption.en = "Start with the whole grid: the ray meets it between t = " + t0_en +
+                        " and t = " + t1_en +
+                        "; it is walked cell by cell in the order the ray passes through them.";
+      step.caption.cs = "Začneme celou mřížkou: paprsek ji protíná mezi t = " + t0_cs +
+                        " a t = " + t1_cs +
+                        "; procházíme ji buňku po buňce v pořadí, v jakém jimi paprsek "
+                        "prochází.";
+    }
+  } else if (!stack.empty()) {
     step.interval = stack.front().interval;
     const std::string root = label(0);
     const bool leaf = tree_.nodes[0].is_leaf();
@@ -121,6 +149,9 @@ void TraceRecorder::start(std::span<const StackEntry> stack) {
                       number(step.interval->t_enter, true) +
                       ") a P_F (t = " + number(step.interval->t_exit, true) +
                       "), na zásobník vložíme " + node_name(root, leaf, true) + ".";
+  } else if (bvh) {
+    step.caption.en = "The ray misses the root's box: it can hit no body, the traversal ends.";
+    step.caption.cs = "Paprsek míjí obálku kořene: nemůže protnout žádné těleso, procházení končí.";
   } else {
     step.caption.en =
         "The ray misses the scene's space: the stack stays empty and the traversal ends.";
@@ -774,6 +805,22 @@ std::string format_trace_table(const Trace& trace, const std::string& lang) {
     }
     return out + "]";
   };
+  auto action_word = [cs](StepAction a) -> std::string {
+    if (!cs) return to_string(a);
+    switch (a) {
+      case StepAction::start:
+        return "start";
+      case StepAction::inner:
+        return "uzel";
+      case StepAction::leaf:
+        return "list";
+      case StepAction::prune:
+        return "zahoď";
+      case StepAction::done:
+        return "konec";
+    }
+    return to_string(a);
+  };
   // Pads to a width in characters (labels hold "∅", three bytes in UTF-8).
   auto pad = [](std::string text, std::size_t width) {
     std::size_t chars = 0;
@@ -787,7 +834,7 @@ std::string format_trace_table(const Trace& trace, const std::string& lang) {
              : "step  action node   t_N     t_F     t_P     case    pushed    stack       "
                "tested\n");
   for (const TraceStep& s : trace.steps) {
-    out << pad(std::to_string(s.index), 5) << pad(to_string(s.action), 6)
+    out << pad(std::to_string(s.index), 5) << pad(action_word(s.action), 6)
         << pad(s.node >= 0 ? s.label : "-", 6);
     auto num = [&](const std::optional<double>& v) {
       char b[32];
@@ -805,7 +852,7 @@ std::string format_trace_table(const Trace& trace, const std::string& lang) {
     std::string tested;
     if (s.grid) {
       tested += cs ? "buňka (" : "cell (";
-      tested += std::to_string(s.grid->cell.ix) + "," + std::to_string(s.grid->cell.iy) + ") ";
+      tested += std::to_string(s.grid->cell.ix) + "," + std::to_string(s.grid->cell.iy) + ")";
     }
     for (const BvhBoxTest& b : s.box_tests) {
       if (!tested.empty()) tested += " ";
