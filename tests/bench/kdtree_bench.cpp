@@ -14,9 +14,7 @@
 #include <ctime>
 #include <exception>
 #include <functional>
-#include <numbers>
 #include <optional>
-#include <random>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -31,24 +29,20 @@
 #include <scenetree/structures/leaf_visit.hpp>
 #include <scenetree/trace/trace.hpp>
 
+#include "bench_scene.hpp"
+
 namespace scenetree::bench {
 namespace {
 
 // ---------------------------------------------------------------------------
-// The workload: fixed seeds, generated once, outside every timed loop.
+// The workload: fixed seeds, generated once, outside every timed loop. The
+// large scene and the rays come from bench_scene.hpp, shared with the other
+// structures' benchmarks.
 
-constexpr double kDomainSize = 1000;  // the scene is [0, 1000] x [0, 1000]
-constexpr double kMinRectSide = 0.5;  // rectangle sides are uniform in [0.5, 2.5]
-constexpr double kMaxRectSide = 2.5;
-constexpr double kAxisParallelShare = 0.10;  // rays along +x, -x, +y or -y
-constexpr int kLargeSceneSize = 100'000;
 constexpr int kSmallSceneSize = 10'000;  // for brute force, which tests every object
-constexpr int kRayCount = 100'000;
-constexpr int kSlowQueryRays = 1'000;  // rays per iteration of the slow queries
-constexpr int kGateRays = 2'000;       // rays checked against brute force at startup
-constexpr std::uint32_t kLargeSceneSeed = 20'250'101;
+constexpr int kSlowQueryRays = 1'000;    // rays per iteration of the slow queries
+constexpr int kGateRays = 2'000;         // rays checked against brute force at startup
 constexpr std::uint32_t kSmallSceneSeed = 20'250'102;
-constexpr std::uint32_t kRaySeed = 20'250'103;
 
 // The builder's defaults (depth 8, one object per leaf) suit the lecture's
 // small scenes; 100,000 objects need a deeper tree. Three objects per leaf:
@@ -59,56 +53,6 @@ constexpr int kMaxObjects = 3;
 
 KdBuildOptions build_options(KdSplitRule split) {
   return {.max_depth = kMaxDepth, .max_objects = kMaxObjects, .split = split};
-}
-
-// A uniform double in [lo, hi) from the raw engine output: the standard fixes
-// mt19937's sequence but not uniform_real_distribution's, so this keeps the
-// workload the same with every standard library.
-double uniform(std::mt19937& engine, double lo, double hi) {
-  constexpr double kEngineRange = 4294967296.0;  // 2^32
-  return lo + (hi - lo) * (static_cast<double>(engine()) / kEngineRange);
-}
-
-Scene make_rectangle_scene(int count, std::uint32_t seed) {
-  std::mt19937 engine(seed);
-  Scene scene;
-  scene.name = "random-rectangles-";
-  scene.name += std::to_string(count);
-  scene.bounds = {{0, 0}, {kDomainSize, kDomainSize}};
-  scene.bounds_given = true;
-  scene.objects.reserve(count);
-  for (int i = 0; i < count; ++i) {
-    const double width = uniform(engine, kMinRectSide, kMaxRectSide);
-    const double height = uniform(engine, kMinRectSide, kMaxRectSide);
-    // Whole rectangles: the lower left corner is drawn so that they fit.
-    const double x = uniform(engine, 0, kDomainSize - width);
-    const double y = uniform(engine, 0, kDomainSize - height);
-    // Appended, not "r" + ...: GCC 12 warns falsely (-Wrestrict) on that form.
-    std::string id = "r";
-    id += std::to_string(i);
-    scene.objects.push_back({std::move(id), Rect{{x, y}, {x + width, y + height}}});
-  }
-  return scene;
-}
-
-std::vector<Ray> make_rays(int count, std::uint32_t seed) {
-  std::mt19937 engine(seed);
-  std::vector<Ray> rays;
-  rays.reserve(count);
-  for (int i = 0; i < count; ++i) {
-    const Vec2 origin{uniform(engine, 0, kDomainSize), uniform(engine, 0, kDomainSize)};
-    Vec2 direction;
-    if (uniform(engine, 0, 1) < kAxisParallelShare) {
-      // Axis-parallel rays take the traversal's d == 0 branch.
-      constexpr Vec2 kAxisDirections[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-      direction = kAxisDirections[static_cast<int>(uniform(engine, 0, 4))];
-    } else {
-      const double angle = uniform(engine, 0, 2 * std::numbers::pi);
-      direction = {std::cos(angle), std::sin(angle)};
-    }
-    rays.push_back({origin, direction});
-  }
-  return rays;
 }
 
 // ---------------------------------------------------------------------------
