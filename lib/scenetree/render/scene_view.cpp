@@ -516,14 +516,27 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   cut_style.size = theme.font_size * 0.72;
   cut_style.bold = true;
   cut_style.color = mix(cell_line, black, 0.3);
+  const bool boxes = tree != nullptr && tree->structure == "bvh";
   for (int id = 0; id < node_count; ++id) {
     const TreeNode& node = tree->nodes[id];
-    if (!node.split || node.is_leaf() || node.label.empty()) continue;
+    // A BVH's inner boxes are named at their top-left corner, inside.
+    if ((!node.split && !boxes) || node.is_leaf() || node.label.empty()) continue;
     const std::string markup = escape_markup(node.label);
     const Box size = canvas.measure(markup, cut_style);
     const double w = std::max(size.h, size.w + 6), h = size.h + 1;
     Box b;
-    if (node.split->axis == 0) {
+    if (!node.split) {
+      // Nested boxes share corners: the first free corner, inside the box.
+      const Box c = page_box_of(v, node.cell);
+      // Along the top edge from the left first, so that the labels of boxes
+      // nested in one corner stand in a row, outermost first.
+      b = placer.place(w, h,
+                       {{c.x + 2, c.y + 2, 0, 0},
+                        {c.x + 2 + (w + 2), c.y + 2, 0, 0},
+                        {c.x + 2 + 2 * (w + 2), c.y + 2, 0, 0},
+                        {c.x + 2, c.bottom() - 2, 0, 1},
+                        {c.right() - 2, c.bottom() - 2, 1, 1}});
+    } else if (node.split->axis == 0) {
       b = {v.px(node.split->at) - w / 2, v.py(node.cell.max.y) + 3, w, h};
     } else {
       b = {v.px(node.cell.min.x) + 3, v.py(node.split->at) - h / 2, w, h};

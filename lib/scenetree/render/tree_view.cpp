@@ -312,8 +312,11 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
     const std::string pos = stack_positions(marks.stack, id);
     if (pos.empty()) continue;
     const Box b = node_box(id);
-    draw_badge(canvas, theme, pos, b.right() - nh * 0.08, b.y + nh * 0.02,
-               badge * std::max(s, 0.6));
+    const double size = badge * std::max(s, 0.6);
+    // On a small diagram the badge would cover the label: it sits above the corner.
+    const double lift = std::max(0.0, size * 0.5 - nh * 0.3);
+    draw_badge(canvas, theme, pos, b.right() - nh * 0.08 + lift * 0.6, b.y + nh * 0.02 - lift,
+               size);
   }
   cairo_restore(cr);
 }
