@@ -17,12 +17,20 @@ namespace scenetree {
 namespace {
 
 // ---------------------------------------------------------------------------
-// Exact predicates: with coordinates on a binary lattice (the lecture's
-// scenes) every cross product below is computed without rounding, so that
-// touching, lying on an edge and running along a cut are decided exactly.
+// Predicates. With coordinates on a binary lattice (the lecture's scenes)
+// every cross product below is computed without rounding, so that touching,
+// lying on an edge and running along a cut are decided exactly. A region's
+// corner made by a general cut lies on that cut only up to rounding: a turn
+// within a few units in the last place of its terms counts as straight, so
+// that a body along a cut touches the regions on both sides of it.
 
 double orientation(Vec2 a, Vec2 b, Vec2 p) {
-  return cross(b - a, p - a);
+  constexpr double kRelativeTolerance = 1e-10;
+  const Vec2 e = b - a;
+  const Vec2 w = p - a;
+  const double turn = cross(e, w);
+  const double scale = std::abs(e.x * w.y) + std::abs(e.y * w.x);
+  return std::abs(turn) <= kRelativeTolerance * scale ? 0 : turn;
 }
 
 bool within_box(Vec2 p, Vec2 a, Vec2 b) {
@@ -86,11 +94,9 @@ bool segment_enters_interior(std::span<const Vec2> region, Vec2 a, Vec2 b) {
   double hi = 1;
   const std::size_t n = region.size();
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2 v = region[j];
-    const Vec2 edge = region[i] - v;
-    if (edge.x == 0 && edge.y == 0) continue;
-    const double fa = cross(edge, a - v);  // > 0: strictly inside this edge
-    const double fb = cross(edge, b - v);
+    if (region[i] == region[j]) continue;
+    const double fa = orientation(region[j], region[i], a);  // > 0: strictly inside this edge
+    const double fb = orientation(region[j], region[i], b);
     if (fa > 0 && fb > 0) continue;
     if (fa <= 0 && fb <= 0) return false;
     const double t = fa / (fa - fb);
@@ -134,6 +140,18 @@ std::optional<LineSplit> line_through(Vec2 p, Vec2 q) {
     b = -b;
   }
   return LineSplit{a, b, a * p.x + b * p.y};
+}
+
+// The side of a region's corner. A corner that an earlier cut made lies on
+// that cut only up to rounding; within a few units in the last place of the
+// terms it counts as on the line, so that a line is never taken again for the
+// sliver that rounding left, and a cut through a corner adds no second,
+// almost equal corner. Lattice input is computed exactly and never snapped.
+double snapped_side(const LineSplit& line, Vec2 p) {
+  constexpr double kRelativeTolerance = 1e-12;
+  const double s = line.side(p);
+  const double scale = std::abs(line.a * p.x) + std::abs(line.b * p.y) + std::abs(line.c);
+  return std::abs(s) <= kRelativeTolerance * scale ? 0 : s;
 }
 
 // Where the line crosses the edge from p (strictly behind) to q (strictly in
@@ -425,7 +443,7 @@ std::vector<Vec2> clip_region(std::span<const Vec2> region, const LineSplit& lin
   if (n == 0) return out;
   // Sides once per point, so that a point on the line goes to both children.
   std::vector<double> sides(n);
-  for (std::size_t i = 0; i < n; ++i) sides[i] = line.side(region[i]);
+  for (std::size_t i = 0; i < n; ++i) sides[i] = snapped_side(line, region[i]);
   const auto kept = [front](double s) { return front ? s >= 0 : s <= 0; };
   out.reserve(n + 1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -444,7 +462,7 @@ bool line_crosses_region(std::span<const Vec2> region, const LineSplit& line) {
   bool behind = false;
   bool ahead = false;
   for (Vec2 p : region) {
-    const double s = line.side(p);
+    const double s = snapped_side(line, p);
     behind |= s < 0;
     ahead |= s > 0;
   }
@@ -562,9 +580,18 @@ void append_candidate_lines(const Shape& shape, std::vector<LineSplit>& out) {
 // ---------------------------------------------------------------------------
 // The tree
 
+void BspTree::set_bounds(const Rect& bounds) {
+  bounds_ = bounds;
+  constexpr double kRelativeWidth = 1e-12;
+  const double scale = 1 + std::max({std::abs(bounds.min.x), std::abs(bounds.min.y),
+                                     std::abs(bounds.max.x), std::abs(bounds.max.y)});
+  const Vec2 pad{kRelativeWidth * scale, kRelativeWidth * scale};
+  grazing_bounds_ = {bounds.min - pad, bounds.max + pad};
+}
+
 BspTree BspTree::build(const Scene& scene, const BspBuildOptions& options) {
   BspTree tree;
-  tree.bounds_ = scene.bounds;
+  tree.set_bounds(scene.bounds);
   Builder builder(scene, options, tree.nodes_, tree.object_refs_, tree.region_points_,
                   tree.region_offsets_);
   const std::vector<Vec2> root = rect_region(scene.bounds);
@@ -584,7 +611,7 @@ BspTree BspTree::from_model(const TreeModel& model, const Scene& scene,
     throw InputError("", "/bounds", "the bounds must have min <= max on both axes");
   const std::size_t count = model.nodes.size();
   BspTree tree;
-  tree.bounds_ = model.bounds;
+  tree.set_bounds(model.bounds);
   tree.nodes_.resize(count);
   // Regions follow from the bounds and the lines; the model's own are not trusted.
   std::vector<std::vector<Vec2>> regions(count);
@@ -683,9 +710,11 @@ PointQueryResult BspTree::locate(const Scene& scene, Vec2 p) const {
     ++result.nodes_visited;
     const Node& n = nodes_[index];
     if (!n.is_leaf()) {
+      // On the line up to rounding (a corner that a cut made, say): both.
       const double side = n.line.side(p);
-      if (side >= 0) pending.push_back(n.front);
-      if (side <= 0) pending.push_back(n.back);  // on top: the back leaves come first
+      const bool on = bsp_detail::on_line(n.line, p);
+      if (side >= 0 || on) pending.push_back(n.front);
+      if (side <= 0 || on) pending.push_back(n.back);  // on top: the back leaves come first
       continue;
     }
     result.leaves.push_back(index);

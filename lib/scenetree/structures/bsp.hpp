@@ -11,7 +11,9 @@
 // A tracer (template parameter) sees every step; the NullTracer costs nothing.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -67,6 +69,19 @@ bool overlaps_region(const Shape& shape, std::span<const Vec2> convex_region);
 /// a == 0 and b > 0, so that back and front do not depend on the edge's
 /// direction.
 void append_candidate_lines(const Shape& shape, std::vector<LineSplit>& out);
+
+namespace bsp_detail {
+
+/// Whether a point lies on the line up to rounding: within a few units in
+/// the last place of the terms of a*x + b*y - c (exactly on it for lattice
+/// input).
+inline bool on_line(const LineSplit& line, Vec2 p) {
+  constexpr double kRelativeTolerance = 1e-10;
+  const double scale = std::abs(line.a * p.x) + std::abs(line.b * p.y) + std::abs(line.c);
+  return std::abs(line.side(p)) <= kRelativeTolerance * scale;
+}
+
+}  // namespace bsp_detail
 
 // ---------------------------------------------------------------------------
 
@@ -126,6 +141,8 @@ class BspTree {
   std::vector<Vec2> region_points_;             ///< every node's region, one after the other
   std::vector<std::size_t> region_offsets_{0};  ///< node i: [offsets[i], offsets[i + 1])
   Rect bounds_;
+  Rect grazing_bounds_;  ///< bounds_ widened by a few units in the last place
+  void set_bounds(const Rect& bounds);
 };
 
 // ---------------------------------------------------------------------------
@@ -140,9 +157,13 @@ TraversalResult BspTree::traverse(const Scene& scene, const Ray& ray,
   LeafVisitor leaves(scene, ray, options);
 
   // Start with the whole space: the root's region is the bounds rectangle.
+  // Exact mode: a ray that only grazes the bounds (a body's corner on them)
+  // may miss them by rounding; the bounds widened by rounding's width decide.
   std::vector<StackEntry> stack;
   stack.reserve(64);
-  if (auto root = clip_ray(ray, bounds_)) stack.push_back({0, *root});
+  std::optional<RayInterval> root = clip_ray(ray, bounds_);
+  if (!root && exact) root = clip_ray(ray, grazing_bounds_);
+  if (root) stack.push_back({0, *root});
   if constexpr (Tracer::enabled) tracer.start(stack);
 
   while (!stack.empty()) {
@@ -178,19 +199,13 @@ TraversalResult BspTree::traverse(const Scene& scene, const Ray& ray,
     double t_split = 0;
     bool has_split = false;
     if (approach == 0) {
-      const bool along = exact && origin_side == 0;
-      kd_case = along ? KdCase::both : KdCase::near;
-      reason = along ? KdCaseReason::along_cut : KdCaseReason::parallel;
+      kd_case = KdCase::near;
+      reason = KdCaseReason::parallel;
     } else {
       t_split = -origin_side / approach;  // (c - n·o) / (n·d)
       has_split = true;
-      // A line behind the origin is never crossed. Exact mode: a line through
-      // the origin (inside the cell) still touches the far cell at t = 0.
-      if (t_split == 0 && exact && t_enter == 0) {
-        kd_case = KdCase::both;
-        reason = KdCaseReason::origin_on_cut;
-      } else if (t_split <= 0) {
-        kd_case = KdCase::near;
+      if (t_split <= 0) {
+        kd_case = KdCase::near;  // a line behind the origin is never crossed
         reason = KdCaseReason::behind_origin;
       } else if (t_split > t_exit) {
         kd_case = KdCase::near;  // 6.1
@@ -203,24 +218,42 @@ TraversalResult BspTree::traverse(const Scene& scene, const Ray& ray,
         reason = KdCaseReason::between;
       }
     }
+    RayInterval near_part = entry.interval;
+    RayInterval far_part = entry.interval;
+    if (kd_case == KdCase::both) {
+      near_part = {t_enter, t_split};
+      far_part = {t_split, t_exit};
+    } else if (exact) {
+      // Exact mode: the child left out may still be touched where the ray
+      // meets the line at P_N or P_F, or all along when the ray runs inside
+      // the line (up to rounding: a general line's points are rarely exact).
+      const bool touches_at_enter = bsp_detail::on_line(u.line, ray.at(t_enter));
+      const bool touches_at_exit = bsp_detail::on_line(u.line, ray.at(t_exit));
+      if (touches_at_enter && touches_at_exit) {
+        kd_case = KdCase::both;
+        reason = KdCaseReason::along_cut;
+      } else if (touches_at_enter || touches_at_exit) {
+        const double t_touch = touches_at_enter ? t_enter : t_exit;
+        (kd_case == KdCase::near ? far_part : near_part) = {t_touch, t_touch};
+        kd_case = KdCase::both;
+        // The origin on the line, or P at P_N or P_F up to rounding.
+        reason = t_touch == 0 ? KdCaseReason::origin_on_cut : KdCaseReason::between;
+        if (reason == KdCaseReason::between) {
+          t_split = t_touch;
+          has_split = true;
+        }
+      }
+    }
     switch (kd_case) {
       case KdCase::near:
-        stack.push_back({near_child, entry.interval});
+        stack.push_back({near_child, near_part});
         break;
       case KdCase::far:
-        stack.push_back({far_child, entry.interval});
+        stack.push_back({far_child, far_part});
         break;
-      case KdCase::both:
-        if (reason == KdCaseReason::along_cut) {
-          stack.push_back({far_child, entry.interval});
-          stack.push_back({near_child, entry.interval});
-        } else if (reason == KdCaseReason::origin_on_cut) {
-          stack.push_back({far_child, {0, 0}});
-          stack.push_back({near_child, entry.interval});
-        } else {
-          stack.push_back({far_child, {t_split, t_exit}});
-          stack.push_back({near_child, {t_enter, t_split}});
-        }
+      case KdCase::both:  // far first, so that the near child is popped first
+        stack.push_back({far_child, far_part});
+        stack.push_back({near_child, near_part});
         break;
     }
     if constexpr (Tracer::enabled) {
