@@ -320,12 +320,13 @@ TEST(BspBuild, SamplesAtMostMaxCandidatesReproducibly) {
 }
 
 TEST(BspBuild, NeverPicksALineThatDoesNotCrossTheCell) {
-  // A's lines x = 0 and y = 0 lie on the cell's edges: the first candidate
-  // left is x = 3.
+  // The lines x=0, y=0, x=3, y=3 (A), x=6, y=6, x=10, y=10 (B), walked in
+  // steps of 5 (8 * 0.618, rounded): x = 0 lies on the cell's edge and is
+  // passed over, y = 6 is the one candidate.
   const Scene scene =
       make_scene(kSquare, {{"A", Rect{{0, 0}, {3, 3}}}, {"B", Rect{{6, 6}, {10, 10}}}});
   const BspTree tree = BspTree::build(scene, {.max_candidates = 1});
-  expect_line(tree.nodes()[0].line, 1, 0, 3);
+  expect_line(tree.nodes()[0].line, 0, 1, 6);
   for (std::size_t i = 0; i < tree.nodes().size(); ++i) {
     const BspTree::Node& n = tree.nodes()[i];
     if (!n.is_leaf()) {

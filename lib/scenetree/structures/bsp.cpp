@@ -317,27 +317,34 @@ class Builder {
   }
 
   // The lines through the edges of the node's bodies that cross its region,
-  // sampled down to max_candidates (an evenly spread, reproducible subset:
-  // every s-th of them, s coprime to their number and near its golden
-  // section), without repeats, in a fixed order.
+  // at most max_candidates of them: all when there are few, else an evenly
+  // spread, reproducible walk over the list (every s-th line, s coprime to
+  // its length and near its golden section) that keeps the lines crossing
+  // the region until it has enough. Repeats are weighed once.
   std::vector<LineSplit> candidates(std::span<const Vec2> region,
                                     const std::vector<std::int32_t>& objects) {
-    crossing_.clear();
-    for (std::int32_t o : objects)
-      for (std::size_t k = line_offsets_[o]; k < line_offsets_[o + 1]; ++k)
-        if (line_crosses_region(region, lines_[k])) crossing_.push_back(lines_[k]);
-    const std::size_t total = crossing_.size();
+    line_starts_.clear();
+    std::size_t total = 0;
+    for (std::int32_t o : objects) {
+      line_starts_.push_back(total);
+      total += line_offsets_[o + 1] - line_offsets_[o];
+    }
+    const auto line_at = [&](std::size_t k) {
+      const auto body = std::upper_bound(line_starts_.begin(), line_starts_.end(), k) - 1;
+      const std::size_t first = line_offsets_[objects[body - line_starts_.begin()]];
+      return lines_[first + (k - *body)];
+    };
     const std::size_t wanted = static_cast<std::size_t>(std::max(1, options_.max_candidates));
-    std::vector<std::pair<LineSplit, int>> sample;
-    if (total <= wanted) {
-      for (std::size_t k = 0; k < total; ++k) sample.push_back({crossing_[k], static_cast<int>(k)});
-    } else {
+    std::size_t stride = 1;
+    if (total > wanted) {
       constexpr double kGoldenSection = 0.6180339887498949;
-      auto stride =
-          static_cast<std::size_t>(std::llround(static_cast<double>(total) * kGoldenSection));
+      stride = static_cast<std::size_t>(std::llround(static_cast<double>(total) * kGoldenSection));
       while (std::gcd(stride, total) != 1) ++stride;
-      for (std::size_t k = 0; k < wanted; ++k)
-        sample.push_back({crossing_[(k * stride) % total], static_cast<int>(k)});
+    }
+    std::vector<std::pair<LineSplit, int>> sample;
+    for (std::size_t k = 0; k < total && sample.size() < wanted; ++k) {
+      const LineSplit line = line_at((k * stride) % total);
+      if (line_crosses_region(region, line)) sample.push_back({line, static_cast<int>(k)});
     }
     // Repeats (bodies sharing an edge line) are weighed once, at their first place.
     std::sort(sample.begin(), sample.end(), [](const auto& p, const auto& q) {
@@ -352,7 +359,7 @@ class Builder {
               [](const auto& p, const auto& q) { return p.second < q.second; });
     std::vector<LineSplit> out;
     out.reserve(sample.size());
-    for (const auto& s : sample) out.push_back(s.first);
+    for (const auto& c : sample) out.push_back(c.first);
     return out;
   }
 
@@ -361,21 +368,27 @@ class Builder {
   // counts as cut: cheap, and only a heuristic). A body is behind the line
   // when it reaches into the open back half-plane (a shape without area: the
   // closed one), in front likewise.
-  Candidate weigh(const LineSplit& line, int order,
-                  const std::vector<std::int32_t>& objects) const {
+  Candidate weigh(const LineSplit& line, int order) const {
     const double normal_length = std::hypot(line.a, line.b);
     int back = 0;
     int front = 0;
     int cut = 0;
-    for (std::int32_t o : objects) {
-      const SideRange range = side_range(o, line, normal_length);
-      const bool behind = flat_[o] ? range.lo <= 0 : range.lo < 0;
-      const bool ahead = flat_[o] ? range.hi >= 0 : range.hi > 0;
+    for (const Body& body : bodies_) {
+      SideRange range;
+      if (body.rect) {
+        const Rect& r = body.box;
+        range = {line.side({line.a >= 0 ? r.min.x : r.max.x, line.b >= 0 ? r.min.y : r.max.y}),
+                 line.side({line.a >= 0 ? r.max.x : r.min.x, line.b >= 0 ? r.max.y : r.min.y})};
+      } else {
+        range = side_range(body.object, line, normal_length);
+      }
+      const bool behind = body.flat ? range.lo <= 0 : range.lo < 0;
+      const bool ahead = body.flat ? range.hi >= 0 : range.hi > 0;
       back += behind;
       front += ahead;
       cut += behind && ahead;
     }
-    const int n = static_cast<int>(objects.size());
+    const int n = static_cast<int>(bodies_.size());
     Candidate c;
     c.line = line;
     c.order = order;
@@ -387,10 +400,15 @@ class Builder {
   std::optional<Split> choose_split(const std::vector<Vec2>& region,
                                     const std::vector<std::int32_t>& objects) {
     const std::vector<LineSplit> lines = candidates(region, objects);
+    // The node's bodies packed for weighing: a rectangle is its box.
+    bodies_.clear();
+    for (std::int32_t o : objects)
+      bodies_.push_back({boxes_[o], o, std::holds_alternative<Rect>(scene_.objects[o].shape),
+                         static_cast<bool>(flat_[o])});
     std::vector<Candidate> weighed;
     weighed.reserve(lines.size());
     for (std::size_t k = 0; k < lines.size(); ++k)
-      weighed.push_back(weigh(lines[k], static_cast<int>(k), objects));
+      weighed.push_back(weigh(lines[k], static_cast<int>(k)));
     // Lowest cost first, ties by the sample's order. A line that separates
     // by the line alone surely separates by the regions; the others might
     // still (a body cut outside the region), so they are tried last.
@@ -423,7 +441,14 @@ class Builder {
   std::vector<bool> flat_;        // no area: lies in every closed cell it touches
   std::vector<LineSplit> lines_;  // every body's candidate lines, body after body
   std::vector<std::size_t> line_offsets_;
-  std::vector<LineSplit> crossing_;  // scratch for candidates()
+  struct Body {
+    Rect box;
+    std::int32_t object = 0;
+    bool rect = false;
+    bool flat = false;
+  };
+  std::vector<Body> bodies_;              // scratch: the node's bodies, for weigh()
+  std::vector<std::size_t> line_starts_;  // scratch: where each body's lines start
 };
 
 }  // namespace
