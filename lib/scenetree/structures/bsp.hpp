@@ -223,16 +223,19 @@ TraversalResult BspTree::traverse(const Scene& scene, const Ray& ray,
     if (kd_case == KdCase::both) {
       near_part = {t_enter, t_split};
       far_part = {t_split, t_exit};
-    } else if (exact) {
-      // Exact mode: the child left out may still be touched where the ray
-      // meets the line at P_N or P_F, or all along when the ray runs inside
-      // the line (up to rounding: a general line's points are rarely exact).
+    }
+    if (exact) {
+      // Exact mode: a child may be touched where the ray meets the line at
+      // P_N or P_F, or all along when the ray runs inside the line (up to
+      // rounding: a general line's points are rarely exact, and a ray along
+      // it may have n·d != 0 and a P anywhere).
       const bool touches_at_enter = bsp_detail::on_line(u.line, ray.at(t_enter));
       const bool touches_at_exit = bsp_detail::on_line(u.line, ray.at(t_exit));
       if (touches_at_enter && touches_at_exit) {
         kd_case = KdCase::both;
         reason = KdCaseReason::along_cut;
-      } else if (touches_at_enter || touches_at_exit) {
+        near_part = far_part = entry.interval;
+      } else if (kd_case != KdCase::both && (touches_at_enter || touches_at_exit)) {
         const double t_touch = touches_at_enter ? t_enter : t_exit;
         (kd_case == KdCase::near ? far_part : near_part) = {t_touch, t_touch};
         kd_case = KdCase::both;
