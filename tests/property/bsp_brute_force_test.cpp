@@ -74,7 +74,8 @@ std::vector<Vec2> special_points(const Scene& scene, const BspTree& tree,
 }
 
 // Rays that the generator does not make for general lines: inside a cut
-// line (either way), and from a point on one in any direction.
+// line (either way, exactly or up to rounding), and from a point on one in
+// any direction.
 std::vector<Ray> rays_on_lines(testing::SceneGenerator& gen, const BspTree& tree,
                                const std::vector<std::vector<Vec2>>& on_lines, int count) {
   std::vector<int> inner;
@@ -87,9 +88,20 @@ std::vector<Ray> rays_on_lines(testing::SceneGenerator& gen, const BspTree& tree
     const std::vector<Vec2>& on = on_lines[node];
     const LineSplit& line = tree.nodes()[node].line;
     Ray ray{on[gen.integer(0, static_cast<int>(on.size()) - 1)], {}};
-    if (k % 2 == 0) {
+    // The corners where the line meets the cell's edges: on it up to rounding.
+    std::vector<Vec2> ends;
+    for (Vec2 p : tree.region(tree.nodes()[node].back))
+      if (std::abs(line.side(p)) <=
+          1e-9 * (std::abs(line.a * p.x) + std::abs(line.b * p.y) + std::abs(line.c)))
+        ends.push_back(p);
+    if (k % 3 == 0) {
       const double sign = gen.chance(0.5) ? 1 : -1;
       ray.direction = {line.b * sign, -line.a * sign};  // along the line
+    } else if (k % 3 == 1 && ends.size() >= 2) {
+      // From one end of the cut to the other: along it up to rounding.
+      const int from = gen.integer(0, 1);
+      ray = {ends[from], ends[1 - from] - ends[from]};
+      if (ray.direction.x == 0 && ray.direction.y == 0) ray.direction = {1, 0};
     } else {
       ray.direction = {gen.coordinate(-1, 1, false), gen.coordinate(-1, 1, false)};
       if (ray.direction.x == 0 && ray.direction.y == 0) ray.direction = {1, 0};
@@ -112,6 +124,7 @@ TEST(BspProperty, ExactModeMatchesBruteForce) {
   int rays = 0;
   int hits = 0;
   int on_line_rays = 0;
+  int unreliable = 0;
   for (int scene_index = 0; scene_index < 250; ++scene_index) {
     const Scene scene = gen.scene(gen.integer(1, 14));
     const BspTree tree = BspTree::build(scene, random_options(gen));
@@ -119,12 +132,20 @@ TEST(BspProperty, ExactModeMatchesBruteForce) {
     const std::vector<Vec2> specials = special_points(scene, tree, on_lines);
     std::vector<Ray> cast;
     for (int k = 0; k < 48; ++k) cast.push_back(gen.ray(scene, specials));
-    const std::vector<Ray> extra = rays_on_lines(gen, tree, on_lines, 8);
+    const std::vector<Ray> extra = rays_on_lines(gen, tree, on_lines, 12);
     on_line_rays += static_cast<int>(extra.size());
     cast.insert(cast.end(), extra.begin(), extra.end());
     for (std::size_t k = 0; k < cast.size(); ++k) {
       const Ray& ray = cast[k];
       const BruteForceHit truth = brute_force_closest_hit(scene, ray);
+      // A ray along a polygon's edge up to rounding can make the edge test
+      // report t = 0 for an origin off the body (a near-zero denominator in
+      // core's segment test): brute force is no reference there.
+      if (truth.object >= 0 && truth.t == 0 &&
+          !contains(scene.objects[truth.object].shape, ray.origin)) {
+        ++unreliable;
+        continue;
+      }
       for (bool mailbox : {false, true}) {
         const TraversalResult r =
             tree.traverse(scene, ray, {.mode = TraversalMode::exact, .mailbox = mailbox});
@@ -142,6 +163,7 @@ TEST(BspProperty, ExactModeMatchesBruteForce) {
   }
   EXPECT_GE(rays, 10000);
   EXPECT_GT(on_line_rays, 1000);
+  EXPECT_LT(unreliable, rays / 100);
   EXPECT_GT(hits, rays / 4);  // the test means something only if rays hit
 }
 
