@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <span>
 #include <sstream>
 #include <string>
@@ -111,6 +112,28 @@ std::vector<Ray> rays_on_lines(testing::SceneGenerator& gen, const BspTree& tree
   return rays;
 }
 
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 e = b - a;
+  const double ee = dot(e, e);
+  const double t = ee > 0 ? std::clamp(dot(p - a, e) / ee, 0.0, 1.0) : 0.0;
+  return length(p - (a + e * t));
+}
+
+// How far p lies from the filled shape (0 inside or on it).
+double distance_to(const Shape& shape, Vec2 p) {
+  if (contains(shape, p)) return 0;
+  if (const auto* c = std::get_if<Circle>(&shape))
+    return std::max(0.0, length(p - c->center) - c->radius);
+  std::vector<Vec2> ring;
+  if (const auto* r = std::get_if<Rect>(&shape)) ring = rect_region(*r);
+  if (const auto* poly = std::get_if<Polygon>(&shape)) ring = poly->points;
+  if (const auto* g = std::get_if<Segment>(&shape)) ring = {g->a, g->b};
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+    best = std::min(best, distance_to_segment(p, ring[j], ring[i]));
+  return best;
+}
+
 std::string describe(const Ray& ray) {
   std::ostringstream out;
   out.precision(17);
@@ -138,11 +161,11 @@ TEST(BspProperty, ExactModeMatchesBruteForce) {
     for (std::size_t k = 0; k < cast.size(); ++k) {
       const Ray& ray = cast[k];
       const BruteForceHit truth = brute_force_closest_hit(scene, ray);
-      // A ray along a polygon's edge up to rounding can make the edge test
-      // report t = 0 for an origin off the body (a near-zero denominator in
-      // core's segment test): brute force is no reference there.
-      if (truth.object >= 0 && truth.t == 0 &&
-          !contains(scene.objects[truth.object].shape, ray.origin)) {
+      // A ray along a polygon's edge up to rounding can make core's segment
+      // test (a near-zero denominator) report a t whose point is not on the
+      // body: brute force is no reference there.
+      if (truth.object >= 0 &&
+          distance_to(scene.objects[truth.object].shape, ray.at(truth.t)) > 1e-9) {
         ++unreliable;
         continue;
       }
