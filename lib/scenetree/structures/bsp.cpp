@@ -261,7 +261,9 @@ class Builder {
     points_.insert(points_.end(), region.begin(), region.end());
     offsets_.push_back(points_.size());
 
-    if (depth<options_.max_depth&& static_cast<int>(objects.size())> options_.max_objects) {
+    const int count = static_cast<int>(objects.size());
+    const bool may_split = depth < options_.max_depth && count > options_.max_objects;
+    if (may_split) {
       if (std::optional<Split> split = choose_split(region, objects)) {
         objects = {};  // B keeps no references of its own
         nodes_[index].line = split->line;
@@ -273,7 +275,7 @@ class Builder {
       }
     }
     nodes_[index].first = static_cast<std::int32_t>(refs_.size());
-    nodes_[index].count = static_cast<std::int32_t>(objects.size());
+    nodes_[index].count = count;
     refs_.insert(refs_.end(), objects.begin(), objects.end());
     return index;
   }
