@@ -66,6 +66,29 @@ for ex in BV1 BV2 QT1; do
   expect_player "$TMP/wt-$ex" en
 done
 
+# BSP: slanted cuts through the bodies' edges.
+BSP=$SRC/exercises/scenes/bsp1.json
+CASE="bsp"
+expect_exit 0 "$ST" build "$BSP" --structure bsp --candidates 16 -o "$TMP/bsp.json"
+expect_stderr_line '^bsp: [0-9]+ nodes '
+expect_json_value "bsp line" "$TMP/bsp.json" 'len(d["root"]["split"]["line"])' 3
+expect_json_value "bsp region" "$TMP/bsp.json" 'len(d["root"]["region"])' 4
+expect_exit 0 "$ST" trace "$BSP" --tree "$TMP/bsp.json" -o "$TMP/bsp-trace.json"
+expect_json_value "bsp trace case" "$TMP/bsp-trace.json" 'd["steps"][1]["case"] in ("near", "far", "both")' true
+expect_exit 0 "$ST" render "$TMP/bsp-trace.json" -o "$TMP/bsp.pdf"
+expect_pdf_pages "$TMP/bsp.pdf" "$(json_get "$TMP/bsp-trace.json" 'len(d["steps"])')"
+expect_exit 0 "$ST" walkthrough "$SRC/exercises/BSP1.json" -o "$TMP/wt-BSP1"
+expect_player "$TMP/wt-BSP1" en
+expect_exit 0 "$ST" locate "$BSP" --tree "$TMP/bsp.json" --point 7.5,5.5 -o "$TMP/bsp-point.json"
+expect_json_value "bsp locate" "$TMP/bsp-point.json" 'd["objects"]' '["E"]'
+"$PY" - "$TMP/bsp.json" "$TMP/bad-bsp.json" <<'PYEOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["root"]["split"]["line"] = [1, 0, 99]
+json.dump(d, open(sys.argv[2], "w"))
+PYEOF
+expect_error 2 "bad-bsp.json: /root/split/line: the line does not cross the node's cell" "$ST" trace "$BSP" --tree "$TMP/bad-bsp.json"
+
 # locate: the lecture's BVH point query ("near A: test A and BCD, not B, C and D").
 CASE="locate"
 expect_exit 0 "$ST" locate "$BV1" --structure bvh --point 2,7 -o "$TMP/near-a.json"

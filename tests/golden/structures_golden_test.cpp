@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <scenetree/io/exercise_io.hpp>
+#include <scenetree/structures/bsp.hpp>
 #include <scenetree/structures/bvh.hpp>
 #include <scenetree/structures/grid.hpp>
 #include <scenetree/structures/quadtree.hpp>
@@ -133,6 +134,28 @@ TEST(QT1, GoldenTrace) {
   check_golden(record_trace(qt1_tree(ex), "quadtree", ex.scene, ex.scene.rays.at(ex.ray),
                             {ex.params.mode, ex.params.mailbox}),
                "qt1-lecture.trace.json");
+}
+
+TEST(BSP1, SlantedCutsNearAndFarAsInTheKdTree) {
+  const io::Exercise ex = exercise("BSP1");
+  EXPECT_EQ(ex.kind, "bsp-traversal");
+  const BspTree tree = BspTree::build(
+      ex.scene, {.max_depth = ex.params.max_depth, .max_objects = ex.params.max_objects});
+  const Trace trace = record_trace(tree, "bsp", ex.scene, ex.scene.rays.at(ex.ray),
+                                   {ex.params.mode, ex.params.mailbox});
+  // The root's line (through an edge of B) is slanted; the ray crosses it
+  // between P_N and P_F: 6.3.
+  const TraceStep& s1 = trace.steps[1];
+  ASSERT_TRUE(trace.tree.nodes[0].line.has_value());
+  EXPECT_NE(trace.tree.nodes[0].line->a * trace.tree.nodes[0].line->b, 0);
+  EXPECT_EQ(s1.kd_case, KdCase::both);
+  // Node 2's line meets the ray's line behind the origin: only the near child.
+  const TraceStep& s2 = trace.steps[2];
+  EXPECT_EQ(s2.kd_case, KdCase::near);
+  EXPECT_EQ(s2.kd_reason, KdCaseReason::behind_origin);
+  EXPECT_EQ(trace.steps[3].kd_case, KdCase::both);
+  EXPECT_EQ(trace.result.object, 4);  // E
+  check_golden(trace, "bsp1-exact.trace.json");
 }
 
 TEST(SD1Grid, TheWalkCrossesLinesInOrder) {

@@ -161,12 +161,14 @@ TEST(BspProperty, ExactModeMatchesBruteForce) {
     for (std::size_t k = 0; k < cast.size(); ++k) {
       const Ray& ray = cast[k];
       const BruteForceHit truth = brute_force_closest_hit(scene, ray);
-      // A ray along a polygon's edge up to rounding can make core's segment
-      // test (a near-zero denominator) report a t whose point is not on the
-      // body: brute force is no reference there.
+      // The reference itself: its hit point lies on the body, also for rays
+      // along a polygon's edge up to rounding (a near-zero denominator in the
+      // segment test once gave such rays a t off the body).
       if (truth.object >= 0 &&
           distance_to(scene.objects[truth.object].shape, ray.at(truth.t)) > 1e-9) {
         ++unreliable;
+        ADD_FAILURE() << "brute force's hit point is off the body: scene " << scene_index << " ray "
+                      << k << " " << describe(ray);
         continue;
       }
       for (bool mailbox : {false, true}) {
@@ -186,7 +188,7 @@ TEST(BspProperty, ExactModeMatchesBruteForce) {
   }
   EXPECT_GE(rays, 10000);
   EXPECT_GT(on_line_rays, 1000);
-  EXPECT_LT(unreliable, rays / 100);
+  EXPECT_EQ(unreliable, 0);
   EXPECT_GT(hits, rays / 4);  // the test means something only if rays hit
 }
 

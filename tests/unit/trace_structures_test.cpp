@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <scenetree/io/json_io.hpp>
+#include <scenetree/structures/bsp.hpp>
 #include <scenetree/structures/bvh.hpp>
 #include <scenetree/structures/grid.hpp>
 #include <scenetree/structures/quadtree.hpp>
@@ -77,6 +78,7 @@ TEST(StructureTraces, AgreeWithUntracedRunsAndRoundTrip) {
     const Bvh bottom_up = Bvh::build(scene, {.method = BvhBuildMethod::bottom_up});
     const Bvh sah = Bvh::build(scene, {.method = BvhBuildMethod::sah, .max_objects = 2});
     const Grid grid = Grid::build(scene, {});
+    const BspTree bsp = BspTree::build(scene, {.max_depth = 5, .max_objects = 1});
     for (int r = 0; r < 4; ++r) {
       const Ray ray = gen.ray(scene, {});
       for (const TraversalMode mode : {TraversalMode::exact, TraversalMode::lecture}) {
@@ -86,6 +88,7 @@ TEST(StructureTraces, AgreeWithUntracedRunsAndRoundTrip) {
           check_trace(bottom_up, "bvh", scene, ray, options);
           check_trace(sah, "bvh", scene, ray, options);
           check_trace(grid, "grid", scene, ray, options);
+          check_trace(bsp, "bsp", scene, ray, options);
         }
       }
     }
@@ -211,6 +214,24 @@ TEST(StructureTrees, BvhAndGridTreesRoundTripThroughJson) {
   }
 }
 
+TEST(StructureTrees, BspTreesRoundTripThroughJson) {
+  testing::SceneGenerator gen(31);
+  for (int round = 0; round < 30; ++round) {
+    const Scene scene = gen.scene(gen.integer(1, 10));
+    const TreeModel model = BspTree::build(scene, {.max_depth = 4}).to_model(scene);
+    const io::json once = io::tree_to_json(model, scene);
+    std::vector<bool> given;
+    const TreeModel back = io::tree_from_json(once, scene, "tree.json", "", &given);
+    ASSERT_EQ(back.nodes.size(), model.nodes.size());
+    for (std::size_t i = 0; i < back.nodes.size(); ++i) {
+      EXPECT_EQ(back.nodes[i].region.size(), model.nodes[i].region.size()) << "node " << i;
+      EXPECT_EQ(back.nodes[i].line.has_value(), model.nodes[i].line.has_value());
+    }
+    const BspTree again = BspTree::from_model(back, scene, given);
+    EXPECT_EQ(io::tree_to_json(again.to_model(scene), scene), once);
+  }
+}
+
 std::string tree_error(const io::json& j, const Scene& scene) {
   try {
     io::tree_from_json(j, scene, "tree.json");
@@ -251,6 +272,23 @@ TEST(StructureTrees, BadBvhAndGridTreesAreRejectedWithPointers) {
   EXPECT_TRUE(has(tree_error(grid, scene), "at most 1048576 cells")) << tree_error(grid, scene);
   grid.erase("cells");
   EXPECT_EQ(tree_error(grid, scene), "tree.json: missing member \"cells\"");
+
+  io::json bsp = {{"format", "scenetree/tree@1"},
+                  {"structure", "bsp"},
+                  {"root",
+                   {{"split", {{"line", {1, 1, 10}}}},
+                    {"children", {{{"objects", io::json::array()}}, {{"objects", {"A"}}}}}}}};
+  EXPECT_EQ(tree_error(bsp, scene), "no error");
+  bsp["root"]["split"]["line"] = {1, 1, 30};
+  EXPECT_EQ(tree_error(bsp, scene),
+            "tree.json: /root/split/line: the line does not cross the node's cell (it must leave "
+            "part of the cell on each side)");
+  bsp["root"]["split"]["line"] = {0, 0, 1};
+  EXPECT_EQ(tree_error(bsp, scene),
+            "tree.json: /root/split/line: a line a*x + b*y = c needs a or b other than 0");
+  bsp["root"]["split"] = {{"axis", "x"}, {"at", 5}};
+  EXPECT_TRUE(has(tree_error(bsp, scene), "tree.json: /root/split/axis: unknown member"))
+      << tree_error(bsp, scene);
 }
 
 }  // namespace

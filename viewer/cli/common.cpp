@@ -40,13 +40,14 @@ bool parse_count(std::string_view text, long& value) {
 }  // namespace
 
 void StructureArgs::add_to(CLI::App& app) {
-  app.add_option("--structure", structure, "The structure to build: kdtree, quadtree, bvh, grid")
-      ->check(CLI::IsMember({"kdtree", "quadtree", "bvh", "grid"}))
+  app.add_option("--structure", structure,
+                 "The structure to build: kdtree, quadtree, bvh, grid or bsp")
+      ->check(CLI::IsMember({"kdtree", "quadtree", "bvh", "grid", "bsp"}))
       ->default_str("kdtree");
   max_depth_option =
       app.add_option("--max-depth", max_depth,
                      "A node at this depth is a leaf (root = 0); default: kdtree 8, quadtree 6, "
-                     "bvh 64")
+                     "bvh 64, bsp 8")
           ->check(CLI::Range(0, 64));
   app.add_option("--max-objects", max_objects, "A cell with at most this many objects is a leaf")
       ->check(CLI::Range(0, 1000000))
@@ -58,6 +59,10 @@ void StructureArgs::add_to(CLI::App& app) {
       ->check(CLI::IsMember({"bottom-up", "median", "sah"}))
       ->default_str("bottom-up");
   app.add_option("--cells", cells, "Grid size NX,NY (default: from the object count)");
+  app.add_option("--candidates", candidates,
+                 "BSP: candidate lines weighed per node (more are sampled down to this)")
+      ->check(CLI::Range(1, 100000))
+      ->default_val(64);
   app.add_option("--density", density, "Grid: cells per object when --cells is not given")
       ->check(CLI::Range(1e-6, 1e6))
       ->default_val(2.0);
@@ -114,7 +119,16 @@ GridBuildOptions StructureArgs::grid_options() const {
   return options;
 }
 
+BspBuildOptions StructureArgs::bsp_options() const {
+  BspBuildOptions options;
+  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
+  options.max_objects = max_objects;
+  options.max_candidates = candidates;
+  return options;
+}
+
 Structure StructureArgs::build(const Scene& scene) const {
+  if (structure == "bsp") return {structure, BspTree::build(scene, bsp_options())};
   if (structure == "quadtree") return {structure, QuadTree::build(scene, quad_options())};
   if (structure == "bvh") return {structure, Bvh::build(scene, bvh_options())};
   if (structure == "grid") return {structure, Grid::build(scene, grid_options())};
@@ -177,6 +191,8 @@ Structure structure_from_model(const TreeModel& model, const Scene& scene,
       return {model.structure, QuadTree::from_model(model, scene, given)};
     if (model.structure == "bvh") return {model.structure, Bvh::from_model(model, scene)};
     if (model.structure == "grid") return {model.structure, Grid::from_model(model, scene, given)};
+    if (model.structure == "bsp")
+      return {model.structure, BspTree::from_model(model, scene, given)};
     if (model.structure == "kdtree")
       return {model.structure, KdTree::from_model(model, scene, given)};
   } catch (const InputError& e) {

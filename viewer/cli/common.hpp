@@ -12,6 +12,7 @@
 #include <scenetree/core/scene.hpp>
 #include <scenetree/io/exercise_io.hpp>
 #include <scenetree/render/render.hpp>
+#include <scenetree/structures/bsp.hpp>
 #include <scenetree/structures/bvh.hpp>
 #include <scenetree/structures/grid.hpp>
 #include <scenetree/structures/kdtree.hpp>
@@ -21,7 +22,7 @@
 namespace scenetree::cli {
 
 /// Every structure the command builds and traverses.
-using AnyStructure = std::variant<KdTree, QuadTree, Bvh, Grid>;
+using AnyStructure = std::variant<KdTree, QuadTree, Bvh, Grid, BspTree>;
 
 /// A structure with its name ("kdtree", ...), as `build` and `trace` use it.
 struct Structure {
@@ -42,6 +43,7 @@ struct StructureArgs {
   std::string method = "bottom-up";
   std::string cells;  ///< grid: "NX,NY"; empty: chosen from the object count
   double density = 2.0;
+  int candidates = 64;  ///< bsp: candidate lines weighed per node
   CLI::Option* max_depth_option = nullptr;
 
   void add_to(CLI::App& app);
@@ -49,6 +51,7 @@ struct StructureArgs {
   QuadBuildOptions quad_options() const;
   BvhBuildOptions bvh_options() const;
   GridBuildOptions grid_options() const;
+  BspBuildOptions bsp_options() const;
   /// Builds args.structure over the scene.
   Structure build(const Scene& scene) const;
 };

@@ -16,13 +16,19 @@ std::optional<double> intersect_segment(const Ray& ray, Vec2 a, Vec2 b) {
   const Vec2 e = b - a;
   const Vec2 w = a - ray.origin;
   const double denom = cross(d, e);
-  if (denom != 0) {
+  // Within an angle of 1e-12 the ray counts as parallel: a smaller
+  // denominator is rounding noise, and t and s computed from it are garbage.
+  constexpr double kParallel = 1e-12;
+  const double d_len = length(d);
+  if (std::fabs(denom) > kParallel * d_len * length(e)) {
     const double t = cross(w, e) / denom;
     const double s = cross(w, d) / denom;
     if (t >= 0 && s >= 0 && s <= 1) return t;
     return std::nullopt;
   }
-  if (cross(w, d) != 0) return std::nullopt;  // parallel, not on the ray's line
+  // Parallel: a hit only when the segment lies on the ray's line (within the
+  // same relative tolerance).
+  if (std::fabs(cross(w, d)) > kParallel * d_len * (length(w) + length(e))) return std::nullopt;
   const double dd = dot(d, d);
   if (dd == 0) return std::nullopt;
   const double ta = dot(a - ray.origin, d) / dd;

@@ -42,7 +42,8 @@ Embedded resolve(const Reader& r, const std::string& base_dir) {
 const std::vector<std::string>& exercise_kinds() {
   static const std::vector<std::string> kinds = {
       "kdtree-build",       "quadtree-build", "bvh-build",       "kdtree-traversal",
-      "quadtree-traversal", "bvh-traversal",  "bvh-point-query", "grid-traversal"};
+      "quadtree-traversal", "bvh-traversal",  "bvh-point-query", "grid-traversal", "bsp-build",
+      "bsp-traversal"};
   return kinds;
 }
 

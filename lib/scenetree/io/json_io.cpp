@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/structures/bsp.hpp>
 #include <scenetree/structures/grid.hpp>
 #include <scenetree/structures/quadtree.hpp>
 
@@ -717,9 +718,9 @@ json ray_to_json(const Ray& ray) {
 namespace {
 
 const std::string& read_structure(const Reader& at) {
-  static constexpr const char* kPlanned[] = {"bsp", "circletree", "obbtree"};
+  static constexpr const char* kPlanned[] = {"circletree", "obbtree"};
   const std::string& s = at.string();
-  if (s == "kdtree" || s == "quadtree" || s == "bvh" || s == "grid") return s;
+  if (s == "kdtree" || s == "quadtree" || s == "bvh" || s == "grid" || s == "bsp") return s;
   for (const char* p : kPlanned) {
     if (s == p) at.fail("structure " + quote(s) + " is not supported yet");
   }
@@ -802,6 +803,68 @@ void read_bvh_node(const Reader& at, int depth, int parent, TreeReading& reading
   if (!objects) at.fail("a BVH leaf lists its \"objects\" (or the node has \"children\")");
   reading.tree.nodes[static_cast<std::size_t>(id)].objects = read_leaf_objects(*objects, reading);
   reading.given[static_cast<std::size_t>(id)] = true;
+}
+
+// A BSP node: its cell is a convex region cut from its parent's by the
+// parent's line; an inner node has "split": {"line": [a, b, c]} and the
+// children [back (a*x + b*y < c), front].
+void read_bsp_node(const Reader& at, int depth, int parent, std::vector<Vec2> region,
+                   TreeReading& reading) {
+  check_tree_depth(at, depth);
+  const ObjectReader r(at, {"id", "label", "cell", "region", "split", "children", "objects"});
+  const int id = static_cast<int>(reading.tree.nodes.size());
+  check_node_id(r, id);
+  if (auto label = r.optional("label")) label->string();         // recomputed below
+  if (auto given_cell = r.optional("cell")) given_cell->rect();  // recomputed
+  if (auto given_region = r.optional("region")) {  // an extension for readers: recomputed
+    const std::size_t n = given_region->array();
+    for (std::size_t i = 0; i < n; ++i) given_region->element(i).point();
+  }
+  TreeNode node;
+  node.id = id;
+  node.cell = region_bounds(region);
+  node.region = region;
+  node.depth = depth;
+  node.parent = parent;
+  reading.tree.nodes.push_back(std::move(node));
+  reading.given.push_back(false);
+  reading.pointers.push_back(at.pointer());
+
+  const auto split_at = r.optional("split");
+  const auto children = r.optional("children");
+  if (split_at && !children) at.fail("a node with a \"split\" needs \"children\": [back, front]");
+  if (children && !split_at) at.fail("a node with \"children\" needs a \"split\"");
+  if (!split_at) {  // a leaf
+    const auto objects = r.optional("objects");
+    if (!objects) return;  // the BSP tree assigns them by the overlap rule
+    reading.tree.nodes[static_cast<std::size_t>(id)].objects = read_leaf_objects(*objects, reading);
+    reading.given[static_cast<std::size_t>(id)] = true;
+    return;
+  }
+  if (auto objects = r.optional("objects"))
+    objects->fail("only leaves list objects; this node has children");
+  const ObjectReader sr(*split_at, {"line"});
+  const Reader line_at = sr.required("line");
+  line_at.array(3, 3);
+  LineSplit line{line_at.element(0).number(), line_at.element(1).number(),
+                 line_at.element(2).number()};
+  if (line.a == 0 && line.b == 0) line_at.fail("a line a*x + b*y = c needs a or b other than 0");
+  if (!line_crosses_region(region, line))
+    line_at.fail(
+        "the line does not cross the node's cell (it must leave part of the cell on each "
+        "side)");
+  const std::size_t n = children->array();
+  if (n != 2) {
+    children->fail("a BSP inner node has exactly 2 children [back, front], got " +
+                   std::to_string(n));
+  }
+  reading.tree.nodes[static_cast<std::size_t>(id)].line = line;
+  for (int side = 0; side < 2; ++side) {
+    const int child = static_cast<int>(reading.tree.nodes.size());
+    reading.tree.nodes[static_cast<std::size_t>(id)].children.push_back(child);
+    read_bsp_node(children->element(static_cast<std::size_t>(side)), depth + 1, id,
+                  clip_region(region, line, side == 1), reading);
+  }
 }
 
 // A grid: the root is the whole grid, its children the nx*ny cells, row by
@@ -974,6 +1037,16 @@ json node_to_json(const TreeModel& tree, const Scene& scene, int id) {
   j[tree.structure == "bvh" ? "box" : "cell"] = rect_to_json(node.cell);
   if (node.split)
     j["split"] = {{"axis", axis_name(node.split->axis)}, {"at", number_to_json(node.split->at)}};
+  if (!node.region.empty()) {
+    json region = json::array();
+    for (const Vec2 p : node.region) region.push_back(point_to_json(p));
+    j["region"] = std::move(region);
+  }
+  if (node.line) {
+    j["split"] = {{"line",
+                   {number_to_json(node.line->a), number_to_json(node.line->b),
+                    number_to_json(node.line->c)}}};
+  }
   if (!node.is_leaf()) {
     json children = json::array();
     for (int child : node.children) {
@@ -1039,6 +1112,8 @@ TreeModel tree_from_json(const json& value, const Scene& scene, const std::strin
     read_grid_root(r.required("root"), size, reading);
   } else if (reading.tree.structure == "bvh") {
     read_bvh_node(r.required("root"), 0, -1, reading);
+  } else if (reading.tree.structure == "bsp") {
+    read_bsp_node(r.required("root"), 0, -1, rect_region(reading.tree.bounds), reading);
   } else {
     read_kd_node(r.required("root"), 0, -1, reading.tree.bounds, reading);
   }
@@ -1368,7 +1443,7 @@ TraceStep step_from_json(const Reader& at, std::size_t position, const Trace& tr
   }
   if (auto t_split = r.optional("t_split"))
     step.t_split = t_split->number();  // <= 0: behind the origin
-  const bool kdtree = trace.structure == "kdtree";
+  const bool kdtree = trace.structure == "kdtree" || trace.structure == "bsp";
   if (auto kd_case = inner && kdtree ? r.required("case") : r.optional("case"))
     step.kd_case = read_name(*kd_case, kCases);
   if (auto reason = r.optional("reason")) step.kd_reason = read_name(*reason, kReasons);

@@ -214,6 +214,41 @@ Box page_box_of(const WorldView& v, const Rect& r) {
   return {v.px(r.min.x), v.py(r.max.y), r.width() * v.scale, r.height() * v.scale};
 }
 
+// A BSP node's convex region as a path.
+void region_path(cairo_t* cr, const WorldView& v, const std::vector<Vec2>& region) {
+  for (std::size_t i = 0; i < region.size(); ++i) {
+    const double x = v.px(region[i].x), y = v.py(region[i].y);
+    if (i == 0)
+      cairo_move_to(cr, x, y);
+    else
+      cairo_line_to(cr, x, y);
+  }
+  cairo_close_path(cr);
+}
+
+// The part of a BSP node's line inside its region: where the region's edges
+// change sides. Nothing when the line misses the region.
+std::optional<Segment> line_in_region(const LineSplit& line, const std::vector<Vec2>& region) {
+  std::vector<Vec2> points;
+  for (std::size_t i = 0; i < region.size(); ++i) {
+    const Vec2 a = region[i];
+    const Vec2 b = region[(i + 1) % region.size()];
+    const double sa = line.side(a);
+    const double sb = line.side(b);
+    if (sa == 0) points.push_back(a);
+    if ((sa < 0 && sb > 0) || (sa > 0 && sb < 0)) points.push_back(a + (b - a) * (sa / (sa - sb)));
+  }
+  if (points.size() < 2) return std::nullopt;
+  // The two extremes along the line's direction (-b, a).
+  const Vec2 dir{-line.b, line.a};
+  auto lo = points.front(), hi = points.front();
+  for (const Vec2 p : points) {
+    if (dot(p, dir) < dot(lo, dir)) lo = p;
+    if (dot(p, dir) > dot(hi, dir)) hi = p;
+  }
+  return Segment{lo, hi};
+}
+
 // A unit vector across the ray on the page, on its upper side (or right of
 // a vertical ray): labels of P_N and P_F go there, the label of P opposite.
 Vec2 upper_normal(Vec2 page_dir) {
@@ -342,19 +377,32 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   const TreeModel* tree = marks.tree;
   const int node_count = tree ? static_cast<int>(tree->nodes.size()) : 0;
   auto valid_node = [&](int id) { return id >= 0 && id < node_count; };
-  for (int id = 0; id < node_count; ++id) {
-    if (id < static_cast<int>(marks.done_nodes.size()) && marks.done_nodes[id]) {
-      canvas.fill_box(page_box_of(v, tree->nodes[id].cell), parse_color(theme.cell_done));
+  // A cell is its rectangle, or a BSP node's convex region.
+  auto fill_cell = [&](const TreeNode& node, Rgb color, double alpha) {
+    if (node.region.size() >= 3) {
+      region_path(cr, v, node.region);
+      canvas.set_color(color, alpha);
+      cairo_fill(cr);
+    } else {
+      canvas.fill_box(page_box_of(v, node.cell), color, alpha);
     }
+  };
+  for (int id = 0; id < node_count; ++id) {
+    if (id < static_cast<int>(marks.done_nodes.size()) && marks.done_nodes[id])
+      fill_cell(tree->nodes[id], parse_color(theme.cell_done), 1);
   }
-  if (valid_node(marks.current_node)) {
-    canvas.fill_box(page_box_of(v, tree->nodes[marks.current_node].cell), cell_current, 0.45);
-  }
+  if (valid_node(marks.current_node))
+    fill_cell(tree->nodes[marks.current_node], cell_current, 0.45);
 
   // The cuts, each clipped to its node's cell; cells of other structures as outlines.
   auto cut_line = [&](const TreeNode& node) {
     const Rect& c = node.cell;
-    if (node.split->axis == 0) {
+    if (node.line) {
+      if (const auto seg = line_in_region(*node.line, node.region)) {
+        cairo_move_to(cr, v.px(seg->a.x), v.py(seg->a.y));
+        cairo_line_to(cr, v.px(seg->b.x), v.py(seg->b.y));
+      }
+    } else if (node.split->axis == 0) {
       cairo_move_to(cr, v.px(node.split->at), v.py(c.min.y));
       cairo_line_to(cr, v.px(node.split->at), v.py(c.max.y));
     } else {
@@ -366,9 +414,9 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   cairo_set_line_width(cr, 1.3);
   for (int id = 0; id < node_count; ++id) {
     const TreeNode& node = tree->nodes[id];
-    if (node.split && !node.is_leaf())
+    if ((node.split || node.line) && !node.is_leaf())
       cut_line(node);
-    else if ((id > 0 || tree->structure == "bvh") && !node.split) {
+    else if ((id > 0 || tree->structure == "bvh") && !node.split && node.region.empty()) {
       const Box b = page_box_of(v, node.cell);
       cairo_rectangle(cr, b.x, b.y, b.w, b.h);
     }
@@ -397,8 +445,15 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   // The current cell's outline and cut, over the objects.
   if (valid_node(marks.current_node)) {
     const TreeNode& node = tree->nodes[marks.current_node];
-    canvas.stroke_box(page_box_of(v, node.cell), mix(cell_current, black, 0.45), 2.6);
-    if (node.split && !node.is_leaf()) {
+    if (node.region.size() >= 3) {
+      region_path(cr, v, node.region);
+      canvas.set_color(mix(cell_current, black, 0.45));
+      cairo_set_line_width(cr, 2.6);
+      cairo_stroke(cr);
+    } else {
+      canvas.stroke_box(page_box_of(v, node.cell), mix(cell_current, black, 0.45), 2.6);
+    }
+    if ((node.split || node.line) && !node.is_leaf()) {
       cut_line(node);
       canvas.set_color(mix(cell_line, black, 0.5));
       cairo_set_line_width(cr, 3.2);
@@ -520,12 +575,24 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   for (int id = 0; id < node_count; ++id) {
     const TreeNode& node = tree->nodes[id];
     // A BVH's inner boxes are named at their top-left corner, inside.
-    if ((!node.split && !boxes) || node.is_leaf() || node.label.empty()) continue;
+    if ((!node.split && !node.line && !boxes) || node.is_leaf() || node.label.empty()) continue;
     const std::string markup = escape_markup(node.label);
     const Box size = canvas.measure(markup, cut_style);
     const double w = std::max(size.h, size.w + 6), h = size.h + 1;
     Box b;
-    if (!node.split) {
+    if (node.line) {
+      // At the line's upper (or left) end inside the region.
+      const auto seg = line_in_region(*node.line, node.region);
+      if (!seg) continue;
+      Vec2 end =
+          seg->a.y > seg->b.y || (seg->a.y == seg->b.y && seg->a.x < seg->b.x) ? seg->a : seg->b;
+      const Vec2 other = end == seg->a ? seg->b : seg->a;
+      const Vec2 along = other - end;
+      const double len = length(along);
+      const Vec2 page{v.px(end.x), v.py(end.y)};
+      const Vec2 step = len > 0 ? Vec2{along.x / len, -along.y / len} * (h * 0.9) : Vec2{};
+      b = {page.x + step.x - w / 2, page.y + step.y - h / 2, w, h};
+    } else if (!node.split) {
       // Nested boxes share corners: the first free corner, inside the box.
       const Box c = page_box_of(v, node.cell);
       // Along the top edge from the left first, so that the labels of boxes
