@@ -189,6 +189,58 @@ TEST(GridTrace, EveryCellStepCarriesTheWalk) {
   EXPECT_TRUE(has(table, "cell (0,0)")) << table;
 }
 
+// The lecture's stop rule on a grid: the long body A is hit in the first
+// cell's objects at t = 10, beyond that cell (which ends at t = 7); B in the
+// second cell is hit at t = 7.90. Checked by hand.
+TEST(GridTrace, LectureModeStopsAtAHitOutsideTheCell) {
+  const Scene scene =
+      make_scene({{0, 0}, {16, 10}}, {{"A", Rect{{3, 6}, {14, 8}}}, {"B", Circle{{9.5, 5}, 0.6}}});
+  const Grid grid = Grid::build(scene, {.nx = 2, .ny = 1});
+  const Ray ray{{1, 1}, {1, 0.5}};
+  const Trace lecture = record_trace(grid, "grid", scene, ray, {TraversalMode::lecture, false});
+  ASSERT_EQ(lecture.steps.size(), 3u);
+  const TraceStep& s1 = lecture.steps[1];
+  EXPECT_EQ(s1.grid->cell, (GridCell{0, 0}));
+  EXPECT_DOUBLE_EQ(s1.interval->t_exit, 7);
+  EXPECT_EQ(s1.accepted, 0);
+  EXPECT_TRUE(s1.best_outside_cell);
+  EXPECT_TRUE(has(s1.caption.en, "the lecture's answer is wrong here")) << s1.caption.en;
+  EXPECT_TRUE(has(s1.caption.en, "B at t = 7.90")) << s1.caption.en;
+  EXPECT_TRUE(has(lecture.steps[2].caption.en, "the true closest hit is B"));
+  const Trace exact = record_trace(grid, "grid", scene, ray, {TraversalMode::exact, false});
+  ASSERT_EQ(exact.steps.size(), 4u);
+  EXPECT_EQ(exact.steps[1].accepted, -1);
+  EXPECT_EQ(exact.steps[2].grid->cell, (GridCell{1, 0}));
+  EXPECT_EQ(exact.steps[2].grid->entry, GridEntry::crossed_x);
+  EXPECT_EQ(exact.result.object, 1);
+  EXPECT_NEAR(exact.result.t, 7.9, 0.01);
+}
+
+// The same scene in a BSP tree: the cut along A's bottom edge puts B alone
+// on the near side, so the lecture's rule finds the right answer here.
+TEST(BspTrace, LectureAndExactAgreeWhereTheCellHoldsTheHit) {
+  const Scene scene =
+      make_scene({{0, 0}, {16, 10}}, {{"A", Rect{{3, 6}, {14, 8}}}, {"B", Circle{{9.5, 5}, 0.6}}});
+  const BspTree bsp = BspTree::build(scene, {});
+  const Ray ray{{1, 1}, {1, 0.5}};
+  const Trace lecture = record_trace(bsp, "bsp", scene, ray, {TraversalMode::lecture, false});
+  // By hand: the root cuts along A's bottom edge y = 6 (it separates A from
+  // B without cutting either); P at t = 10 lies between P_N and P_F: 6.3,
+  // the far side (A, front) pushed first, the near side (B) on top.
+  ASSERT_TRUE(lecture.tree.nodes[0].line.has_value());
+  const LineSplit line = *lecture.tree.nodes[0].line;
+  EXPECT_EQ(line.a, 0);
+  EXPECT_EQ(line.b, 1);
+  EXPECT_EQ(line.c, 6);
+  EXPECT_EQ(lecture.steps[1].kd_case, KdCase::both);
+  EXPECT_DOUBLE_EQ(*lecture.steps[1].t_split, 10);
+  EXPECT_EQ(lecture.tree.nodes[lecture.steps[1].near_child].label, "B");
+  EXPECT_EQ(lecture.steps[2].label, "B");
+  EXPECT_EQ(lecture.steps[2].accepted, 1);
+  EXPECT_EQ(lecture.result.object, 1);
+  EXPECT_EQ(record_trace(bsp, "bsp", scene, ray, {TraversalMode::exact, false}).result.object, 1);
+}
+
 TEST(StructureTrees, BvhAndGridTreesRoundTripThroughJson) {
   testing::SceneGenerator gen(99);
   for (int round = 0; round < 30; ++round) {
