@@ -103,6 +103,22 @@ expect_error 2 '^scenetree: error: --point: expected x,y' "$ST" locate "$SD1" --
 expect_error 2 '^scenetree: error: --point: ' "$ST" locate "$SD1" --point nan,2
 expect_error 2 'point' "$ST" locate "$SD1"
 
+# An exercise whose scene has no rays: a ray on the command line, or a clear error.
+CASE="exercise without rays"
+"$PY" - "$SRC" "$TMP/norays.json" <<'PYEOF'
+import json, sys
+src, out = sys.argv[1], sys.argv[2]
+ex = json.load(open(src + "/exercises/BV1.json"))
+scene = json.load(open(src + "/exercises/scenes/bv1.json"))
+del scene["rays"]
+ex["scene"] = scene
+del ex["ray"]
+json.dump(ex, open(out, "w"))
+PYEOF
+expect_error 2 'norays.json: /scene/rays: the exercise.s scene has no rays' "$ST" walkthrough "$TMP/norays.json" -o "$TMP/wt-norays"
+expect_exit 0 "$ST" walkthrough "$TMP/norays.json" -o "$TMP/wt-norays" --ray 0.5,4,1,0.2
+expect_player "$TMP/wt-norays" en
+
 # wrong options and tree files: one line, exit 2.
 CASE="bad options"
 expect_error 2 'structure' "$ST" build "$SD1" --structure octree

@@ -40,9 +40,12 @@ Trace exercise_trace(const io::Exercise& ex, const TraversalArgs& args) {
   TraversalOptions options{ex.params.mode, ex.params.mailbox};
   if (args.mode_option && args.mode_option->count()) options.mode = args.options().mode;
   if (args.mailbox_option && args.mailbox_option->count()) options.mailbox = args.mailbox;
-  const Ray ray = args.ray_option && args.ray_option->count()
-                      ? select_ray(ex.scene, ex.scene_file, args.ray)
-                      : ex.scene.rays.at(ex.ray);
+  const bool ray_given = args.ray_option && args.ray_option->count();
+  if (!ray_given && ex.scene.rays.empty())
+    throw InputError(ex.scene_file, ex.scene_file == ex.file ? "/scene/rays" : "/rays",
+                     "the exercise's scene has no rays; give one with --ray ox,oy,dx,dy");
+  const Ray ray = ray_given ? select_ray(ex.scene, ex.scene_file, args.ray)
+                            : ex.scene.rays.at(static_cast<std::size_t>(ex.ray));
   return structure.trace(ex.scene, ray, options);
 }
 
