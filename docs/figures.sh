@@ -1,0 +1,179 @@
+#!/usr/bin/env bash
+# Remakes every figure that README.md and the pages of docs/ show, with the
+# commands printed beside the figures on those pages.
+#   bash docs/figures.sh [path/to/scenetree]      (default build/bin/scenetree)
+# Run it from the repository's folder. The commands run as the pages print
+# them, in a temporary folder that sees the repository's `exercises/` and
+# `docs/` (so `-o docs/images/...` writes into docs/images/); the frames
+# chosen from a walkthrough are copied into docs/images/ (English) and
+# docs/images/cs/ (`--lang cs`). The player's screenshot, docs/images/player.png,
+# is taken by the browser tests (Chromium, Node.js); set SCENETREE_SKIP_PLAYER=1
+# to leave it as it is.
+set -euo pipefail
+
+if [ ! -f docs/figures.sh ] || [ ! -d exercises ]; then
+  echo "figures: run from the repository's folder: bash docs/figures.sh [path/to/scenetree]" >&2
+  exit 2
+fi
+binary=${1:-build/bin/scenetree}
+if [ ! -x "$binary" ]; then
+  echo "figures: $binary is not an executable (build it first, or pass its path)" >&2
+  exit 2
+fi
+binary=$(realpath "$binary")
+repo=$(pwd)
+images="$repo/docs/images"
+mkdir -p "$images/cs"
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/scenetree-figures.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+
+# The commands below are the pages' own: `scenetree` is the binary given.
+scenetree() { "$binary" "$@"; }
+
+# A folder in which the pages' commands run: exercises/ and docs/ are the
+# repository's, everything else they write stays in the temporary folder.
+workdir() {
+  mkdir -p "$work/$1"
+  ln -s "$repo/exercises" "$work/$1/exercises"
+  ln -s "$repo/docs" "$work/$1/docs"
+  cd "$work/$1"
+}
+# frame SOURCE TARGET: copies a frame of a walkthrough into docs/images/.
+frame() {
+  cp "$1" "$images/$2"
+  echo "figures: docs/images/$2 <- $1"
+}
+made() { echo "figures: docs/images/$1"; }
+
+# ---------------------------------------------------------------- English
+workdir en
+
+# README.md, traversal.md: the KD1 walkthrough (the lecture's mode).
+scenetree walkthrough exercises/KD1.json -o kd1 --png >/dev/null
+frame kd1/frames/step-01.png kd1-step-01.png
+frame kd1/frames/step-03.png kd1-step-03.png
+frame kd1/frames/step-05.png kd1-step-05.png
+
+# traversal.md
+scenetree build exercises/scenes/sd1.json --split sah -o sd1-sah.json 2>/dev/null
+scenetree render sd1-sah.json --scene exercises/scenes/sd1.json -o docs/images/sd1-sah.png
+made sd1-sah.png
+scenetree render exercises/trees/kd1.json --scene exercises/scenes/sd1.json -o docs/images/kd1-tree.png
+made kd1-tree.png
+scenetree walkthrough exercises/KD1.json --ray 0.5,9,1,-0.1 -o kd1-ray2 --png >/dev/null
+frame kd1-ray2/frames/step-03.png kd1-ray2-step-03.png
+scenetree walkthrough docs/examples/lecture-wrong.json --tree docs/examples/lecture-wrong-tree.json --mode lecture -o lw-lecture --png >/dev/null
+frame lw-lecture/frames/step-02.png lecture-wrong-lecture-step-02.png
+scenetree walkthrough docs/examples/lecture-wrong.json --tree docs/examples/lecture-wrong-tree.json --mode exact -o lw-exact --png >/dev/null
+frame lw-exact/frames/step-03.png lecture-wrong-exact-step-03.png
+scenetree walkthrough docs/examples/degenerate.json --tree docs/examples/degenerate-tree.json --ray 0 --mode exact -o deg --png >/dev/null
+frame deg/frames/step-01.png degenerate-along-cut-step-01.png
+
+# quadtree.md
+scenetree build exercises/scenes/sd1.json --structure quadtree --max-depth 3 -o qt1.json 2>/dev/null
+scenetree render qt1.json --scene exercises/scenes/sd1.json -o docs/images/qt1-tree.png
+made qt1-tree.png
+scenetree walkthrough exercises/QT1.json -o qt1 --png >/dev/null
+frame qt1/frames/step-01.png qt1-step-01.png
+frame qt1/frames/step-10.png qt1-step-10.png
+scenetree walkthrough docs/examples/lecture-wrong.json --structure quadtree --max-depth 1 --ray 1,3,1,0.3 --mode lecture -o qt-lw --png >/dev/null
+frame qt-lw/frames/step-03.png lecture-wrong-quadtree-step-03.png
+
+# bvh.md
+scenetree build exercises/scenes/bv1.json --structure bvh -o bv1.json 2>/dev/null
+scenetree render bv1.json --scene exercises/scenes/bv1.json -o docs/images/bv1-tree.png
+made bv1-tree.png
+scenetree build exercises/scenes/bv1.json --structure bvh --method median -o bv1-median.json 2>/dev/null
+scenetree render bv1-median.json --scene exercises/scenes/bv1.json -o docs/images/bv1-median-tree.png
+made bv1-median-tree.png
+scenetree walkthrough exercises/BV2.json -o bv2 --png >/dev/null
+frame bv2/frames/step-01.png bv2-step-01.png
+frame bv2/frames/step-04.png bv2-step-04.png
+frame bv2/frames/step-06.png bv2-step-06.png
+scenetree walkthrough exercises/scenes/bv1.json --structure bvh --method median --ray 0.5,1.8,1,0 --mode lecture -o bvm --png >/dev/null
+frame bvm/frames/step-04.png bv1-median-lecture-step-04.png
+
+# grid.md
+scenetree build exercises/scenes/sd1.json --structure grid -o sd1-grid.json 2>/dev/null
+scenetree render sd1-grid.json --scene exercises/scenes/sd1.json -o docs/images/sd1-grid.png
+made sd1-grid.png
+scenetree walkthrough exercises/scenes/sd1.json --structure grid -o grid --png >/dev/null
+frame grid/frames/step-03.png sd1-grid-step-03.png
+scenetree walkthrough docs/examples/lecture-wrong.json --structure grid --cells 2,1 --mode lecture -o grid-lw --png >/dev/null
+frame grid-lw/frames/step-01.png lecture-wrong-grid-step-01.png
+
+# beamer.md and cs/beamer.md (the theme draws in Czech)
+scenetree walkthrough exercises/KD1.json --theme docs/examples/theme-slides.json -o kd1-slides --png >/dev/null
+frame kd1-slides/frames/step-03.png theme-slides-step-03.png
+
+# formats.md
+scenetree render docs/examples/lecture-kd.json -o docs/images/lecture-kd-scene.png
+made lecture-kd-scene.png
+
+# ---------------------------------------------------------------- Czech
+workdir cs
+
+# cs/traversal.md
+scenetree build exercises/scenes/sd1.json --split sah -o sd1-sah.json 2>/dev/null
+scenetree render sd1-sah.json --scene exercises/scenes/sd1.json --lang cs -o docs/images/cs/sd1-sah.png
+made cs/sd1-sah.png
+scenetree render exercises/trees/kd1.json --scene exercises/scenes/sd1.json --lang cs -o docs/images/cs/kd1-tree.png
+made cs/kd1-tree.png
+scenetree walkthrough exercises/KD1.json --lang cs -o kd1 --png >/dev/null
+frame kd1/frames/step-01.png cs/kd1-step-01.png
+frame kd1/frames/step-03.png cs/kd1-step-03.png
+frame kd1/frames/step-05.png cs/kd1-step-05.png
+scenetree walkthrough exercises/KD1.json --ray 0.5,9,1,-0.1 --lang cs -o kd1-ray2 --png >/dev/null
+frame kd1-ray2/frames/step-03.png cs/kd1-ray2-step-03.png
+scenetree walkthrough docs/examples/lecture-wrong.json --tree docs/examples/lecture-wrong-tree.json --mode lecture --lang cs -o lw-lecture --png >/dev/null
+frame lw-lecture/frames/step-02.png cs/lecture-wrong-lecture-step-02.png
+scenetree walkthrough docs/examples/lecture-wrong.json --tree docs/examples/lecture-wrong-tree.json --mode exact --lang cs -o lw-exact --png >/dev/null
+frame lw-exact/frames/step-03.png cs/lecture-wrong-exact-step-03.png
+scenetree walkthrough docs/examples/degenerate.json --tree docs/examples/degenerate-tree.json --ray 0 --mode exact --lang cs -o deg --png >/dev/null
+frame deg/frames/step-01.png cs/degenerate-along-cut-step-01.png
+
+# cs/quadtree.md
+scenetree build exercises/scenes/sd1.json --structure quadtree --max-depth 3 -o qt1.json 2>/dev/null
+scenetree render qt1.json --scene exercises/scenes/sd1.json --lang cs -o docs/images/cs/qt1-tree.png
+made cs/qt1-tree.png
+scenetree walkthrough exercises/QT1.json --lang cs -o qt1 --png >/dev/null
+frame qt1/frames/step-01.png cs/qt1-step-01.png
+frame qt1/frames/step-10.png cs/qt1-step-10.png
+scenetree walkthrough docs/examples/lecture-wrong.json --structure quadtree --max-depth 1 --ray 1,3,1,0.3 --mode lecture --lang cs -o qt-lw --png >/dev/null
+frame qt-lw/frames/step-03.png cs/lecture-wrong-quadtree-step-03.png
+
+# cs/bvh.md
+scenetree build exercises/scenes/bv1.json --structure bvh -o bv1.json 2>/dev/null
+scenetree render bv1.json --scene exercises/scenes/bv1.json --lang cs -o docs/images/cs/bv1-tree.png
+made cs/bv1-tree.png
+scenetree build exercises/scenes/bv1.json --structure bvh --method median -o bv1-median.json 2>/dev/null
+scenetree render bv1-median.json --scene exercises/scenes/bv1.json --lang cs -o docs/images/cs/bv1-median-tree.png
+made cs/bv1-median-tree.png
+scenetree walkthrough exercises/BV2.json --lang cs -o bv2 --png >/dev/null
+frame bv2/frames/step-01.png cs/bv2-step-01.png
+frame bv2/frames/step-04.png cs/bv2-step-04.png
+frame bv2/frames/step-06.png cs/bv2-step-06.png
+scenetree walkthrough exercises/scenes/bv1.json --structure bvh --method median --ray 0.5,1.8,1,0 --mode lecture --lang cs -o bvm --png >/dev/null
+frame bvm/frames/step-04.png cs/bv1-median-lecture-step-04.png
+
+# cs/grid.md
+scenetree build exercises/scenes/sd1.json --structure grid -o sd1-grid.json 2>/dev/null
+scenetree render sd1-grid.json --scene exercises/scenes/sd1.json --lang cs -o docs/images/cs/sd1-grid.png
+made cs/sd1-grid.png
+scenetree walkthrough exercises/scenes/sd1.json --structure grid --lang cs -o grid --png >/dev/null
+frame grid/frames/step-03.png cs/sd1-grid-step-03.png
+scenetree walkthrough docs/examples/lecture-wrong.json --structure grid --cells 2,1 --mode lecture --lang cs -o grid-lw --png >/dev/null
+frame grid-lw/frames/step-01.png cs/lecture-wrong-grid-step-01.png
+
+# ---------------------------------------------------------------- the player
+# README.md, player.md: the demo's index.html at #step=6, taken by the
+# browser tests.
+cd "$repo"
+if [ "${SCENETREE_SKIP_PLAYER:-0}" = 1 ]; then
+  echo "figures: docs/images/player.png left as it is (SCENETREE_SKIP_PLAYER=1)"
+else
+  SCENETREE_UPDATE_SCREENSHOT=1 bash tests/browser/run.sh "$binary" . >/dev/null
+  made player.png
+fi
+echo "figures: done"
