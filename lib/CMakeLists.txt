@@ -31,6 +31,15 @@ if(SCENETREE_BUILD_VIEWER)
   target_link_libraries(scenetree_render PUBLIC scenetree_io PRIVATE PkgConfig::CAIRO
     $<BUILD_INTERFACE:scenetree_warnings>)
   list(APPEND SCENETREE_EXPORTED scenetree_render)
+
+  # Grading: reference solutions, submissions, comparison, feedback, reports
+  # (its figures are drawn by the renderer).
+  file(GLOB SCENETREE_GRADE_SOURCES CONFIGURE_DEPENDS scenetree/grade/*.cpp)
+  add_library(scenetree_grade ${SCENETREE_GRADE_SOURCES})
+  add_library(scenetree::grade ALIAS scenetree_grade)
+  set_target_properties(scenetree_grade PROPERTIES EXPORT_NAME grade OUTPUT_NAME scenetree-grade)
+  target_link_libraries(scenetree_grade PUBLIC scenetree_render PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
+  list(APPEND SCENETREE_EXPORTED scenetree_grade)
 endif()
 
 install(TARGETS ${SCENETREE_EXPORTED} EXPORT scenetreeTargets

@@ -16,5 +16,7 @@ Run register_trace(CLI::App& app);
 Run register_render(CLI::App& app);
 Run register_walkthrough(CLI::App& app);
 Run register_demo(CLI::App& app);
+Run register_grade(CLI::App& app);
+Run register_exercise(CLI::App& app);
 
 }  // namespace scenetree::cli

@@ -71,5 +71,7 @@ void write_walkthrough(const Trace& trace, const render::Theme& theme, const std
 
 /// The exercise files shipped with scenetree, compiled in (`demo` uses KD1).
 io::Exercise builtin_exercise(const std::string& id);
+/// A built-in exercise by id (KD1), or an exercise file by path.
+io::Exercise load_exercise(const std::string& arg);
 
 }  // namespace scenetree::cli

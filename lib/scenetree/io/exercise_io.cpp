@@ -50,7 +50,8 @@ Exercise exercise_from_json(const json& value, const std::string& file,
                             const std::string& base_dir) {
   Reader root(value, file, "");
   ObjectReader o(
-      root, {"format", "id", "kind", "title", "task", "scene", "tree", "ray", "params", "points"});
+      root, {"format", "id", "kind", "title", "task", "scene", "tree", "ray", "params", "points", "rubric",
+             "parts"});
   Exercise ex;
   ex.file = file;
   const Reader format = o.required("format");
@@ -81,7 +82,8 @@ Exercise exercise_from_json(const json& value, const std::string& file,
     ex.ray = r->integer(0, count - 1);
   }
   if (auto p = o.optional("params")) {
-    ObjectReader params(*p, {"max_depth", "max_objects", "split", "mode", "mailbox"});
+    ObjectReader params(*p,
+                        {"max_depth", "max_objects", "split", "mode", "mailbox", "after_mistake"});
     if (auto v = params.optional("max_depth")) ex.params.max_depth = v->integer(0, 64);
     if (auto v = params.optional("max_objects")) ex.params.max_objects = v->integer(0, 1000000);
     if (auto v = params.optional("split")) {
@@ -99,8 +101,16 @@ Exercise exercise_from_json(const json& value, const std::string& file,
         v->fail("mode must be \"lecture\" or \"exact\"");
     }
     if (auto v = params.optional("mailbox")) ex.params.mailbox = v->boolean();
+    if (auto v = params.optional("after_mistake")) {
+      ex.params.after_mistake = v->string();
+      if (ex.params.after_mistake != "stop" && ex.params.after_mistake != "continue" &&
+          ex.params.after_mistake != "resync")
+        v->fail("after_mistake must be \"stop\", \"continue\" or \"resync\"");
+    }
   }
   if (auto v = o.optional("points")) ex.points = v->number_at_least(0);
+  if (auto v = o.optional("rubric")) ex.rubric = v->value();
+  if (auto v = o.optional("parts")) ex.parts = v->value();
   return ex;
 }
 

@@ -23,6 +23,9 @@ struct ExerciseParams {
   std::string split = "midpoint";
   TraversalMode mode = TraversalMode::lecture;
   bool mailbox = false;
+  /// Grading of traversals: what follows the first mistake ("stop",
+  /// "continue" or "resync"; see docs/grading.md).
+  std::string after_mistake = "continue";
 };
 
 struct Exercise {
@@ -39,6 +42,10 @@ struct Exercise {
   int ray = 0;  ///< which of the scene's rays the exercise is about
   ExerciseParams params;
   double points = 10;
+  /// Read by the grade layer, which checks them ("rubric": weights of the
+  /// score; "parts": further parts of a build exercise). Null when absent.
+  nlohmann::ordered_json rubric;
+  nlohmann::ordered_json parts;
 };
 
 /// The kinds this version knows.

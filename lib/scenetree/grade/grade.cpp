@@ -1,0 +1,1458 @@
+#include <scenetree/grade/grade.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <scenetree/core/error.hpp>
+#include <scenetree/io/json_io.hpp>
+#include <scenetree/io/json_reader.hpp>
+#include <scenetree/structures/kdtree.hpp>
+#include <scenetree/structures/quadtree.hpp>
+#include <scenetree/trace/captions.hpp>
+
+namespace scenetree::grade {
+
+/// A tree in the submission's JSON form (for "expected" in a mistake).
+nlohmann::ordered_json tree_to_json_light(const TreeModel& tree, const Scene& scene);
+
+namespace {
+
+using io::json;
+using io::quote;
+using io::Reader;
+
+std::string structure_of(const std::string& kind) {
+  return kind.substr(0, kind.find('-'));
+}
+bool is_traversal(const std::string& kind) {
+  return kind.ends_with("-traversal");
+}
+bool is_build(const std::string& kind) {
+  return kind.ends_with("-build");
+}
+
+double round2(double v) {
+  return std::round(v * 100) / 100;
+}
+
+std::string num(double v) {
+  return io::format_number(round2(v));
+}
+
+Caption cat(const Caption& a, const Caption& b) {
+  return {a.en + (a.en.empty() || b.en.empty() ? "" : " ") + b.en,
+          a.cs + (a.cs.empty() || b.cs.empty() ? "" : " ") + b.cs};
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep = " ") {
+  std::string out;
+  for (const std::string& s : v) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+std::string listing(const std::vector<std::string>& v) {
+  return "[" + join(v) + "]";
+}
+
+json names_json(const std::vector<std::string>& v) {
+  json a = json::array();
+  for (const std::string& s : v) a.push_back(s);
+  return a;
+}
+
+// ===========================================================================
+// The exercise: rubric and parts
+
+void read_rubric(const json& value, const std::string& file, const std::string& pointer,
+                 Rubric& rubric) {
+  if (value.is_null()) return;
+  const Reader at(value, file, pointer);
+  const io::ObjectReader r(at, {"steps", "result", "extra_step", "cuts", "stop", "references",
+                                "match"});
+  auto take = [&](const char* key, double& out) {
+    if (auto v = r.optional(key)) {
+      out = v->number_at_least(0);
+      if (out > 1e6) v->fail("at most 1e6 points");
+    }
+  };
+  take("steps", rubric.steps);
+  take("result", rubric.result);
+  take("extra_step", rubric.extra_step);
+  take("cuts", rubric.cuts);
+  take("stop", rubric.stop);
+  take("references", rubric.references);
+  take("match", rubric.match);
+}
+
+void fill_defaults(Part& part) {
+  Rubric& r = part.rubric;
+  const double p = part.points;
+  if (is_traversal(part.kind)) {
+    if (r.steps < 0 && r.result < 0) {
+      r.steps = 0.8 * p;
+      r.result = 0.2 * p;
+    } else if (r.steps < 0) {
+      r.steps = std::max(0.0, p - r.result);
+    } else if (r.result < 0) {
+      r.result = std::max(0.0, p - r.steps);
+    }
+    part.points = r.steps + r.result;
+  } else {
+    const bool quad = structure_of(part.kind) == "quadtree";
+    double* all[] = {&r.cuts, &r.stop, &r.references, &r.match};
+    const double defaults[] = {quad ? 0.0 : 0.2, 0.2, 0.2, quad ? 0.6 : 0.4};
+    double given = 0;
+    int missing = 0;
+    for (double* v : all) {
+      if (*v >= 0)
+        given += *v;
+      else
+        ++missing;
+    }
+    if (missing == 4) {
+      for (int i = 0; i < 4; ++i) *all[i] = defaults[i] * p;
+    } else {
+      double share = 0;
+      for (int i = 0; i < 4; ++i)
+        if (*all[i] < 0) share += defaults[i];
+      const double left = std::max(0.0, p - given);
+      for (int i = 0; i < 4; ++i)
+        if (*all[i] < 0) *all[i] = share > 0 ? left * defaults[i] / share : 0;
+    }
+    part.points = r.cuts + r.stop + r.references + r.match;
+  }
+}
+
+io::ExerciseParams read_params(const Reader& at, io::ExerciseParams params) {
+  const io::ObjectReader o(at,
+                           {"max_depth", "max_objects", "split", "mode", "mailbox", "after_mistake"});
+  if (auto v = o.optional("max_depth")) params.max_depth = v->integer(0, 64);
+  if (auto v = o.optional("max_objects")) params.max_objects = v->integer(0, 1000000);
+  if (auto v = o.optional("split")) {
+    params.split = v->string();
+    if (params.split != "midpoint" && params.split != "median" && params.split != "sah")
+      v->fail("split must be \"midpoint\", \"median\" or \"sah\"");
+  }
+  if (auto v = o.optional("mode")) {
+    if (v->string() == "lecture")
+      params.mode = TraversalMode::lecture;
+    else if (v->string() == "exact")
+      params.mode = TraversalMode::exact;
+    else
+      v->fail("mode must be \"lecture\" or \"exact\"");
+  }
+  if (auto v = o.optional("mailbox")) params.mailbox = v->boolean();
+  if (auto v = o.optional("after_mistake")) {
+    params.after_mistake = v->string();
+    if (params.after_mistake != "stop" && params.after_mistake != "continue" &&
+        params.after_mistake != "resync")
+      v->fail("after_mistake must be \"stop\", \"continue\" or \"resync\"");
+  }
+  return params;
+}
+
+void check_kind(const Part& part, const std::string& file, const std::string& pointer) {
+  const std::string s = structure_of(part.kind);
+  const bool known = (is_traversal(part.kind) || is_build(part.kind)) &&
+                     (s == "kdtree" || s == "quadtree");
+  if (!known)
+    throw InputError(file, pointer,
+                     "exercises of kind " + quote(part.kind) +
+                         " cannot be graded yet (kdtree and quadtree traversals and builds can)");
+}
+
+// ===========================================================================
+// References
+
+TreeModel built_tree(const io::Exercise& ex, const Part& part) {
+  if (structure_of(part.kind) == "quadtree") {
+    QuadBuildOptions options;
+    options.max_depth = part.params.max_depth;
+    options.max_objects = part.params.max_objects;
+    return QuadTree::build(ex.scene, options).to_model(ex.scene);
+  }
+  KdBuildOptions options;
+  options.max_depth = part.params.max_depth;
+  options.max_objects = part.params.max_objects;
+  parse_split_rule(part.params.split, options.split);
+  return KdTree::build(ex.scene, options).to_model(ex.scene);
+}
+
+template <class Structure>
+Trace trace_of(const Structure& s, const std::string& name, const io::Exercise& ex,
+               const Part& part) {
+  const TraversalOptions options{part.params.mode, part.params.mailbox};
+  return record_trace(s, name, ex.scene, ex.scene.rays.at(static_cast<std::size_t>(ex.ray)),
+                      options);
+}
+
+Trace reference_trace(const io::Exercise& ex, const Part& part) {
+  if (ex.scene.rays.empty())
+    throw InputError(ex.file, "/scene", "a traversal exercise needs a ray in its scene");
+  const bool quad = structure_of(part.kind) == "quadtree";
+  try {
+    if (quad) {
+      const QuadTree tree = ex.tree && ex.tree->structure == "quadtree"
+                                ? QuadTree::from_model(*ex.tree, ex.scene, ex.leaf_objects_given)
+                                : QuadTree::build(ex.scene, {.max_depth = part.params.max_depth,
+                                                             .max_objects = part.params.max_objects});
+      return trace_of(tree, "quadtree", ex, part);
+    }
+    if (ex.tree && ex.tree->structure == "kdtree")
+      return trace_of(KdTree::from_model(*ex.tree, ex.scene, ex.leaf_objects_given), "kdtree", ex,
+                      part);
+    KdBuildOptions options;
+    options.max_depth = part.params.max_depth;
+    options.max_objects = part.params.max_objects;
+    parse_split_rule(part.params.split, options.split);
+    return trace_of(KdTree::build(ex.scene, options), "kdtree", ex, part);
+  } catch (InputError& e) {
+    if (e.file().empty()) e.set_file(ex.tree_file.empty() ? ex.file : ex.tree_file);
+    throw;
+  }
+}
+
+SubmittedTree submitted_from_model(const TreeModel& tree, const Scene& scene) {
+  SubmittedTree out;
+  out.structure = tree.structure;
+  for (const TreeNode& n : tree.nodes) {
+    SubmittedNode s;
+    s.inner = !n.is_leaf();
+    if (n.split) {
+      s.axis = n.split->axis;
+      s.at = n.split->at;
+    }
+    s.children = n.children;
+    for (int o : n.objects) s.objects.push_back(scene.objects[static_cast<std::size_t>(o)].id);
+    s.depth = n.depth;
+    out.nodes.push_back(std::move(s));
+  }
+  return out;
+}
+
+// ===========================================================================
+// Traversal: the expected steps
+
+/// One step as the grader compares it: labels only, as the student writes it.
+struct Expected {
+  StepAction action = StepAction::inner;
+  int node = -1;
+  std::string label;
+  std::optional<std::string> kd_case;
+  std::vector<int> pushed;
+  std::vector<int> stack;
+  std::vector<int> tested;  ///< object indices actually tested (not cached)
+  bool ends = false;        ///< the traversal ends with this step
+  Caption caption;
+  int trace_index = -1;  ///< the step in the reference trace (-1: continued)
+};
+
+Expected expected_from(const TraceStep& s) {
+  Expected e;
+  e.action = s.action;
+  e.node = s.node;
+  e.label = s.label;
+  if (s.kd_case) e.kd_case = to_string(*s.kd_case);
+  e.pushed = s.pushed;
+  e.stack = s.stack;
+  for (const ObjectTest& t : s.tested)
+    if (!t.cached) e.tested.push_back(t.object);
+  e.ends = s.has_accepted && s.accepted >= 0;
+  e.caption = s.caption;
+  e.trace_index = s.index;
+  return e;
+}
+
+std::vector<std::string> labels(const TreeModel& tree, const std::vector<int>& ids) {
+  std::vector<std::string> out;
+  for (int id : ids) out.push_back(tree.nodes[static_cast<std::size_t>(id)].label);
+  return out;
+}
+
+std::vector<std::string> object_ids(const Scene& scene, std::vector<int> objects) {
+  std::vector<std::string> out;
+  for (int o : objects) out.push_back(scene.objects[static_cast<std::size_t>(o)].id);
+  return out;
+}
+
+/// The subtree below `node` as a tree of its own (for the first step of a
+/// traversal that starts there: the step the lecture takes on popping it).
+TreeModel subtree(const TreeModel& tree, int node, std::vector<int>& old_ids) {
+  TreeModel sub;
+  sub.structure = tree.structure;
+  sub.bounds = tree.nodes[static_cast<std::size_t>(node)].cell;
+  old_ids.clear();
+  std::map<int, int> new_id;
+  std::vector<int> todo{node};
+  // Preorder: a node, then its children's subtrees in order.
+  std::vector<int> order;
+  while (!todo.empty()) {
+    const int n = todo.back();
+    todo.pop_back();
+    order.push_back(n);
+    const auto& children = tree.nodes[static_cast<std::size_t>(n)].children;
+    for (auto it = children.rbegin(); it != children.rend(); ++it) todo.push_back(*it);
+  }
+  for (int n : order) {
+    new_id[n] = static_cast<int>(old_ids.size());
+    old_ids.push_back(n);
+  }
+  const int base_depth = tree.nodes[static_cast<std::size_t>(node)].depth;
+  for (int n : order) {
+    TreeNode copy = tree.nodes[static_cast<std::size_t>(n)];
+    copy.id = new_id[n];
+    copy.depth -= base_depth;
+    copy.parent = n == node ? -1 : new_id[copy.parent];
+    for (int& c : copy.children) c = new_id[c];
+    sub.nodes.push_back(std::move(copy));
+  }
+  return sub;
+}
+
+/// Continues the lecture's traversal from any stack: what popping the top
+/// should do. Works on the tree model, so any cell structure with a
+/// from_model() slots in.
+class Continuation {
+ public:
+  Continuation(const Trace& trace, const Part& part) : trace_(trace), part_(part) {}
+
+  struct State {
+    std::vector<int> stack;
+    RayHit best;
+    std::vector<bool> tested;
+    bool ended = false;
+  };
+
+  Expected next(State& state) const {
+    Expected e;
+    const int node = state.stack.back();
+    state.stack.pop_back();
+    const TreeNode& n = trace_.tree.nodes[static_cast<std::size_t>(node)];
+    e.node = node;
+    e.label = n.label;
+    e.action = n.is_leaf() ? StepAction::leaf : StepAction::inner;
+    if (n.is_leaf()) {
+      leaf(n, state, e);
+    } else {
+      inner(node, e);
+      for (int c : e.pushed) state.stack.push_back(c);
+    }
+    e.stack = state.stack;
+    e.ends = state.ended;
+    return e;
+  }
+
+ private:
+  void inner(int node, Expected& e) const {
+    std::vector<int> old_ids;
+    const TreeModel sub = subtree(trace_.tree, node, old_ids);
+    std::vector<bool> given(sub.nodes.size(), true);
+    const TraversalOptions options{part_.params.mode, part_.params.mailbox};
+    Trace t;
+    if (sub.structure == "quadtree")
+      t = record_trace(QuadTree::from_model(sub, trace_.scene, given), "quadtree", trace_.scene,
+                       trace_.ray, options);
+    else
+      t = record_trace(KdTree::from_model(sub, trace_.scene, given), "kdtree", trace_.scene,
+                       trace_.ray, options);
+    if (t.steps.size() < 2 || t.steps[1].action != StepAction::inner) {
+      // The ray misses this cell: nothing is pushed.
+      e.caption = {"The ray does not pass through the cell of " +
+                       captions::node_name(e.label, false, false) + ": nothing is pushed.",
+                   "Paprsek buňkou " + captions::node_name(e.label, false, true) +
+                       " neprochází: nic nevkládáme."};
+      return;
+    }
+    const TraceStep& s = t.steps[1];
+    if (s.kd_case) e.kd_case = to_string(*s.kd_case);
+    for (int c : s.pushed) e.pushed.push_back(old_ids[static_cast<std::size_t>(c)]);
+    e.caption = s.caption;
+  }
+
+  void leaf(const TreeNode& n, State& state, Expected& e) const {
+    const Scene& scene = trace_.scene;
+    if (state.tested.size() != scene.objects.size()) state.tested.assign(scene.objects.size(), false);
+    const auto interval = clip_ray(trace_.ray, n.cell);
+    RayHit leaf_best;
+    for (int o : n.objects) {
+      const bool cached = part_.params.mailbox && state.tested[static_cast<std::size_t>(o)];
+      if (!cached) e.tested.push_back(o);
+      state.tested[static_cast<std::size_t>(o)] = true;
+      if (auto t = intersect(trace_.ray, scene.objects[static_cast<std::size_t>(o)].shape)) {
+        if (!leaf_best.hit() || *t < leaf_best.t) leaf_best = {o, *t, {}};
+        if (!state.best.hit() || *t < state.best.t) state.best = {o, *t, {}};
+      }
+    }
+    const std::string name_en = captions::node_name(e.label, true, false);
+    const std::string name_cs = captions::node_name(e.label, true, true);
+    if (part_.params.mode == TraversalMode::lecture) {
+      state.ended = leaf_best.hit();
+    } else if (state.best.hit() && interval) {
+      bool blocked = false;
+      for (int s : state.stack)
+        if (auto i = clip_ray(trace_.ray, trace_.tree.nodes[static_cast<std::size_t>(s)].cell))
+          blocked |= i->t_enter < state.best.t;
+      state.ended = state.best.t <= interval->t_exit && !blocked;
+    }
+    e.caption = {"Pop " + name_en + " and test its bodies (step 2)" +
+                     (state.ended ? "; a hit ends the traversal." : "."),
+                 "Ze zásobníku vezmeme " + name_cs + " a otestujeme jeho tělesa (krok 2)" +
+                     (state.ended ? "; zásah procházení ukončí." : ".")};
+  }
+
+  const Trace& trace_;
+  const Part& part_;
+};
+
+// ===========================================================================
+// Traversal: comparing one step
+
+struct Difference {
+  std::string field;  ///< "node", "case", "pushed", "tested", "stack", "extra"
+  json expected;
+  json got;
+  Caption why;
+};
+
+json step_json(const Expected& e, const Trace& trace) {
+  json j = json::object();
+  j["node"] = e.label;
+  if (e.kd_case) j["case"] = *e.kd_case;
+  if (e.action == StepAction::inner) j["pushed"] = names_json(labels(trace.tree, e.pushed));
+  if (e.action == StepAction::leaf) j["tested"] = names_json(object_ids(trace.scene, e.tested));
+  j["stack"] = names_json(labels(trace.tree, e.stack));
+  return j;
+}
+
+json submitted_json(const SubmittedStep& s) {
+  json j = json::object();
+  if (s.start)
+    j["action"] = "start";
+  else
+    j["node"] = s.node;
+  if (s.kd_case) j["case"] = *s.kd_case;
+  if (s.pushed) j["pushed"] = names_json(*s.pushed);
+  if (s.tested) j["tested"] = names_json(*s.tested);
+  if (s.stack) j["stack"] = names_json(*s.stack);
+  return j;
+}
+
+std::string case_number(const std::string& c) {
+  return c == "near" ? "6.1" : c == "far" ? "6.2" : "6.3";
+}
+std::string case_number_cs(const std::string& c) {
+  return c == "near" ? "6(1)" : c == "far" ? "6(2)" : "6(3)";
+}
+
+std::string field_cs(const std::string& field) {
+  if (field == "node") return "uzel";
+  if (field == "case") return "případ";
+  if (field == "pushed") return "vloženo";
+  if (field == "tested") return "testováno";
+  if (field == "stack") return "zásobník";
+  return field;
+}
+
+std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, const Trace& trace) {
+  const bool quad = trace.structure == "quadtree";
+  const std::vector<std::string> stack = labels(trace.tree, e.stack);
+  if (s.start) {
+    return Difference{"node", e.label, "start",
+                      {"The start step comes only first: here a node is taken from the stack.",
+                       "Počáteční krok je jen první: tady se ze zásobníku bere uzel."}};
+  }
+  if (s.node != e.label) {
+    return Difference{
+        "node", e.label, s.node,
+        cat({"Step 1 takes the node on the top of the stack: " +
+                 captions::node_name(e.label, e.action == StepAction::leaf, false) + ", not " +
+                 quote(s.node) + ".",
+             "Krok 1 bere uzel z vrcholu zásobníku: " +
+                 captions::node_name(e.label, e.action == StepAction::leaf, true) + ", ne " +
+                 quote(s.node) + "."},
+            e.caption)};
+  }
+  if (e.action == StepAction::inner) {
+    if (s.tested && !s.tested->empty())
+      return Difference{"tested", json::array(), names_json(*s.tested),
+                        {"Node " + e.label + " is an inner node: no bodies are tested there.",
+                         "Uzel " + e.label + " je vnitřní: tělesa se v něm netestují."}};
+    if (!quad) {
+      if (!s.kd_case)
+        return Difference{"case", e.kd_case ? json(*e.kd_case) : json(nullptr), nullptr,
+                          cat({"The step does not say which case of step 6 applies.",
+                               "Krok neuvádí, který případ kroku 6 nastává."},
+                              e.caption)};
+      if (e.kd_case && *s.kd_case != *e.kd_case)
+        return Difference{"case", *e.kd_case, *s.kd_case,
+                          cat({"This is case " + case_number(*e.kd_case) + ", not " +
+                                   case_number(*s.kd_case) + ":",
+                               "Nastává případ " + case_number_cs(*e.kd_case) + ", ne " +
+                                   case_number_cs(*s.kd_case) + ":"},
+                              e.caption)};
+    } else if (s.kd_case) {
+      return Difference{"case", nullptr, *s.kd_case,
+                        {"A quadtree node has no case 6.1-6.3: it pushes the children the ray "
+                         "crosses, the first one entered last (on top).",
+                         "Uzel kvadrantového stromu nemá případy 6(1)-6(3): vkládá potomky, "
+                         "kterými paprsek prochází, ten první naposledy (navrch)."}};
+    }
+    const std::vector<std::string> pushed = labels(trace.tree, e.pushed);
+    if (s.pushed && *s.pushed != pushed) {
+      std::vector<std::string> a = pushed;
+      std::vector<std::string> b = *s.pushed;
+      std::sort(a.begin(), a.end());
+      std::sort(b.begin(), b.end());
+      const Caption order =
+          a == b ? Caption{"The right children, in the wrong order: the far child is pushed "
+                           "first, so that the near child lies on top and is visited first.",
+                           "Správní potomci ve špatném pořadí: vzdálenější se vkládá první, "
+                           "aby bližší ležel navrchu a přišel na řadu dřív."}
+                 : Caption{};
+      return Difference{"pushed", names_json(pushed), names_json(*s.pushed),
+                        cat(order, e.caption)};
+    }
+  } else {
+    if (s.kd_case)
+      return Difference{"case", nullptr, *s.kd_case,
+                        {"A leaf has no case: its bodies are tested (step 2).",
+                         "List nemá případ: testují se jeho tělesa (krok 2)."}};
+    if (s.pushed && !s.pushed->empty())
+      return Difference{"pushed", json::array(), names_json(*s.pushed),
+                        {"Nothing is pushed at a leaf: its bodies are tested (step 2).",
+                         "V listu se nic nevkládá: testují se jeho tělesa (krok 2)."}};
+    std::vector<std::string> want = object_ids(trace.scene, e.tested);
+    std::vector<std::string> got = s.tested.value_or(std::vector<std::string>{});
+    std::vector<std::string> a = want, b = got;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a != b) {
+      std::vector<std::string> missing, extra;
+      std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(missing));
+      std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(extra));
+      Caption why;
+      if (!missing.empty())
+        why = {"Leaf " + e.label + " holds " + join(missing, ", ") +
+                   ", which must be tested: step 2 tests every body of the leaf" +
+                   (trace.options.mailbox ? " not tested before." : "."),
+               "List " + e.label + " obsahuje " + join(missing, ", ") +
+                   ", které je třeba otestovat: krok 2 testuje každé těleso listu" +
+                   (trace.options.mailbox ? ", které ještě testováno nebylo." : ".")};
+      else
+        why = {join(extra, ", ") + (trace.options.mailbox && !extra.empty()
+                                        ? " was tested before or is not in leaf "
+                                        : " is not in leaf ") +
+                   e.label + ": only the leaf's bodies are tested" +
+                   (trace.options.mailbox ? ", each once (mailboxing)." : "."),
+               join(extra, ", ") + " v listu " + e.label +
+                   (trace.options.mailbox ? " není nebo už bylo testováno" : " není") +
+                   ": testují se jen tělesa listu" +
+                   (trace.options.mailbox ? ", každé jednou (pamatování)." : ".")};
+      return Difference{"tested", names_json(want), names_json(got), why};
+    }
+  }
+  if (!s.stack)
+    return Difference{"stack", names_json(stack), nullptr,
+                      {"The step does not give the stack after it.",
+                       "Krok neuvádí stav zásobníku po něm."}};
+  if (*s.stack != stack)
+    return Difference{"stack", names_json(stack), names_json(*s.stack),
+                      cat({"After this step the stack is " + listing(stack) + " (bottom first).",
+                           "Po tomto kroku je na zásobníku " + listing(stack) +
+                               " (dno první)."},
+                          e.caption)};
+  return std::nullopt;
+}
+
+// Resolves the labels of a student's stack to node ids, preferring the
+// nodes the right stack holds (labels of leaves repeat: "C" twice in KD1).
+std::optional<std::vector<int>> resolve_stack(const TreeModel& tree,
+                                              const std::vector<std::string>& stack,
+                                              const std::vector<int>& hint) {
+  std::vector<int> out;
+  std::vector<bool> used(hint.size(), false);
+  for (std::size_t i = 0; i < stack.size(); ++i) {
+    int found = -1;
+    if (i < hint.size() && !used[i] &&
+        tree.nodes[static_cast<std::size_t>(hint[i])].label == stack[i]) {
+      found = hint[i];
+      used[i] = true;
+    }
+    for (std::size_t k = 0; found < 0 && k < hint.size(); ++k) {
+      if (!used[k] && tree.nodes[static_cast<std::size_t>(hint[k])].label == stack[i]) {
+        found = hint[k];
+        used[k] = true;
+      }
+    }
+    for (const TreeNode& n : tree.nodes) {
+      if (found >= 0) break;
+      if (n.label == stack[i]) found = n.id;
+    }
+    if (found < 0) return std::nullopt;
+    out.push_back(found);
+  }
+  return out;
+}
+
+// ===========================================================================
+// Traversal: grading a part
+
+struct PartGrade {
+  double score = 0;
+  std::vector<TestResult> tests;
+  std::optional<Mistake> first_mistake;
+  std::vector<Caption> feedback;
+  std::vector<Figure> figures;
+};
+
+std::string result_label(const Scene& scene, const RayHit& hit) {
+  return hit.hit() ? scene.objects[static_cast<std::size_t>(hit.object)].id : "none";
+}
+
+PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub) {
+  PartGrade g;
+  const Trace trace = reference_trace(gx.exercise, part);
+  std::vector<Expected> ref;
+  for (const TraceStep& s : trace.steps)
+    if (s.action == StepAction::inner || s.action == StepAction::leaf)
+      ref.push_back(expected_from(s));
+  const Rubric& rubric = part.rubric;
+  const std::size_t n = ref.size();
+  const double per = n > 0 ? rubric.steps / static_cast<double>(n) : 0;
+  const double extra_cost = rubric.extra_step >= 0 ? rubric.extra_step : per;
+
+  std::vector<SubmittedStep> steps = sub.steps;
+  std::optional<Difference> start_diff;
+  std::string start_where;
+  if (!steps.empty() && steps.front().start) {
+    const std::vector<std::string> want = labels(trace.tree, trace.steps.front().stack);
+    if (!steps.front().stack || *steps.front().stack != want)
+      start_diff = Difference{"stack", names_json(want),
+                              steps.front().stack ? names_json(*steps.front().stack) : json(nullptr),
+                              trace.steps.front().caption};
+    start_where = steps.front().where;
+    steps.erase(steps.begin());
+  }
+
+  // Judge every student step: correct or not, and against what.
+  std::vector<bool> credited(steps.size(), false);
+  std::optional<std::size_t> first;  // index of the first wrong step
+  std::optional<Difference> first_diff;
+  std::size_t extra = 0;
+  std::size_t correct_after = 0, judged_after = 0;
+  const std::string rule = part.params.after_mistake;
+
+  if (rule == "resync") {
+    // Longest common subsequence of equal steps: the student's steps that
+    // fit the reference in order get credit.
+    const std::size_t m = steps.size();
+    std::vector<std::vector<int>> lcs(m + 1, std::vector<int>(n + 1, 0));
+    std::vector<std::vector<bool>> eq(m, std::vector<bool>(n, false));
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::size_t j = 0; j < n; ++j) eq[i][j] = !compare(ref[j], steps[i], trace);
+    for (std::size_t i = m; i-- > 0;)
+      for (std::size_t j = n; j-- > 0;)
+        lcs[i][j] = eq[i][j] ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+    std::size_t i = 0, j = 0;
+    while (i < m && j < n) {
+      if (eq[i][j] && lcs[i][j] == lcs[i + 1][j + 1] + 1) {
+        credited[i] = true;
+        ++i;
+        ++j;
+      } else if (lcs[i + 1][j] >= lcs[i][j + 1]) {
+        ++i;
+      } else {
+        ++j;
+      }
+    }
+    for (std::size_t k = 0; k < m && k < n && !first; ++k)
+      if (auto d = compare(ref[k], steps[k], trace)) {
+        first = k;
+        first_diff = d;
+      }
+    if (!first && m < n) first = m;
+    extra = m > n ? m - n : 0;
+    if (first)
+      for (std::size_t k = *first; k < m; ++k) {
+        ++judged_after;
+        correct_after += credited[k] ? 1 : 0;
+      }
+  } else {
+    Continuation cont(trace, part);
+    Continuation::State state;
+    bool continuing = false;
+    bool lost = false;  // the student's stack could not be followed
+    // The state before reference step k: what the right traversal had.
+    auto state_before = [&](std::size_t k) {
+      Continuation::State st;
+      st.stack = k == 0 ? trace.steps.front().stack : ref[k - 1].stack;
+      st.tested.assign(trace.scene.objects.size(), false);
+      for (std::size_t r = 0; r < k && r < n; ++r)
+        for (int o : ref[r].tested) st.tested[static_cast<std::size_t>(o)] = true;
+      const int index = ref[k].trace_index;
+      if (index > 0) st.best = trace.steps[static_cast<std::size_t>(index - 1)].best;
+      return st;
+    };
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      Expected e;
+      Continuation::State saved;
+      if (!continuing) {
+        if (k >= n) {
+          extra = steps.size() - k;
+          break;
+        }
+        e = ref[k];
+      } else {
+        if (lost || state.ended || state.stack.empty()) {
+          extra = steps.size() - k;
+          break;
+        }
+        saved = state;
+        e = cont.next(state);
+      }
+      const auto d = compare(e, steps[k], trace);
+      credited[k] = !d;
+      if (continuing) {
+        ++judged_after;
+        correct_after += d ? 0 : 1;
+      }
+      if (!d) continue;
+      if (!first) {
+        first = k;
+        first_diff = d;
+        if (rule == "stop") break;
+        // From here on: the traversal continued from the student's state.
+        state = state_before(k);
+        saved = state;
+        cont.next(state);
+        continuing = true;
+      }
+      // A wrong node popped: its cell was not processed.
+      if (steps[k].node != e.label) state = saved;
+      if (!steps[k].stack) {
+        lost = true;
+        continue;
+      }
+      const auto ids = resolve_stack(trace.tree, *steps[k].stack, e.stack);
+      if (!ids) {
+        lost = true;
+        continue;
+      }
+      state.stack = *ids;
+    }
+    if (rule == "stop") extra = steps.size() > n ? steps.size() - n : 0;
+    if (!first && steps.size() < n) first = steps.size();
+  }
+
+  // Every wrong step forfeits one step's credit, so that a mistake never
+  // pays (continued steps can outnumber the reference's).
+  std::size_t credited_count = 0, wrong = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (credited[k])
+      ++credited_count;
+    else if (rule != "resync")
+      ++wrong;
+  }
+  credited_count = std::min(credited_count, wrong < n ? n - wrong : 0);
+  const double penalty = extra_cost * static_cast<double>(extra);
+  double steps_score = per * static_cast<double>(credited_count) - penalty;
+  if (start_diff) steps_score -= extra_cost;
+  steps_score = std::clamp(steps_score, 0.0, rubric.steps);
+
+  // Tests: one per reference step, then extra steps, then the result.
+  for (std::size_t k = 0; k < n; ++k) {
+    TestResult t;
+    t.name = part.id + ": step " + std::to_string(k + 1);
+    t.max_score = round2(per);
+    const bool ok = k < steps.size() && credited[k];
+    t.score = ok ? round2(per) : 0;
+    if (k >= steps.size())
+      t.output = {"missing (expected: " + ref[k].label + ")",
+                  "chybí (správně: " + ref[k].label + ")"};
+    else if (ok)
+      t.output = {"right: " + steps[k].node, "správně: " + steps[k].node};
+    else
+      t.output = {"not right: " + steps[k].node, "chybně: " + steps[k].node};
+    g.tests.push_back(std::move(t));
+  }
+  double listed = 0;
+  for (const TestResult& t : g.tests) listed += t.score;
+  if (std::fabs(listed - steps_score) > 0.005) {
+    // What the per-step lines do not show: extra steps, a wrong start, and
+    // steps beyond the reference's count after a mistake.
+    TestResult t;
+    t.name = part.id + ": extra and wrong steps";
+    t.score = round2(steps_score - listed);
+    t.max_score = 0;
+    t.output = {std::to_string(extra) + " step(s) after the end of the traversal, " +
+                    std::to_string(wrong) + " wrong step(s)",
+                std::to_string(extra) + " krok(ů) po konci procházení, " +
+                    std::to_string(wrong) + " chybných kroků"};
+    g.tests.push_back(std::move(t));
+  }
+  const std::string want_result = result_label(trace.scene, trace.result);
+  const std::string got_result =
+      sub.has_result ? (sub.result ? *sub.result : std::string("none")) : std::string("");
+  const bool result_ok = sub.has_result && got_result == want_result;
+  {
+    TestResult t;
+    t.name = part.id + ": result";
+    t.max_score = round2(rubric.result);
+    t.score = result_ok ? round2(rubric.result) : 0;
+    t.output = result_ok ? Caption{"right: " + want_result, "správně: " + want_result}
+               : sub.has_result
+                   ? Caption{"expected " + want_result + ", got " + got_result,
+                             "správně " + want_result + ", uvedeno " + got_result}
+                   : Caption{"missing (expected " + want_result + ")",
+                             "chybí (správně " + want_result + ")"};
+    g.tests.push_back(std::move(t));
+  }
+  g.score = steps_score + (result_ok ? rubric.result : 0);
+
+  // Feedback.
+  const std::size_t right_before = first ? *first : steps.size();
+  if (start_diff) {
+    g.first_mistake = Mistake{part.id, 0, start_where, start_diff->expected, start_diff->got,
+                              cat({"The start: the stack holds the root.",
+                                   "Začátek: na zásobníku je kořen."},
+                                  start_diff->why)};
+  }
+  if (right_before > 0)
+    g.feedback.push_back(
+        {right_before == 1 ? "Step 1 is right."
+                           : "Steps 1-" + std::to_string(right_before) + " are right.",
+         right_before == 1 ? "Krok 1 je správně."
+                           : "Kroky 1-" + std::to_string(right_before) + " jsou správně."});
+  if (first && !g.first_mistake) {
+    const std::size_t k = *first;
+    const std::size_t ref_index = std::min(k, n - 1);
+    Mistake m;
+    m.part = part.id;
+    m.step = static_cast<int>(k + 1);
+    if (k < steps.size() && first_diff) {
+      m.where = steps[k].where;
+      m.expected = step_json(ref[ref_index], trace);
+      m.got = submitted_json(steps[k]);
+      m.why = first_diff->why;
+      g.feedback.push_back(
+          {"Step " + std::to_string(k + 1) + " (" + m.where + "): the " + first_diff->field +
+               " is " + first_diff->expected.dump() + ", you wrote " + first_diff->got.dump() +
+               ". " + m.why.en,
+           "Krok " + std::to_string(k + 1) + " (" + m.where + "): " +
+               field_cs(first_diff->field) +
+               " má být " + first_diff->expected.dump() + ", uvedeno " +
+               first_diff->got.dump() + ". " + m.why.cs});
+    } else {
+      m.expected = step_json(ref[ref_index], trace);
+      m.got = nullptr;
+      m.why = {"The traversal is not finished: the stack still holds nodes.",
+               "Procházení není u konce: na zásobníku ještě jsou uzly."};
+      g.feedback.push_back({"Step " + std::to_string(k + 1) + " is missing. " + m.why.en,
+                            "Krok " + std::to_string(k + 1) + " chybí. " + m.why.cs});
+    }
+    g.first_mistake = m;
+    Figure f;
+    f.name = part.id + "-step-" + (ref[ref_index].trace_index < 10 ? "0" : "") +
+             std::to_string(ref[ref_index].trace_index);
+    f.trace = trace;
+    f.step = ref[ref_index].trace_index;
+    g.figures.push_back(std::move(f));
+  } else if (g.first_mistake) {
+    Figure f;
+    f.name = part.id + "-step-00";
+    f.trace = trace;
+    f.step = 0;
+    g.figures.push_back(std::move(f));
+    g.feedback.push_back({"The start is not right. " + g.first_mistake->why.en,
+                          "Začátek není správně. " + g.first_mistake->why.cs});
+  }
+  if (first && judged_after > 0) {
+    const std::string counts = std::to_string(correct_after) + "/" + std::to_string(judged_after);
+    if (rule == "continue")
+      g.feedback.push_back(
+          {"After the first mistake your steps were checked against the traversal continued "
+           "from your own stack: " +
+               counts + " right.",
+           "Po první chybě byly vaše kroky porovnány s procházením pokračujícím z vašeho "
+           "zásobníku: " +
+               counts + " správně."});
+    else if (rule == "resync")
+      g.feedback.push_back(
+          {"After the first mistake your steps that match the reference's, in order, count: " +
+               counts + ".",
+           "Po první chybě se počítají vaše kroky, které odpovídají správným, v pořadí: " +
+               counts + "."});
+  }
+  if (first && rule == "stop" && steps.size() > *first + 1)
+    g.feedback.push_back({"The steps after the first mistake are not graded (rule \"stop\").",
+                          "Kroky po první chybě se nehodnotí (pravidlo \"stop\")."});
+  if (extra > 0)
+    g.feedback.push_back({std::to_string(extra) +
+                              " step(s) after the end of the traversal cost " + num(penalty) +
+                              " point(s).",
+                          std::to_string(extra) + " krok(ů) po konci procházení stojí " +
+                              num(penalty) + " b."});
+  if (result_ok) {
+    g.feedback.push_back({"The result is right: " + want_result + ".",
+                          "Výsledek je správně: " + want_result + "."});
+  } else {
+    const Caption& last = trace.steps.back().caption;
+    g.feedback.push_back(cat({sub.has_result ? "The result is " + want_result + ", not " +
+                                                   got_result + "."
+                                             : "The result is missing: it is " + want_result +
+                                                   ".",
+                              sub.has_result ? "Výsledek je " + want_result + ", ne " +
+                                                   got_result + "."
+                                             : "Chybí výsledek: je jím " + want_result + "."},
+                             last));
+  }
+  return g;
+}
+
+// ===========================================================================
+// Builds
+
+std::string cell_text(const Rect& r, bool czech) {
+  auto n = [&](double v) { return io::format_number(v); };
+  return czech ? "[" + n(r.min.x) + "; " + n(r.max.x) + "] × [" + n(r.min.y) + "; " +
+                     n(r.max.y) + "]"
+               : "[" + n(r.min.x) + ", " + n(r.max.x) + "] × [" + n(r.min.y) + ", " +
+                     n(r.max.y) + "]";
+}
+
+std::string node_text(const SubmittedTree& t, int i) {
+  const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
+  if (!n.inner) return n.objects.empty() ? std::string(kEmptyLeafLabel) : join(n.objects, ",");
+  if (t.structure == "kdtree")
+    return std::string(n.axis == 0 ? "x=" : "y=") + io::format_number(n.at);
+  return "split";
+}
+
+/// The student's tree in the common model: cells follow the cuts (a cut
+/// outside its cell is clamped to it, so that the tree can be drawn).
+TreeModel model_of(const SubmittedTree& t, const Scene& scene, const Rect& bounds) {
+  TreeModel m;
+  m.structure = t.structure;
+  m.bounds = bounds;
+  m.nodes.resize(t.nodes.size());
+  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+    m.nodes[i].id = static_cast<int>(i);
+    m.nodes[i].children = t.nodes[i].children;
+    m.nodes[i].depth = t.nodes[i].depth;
+    for (const std::string& id : t.nodes[i].objects)
+      if (const int o = scene.find(id); o >= 0) m.nodes[i].objects.push_back(o);
+  }
+  m.nodes[0].cell = bounds;
+  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    const Rect cell = m.nodes[i].cell;
+    for (std::size_t c = 0; c < n.children.size(); ++c) {
+      const auto child = static_cast<std::size_t>(n.children[c]);
+      m.nodes[child].parent = static_cast<int>(i);
+      if (t.structure == "kdtree") {
+        const double at = std::clamp(n.at, cell.lo(n.axis), cell.hi(n.axis));
+        m.nodes[i].split = AxisSplit{n.axis, at};
+        m.nodes[child].cell = cell.half(n.axis, at, c == 1);
+      } else {
+        m.nodes[child].cell = quadrant(cell, static_cast<int>(c));
+      }
+    }
+  }
+  assign_labels(m, scene);
+  return m;
+}
+
+struct Violation {
+  int node = 0;
+  Caption why;
+  json expected;
+  json got;
+};
+
+PartGrade grade_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given) {
+  PartGrade g;
+  const io::Exercise& ex = gx.exercise;
+  const Scene& scene = ex.scene;
+  const bool quad = structure_of(part.kind) == "quadtree";
+  const TreeModel ref = part.model_tree ? *part.model_tree : built_tree(ex, part);
+  const Rubric& rubric = part.rubric;
+  auto test = [&](const std::string& name, double max, bool ok, const Caption& out) {
+    g.tests.push_back({part.id + ": " + name, ok ? round2(max) : 0, round2(max), out});
+    if (ok) g.score += max;
+  };
+  Figure expected_figure;
+  expected_figure.name = part.id + "-expected";
+  expected_figure.tree = ref;
+  expected_figure.scene = scene;
+  if (!given) {
+    const Caption missing{"no " + part.id + " in the submission",
+                          "odevzdání neobsahuje " + part.id};
+    if (!quad) test("cuts", rubric.cuts, false, missing);
+    test("stop rule", rubric.stop, false, missing);
+    test("references", rubric.references, false, missing);
+    test("match", rubric.match, false, missing);
+    g.feedback.push_back({"The " + part.id + " is missing.", "Chybí " + part.id + "."});
+    g.first_mistake = Mistake{part.id, 0, "", tree_to_json_light(ref, scene), nullptr,
+                              {"The submission has no tree of this structure.",
+                               "Odevzdání neobsahuje strom této struktury."}};
+    g.figures.push_back(std::move(expected_figure));
+    return g;
+  }
+  const SubmittedTree& t = *given;
+  const TreeModel m = model_of(t, scene, ref.bounds);
+
+  // Rule 1: cuts inside their cells, the axes alternating (x at the root).
+  std::optional<Violation> cut;
+  if (!quad) {
+    for (std::size_t i = 0; i < t.nodes.size() && !cut; ++i) {
+      const SubmittedNode& n = t.nodes[i];
+      if (!n.inner) continue;
+      const Rect& cell = m.nodes[i].cell;
+      const char* axis = n.axis == 0 ? "x" : "y";
+      if (!(n.at > cell.lo(n.axis) && n.at < cell.hi(n.axis))) {
+        cut = Violation{static_cast<int>(i),
+                        {"The cut " + node_text(t, static_cast<int>(i)) + " of node " +
+                             m.nodes[i].label + " does not lie inside its cell " +
+                             cell_text(cell, false) + ": a cut divides the cell B into two parts B_i.",
+                         "Řez " + node_text(t, static_cast<int>(i)) + " uzlu " +
+                             m.nodes[i].label + " neleží uvnitř jeho buňky " +
+                             cell_text(cell, true) + ": řez dělí buňku B na dvě části B_i."},
+                        json::array({io::number_to_json(cell.lo(n.axis)),
+                                     io::number_to_json(cell.hi(n.axis))}),
+                        io::number_to_json(n.at)};
+      } else if (n.axis != n.depth % 2) {
+        const char* want = n.depth % 2 == 0 ? "x" : "y";
+        cut = Violation{static_cast<int>(i),
+                        {"Node " + m.nodes[i].label + " at depth " + std::to_string(n.depth) +
+                             " cuts across " + axis + ": in a kD-tree the orientation of the cuts "
+                             "alternates, x at the root, so this one cuts across " + want + ".",
+                         "Uzel " + m.nodes[i].label + " v hloubce " + std::to_string(n.depth) +
+                             " řeže podle " + axis + ": v kD-stromu se orientace řezů střídá, "
+                             "v kořeni x, tento tedy řeže podle " + want + "."},
+                        want, axis};
+      }
+    }
+    test("cuts", rubric.cuts, !cut,
+         cut ? cut->why : Caption{"every cut inside its cell, axes alternating",
+                                  "každý řez uvnitř své buňky, osy se střídají"});
+  }
+
+  // Rule 2: the stop rule.
+  std::optional<Violation> stop;
+  const int max_depth = part.params.max_depth;
+  const int max_objects = part.params.max_objects;
+  auto bodies_in = [&](const Rect& cell) {
+    std::vector<std::string> ids;
+    for (const SceneObject& o : scene.objects)
+      if (overlaps_cell(o.shape, cell)) ids.push_back(o.id);
+    return ids;
+  };
+  for (std::size_t i = 0; i < t.nodes.size() && !stop; ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    const std::vector<std::string> in = bodies_in(m.nodes[i].cell);
+    const int count = static_cast<int>(in.size());
+    const std::string name_en = captions::node_name(m.nodes[i].label, !n.inner, false);
+    const std::string name_cs = captions::node_name(m.nodes[i].label, !n.inner, true);
+    if (n.inner && n.depth >= max_depth) {
+      stop = Violation{static_cast<int>(i),
+                       {"The " + name_en + " has depth " + std::to_string(n.depth) +
+                            " = H_max (" + std::to_string(max_depth) +
+                            "): by the stop rule it is a leaf.",
+                        "Uzel " + m.nodes[i].label + " má hloubku " + std::to_string(n.depth) +
+                            " = H_max (" + std::to_string(max_depth) +
+                            "): podle pravidla ukončení je to list."},
+                       "leaf", node_text(t, static_cast<int>(i))};
+    } else if (n.inner && count <= max_objects) {
+      stop = Violation{static_cast<int>(i),
+                       {"The cell of " + name_en + " holds " + std::to_string(count) +
+                            " bod(ies), at most " + std::to_string(max_objects) +
+                            ": B holds few bodies, so by the stop rule it is a leaf.",
+                        "Buňka uzlu " + m.nodes[i].label + " obsahuje " + std::to_string(count) +
+                            " těles, nejvýše " + std::to_string(max_objects) +
+                            ": B obsahuje málo těles, podle pravidla ukončení je to list."},
+                       "leaf", node_text(t, static_cast<int>(i))};
+    } else if (!n.inner && n.depth < max_depth && count > max_objects) {
+      stop = Violation{static_cast<int>(i),
+                       {"The cell of " + name_en + " holds " + std::to_string(count) +
+                            " bodies (" + join(in, ", ") + "), more than " +
+                            std::to_string(max_objects) + ", at depth " + std::to_string(n.depth) +
+                            " < " + std::to_string(max_depth) + ": it must be split further.",
+                        "Buňka listu " + m.nodes[i].label + " obsahuje " + std::to_string(count) +
+                            " těles (" + join(in, ", ") + "), víc než " +
+                            std::to_string(max_objects) + ", v hloubce " +
+                            std::to_string(n.depth) + " < " + std::to_string(max_depth) +
+                            ": je třeba ji dál rozdělit."},
+                       quad ? "split" : "a cut", node_text(t, static_cast<int>(i))};
+    }
+  }
+  test("stop rule", rubric.stop, !stop,
+       stop ? stop->why
+            : Caption{"max_depth " + std::to_string(max_depth) + ", max_objects " +
+                          std::to_string(max_objects) + " respected",
+                      "max_depth " + std::to_string(max_depth) + ", max_objects " +
+                          std::to_string(max_objects) + " dodrženo"});
+
+  // Rule 3: every body referenced by every leaf it reaches into, no other.
+  std::optional<Violation> refs;
+  for (std::size_t i = 0; i < t.nodes.size() && !refs; ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    if (n.inner) continue;
+    const std::vector<std::string> in = bodies_in(m.nodes[i].cell);
+    std::vector<std::string> a = in, b = n.objects;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a == b) continue;
+    std::vector<std::string> missing, extra;
+    std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(missing));
+    std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(extra));
+    Caption why;
+    const std::string cell_en = cell_text(m.nodes[i].cell, false);
+    const std::string cell_cs = cell_text(m.nodes[i].cell, true);
+    if (!missing.empty())
+      why = {"The leaf with cell " + cell_en + " misses " + join(missing, ", ") +
+                 ": every body that at least partly reaches into a cell B_i is referenced there.",
+             "List s buňkou " + cell_cs + " neobsahuje " + join(missing, ", ") +
+                 ": do každé buňky B_i patří odkazy na tělesa, která do ní aspoň částečně "
+                 "zasahují."};
+    else if (std::any_of(extra.begin(), extra.end(),
+                         [&](const std::string& id) { return scene.find(id) < 0; }))
+      why = {"The leaf with cell " + cell_en + " lists " + join(extra, ", ") +
+                 ", which is not a body of the scene.",
+             "List s buňkou " + cell_cs + " uvádí " + join(extra, ", ") +
+                 ", což není těleso scény."};
+    else
+      why = {"The leaf with cell " + cell_en + " lists " + join(extra, ", ") +
+                 ", which does not reach into the cell.",
+             "List s buňkou " + cell_cs + " uvádí " + join(extra, ", ") +
+                 ", které do buňky nezasahuje."};
+    refs = Violation{static_cast<int>(i), why, names_json(in), names_json(n.objects)};
+  }
+  test("references", rubric.references, !refs,
+       refs ? refs->why
+            : Caption{"every body in every leaf it reaches", "každé těleso v každém listu, "
+                                                             "do kterého zasahuje"});
+
+  // Then the comparison with the reference.
+  std::optional<Violation> differ;
+  double match_fraction = 0;
+  if (part.model_tree) {
+    // Many answers are right: measure against the lecture's answer.
+    const TreeStats want = compute_stats(ref, static_cast<int>(scene.objects.size()));
+    const TreeStats got = compute_stats(m, static_cast<int>(scene.objects.size()));
+    int met = 0;
+    met += got.leaves <= want.leaves ? 1 : 0;
+    met += got.empty_leaves <= want.empty_leaves ? 1 : 0;
+    met += got.cut_objects <= want.cut_objects ? 1 : 0;
+    match_fraction = (cut || stop || refs) ? 0 : met / 3.0;
+    if (met < 3)
+      differ = Violation{0,
+                         {"The lecture's answer has " + std::to_string(want.leaves) +
+                              " leaves, " + std::to_string(want.empty_leaves) + " empty, " +
+                              std::to_string(want.cut_objects) + " body(ies) cut; yours " +
+                              std::to_string(got.leaves) + ", " +
+                              std::to_string(got.empty_leaves) + ", " +
+                              std::to_string(got.cut_objects) + ".",
+                          "Řešení z přednášky má " + std::to_string(want.leaves) + " listů, " +
+                              std::to_string(want.empty_leaves) + " prázdných, " +
+                              std::to_string(want.cut_objects) + " rozdělených těles; vaše " +
+                              std::to_string(got.leaves) + ", " +
+                              std::to_string(got.empty_leaves) + ", " +
+                              std::to_string(got.cut_objects) + "."},
+                         {{"leaves", want.leaves},
+                          {"empty_leaves", want.empty_leaves},
+                          {"cut_objects", want.cut_objects}},
+                         {{"leaves", got.leaves},
+                          {"empty_leaves", got.empty_leaves},
+                          {"cut_objects", got.cut_objects}}};
+  } else {
+    // The answer is unique: walk both trees in preorder.
+    int matched = 0;
+    std::vector<std::pair<int, int>> todo{{0, 0}};
+    while (!todo.empty()) {
+      const auto [r, s] = todo.back();
+      todo.pop_back();
+      const TreeNode& rn = ref.nodes[static_cast<std::size_t>(r)];
+      const SubmittedNode& sn = t.nodes[static_cast<std::size_t>(s)];
+      bool same = rn.is_leaf() != sn.inner;
+      if (same && !rn.is_leaf() && rn.split)
+        same = rn.split->axis == sn.axis &&
+               std::fabs(rn.split->at - sn.at) <= 1e-9 * std::max(1.0, std::fabs(rn.split->at));
+      if (same && rn.is_leaf()) {
+        std::vector<std::string> a = object_ids(scene, rn.objects), b = sn.objects;
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        same = a == b;
+      }
+      if (same) {
+        ++matched;
+        if (!rn.is_leaf())
+          for (std::size_t c = rn.children.size(); c-- > 0;)
+            todo.push_back({rn.children[c], sn.children[c]});
+      } else if (!differ || s < differ->node) {
+        const std::string want_text =
+            rn.is_leaf() ? rn.label
+            : rn.split   ? std::string(rn.split->axis == 0 ? "x=" : "y=") +
+                             io::format_number(rn.split->at)
+                         : std::string("split");
+        const std::string got_text = node_text(t, s);
+        Caption why;
+        if (!rn.is_leaf() && rn.split && sn.inner)
+          why = {"The " + part.params.split + " rule cuts the cell " + cell_text(rn.cell, false) +
+                     " at " + want_text + ", not " + got_text + ".",
+                 "Pravidlo " + part.params.split + " řeže buňku " + cell_text(rn.cell, true) +
+                     " v " + want_text + ", ne " + got_text + "."};
+        else if (rn.is_leaf() && !sn.inner)
+          why = {"The leaf with cell " + cell_text(rn.cell, false) + " holds " + want_text +
+                     ", not " + got_text + ".",
+                 "List s buňkou " + cell_text(rn.cell, true) + " obsahuje " + want_text +
+                     ", ne " + got_text + "."};
+        else
+          why = {"The node with cell " + cell_text(rn.cell, false) + " is " +
+                     (rn.is_leaf() ? "a leaf (" + want_text + ")" : "split (" + want_text + ")") +
+                     ", not " + got_text + ".",
+                 "Uzel s buňkou " + cell_text(rn.cell, true) + " je " +
+                     (rn.is_leaf() ? "list (" + want_text + ")" : "dělen (" + want_text + ")") +
+                     ", ne " + got_text + "."};
+        differ = Violation{s, why, want_text, got_text};
+      }
+    }
+    const std::size_t total = std::max(ref.nodes.size(), t.nodes.size());
+    match_fraction = total > 0 ? static_cast<double>(matched) / static_cast<double>(total) : 1;
+  }
+  {
+    const bool full = match_fraction >= 1 - 1e-12;
+    g.tests.push_back({part.id + ": match", round2(rubric.match * match_fraction),
+                       round2(rubric.match),
+                       full ? Caption{"the same tree as the reference", "stejný strom jako řešení"}
+                       : differ ? differ->why
+                                : Caption{"the rules are broken", "pravidla nejsou dodržena"}});
+    g.score += rubric.match * match_fraction;
+  }
+
+  const std::optional<Violation>& worst = cut ? cut : stop ? stop : refs ? refs : differ;
+  if (worst) {
+    const SubmittedNode& n = t.nodes[static_cast<std::size_t>(worst->node)];
+    g.first_mistake =
+        Mistake{part.id, worst->node, n.where.empty() ? t.where : n.where, worst->expected,
+                worst->got, worst->why};
+    g.feedback.push_back(
+        {"The " + part.id + " (" + (n.where.empty() ? t.where : n.where) + "): " + worst->why.en,
+         "Strom " + part.id + " (" + (n.where.empty() ? t.where : n.where) + "): " +
+             worst->why.cs});
+    Figure given_figure;
+    given_figure.name = part.id + "-given";
+    given_figure.tree = m;
+    given_figure.scene = scene;
+    g.figures.push_back(std::move(expected_figure));
+    g.figures.push_back(std::move(given_figure));
+  } else {
+    g.feedback.push_back({"The " + part.id + " is right.", "Strom " + part.id + " je správně."});
+  }
+  return g;
+}
+
+}  // namespace
+
+double GradingExercise::max_score() const {
+  double total = 0;
+  for (const Part& p : parts) total += p.points;
+  return total;
+}
+
+GradingExercise prepare(const io::Exercise& exercise) {
+  GradingExercise gx;
+  gx.exercise = exercise;
+  Part main;
+  main.kind = exercise.kind;
+  main.id = is_build(exercise.kind) ? structure_of(exercise.kind) : exercise.id;
+  main.params = exercise.params;
+  main.points = exercise.points;
+  check_kind(main, exercise.file, "/kind");
+  read_rubric(exercise.rubric, exercise.file, "/rubric", main.rubric);
+  gx.parts.push_back(main);
+  if (!exercise.parts.is_null()) {
+    const Reader parts(exercise.parts, exercise.file, "/parts");
+    const std::size_t n = parts.array(1, 8);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Reader at = parts.element(i);
+      const io::ObjectReader r(at, {"kind", "params", "points", "rubric"});
+      Part part;
+      const Reader kind = r.required("kind");
+      part.kind = kind.string();
+      if (!is_build(part.kind)) kind.fail("a further part is a build: \"kdtree-build\" or \"quadtree-build\"");
+      part.id = structure_of(part.kind);
+      check_kind(part, exercise.file, kind.pointer());
+      for (const Part& p : gx.parts)
+        if (p.id == part.id) kind.fail("a second part of kind " + quote(part.kind));
+      part.params = exercise.params;
+      if (auto p = r.optional("params")) part.params = read_params(*p, exercise.params);
+      part.points = exercise.points;
+      if (auto p = r.optional("points")) part.points = p->number_at_least(0);
+      if (auto p = r.optional("rubric"))
+        read_rubric(p->value(), exercise.file, p->pointer(), part.rubric);
+      gx.parts.push_back(part);
+    }
+  }
+  if (gx.parts.size() > 1 && !is_build(main.kind))
+    throw InputError(exercise.file, "/parts", "only build exercises have further parts");
+  for (Part& p : gx.parts) {
+    if (is_build(p.kind) && exercise.tree && exercise.tree->structure == structure_of(p.kind))
+      p.model_tree = exercise.tree;
+    fill_defaults(p);
+  }
+  return gx;
+}
+
+Reference solve_part(const GradingExercise& gx, const Part& part) {
+  Reference r;
+  if (is_traversal(part.kind))
+    r.trace = reference_trace(gx.exercise, part);
+  else
+    r.tree = part.model_tree ? *part.model_tree : built_tree(gx.exercise, part);
+  return r;
+}
+
+Submission solve(const GradingExercise& gx) {
+  Submission sub;
+  sub.exercise = gx.exercise.id;
+  sub.student = "reference";
+  for (const Part& part : gx.parts) {
+    const Reference r = solve_part(gx, part);
+    if (r.trace) {
+      const Trace& t = *r.trace;
+      sub.has_steps = true;
+      for (const TraceStep& s : t.steps) {
+        if (s.action != StepAction::inner && s.action != StepAction::leaf) continue;
+        const Expected e = expected_from(s);
+        SubmittedStep step;
+        step.node = e.label;
+        step.kd_case = e.kd_case;
+        if (e.action == StepAction::inner) step.pushed = labels(t.tree, e.pushed);
+        if (e.action == StepAction::leaf) step.tested = object_ids(t.scene, e.tested);
+        step.stack = labels(t.tree, e.stack);
+        sub.steps.push_back(std::move(step));
+      }
+      sub.has_result = true;
+      if (t.result.hit()) sub.result = t.scene.objects[static_cast<std::size_t>(t.result.object)].id;
+    }
+    if (r.tree) sub.trees.push_back(submitted_from_model(*r.tree, gx.exercise.scene));
+  }
+  return sub;
+}
+
+json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
+  return submission_to_json(Submission{"", "", "", {}, false, false, std::nullopt,
+                                       {submitted_from_model(tree, scene)}})["tree"];
+}
+
+GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
+  GradeResult result;
+  result.exercise = gx.exercise.id;
+  result.student = sub.student;
+  result.submission_file = sub.file;
+  result.max_score = round2(gx.max_score());
+  if (!sub.exercise.empty() && sub.exercise != gx.exercise.id)
+    result.feedback.push_back(
+        {"Note: the submission names exercise " + quote(sub.exercise) + ", graded as " +
+             gx.exercise.id + ".",
+         "Pozor: odevzdání uvádí úlohu " + quote(sub.exercise) + ", hodnoceno jako " +
+             gx.exercise.id + "."});
+  double score = 0;
+  std::vector<bool> tree_used(sub.trees.size(), false);
+  for (const Part& part : gx.parts) {
+    PartGrade g;
+    if (is_traversal(part.kind)) {
+      g = grade_traversal(gx, part, sub);
+    } else {
+      const SubmittedTree* given = nullptr;
+      const std::string want = structure_of(part.kind);
+      for (std::size_t i = 0; i < sub.trees.size() && !given; ++i)
+        if (!tree_used[i] && sub.trees[i].structure == want) {
+          given = &sub.trees[i];
+          tree_used[i] = true;
+        }
+      g = grade_build(gx, part, given);
+    }
+    score += std::clamp(g.score, 0.0, part.points);
+    for (TestResult& t : g.tests) result.tests.push_back(std::move(t));
+    for (Caption& c : g.feedback) result.feedback.push_back(std::move(c));
+    for (Figure& f : g.figures) result.figures.push_back(std::move(f));
+    if (!result.first_mistake && g.first_mistake) result.first_mistake = std::move(g.first_mistake);
+  }
+  for (std::size_t i = 0; i < sub.trees.size(); ++i)
+    if (!tree_used[i])
+      result.feedback.push_back({"A " + sub.trees[i].structure + " tree that the exercise does "
+                                 "not ask for was not graded.",
+                                 "Strom " + sub.trees[i].structure +
+                                     ", který úloha nežádá, nebyl hodnocen."});
+  result.score = round2(std::clamp(score, 0.0, gx.max_score()));
+  return result;
+}
+
+GradeResult grade_file(const GradingExercise& gx, const std::string& path) {
+  try {
+    GradeResult r = grade_submission(gx, read_submission(path));
+    if (r.student.empty()) r.student = std::filesystem::path(path).stem().string();
+    return r;
+  } catch (const InputError& e) {
+    GradeResult r;
+    r.exercise = gx.exercise.id;
+    r.student = std::filesystem::path(path).stem().string();
+    r.submission_file = path;
+    r.read = false;
+    r.score = 0;
+    r.max_score = round2(gx.max_score());
+    const std::string message = e.message();
+    r.feedback.push_back({"The submission could not be read: " + message,
+                          "Odevzdání nelze přečíst: " + message});
+    r.tests.push_back({"submission", 0, r.max_score,
+                       {"could not be read: " + message, "nelze přečíst: " + message}});
+    return r;
+  }
+}
+
+json grade_to_json(const GradeResult& r, const std::string& lang) {
+  const bool cs = lang == "cs";
+  json j = json::object();
+  j["format"] = kGradeFormat;
+  j["exercise"] = r.exercise;
+  j["student"] = r.student;
+  j["submission"] = r.submission_file;
+  j["score"] = io::number_to_json(r.score);
+  j["max_score"] = io::number_to_json(r.max_score);
+  j["read"] = r.read;
+  json tests = json::array();
+  for (const TestResult& t : r.tests)
+    tests.push_back({{"name", t.name},
+                     {"score", io::number_to_json(t.score)},
+                     {"max_score", io::number_to_json(t.max_score)},
+                     {"output", cs ? t.output.cs : t.output.en}});
+  j["tests"] = std::move(tests);
+  if (r.first_mistake) {
+    const Mistake& m = *r.first_mistake;
+    j["first_mistake"] = {{"part", m.part},
+                          {"step", m.step},
+                          {"where", m.where},
+                          {"expected", m.expected},
+                          {"got", m.got},
+                          {"why", {{"en", m.why.en}, {"cs", m.why.cs}}}};
+  } else {
+    j["first_mistake"] = nullptr;
+  }
+  json feedback = json::array();
+  for (const Caption& c : r.feedback) feedback.push_back(cs ? c.cs : c.en);
+  j["feedback"] = std::move(feedback);
+  return j;
+}
+
+std::string feedback_text(const GradeResult& r, const std::string& lang) {
+  const bool cs = lang == "cs";
+  std::string out = r.exercise + " " + r.student + ": " + io::format_number(r.score) + " / " +
+                    io::format_number(r.max_score) + (cs ? " b.\n" : " points\n");
+  for (const Caption& c : r.feedback) out += "- " + (cs ? c.cs : c.en) + "\n";
+  return out;
+}
+
+}  // namespace scenetree::grade

@@ -1,0 +1,124 @@
+// Grading the lecture's exercises: the reference solution of an exercise, the
+// comparison of a submission with it (traversals step by step, builds by the
+// rules and then against the reference), scores by the exercise's rubric and
+// feedback in English and Czech in the lecture's words. The rules are in
+// docs/grading.md.
+//
+//   const grade::GradingExercise ex = grade::prepare(io::read_exercise("KD1.json"));
+//   const grade::GradeResult r = grade::grade_file(ex, "xnovak01.txt");
+//   // r.score, r.max_score, r.first_mistake, grade::feedback_text(r, "cs")
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <scenetree/core/tree_model.hpp>
+#include <scenetree/grade/submission.hpp>
+#include <scenetree/io/exercise_io.hpp>
+#include <scenetree/trace/trace.hpp>
+
+namespace scenetree::grade {
+
+inline constexpr const char* kGradeFormat = "scenetree/grade@1";
+
+/// Points of one part. Negative values mean "the default" (docs/grading.md).
+struct Rubric {
+  // Traversals.
+  double steps = -1;       ///< all steps together; default 80 % of the points
+  double result = -1;      ///< the body hit first; default 20 %
+  double extra_step = -1;  ///< taken off per step beyond the end; default one step's worth
+  // Builds.
+  double cuts = -1;        ///< cuts inside their cells, axes alternating; default 20 %
+  double stop = -1;        ///< the stop rule (max_depth, max_objects); default 20 %
+  double references = -1;  ///< every body in every leaf it reaches, no other; default 20 %
+  double match = -1;       ///< the comparison with the reference; default 40 %
+};
+
+/// One graded part of an exercise: the exercise itself, or one of its
+/// "parts" (SD1: the quadtree, then the kD-tree).
+struct Part {
+  std::string id;    ///< the structure for a build ("quadtree"), else the exercise id
+  std::string kind;  ///< an exercise kind: "kdtree-traversal", "quadtree-build", ...
+  io::ExerciseParams params;
+  double points = 10;
+  Rubric rubric;  ///< with the defaults filled in
+  /// A build whose answer is not unique: the lecture's answer, measured
+  /// against instead of compared node by node.
+  std::optional<TreeModel> model_tree;
+};
+
+struct GradingExercise {
+  io::Exercise exercise;
+  std::vector<Part> parts;
+  double max_score() const;
+};
+
+/// Checks the exercise's rubric and parts (InputError with the JSON pointer)
+/// and fills in the defaults.
+GradingExercise prepare(const io::Exercise& exercise);
+
+/// The reference of one part: the trace of a traversal or the tree of a build.
+struct Reference {
+  std::optional<Trace> trace;
+  std::optional<TreeModel> tree;
+  Scene scene;  ///< with `tree`: the scene it is drawn over
+};
+Reference solve_part(const GradingExercise& exercise, const Part& part);
+/// The reference solution as a submission (student "reference").
+Submission solve(const GradingExercise& exercise);
+
+/// One line of the score, as the LMS reports show it.
+struct TestResult {
+  std::string name;
+  double score = 0;
+  double max_score = 0;
+  Caption output;
+};
+
+struct Mistake {
+  std::string part;
+  int step = 0;  ///< traversal: the step number (1 = the first pop); build: the node's preorder index
+  std::string where;  ///< where the student wrote it ("line 4", "/steps/3", "/tree/root/...")
+  nlohmann::ordered_json expected;
+  nlohmann::ordered_json got;
+  Caption why;
+};
+
+/// A picture of where the student went wrong: a step of the reference trace,
+/// or the reference tree (and the student's, as far as it can be drawn).
+struct Figure {
+  std::string name;  ///< file name without extension: "step-03", "quadtree-expected"
+  std::optional<Trace> trace;
+  int step = 0;
+  std::optional<TreeModel> tree;
+  Scene scene;  ///< with `tree`: the scene it is drawn over
+};
+
+struct GradeResult {
+  std::string exercise;
+  std::string student;    ///< as written (or the file's name when none)
+  std::string file_name;  ///< safe_file_name(student), unique within a batch
+  std::string submission_file;
+  double score = 0;
+  double max_score = 0;
+  bool read = true;  ///< false: the submission could not be read (score 0)
+  std::vector<TestResult> tests;
+  std::optional<Mistake> first_mistake;
+  std::vector<Caption> feedback;  ///< lines, in order
+  std::vector<Figure> figures;
+};
+
+GradeResult grade_submission(const GradingExercise& exercise, const Submission& submission);
+/// Reads and grades a file; a file that cannot be read scores 0 and its
+/// feedback says why (with the line and column or the JSON pointer).
+GradeResult grade_file(const GradingExercise& exercise, const std::string& path);
+
+/// The grade@1 document; texts in `lang` ("en" or "cs"), "why" in both.
+nlohmann::ordered_json grade_to_json(const GradeResult& result, const std::string& lang);
+/// The feedback as plain text, one point per line.
+std::string feedback_text(const GradeResult& result, const std::string& lang);
+
+}  // namespace scenetree::grade
