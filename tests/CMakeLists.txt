@@ -20,6 +20,15 @@ if(SCENETREE_BUILD_VIEWER)
     target_compile_definitions(scenetree-render-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(scenetree-render-tests DISCOVERY_TIMEOUT 60)
   endif()
+  # Grading (needs the renderer for its figures): tests/grade/.
+  file(GLOB SCENETREE_GRADE_TESTS CONFIGURE_DEPENDS grade/*.cpp)
+  if(SCENETREE_GRADE_TESTS)
+    add_executable(scenetree-grade-tests ${SCENETREE_GRADE_TESTS})
+    target_link_libraries(scenetree-grade-tests PRIVATE scenetree_grade GTest::gtest_main
+      scenetree_warnings)
+    target_compile_definitions(scenetree-grade-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(scenetree-grade-tests DISCOVERY_TIMEOUT 60)
+  endif()
   # Command-line tests: a shell script per subcommand group, run by CTest.
   file(GLOB SCENETREE_CLI_TESTS CONFIGURE_DEPENDS cli/*.sh)
   foreach(script ${SCENETREE_CLI_TESTS})

@@ -638,6 +638,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
 
   // Judge every student step: correct or not, and against what.
   std::vector<bool> credited(steps.size(), false);
+  std::vector<bool> judged(steps.size(), false);
   std::optional<std::size_t> first;  // index of the first wrong step
   std::optional<Difference> first_diff;
   std::size_t extra = 0;
@@ -714,6 +715,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       }
       const auto d = compare(e, steps[k], trace);
       credited[k] = !d;
+      judged[k] = true;
       if (continuing) {
         ++judged_after;
         correct_after += d ? 0 : 1;
@@ -752,7 +754,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
   for (std::size_t k = 0; k < steps.size(); ++k) {
     if (credited[k])
       ++credited_count;
-    else if (rule != "resync")
+    else if (judged[k])
       ++wrong;
   }
   credited_count = std::min(credited_count, wrong < n ? n - wrong : 0);
