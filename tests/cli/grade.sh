@@ -1,0 +1,75 @@
+# scenetree grade: solve-then-grade gives full marks for every exercise;
+# wrong, broken and hostile submissions; the reports; exit codes.
+# bash grade.sh /path/to/scenetree /path/to/source-dir
+source "$(dirname "$0")/lib.sh"
+
+for id in SD1 KD1 KD2; do
+  CASE=$id
+  "$ST" exercise solve "$id" -o "$TMP/$id.json" 2>/dev/null
+  "$ST" exercise solve "$id" --text -o "$TMP/$id.txt" 2>/dev/null
+  expect_exit 0 "$ST" grade "$id" "$TMP/$id.json" "$TMP/$id.txt" -o "$TMP/out-$id"
+  expect_stdout_match '^reference	10/10$'
+  expect_stdout_match '^reference-2	10/10$'
+  expect_json_value "grade: full marks" "$TMP/out-$id/reference/grade.json" '[d["format"], d["score"], d["max_score"]]' '["scenetree/grade@1", 10, 10]'
+  expect_json_value "no mistake" "$TMP/out-$id/reference/grade.json" 'd["first_mistake"]' null
+done
+CASE=""
+
+# A wrong case in KD1: the first mistake, its figure, the reports.
+cat >"$TMP/novak.txt" <<'TXT'
+# KD1, hand-written
+student xnovak01
+1: both; stack 2 A
+A: test A; stack 2
+2: both; stack 3 D
+D: test D; stack 3
+3: both; stack 4 C
+C: test C; stack 4
+result C
+TXT
+printf 'student ../../evil\n1: both; stak 2 A\n' >"$TMP/broken.txt"
+printf '{"format": "scenetree/submission@1", "student": "/etc/x", "steps": [' >"$TMP/broken.json"
+expect_exit 0 "$ST" grade KD1 "$TMP/novak.txt" "$TMP/broken.txt" "$TMP/broken.json" "$TMP/none.txt" \
+  -o "$TMP/out" --csv "$TMP/grades.csv" --gradescope "$TMP/gs.json" --prairielearn "$TMP/pl.json"
+expect_stdout_match '^xnovak01	8\.4/10$'
+expect_stdout_match '^broken	0/10	\(not read\)$'
+expect_stdout_match '^none	0/10	\(not read\)$'
+G=$TMP/out/xnovak01/grade.json
+expect_json_value "score" "$G" 'd["score"]' 8.4
+expect_json_value "first mistake: step 3, case" "$G" '[d["first_mistake"]["step"], d["first_mistake"]["expected"]["case"], d["first_mistake"]["got"]["case"]]' '[3, "far", "both"]'
+expect_json_value "why, in the lecture's words" "$G" '"P_2 lies before P_N" in d["first_mistake"]["why"]["en"] and "6(2)" in d["first_mistake"]["why"]["cs"]' true
+expect_png "$TMP/out/xnovak01/KD1-step-03.png"
+expect_pdf_pages "$TMP/out/xnovak01/KD1-step-03.pdf" 1
+expect_file "$TMP/out/xnovak01/feedback.txt"
+check "feedback says what was right" grep -q 'Steps 1-2 are right' "$TMP/out/xnovak01/feedback.txt"
+B=$TMP/out/broken/grade.json
+expect_json_value "broken: line and column" "$B" '"line 2, column 10" in d["feedback"][0]' true
+check "nothing escapes the output folder" bash -c '[ -z "$(find "$1" -mindepth 1 -maxdepth 1 ! -type d)" ] && [ ! -e "$1/../evil" ]' _ "$TMP/out"
+expect_eq "CSV lines" "$(wc -l <"$TMP/grades.csv")" 5
+expect_json "$TMP/gs.json"
+expect_json_value "Gradescope fields" "$TMP/gs.json" \
+  'all(all(k in r for k in ("score", "max_score", "tests")) and all(all(k in t for k in ("name", "score", "max_score", "output", "visibility")) for t in r["tests"]) for r in d)' true
+expect_json_value "PrairieLearn fields" "$TMP/pl.json" \
+  'all(0 <= r["score"] <= 1 and "gradable" in r and "tests" in r and "images" in r for r in d)' true
+expect_json_value "PrairieLearn: the figure inline" "$TMP/pl.json" 'd[0]["images"][0]["url"][:22]' "data:image/png;base64,"
+expect_json_value "PrairieLearn: unreadable is not gradable" "$TMP/pl.json" '[r["gradable"] for r in d]' '[true, false, false, false]'
+
+# One submission: the reports are single objects; Czech feedback.
+expect_exit 0 "$ST" grade KD1 "$TMP/novak.txt" --gradescope "$TMP/gs1.json" --prairielearn "$TMP/pl1.json" --lang cs -o "$TMP/cs"
+expect_json_value "Gradescope: one object" "$TMP/gs1.json" '[d["score"], d["max_score"]]' '[8.4, 10]'
+expect_json_value "PrairieLearn: one object" "$TMP/pl1.json" 'd["score"]' 0.84
+check "Czech feedback" grep -q 'Kroky 1-2 jsou správně' "$TMP/cs/xnovak01/feedback.txt"
+
+# A wrong build: a cut outside its cell.
+sed 's/"at": 5}/"at": 17}/' "$TMP/SD1.json" >"$TMP/sd1-cut.json"
+expect_exit 0 "$ST" grade SD1 "$TMP/sd1-cut.json" -o "$TMP/sd1"
+expect_json_value "cut outside its cell" "$TMP/sd1/reference/grade.json" '"does not lie inside its cell" in d["first_mistake"]["why"]["en"]' true
+expect_png "$TMP/sd1/reference/kdtree-expected.png"
+
+# Exit 2: the exercise or the command line is wrong.
+expect_error 2 'KD9: no built-in exercise' "$ST" grade KD9 "$TMP/novak.txt"
+echo '{"format": "scenetree/exercise@1"}' >"$TMP/bad-ex.json"
+expect_error 2 'bad-ex\.json: .*missing member' "$ST" grade "$TMP/bad-ex.json" "$TMP/novak.txt"
+expect_error 2 '' "$ST" grade KD1
+expect_error 2 '' "$ST" grade KD1 "$TMP/novak.txt" --lang de
+finish
