@@ -58,8 +58,8 @@ class EveryExercise : public ::testing::TestWithParam<const char*> {};
 TEST_P(EveryExercise, ReferenceSolutionScoresFullInJsonAndText) {
   const GradingExercise ex = load(GetParam());
   const Submission solution = solve(ex);
-  const GradeResult json_grade = grade_submission(
-      ex, submission_from_json(submission_to_json(solution), "solution.json"));
+  const GradeResult json_grade =
+      grade_submission(ex, submission_from_json(submission_to_json(solution), "solution.json"));
   EXPECT_DOUBLE_EQ(json_grade.score, ex.max_score());
   EXPECT_FALSE(json_grade.first_mistake);
   const GradeResult text_grade = grade_text(ex, submission_to_text(solution));
@@ -77,9 +77,8 @@ TEST(KD1Grade, HandWrittenSolutionScoresFull) {
 
 TEST(KD1Grade, WrongCaseIsTheFirstMistakeExplainedBy62) {
   // Step 3: node 2 is case 6.2 (far); "both" also pushes D.
-  const std::string text =
-      replace(replace(kKd1, "2: far; stack 3", "2: both; stack 3 D"), "3: both",
-              "D: test D; stack 3\n3: both");
+  const std::string text = replace(replace(kKd1, "2: far; stack 3", "2: both; stack 3 D"),
+                                   "3: both", "D: test D; stack 3\n3: both");
   const GradeResult r = grade_text(load("KD1"), text);
   ASSERT_TRUE(r.first_mistake);
   EXPECT_EQ(r.first_mistake->step, 3);
@@ -103,6 +102,11 @@ TEST(KD1Grade, StopRuleGivesOnlyTheStepsBeforeTheMistake) {
   // Steps 1-2 of 5 (1.6 each) + the result.
   EXPECT_NEAR(r.score, 3.2 + 2, 1e-9);
   EXPECT_EQ(r.first_mistake->step, 3);
+  // The steps a mistake brings after it are not extra steps (docs' example).
+  const std::string longer =
+      replace(replace(kKd1, "2: far; stack 3", "2: both; stack 3 D"), "3: both",
+              "D: test D; stack 3\n3: both");
+  EXPECT_NEAR(grade_text(ex, longer).score, 5.2, 1e-9);
 }
 
 TEST(KD1Grade, ResyncCountsTheStepsThatFitTheReferenceInOrder) {
@@ -134,7 +138,8 @@ TEST(KD1Grade, MissingBodyInALeaf) {
 }
 
 TEST(KD1Grade, ExtraStepAfterTheEndCostsOneStep) {
-  const GradeResult r = grade_text(load("KD1"), replace(kKd1, "result C", "4: both; stack C B\nresult C"));
+  const GradeResult r =
+      grade_text(load("KD1"), replace(kKd1, "result C", "4: both; stack C B\nresult C"));
   EXPECT_NEAR(r.score, 10 - 1.6, 1e-9);
 }
 
@@ -151,7 +156,8 @@ TEST(KD1Grade, RubricInTheExerciseSetsThePoints) {
 }
 
 TEST(KD1Grade, UnknownNodeScoresNoStepButDoesNotCrash) {
-  const GradeResult r = grade_text(load("KD1"), "1: both; stack 9 Z\nZ: test Q; stack 9\nresult none\n");
+  const GradeResult r =
+      grade_text(load("KD1"), "1: both; stack 9 Z\nZ: test Q; stack 9\nresult none\n");
   EXPECT_NEAR(r.score, 0, 1e-9);
   ASSERT_TRUE(r.first_mistake);
   EXPECT_EQ(r.first_mistake->step, 1);
@@ -262,7 +268,8 @@ TEST(Hostile, InvalidJsonHugeNumbersDeepNestingScoreZeroWithAMessage) {
       R"({"format": "scenetree/submission@1", "tree": {"structure": "kdtree", "root": {"split": {"axis": "x", "at": 1e300}, "children": [{}, {}]}}})");
   EXPECT_FALSE(huge.read);
   EXPECT_NE(huge.feedback[0].en.find("/tree/root/split/at"), std::string::npos);
-  const GradeResult deep = grade_file_text("deep.json", std::string(100000, '[') + std::string(100000, ']'));
+  const GradeResult deep =
+      grade_file_text("deep.json", std::string(100000, '[') + std::string(100000, ']'));
   EXPECT_FALSE(deep.read);
   std::string nested = "tree kdtree\n";
   for (int i = 0; i < 100; ++i) nested += std::string(static_cast<std::size_t>(i), ' ') + "x=1\n";
@@ -278,8 +285,9 @@ TEST(Hostile, InvalidJsonHugeNumbersDeepNestingScoreZeroWithAMessage) {
 
 TEST(Hostile, StudentIdsBecomeSafeFileNames) {
   EXPECT_EQ(safe_file_name("xnovak01"), "xnovak01");
-  for (const std::string& id : std::vector<std::string>{"../../etc/passwd", "/abs", "..", ".hidden", "a\\b", "a/b", "",
-                               std::string("x\0y", 3), std::string(300, 'a'), "čeština"}) {
+  for (const std::string& id :
+       std::vector<std::string>{"../../etc/passwd", "/abs", "..", ".hidden", "a\\b", "a/b", "",
+                                std::string("x\0y", 3), std::string(300, 'a'), "čeština"}) {
     const std::string name = safe_file_name(id);
     EXPECT_FALSE(name.empty());
     EXPECT_EQ(name.find('/'), std::string::npos) << id;

@@ -34,8 +34,8 @@ void progress(std::size_t done, std::size_t total) {
   if (total < 2 || !isatty(fileno(stderr))) return;
   const std::size_t width = 30;
   const std::size_t filled = width * done / total;
-  std::cerr << "\rgrading [" << std::string(filled, '#') << std::string(width - filled, ' ')
-            << "] " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
+  std::cerr << "\rgrading [" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
+            << done << "/" << total << (done == total ? "\n" : "") << std::flush;
 }
 
 int run_grade(const GradeOptions& options) {
@@ -65,13 +65,13 @@ int run_grade(const GradeOptions& options) {
     return all;
   };
   if (!options.gradescope.empty())
-    io::write_json_file(batch([&](std::size_t i) { return grade::gradescope_json(results[i], lang); }),
-                        options.gradescope);
+    io::write_json_file(
+        batch([&](std::size_t i) { return grade::gradescope_json(results[i], lang); }),
+        options.gradescope);
   if (!options.prairielearn.empty())
-    io::write_json_file(batch([&](std::size_t i) {
-                          return grade::prairielearn_json(results[i], lang, pngs[i]);
-                        }),
-                        options.prairielearn);
+    io::write_json_file(
+        batch([&](std::size_t i) { return grade::prairielearn_json(results[i], lang, pngs[i]); }),
+        options.prairielearn);
   if (!options.csv.empty()) write_text_file(options.csv, grade::csv_report(results, lang));
   for (const grade::GradeResult& r : results)
     std::cout << r.file_name << "\t" << io::format_number(r.score) << "/"
@@ -83,8 +83,7 @@ int run_grade(const GradeOptions& options) {
 
 Run register_grade(CLI::App& app) {
   auto options = std::make_shared<GradeOptions>();
-  app.add_option("EXERCISE", options->exercise, "A built-in exercise (KD1) or a file")
-      ->required();
+  app.add_option("EXERCISE", options->exercise, "A built-in exercise (KD1) or a file")->required();
   app.add_option("SUBMISSION", options->submissions, "Submission files (JSON or text notation)")
       ->required();
   app.add_option("-o,--output", options->output,

@@ -69,8 +69,8 @@ void read_rubric(const json& value, const std::string& file, const std::string& 
                  Rubric& rubric) {
   if (value.is_null()) return;
   const Reader at(value, file, pointer);
-  const io::ObjectReader r(at, {"steps", "result", "extra_step", "cuts", "stop", "references",
-                                "match"});
+  const io::ObjectReader r(
+      at, {"steps", "result", "extra_step", "cuts", "stop", "references", "match"});
   auto take = [&](const char* key, double& out) {
     if (auto v = r.optional(key)) {
       out = v->number_at_least(0);
@@ -126,8 +126,8 @@ void fill_defaults(Part& part) {
 }
 
 io::ExerciseParams read_params(const Reader& at, io::ExerciseParams params) {
-  const io::ObjectReader o(at,
-                           {"max_depth", "max_objects", "split", "mode", "mailbox", "after_mistake"});
+  const io::ObjectReader o(
+      at, {"max_depth", "max_objects", "split", "mode", "mailbox", "after_mistake"});
   if (auto v = o.optional("max_depth")) params.max_depth = v->integer(0, 64);
   if (auto v = o.optional("max_objects")) params.max_objects = v->integer(0, 1000000);
   if (auto v = o.optional("split")) {
@@ -155,8 +155,8 @@ io::ExerciseParams read_params(const Reader& at, io::ExerciseParams params) {
 
 void check_kind(const Part& part, const std::string& file, const std::string& pointer) {
   const std::string s = structure_of(part.kind);
-  const bool known = (is_traversal(part.kind) || is_build(part.kind)) &&
-                     (s == "kdtree" || s == "quadtree");
+  const bool known =
+      (is_traversal(part.kind) || is_build(part.kind)) && (s == "kdtree" || s == "quadtree");
   if (!known)
     throw InputError(file, pointer,
                      "exercises of kind " + quote(part.kind) +
@@ -194,10 +194,11 @@ Trace reference_trace(const io::Exercise& ex, const Part& part) {
   const bool quad = structure_of(part.kind) == "quadtree";
   try {
     if (quad) {
-      const QuadTree tree = ex.tree && ex.tree->structure == "quadtree"
-                                ? QuadTree::from_model(*ex.tree, ex.scene, ex.leaf_objects_given)
-                                : QuadTree::build(ex.scene, {.max_depth = part.params.max_depth,
-                                                             .max_objects = part.params.max_objects});
+      const QuadTree tree =
+          ex.tree && ex.tree->structure == "quadtree"
+              ? QuadTree::from_model(*ex.tree, ex.scene, ex.leaf_objects_given)
+              : QuadTree::build(ex.scene, {.max_depth = part.params.max_depth,
+                                           .max_objects = part.params.max_objects});
       return trace_of(tree, "quadtree", ex, part);
     }
     if (ex.tree && ex.tree->structure == "kdtree")
@@ -373,7 +374,8 @@ class Continuation {
 
   void leaf(const TreeNode& n, State& state, Expected& e) const {
     const Scene& scene = trace_.scene;
-    if (state.tested.size() != scene.objects.size()) state.tested.assign(scene.objects.size(), false);
+    if (state.tested.size() != scene.objects.size())
+      state.tested.assign(scene.objects.size(), false);
     const auto interval = clip_ray(trace_.ray, n.cell);
     RayHit leaf_best;
     for (int o : n.objects) {
@@ -459,24 +461,27 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
   const bool quad = trace.structure == "quadtree";
   const std::vector<std::string> stack = labels(trace.tree, e.stack);
   if (s.start) {
-    return Difference{"node", e.label, "start",
+    return Difference{"node",
+                      e.label,
+                      "start",
                       {"The start step comes only first: here a node is taken from the stack.",
                        "Počáteční krok je jen první: tady se ze zásobníku bere uzel."}};
   }
   if (s.node != e.label) {
-    return Difference{
-        "node", e.label, s.node,
-        cat({"Step 1 takes the node on the top of the stack: " +
-                 captions::node_name(e.label, e.action == StepAction::leaf, false) + ", not " +
-                 quote(s.node) + ".",
-             "Krok 1 bere uzel z vrcholu zásobníku: " +
-                 captions::node_name(e.label, e.action == StepAction::leaf, true) + ", ne " +
-                 quote(s.node) + "."},
-            e.caption)};
+    return Difference{"node", e.label, s.node,
+                      cat({"Step 1 takes the node on the top of the stack: " +
+                               captions::node_name(e.label, e.action == StepAction::leaf, false) +
+                               ", not " + quote(s.node) + ".",
+                           "Krok 1 bere uzel z vrcholu zásobníku: " +
+                               captions::node_name(e.label, e.action == StepAction::leaf, true) +
+                               ", ne " + quote(s.node) + "."},
+                          e.caption)};
   }
   if (e.action == StepAction::inner) {
     if (s.tested && !s.tested->empty())
-      return Difference{"tested", json::array(), names_json(*s.tested),
+      return Difference{"tested",
+                        json::array(),
+                        names_json(*s.tested),
                         {"Node " + e.label + " is an inner node: no bodies are tested there.",
                          "Uzel " + e.label + " je vnitřní: tělesa se v něm netestují."}};
     if (!quad) {
@@ -493,7 +498,9 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
                                    case_number_cs(*s.kd_case) + ":"},
                               e.caption)};
     } else if (s.kd_case) {
-      return Difference{"case", nullptr, *s.kd_case,
+      return Difference{"case",
+                        nullptr,
+                        *s.kd_case,
                         {"A quadtree node has no case 6.1-6.3: it pushes the children the ray "
                          "crosses, the first one entered last (on top).",
                          "Uzel kvadrantového stromu nemá případy 6(1)-6(3): vkládá potomky, "
@@ -511,16 +518,19 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
                            "Správní potomci ve špatném pořadí: vzdálenější se vkládá první, "
                            "aby bližší ležel navrchu a přišel na řadu dřív."}
                  : Caption{};
-      return Difference{"pushed", names_json(pushed), names_json(*s.pushed),
-                        cat(order, e.caption)};
+      return Difference{"pushed", names_json(pushed), names_json(*s.pushed), cat(order, e.caption)};
     }
   } else {
     if (s.kd_case)
-      return Difference{"case", nullptr, *s.kd_case,
+      return Difference{"case",
+                        nullptr,
+                        *s.kd_case,
                         {"A leaf has no case: its bodies are tested (step 2).",
                          "List nemá případ: testují se jeho tělesa (krok 2)."}};
     if (s.pushed && !s.pushed->empty())
-      return Difference{"pushed", json::array(), names_json(*s.pushed),
+      return Difference{"pushed",
+                        json::array(),
+                        names_json(*s.pushed),
                         {"Nothing is pushed at a leaf: its bodies are tested (step 2).",
                          "V listu se nic nevkládá: testují se jeho tělesa (krok 2)."}};
     std::vector<std::string> want = object_ids(trace.scene, e.tested);
@@ -541,27 +551,29 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
                    ", které je třeba otestovat: krok 2 testuje každé těleso listu" +
                    (trace.options.mailbox ? ", které ještě testováno nebylo." : ".")};
       else
-        why = {join(extra, ", ") + (trace.options.mailbox && !extra.empty()
-                                        ? " was tested before or is not in leaf "
-                                        : " is not in leaf ") +
-                   e.label + ": only the leaf's bodies are tested" +
-                   (trace.options.mailbox ? ", each once (mailboxing)." : "."),
-               join(extra, ", ") + " v listu " + e.label +
-                   (trace.options.mailbox ? " není nebo už bylo testováno" : " není") +
-                   ": testují se jen tělesa listu" +
-                   (trace.options.mailbox ? ", každé jednou (pamatování)." : ".")};
+        why = {
+            join(extra, ", ") +
+                (trace.options.mailbox && !extra.empty() ? " was tested before or is not in leaf "
+                                                         : " is not in leaf ") +
+                e.label + ": only the leaf's bodies are tested" +
+                (trace.options.mailbox ? ", each once (mailboxing)." : "."),
+            join(extra, ", ") + " v listu " + e.label +
+                (trace.options.mailbox ? " není nebo už bylo testováno" : " není") +
+                ": testují se jen tělesa listu" +
+                (trace.options.mailbox ? ", každé jednou (pamatování)." : ".")};
       return Difference{"tested", names_json(want), names_json(got), why};
     }
   }
   if (!s.stack)
-    return Difference{"stack", names_json(stack), nullptr,
-                      {"The step does not give the stack after it.",
-                       "Krok neuvádí stav zásobníku po něm."}};
+    return Difference{
+        "stack",
+        names_json(stack),
+        nullptr,
+        {"The step does not give the stack after it.", "Krok neuvádí stav zásobníku po něm."}};
   if (*s.stack != stack)
     return Difference{"stack", names_json(stack), names_json(*s.stack),
                       cat({"After this step the stack is " + listing(stack) + " (bottom first).",
-                           "Po tomto kroku je na zásobníku " + listing(stack) +
-                               " (dno první)."},
+                           "Po tomto kroku je na zásobníku " + listing(stack) + " (dno první)."},
                           e.caption)};
   return std::nullopt;
 }
@@ -629,9 +641,10 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
   if (!steps.empty() && steps.front().start) {
     const std::vector<std::string> want = labels(trace.tree, trace.steps.front().stack);
     if (!steps.front().stack || *steps.front().stack != want)
-      start_diff = Difference{"stack", names_json(want),
-                              steps.front().stack ? names_json(*steps.front().stack) : json(nullptr),
-                              trace.steps.front().caption};
+      start_diff =
+          Difference{"stack", names_json(want),
+                     steps.front().stack ? names_json(*steps.front().stack) : json(nullptr),
+                     trace.steps.front().caption};
     start_where = steps.front().where;
     steps.erase(steps.begin());
   }
@@ -744,7 +757,6 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       }
       state.stack = *ids;
     }
-    if (rule == "stop") extra = steps.size() > n ? steps.size() - n : 0;
     if (!first && steps.size() < n) first = steps.size();
   }
 
@@ -790,8 +802,8 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
     t.max_score = 0;
     t.output = {std::to_string(extra) + " step(s) after the end of the traversal, " +
                     std::to_string(wrong) + " wrong step(s)",
-                std::to_string(extra) + " krok(ů) po konci procházení, " +
-                    std::to_string(wrong) + " chybných kroků"};
+                std::to_string(extra) + " krok(ů) po konci procházení, " + std::to_string(wrong) +
+                    " chybných kroků"};
     g.tests.push_back(std::move(t));
   }
   const std::string want_result = result_label(trace.scene, trace.result);
@@ -803,12 +815,11 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
     t.name = part.id + ": result";
     t.max_score = round2(rubric.result);
     t.score = result_ok ? round2(rubric.result) : 0;
-    t.output = result_ok ? Caption{"right: " + want_result, "správně: " + want_result}
-               : sub.has_result
-                   ? Caption{"expected " + want_result + ", got " + got_result,
-                             "správně " + want_result + ", uvedeno " + got_result}
-                   : Caption{"missing (expected " + want_result + ")",
-                             "chybí (správně " + want_result + ")"};
+    t.output = result_ok        ? Caption{"right: " + want_result, "správně: " + want_result}
+               : sub.has_result ? Caption{"expected " + want_result + ", got " + got_result,
+                                          "správně " + want_result + ", uvedeno " + got_result}
+                                : Caption{"missing (expected " + want_result + ")",
+                                          "chybí (správně " + want_result + ")"};
     g.tests.push_back(std::move(t));
   }
   g.score = steps_score + (result_ok ? rubric.result : 0);
@@ -816,10 +827,14 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
   // Feedback.
   const std::size_t right_before = first ? *first : steps.size();
   if (start_diff) {
-    g.first_mistake = Mistake{part.id, 0, start_where, start_diff->expected, start_diff->got,
-                              cat({"The start: the stack holds the root.",
-                                   "Začátek: na zásobníku je kořen."},
-                                  start_diff->why)};
+    g.first_mistake =
+        Mistake{part.id,
+                0,
+                start_where,
+                start_diff->expected,
+                start_diff->got,
+                cat({"The start: the stack holds the root.", "Začátek: na zásobníku je kořen."},
+                    start_diff->why)};
   }
   if (right_before > 0)
     g.feedback.push_back(
@@ -838,14 +853,13 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       m.expected = step_json(ref[ref_index], trace);
       m.got = submitted_json(steps[k]);
       m.why = first_diff->why;
-      g.feedback.push_back(
-          {"Step " + std::to_string(k + 1) + " (" + m.where + "): the " + first_diff->field +
-               " is " + first_diff->expected.dump() + ", you wrote " + first_diff->got.dump() +
-               ". " + m.why.en,
-           "Krok " + std::to_string(k + 1) + " (" + m.where + "): " +
-               field_cs(first_diff->field) +
-               " má být " + first_diff->expected.dump() + ", uvedeno " +
-               first_diff->got.dump() + ". " + m.why.cs});
+      g.feedback.push_back({"Step " + std::to_string(k + 1) + " (" + m.where + "): the " +
+                                first_diff->field + " is " + first_diff->expected.dump() +
+                                ", you wrote " + first_diff->got.dump() + ". " + m.why.en,
+                            "Krok " + std::to_string(k + 1) + " (" + m.where +
+                                "): " + field_cs(first_diff->field) + " má být " +
+                                first_diff->expected.dump() + ", uvedeno " +
+                                first_diff->got.dump() + ". " + m.why.cs});
     } else {
       m.expected = step_json(ref[ref_index], trace);
       m.got = nullptr;
@@ -884,31 +898,28 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       g.feedback.push_back(
           {"After the first mistake your steps that match the reference's, in order, count: " +
                counts + ".",
-           "Po první chybě se počítají vaše kroky, které odpovídají správným, v pořadí: " +
-               counts + "."});
+           "Po první chybě se počítají vaše kroky, které odpovídají správným, v pořadí: " + counts +
+               "."});
   }
   if (first && rule == "stop" && steps.size() > *first + 1)
     g.feedback.push_back({"The steps after the first mistake are not graded (rule \"stop\").",
                           "Kroky po první chybě se nehodnotí (pravidlo \"stop\")."});
   if (extra > 0)
-    g.feedback.push_back({std::to_string(extra) +
-                              " step(s) after the end of the traversal cost " + num(penalty) +
-                              " point(s).",
-                          std::to_string(extra) + " krok(ů) po konci procházení stojí " +
-                              num(penalty) + " b."});
+    g.feedback.push_back(
+        {std::to_string(extra) + " step(s) after the end of the traversal cost " + num(penalty) +
+             " point(s).",
+         std::to_string(extra) + " krok(ů) po konci procházení stojí " + num(penalty) + " b."});
   if (result_ok) {
-    g.feedback.push_back({"The result is right: " + want_result + ".",
-                          "Výsledek je správně: " + want_result + "."});
+    g.feedback.push_back(
+        {"The result is right: " + want_result + ".", "Výsledek je správně: " + want_result + "."});
   } else {
     const Caption& last = trace.steps.back().caption;
-    g.feedback.push_back(cat({sub.has_result ? "The result is " + want_result + ", not " +
-                                                   got_result + "."
-                                             : "The result is missing: it is " + want_result +
-                                                   ".",
-                              sub.has_result ? "Výsledek je " + want_result + ", ne " +
-                                                   got_result + "."
-                                             : "Chybí výsledek: je jím " + want_result + "."},
-                             last));
+    g.feedback.push_back(
+        cat({sub.has_result ? "The result is " + want_result + ", not " + got_result + "."
+                            : "The result is missing: it is " + want_result + ".",
+             sub.has_result ? "Výsledek je " + want_result + ", ne " + got_result + "."
+                            : "Chybí výsledek: je jím " + want_result + "."},
+            last));
   }
   return g;
 }
@@ -918,10 +929,10 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
 
 std::string cell_text(const Rect& r, bool czech) {
   auto n = [&](double v) { return io::format_number(v); };
-  return czech ? "[" + n(r.min.x) + "; " + n(r.max.x) + "] × [" + n(r.min.y) + "; " +
-                     n(r.max.y) + "]"
-               : "[" + n(r.min.x) + ", " + n(r.max.x) + "] × [" + n(r.min.y) + ", " +
-                     n(r.max.y) + "]";
+  return czech
+             ? "[" + n(r.min.x) + "; " + n(r.max.x) + "] × [" + n(r.min.y) + "; " + n(r.max.y) + "]"
+             : "[" + n(r.min.x) + ", " + n(r.max.x) + "] × [" + n(r.min.y) + ", " + n(r.max.y) +
+                   "]";
 }
 
 std::string node_text(const SubmittedTree& t, int i) {
@@ -996,7 +1007,11 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
     test("references", rubric.references, false, missing);
     test("match", rubric.match, false, missing);
     g.feedback.push_back({"The " + part.id + " is missing.", "Chybí " + part.id + "."});
-    g.first_mistake = Mistake{part.id, 0, "", tree_to_json_light(ref, scene), nullptr,
+    g.first_mistake = Mistake{part.id,
+                              0,
+                              "",
+                              tree_to_json_light(ref, scene),
+                              nullptr,
                               {"The submission has no tree of this structure.",
                                "Odevzdání neobsahuje strom této struktury."}};
     g.figures.push_back(std::move(expected_figure));
@@ -1014,31 +1029,37 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
       const Rect& cell = m.nodes[i].cell;
       const char* axis = n.axis == 0 ? "x" : "y";
       if (!(n.at > cell.lo(n.axis) && n.at < cell.hi(n.axis))) {
-        cut = Violation{static_cast<int>(i),
-                        {"The cut " + node_text(t, static_cast<int>(i)) + " of node " +
-                             m.nodes[i].label + " does not lie inside its cell " +
-                             cell_text(cell, false) + ": a cut divides the cell B into two parts B_i.",
-                         "Řez " + node_text(t, static_cast<int>(i)) + " uzlu " +
-                             m.nodes[i].label + " neleží uvnitř jeho buňky " +
-                             cell_text(cell, true) + ": řez dělí buňku B na dvě části B_i."},
-                        json::array({io::number_to_json(cell.lo(n.axis)),
-                                     io::number_to_json(cell.hi(n.axis))}),
-                        io::number_to_json(n.at)};
+        cut = Violation{
+            static_cast<int>(i),
+            {"The cut " + node_text(t, static_cast<int>(i)) + " of node " + m.nodes[i].label +
+                 " does not lie inside its cell " + cell_text(cell, false) +
+                 ": a cut divides the cell B into two parts B_i.",
+             "Řez " + node_text(t, static_cast<int>(i)) + " uzlu " + m.nodes[i].label +
+                 " neleží uvnitř jeho buňky " + cell_text(cell, true) +
+                 ": řez dělí buňku B na dvě části B_i."},
+            json::array({io::number_to_json(cell.lo(n.axis)), io::number_to_json(cell.hi(n.axis))}),
+            io::number_to_json(n.at)};
       } else if (n.axis != n.depth % 2) {
         const char* want = n.depth % 2 == 0 ? "x" : "y";
         cut = Violation{static_cast<int>(i),
                         {"Node " + m.nodes[i].label + " at depth " + std::to_string(n.depth) +
-                             " cuts across " + axis + ": in a kD-tree the orientation of the cuts "
-                             "alternates, x at the root, so this one cuts across " + want + ".",
+                             " cuts across " + axis +
+                             ": in a kD-tree the orientation of the cuts "
+                             "alternates, x at the root, so this one cuts across " +
+                             want + ".",
                          "Uzel " + m.nodes[i].label + " v hloubce " + std::to_string(n.depth) +
-                             " řeže podle " + axis + ": v kD-stromu se orientace řezů střídá, "
-                             "v kořeni x, tento tedy řeže podle " + want + "."},
-                        want, axis};
+                             " řeže podle " + axis +
+                             ": v kD-stromu se orientace řezů střídá, "
+                             "v kořeni x, tento tedy řeže podle " +
+                             want + "."},
+                        want,
+                        axis};
       }
     }
     test("cuts", rubric.cuts, !cut,
-         cut ? cut->why : Caption{"every cut inside its cell, axes alternating",
-                                  "každý řez uvnitř své buňky, osy se střídají"});
+         cut ? cut->why
+             : Caption{"every cut inside its cell, axes alternating",
+                       "každý řez uvnitř své buňky, osy se střídají"});
   }
 
   // Rule 2: the stop rule.
@@ -1058,14 +1079,14 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
     const std::string name_en = captions::node_name(m.nodes[i].label, !n.inner, false);
     const std::string name_cs = captions::node_name(m.nodes[i].label, !n.inner, true);
     if (n.inner && n.depth >= max_depth) {
-      stop = Violation{static_cast<int>(i),
-                       {"The " + name_en + " has depth " + std::to_string(n.depth) +
-                            " = H_max (" + std::to_string(max_depth) +
-                            "): by the stop rule it is a leaf.",
-                        "Uzel " + m.nodes[i].label + " má hloubku " + std::to_string(n.depth) +
-                            " = H_max (" + std::to_string(max_depth) +
-                            "): podle pravidla ukončení je to list."},
-                       "leaf", node_text(t, static_cast<int>(i))};
+      stop = Violation{
+          static_cast<int>(i),
+          {"The " + name_en + " has depth " + std::to_string(n.depth) + " = H_max (" +
+               std::to_string(max_depth) + "): by the stop rule it is a leaf.",
+           "Uzel " + m.nodes[i].label + " má hloubku " + std::to_string(n.depth) + " = H_max (" +
+               std::to_string(max_depth) + "): podle pravidla ukončení je to list."},
+          "leaf",
+          node_text(t, static_cast<int>(i))};
     } else if (n.inner && count <= max_objects) {
       stop = Violation{static_cast<int>(i),
                        {"The cell of " + name_en + " holds " + std::to_string(count) +
@@ -1074,19 +1095,20 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
                         "Buňka uzlu " + m.nodes[i].label + " obsahuje " + std::to_string(count) +
                             " těles, nejvýše " + std::to_string(max_objects) +
                             ": B obsahuje málo těles, podle pravidla ukončení je to list."},
-                       "leaf", node_text(t, static_cast<int>(i))};
+                       "leaf",
+                       node_text(t, static_cast<int>(i))};
     } else if (!n.inner && n.depth < max_depth && count > max_objects) {
       stop = Violation{static_cast<int>(i),
-                       {"The cell of " + name_en + " holds " + std::to_string(count) +
-                            " bodies (" + join(in, ", ") + "), more than " +
-                            std::to_string(max_objects) + ", at depth " + std::to_string(n.depth) +
-                            " < " + std::to_string(max_depth) + ": it must be split further.",
+                       {"The cell of " + name_en + " holds " + std::to_string(count) + " bodies (" +
+                            join(in, ", ") + "), more than " + std::to_string(max_objects) +
+                            ", at depth " + std::to_string(n.depth) + " < " +
+                            std::to_string(max_depth) + ": it must be split further.",
                         "Buňka listu " + m.nodes[i].label + " obsahuje " + std::to_string(count) +
                             " těles (" + join(in, ", ") + "), víc než " +
-                            std::to_string(max_objects) + ", v hloubce " +
-                            std::to_string(n.depth) + " < " + std::to_string(max_depth) +
-                            ": je třeba ji dál rozdělit."},
-                       quad ? "split" : "a cut", node_text(t, static_cast<int>(i))};
+                            std::to_string(max_objects) + ", v hloubce " + std::to_string(n.depth) +
+                            " < " + std::to_string(max_depth) + ": je třeba ji dál rozdělit."},
+                       quad ? "split" : "a cut",
+                       node_text(t, static_cast<int>(i))};
     }
   }
   test("stop rule", rubric.stop, !stop,
@@ -1120,10 +1142,10 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
                  "zasahují."};
     else if (std::any_of(extra.begin(), extra.end(),
                          [&](const std::string& id) { return scene.find(id) < 0; }))
-      why = {"The leaf with cell " + cell_en + " lists " + join(extra, ", ") +
-                 ", which is not a body of the scene.",
-             "List s buňkou " + cell_cs + " uvádí " + join(extra, ", ") +
-                 ", což není těleso scény."};
+      why = {
+          "The leaf with cell " + cell_en + " lists " + join(extra, ", ") +
+              ", which is not a body of the scene.",
+          "List s buňkou " + cell_cs + " uvádí " + join(extra, ", ") + ", což není těleso scény."};
     else
       why = {"The leaf with cell " + cell_en + " lists " + join(extra, ", ") +
                  ", which does not reach into the cell.",
@@ -1133,8 +1155,9 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
   }
   test("references", rubric.references, !refs,
        refs ? refs->why
-            : Caption{"every body in every leaf it reaches", "každé těleso v každém listu, "
-                                                             "do kterého zasahuje"});
+            : Caption{"every body in every leaf it reaches",
+                      "každé těleso v každém listu, "
+                      "do kterého zasahuje"});
 
   // Then the comparison with the reference.
   std::optional<Violation> differ;
@@ -1149,25 +1172,23 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
     met += got.cut_objects <= want.cut_objects ? 1 : 0;
     match_fraction = (cut || stop || refs) ? 0 : met / 3.0;
     if (met < 3)
-      differ = Violation{0,
-                         {"The lecture's answer has " + std::to_string(want.leaves) +
-                              " leaves, " + std::to_string(want.empty_leaves) + " empty, " +
-                              std::to_string(want.cut_objects) + " body(ies) cut; yours " +
-                              std::to_string(got.leaves) + ", " +
-                              std::to_string(got.empty_leaves) + ", " +
-                              std::to_string(got.cut_objects) + ".",
-                          "Řešení z přednášky má " + std::to_string(want.leaves) + " listů, " +
-                              std::to_string(want.empty_leaves) + " prázdných, " +
-                              std::to_string(want.cut_objects) + " rozdělených těles; vaše " +
-                              std::to_string(got.leaves) + ", " +
-                              std::to_string(got.empty_leaves) + ", " +
-                              std::to_string(got.cut_objects) + "."},
-                         {{"leaves", want.leaves},
-                          {"empty_leaves", want.empty_leaves},
-                          {"cut_objects", want.cut_objects}},
-                         {{"leaves", got.leaves},
-                          {"empty_leaves", got.empty_leaves},
-                          {"cut_objects", got.cut_objects}}};
+      differ = Violation{
+          0,
+          {"The lecture's answer has " + std::to_string(want.leaves) + " leaves, " +
+               std::to_string(want.empty_leaves) + " empty, " + std::to_string(want.cut_objects) +
+               " body(ies) cut; yours " + std::to_string(got.leaves) + ", " +
+               std::to_string(got.empty_leaves) + ", " + std::to_string(got.cut_objects) + ".",
+           "Řešení z přednášky má " + std::to_string(want.leaves) + " listů, " +
+               std::to_string(want.empty_leaves) + " prázdných, " +
+               std::to_string(want.cut_objects) + " rozdělených těles; vaše " +
+               std::to_string(got.leaves) + ", " + std::to_string(got.empty_leaves) + ", " +
+               std::to_string(got.cut_objects) + "."},
+          {{"leaves", want.leaves},
+           {"empty_leaves", want.empty_leaves},
+           {"cut_objects", want.cut_objects}},
+          {{"leaves", got.leaves},
+           {"empty_leaves", got.empty_leaves},
+           {"cut_objects", got.cut_objects}}};
   } else {
     // The answer is unique: walk both trees in preorder.
     int matched = 0;
@@ -1193,11 +1214,10 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
           for (std::size_t c = rn.children.size(); c-- > 0;)
             todo.push_back({rn.children[c], sn.children[c]});
       } else if (!differ || s < differ->node) {
-        const std::string want_text =
-            rn.is_leaf() ? rn.label
-            : rn.split   ? std::string(rn.split->axis == 0 ? "x=" : "y=") +
-                             io::format_number(rn.split->at)
-                         : std::string("split");
+        const std::string want_text = rn.is_leaf() ? rn.label
+                                      : rn.split ? std::string(rn.split->axis == 0 ? "x=" : "y=") +
+                                                       io::format_number(rn.split->at)
+                                                 : std::string("split");
         const std::string got_text = node_text(t, s);
         Caption why;
         if (!rn.is_leaf() && rn.split && sn.inner)
@@ -1208,8 +1228,8 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
         else if (rn.is_leaf() && !sn.inner)
           why = {"The leaf with cell " + cell_text(rn.cell, false) + " holds " + want_text +
                      ", not " + got_text + ".",
-                 "List s buňkou " + cell_text(rn.cell, true) + " obsahuje " + want_text +
-                     ", ne " + got_text + "."};
+                 "List s buňkou " + cell_text(rn.cell, true) + " obsahuje " + want_text + ", ne " +
+                     got_text + "."};
         else
           why = {"The node with cell " + cell_text(rn.cell, false) + " is " +
                      (rn.is_leaf() ? "a leaf (" + want_text + ")" : "split (" + want_text + ")") +
@@ -1236,13 +1256,12 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
   const std::optional<Violation>& worst = cut ? cut : stop ? stop : refs ? refs : differ;
   if (worst) {
     const SubmittedNode& n = t.nodes[static_cast<std::size_t>(worst->node)];
-    g.first_mistake =
-        Mistake{part.id, worst->node, n.where.empty() ? t.where : n.where, worst->expected,
-                worst->got, worst->why};
+    g.first_mistake = Mistake{part.id,         worst->node, n.where.empty() ? t.where : n.where,
+                              worst->expected, worst->got,  worst->why};
     g.feedback.push_back(
         {"The " + part.id + " (" + (n.where.empty() ? t.where : n.where) + "): " + worst->why.en,
-         "Strom " + part.id + " (" + (n.where.empty() ? t.where : n.where) + "): " +
-             worst->why.cs});
+         "Strom " + part.id + " (" + (n.where.empty() ? t.where : n.where) +
+             "): " + worst->why.cs});
     Figure given_figure;
     given_figure.name = part.id + "-given";
     given_figure.tree = m;
@@ -1283,7 +1302,8 @@ GradingExercise prepare(const io::Exercise& exercise) {
       Part part;
       const Reader kind = r.required("kind");
       part.kind = kind.string();
-      if (!is_build(part.kind)) kind.fail("a further part is a build: \"kdtree-build\" or \"quadtree-build\"");
+      if (!is_build(part.kind))
+        kind.fail("a further part is a build: \"kdtree-build\" or \"quadtree-build\"");
       part.id = structure_of(part.kind);
       check_kind(part, exercise.file, kind.pointer());
       for (const Part& p : gx.parts)
@@ -1337,7 +1357,8 @@ Submission solve(const GradingExercise& gx) {
         sub.steps.push_back(std::move(step));
       }
       sub.has_result = true;
-      if (t.result.hit()) sub.result = t.scene.objects[static_cast<std::size_t>(t.result.object)].id;
+      if (t.result.hit())
+        sub.result = t.scene.objects[static_cast<std::size_t>(t.result.object)].id;
     }
     if (r.tree) sub.trees.push_back(submitted_from_model(*r.tree, gx.exercise.scene));
   }
@@ -1345,8 +1366,8 @@ Submission solve(const GradingExercise& gx) {
 }
 
 json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
-  return submission_to_json(Submission{"", "", "", {}, false, false, std::nullopt,
-                                       {submitted_from_model(tree, scene)}})["tree"];
+  return submission_to_json(Submission{
+      "", "", "", {}, false, false, std::nullopt, {submitted_from_model(tree, scene)}})["tree"];
 }
 
 GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
@@ -1356,11 +1377,10 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
   result.submission_file = sub.file;
   result.max_score = round2(gx.max_score());
   if (!sub.exercise.empty() && sub.exercise != gx.exercise.id)
-    result.feedback.push_back(
-        {"Note: the submission names exercise " + quote(sub.exercise) + ", graded as " +
-             gx.exercise.id + ".",
-         "Pozor: odevzdání uvádí úlohu " + quote(sub.exercise) + ", hodnoceno jako " +
-             gx.exercise.id + "."});
+    result.feedback.push_back({"Note: the submission names exercise " + quote(sub.exercise) +
+                                   ", graded as " + gx.exercise.id + ".",
+                               "Pozor: odevzdání uvádí úlohu " + quote(sub.exercise) +
+                                   ", hodnoceno jako " + gx.exercise.id + "."});
   double score = 0;
   std::vector<bool> tree_used(sub.trees.size(), false);
   for (const Part& part : gx.parts) {
@@ -1385,10 +1405,11 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
   }
   for (std::size_t i = 0; i < sub.trees.size(); ++i)
     if (!tree_used[i])
-      result.feedback.push_back({"A " + sub.trees[i].structure + " tree that the exercise does "
-                                 "not ask for was not graded.",
-                                 "Strom " + sub.trees[i].structure +
-                                     ", který úloha nežádá, nebyl hodnocen."});
+      result.feedback.push_back(
+          {"A " + sub.trees[i].structure +
+               " tree that the exercise does "
+               "not ask for was not graded.",
+           "Strom " + sub.trees[i].structure + ", který úloha nežádá, nebyl hodnocen."});
   result.score = round2(std::clamp(score, 0.0, gx.max_score()));
   return result;
 }
@@ -1407,9 +1428,11 @@ GradeResult grade_file(const GradingExercise& gx, const std::string& path) {
     r.score = 0;
     r.max_score = round2(gx.max_score());
     const std::string message = e.message();
-    r.feedback.push_back({"The submission could not be read: " + message,
-                          "Odevzdání nelze přečíst: " + message});
-    r.tests.push_back({"submission", 0, r.max_score,
+    r.feedback.push_back(
+        {"The submission could not be read: " + message, "Odevzdání nelze přečíst: " + message});
+    r.tests.push_back({"submission",
+                       0,
+                       r.max_score,
                        {"could not be read: " + message, "nelze přečíst: " + message}});
     return r;
   }
@@ -1434,12 +1457,9 @@ json grade_to_json(const GradeResult& r, const std::string& lang) {
   j["tests"] = std::move(tests);
   if (r.first_mistake) {
     const Mistake& m = *r.first_mistake;
-    j["first_mistake"] = {{"part", m.part},
-                          {"step", m.step},
-                          {"where", m.where},
-                          {"expected", m.expected},
-                          {"got", m.got},
-                          {"why", {{"en", m.why.en}, {"cs", m.why.cs}}}};
+    j["first_mistake"] = {{"part", m.part},   {"step", m.step},
+                          {"where", m.where}, {"expected", m.expected},
+                          {"got", m.got},     {"why", {{"en", m.why.en}, {"cs", m.why.cs}}}};
   } else {
     j["first_mistake"] = nullptr;
   }

@@ -80,7 +80,8 @@ struct TestResult {
 
 struct Mistake {
   std::string part;
-  int step = 0;  ///< traversal: the step number (1 = the first pop); build: the node's preorder index
+  int step =
+      0;  ///< traversal: the step number (1 = the first pop); build: the node's preorder index
   std::string where;  ///< where the student wrote it ("line 4", "/steps/3", "/tree/root/...")
   nlohmann::ordered_json expected;
   nlohmann::ordered_json got;

@@ -70,7 +70,8 @@ std::vector<std::string> write_student_files(const GradeResult& r, const std::st
   const std::filesystem::path folder = std::filesystem::path(dir) / name;
   std::error_code error;
   std::filesystem::create_directories(folder, error);
-  if (error) throw EnvironmentError("cannot create directory " + folder.string() + ": " + error.message());
+  if (error)
+    throw EnvironmentError("cannot create directory " + folder.string() + ": " + error.message());
   io::write_json_file(grade_to_json(r, theme.language), (folder / "grade.json").string());
   write_text(folder / "feedback.txt", feedback_text(r, theme.language));
   std::vector<std::string> pngs;
@@ -109,8 +110,8 @@ json prairielearn_json(const GradeResult& r, const std::string& lang,
                        const std::vector<std::string>& png_files) {
   json j = json::object();
   j["gradable"] = r.read;
-  j["score"] = io::number_to_json(
-      r.max_score > 0 ? std::round(r.score / r.max_score * 10000) / 10000 : 0);
+  j["score"] =
+      io::number_to_json(r.max_score > 0 ? std::round(r.score / r.max_score * 10000) / 10000 : 0);
   j["message"] = r.feedback.empty() ? std::string() : pick(r.feedback.front(), lang);
   j["output"] = output_of(r, lang);
   json tests = json::array();
@@ -130,8 +131,7 @@ json prairielearn_json(const GradeResult& r, const std::string& lang,
 }
 
 std::string csv_report(const std::vector<GradeResult>& results, const std::string& lang) {
-  std::string out =
-      "student,file,submission,score,max_score,percent,read,first_mistake,feedback\n";
+  std::string out = "student,file,submission,score,max_score,percent,read,first_mistake,feedback\n";
   for (const GradeResult& r : results) {
     const double percent = r.max_score > 0 ? 100 * r.score / r.max_score : 0;
     std::string mistake;
@@ -142,9 +142,9 @@ std::string csv_report(const std::vector<GradeResult>& results, const std::strin
     for (const Caption& c : r.feedback) feedback += (feedback.empty() ? "" : " | ") + pick(c, lang);
     out += csv_field(r.student) + "," + csv_field(r.file_name) + "," +
            csv_field(r.submission_file) + "," + io::format_number(r.score) + "," +
-           io::format_number(r.max_score) + "," +
-           io::format_number(std::round(percent * 10) / 10) + "," + (r.read ? "yes" : "no") +
-           "," + csv_field(mistake) + "," + csv_field(feedback) + "\n";
+           io::format_number(r.max_score) + "," + io::format_number(std::round(percent * 10) / 10) +
+           "," + (r.read ? "yes" : "no") + "," + csv_field(mistake) + "," + csv_field(feedback) +
+           "\n";
   }
   return out;
 }
@@ -169,8 +169,8 @@ std::string base64(const std::string& bytes) {
     out += table[v >> 12 & 63];
     out += "==";
   } else if (i + 2 == bytes.size()) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 |
-                       static_cast<unsigned char>(bytes[i + 1]) << 8;
+    const unsigned v =
+        static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8;
     out += table[v >> 18 & 63];
     out += table[v >> 12 & 63];
     out += table[v >> 6 & 63];

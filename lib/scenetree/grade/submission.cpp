@@ -124,8 +124,7 @@ void read_node(const Reader& at, int depth, SubmittedTree& tree) {
     std::vector<std::string> ids = read_names(*objects, 100000);
     for (std::size_t i = 0; i < ids.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
-        if (ids[i] == ids[j])
-          objects->element(i).fail("duplicate body " + quote(ids[i]));
+        if (ids[i] == ids[j]) objects->element(i).fail("duplicate body " + quote(ids[i]));
     tree.nodes[id].objects = std::move(ids);
   }
 }
@@ -331,8 +330,7 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
   int parent = -1;
   if (open_.empty()) {
     if (!tree.nodes.empty())
-      fail(tokens[0].offset,
-           "a second root: indent this node under the node it belongs to");
+      fail(tokens[0].offset, "a second root: indent this node under the node it belongs to");
   } else {
     parent = open_.back().node;
     const SubmittedNode& p = tree.nodes[parent];
@@ -396,7 +394,8 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
   } else {
     // A leaf: its bodies, separated by blanks or commas; "-" or "∅" when empty.
     for (const Token& t : words(tokens[0].offset, end, true)) {
-      if (t.text == "-" || t.text == kEmptyLeafLabel || t.text == "{}" || t.text == "empty") continue;
+      if (t.text == "-" || t.text == kEmptyLeafLabel || t.text == "{}" || t.text == "empty")
+        continue;
       const std::string id = name_token(t);
       for (const std::string& o : node.objects)
         if (o == id) fail(t.offset, "body " + quote(id) + " listed twice in one leaf");
@@ -423,12 +422,11 @@ void TextParser::finish_tree() {
     if (!n.inner) continue;
     const std::size_t want = tree.structure == "quadtree" ? 4 : 2;
     if (n.children.size() != want)
-      fail(node_offsets_[i], "this node has " + std::to_string(n.children.size()) +
-                                 " child(ren); " +
-                                 (tree.structure == "quadtree"
-                                      ? "a quadtree split has 4 (SW, SE, NW, NE)"
-                                      : "a kD-tree cut has 2 (low side, high side)") +
-                                 ", indented below it");
+      fail(node_offsets_[i],
+           "this node has " + std::to_string(n.children.size()) + " child(ren); " +
+               (tree.structure == "quadtree" ? "a quadtree split has 4 (SW, SE, NW, NE)"
+                                             : "a kD-tree cut has 2 (low side, high side)") +
+               ", indented below it");
   }
   node_offsets_.clear();
 }
@@ -459,8 +457,8 @@ Submission TextParser::parse() {
       const std::vector<Token> tokens = words(i, line_end, false);
       std::string key = tokens[0].text;
       if (key.size() > 1 && key.back() == ':') key.pop_back();
-      const bool keyword = key == "exercise" || key == "student" || key == "result" ||
-                           key == "tree";
+      const bool keyword =
+          key == "exercise" || key == "student" || key == "result" || key == "tree";
       if (in_tree_ && (indent > 0 || !keyword)) {
         tree_line(i, line_end, indent);
       } else if (keyword) {
@@ -474,8 +472,8 @@ Submission TextParser::parse() {
           sub_.trees.back().where = position(text_, i);
           if (!rest.empty()) {
             if (rest[0].text != "kdtree" && rest[0].text != "quadtree")
-              fail(rest[0].offset, "expected \"kdtree\" or \"quadtree\", got " +
-                                       quote(rest[0].text));
+              fail(rest[0].offset,
+                   "expected \"kdtree\" or \"quadtree\", got " + quote(rest[0].text));
             sub_.trees.back().structure = rest[0].text;
           }
           if (sub_.trees.size() > 16) fail(i, "more than 16 trees");
@@ -498,9 +496,8 @@ Submission TextParser::parse() {
       } else {
         const std::size_t colon = text_.find(':', i);
         if (colon == std::string::npos || colon >= line_end)
-          fail(i,
-               "expected a step \"LABEL: ...\", or exercise, student, result or tree; got " +
-                   quote(tokens[0].text));
+          fail(i, "expected a step \"LABEL: ...\", or exercise, student, result or tree; got " +
+                      quote(tokens[0].text));
         step_line(i, colon, line_end);
       }
     }
@@ -562,8 +559,8 @@ void node_text(const SubmittedTree& tree, int id, int indent, std::string& out) 
 
 Submission submission_from_json(const json& value, const std::string& file) {
   const Reader root(value, file, "");
-  const io::ObjectReader r(root, {"format", "exercise", "student", "steps", "result", "tree",
-                                  "trees"});
+  const io::ObjectReader r(root,
+                           {"format", "exercise", "student", "steps", "result", "tree", "trees"});
   Submission sub;
   sub.file = file;
   const Reader format = r.required("format");
@@ -658,8 +655,8 @@ Submission parse_submission(const std::string& text, const std::string& file) {
   if (text.size() > kMaxSubmissionBytes)
     throw InputError(file, "", "the submission is larger than 1 MiB");
   std::size_t i = 0;
-  while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' ||
-                             text[i] == '\r'))
+  while (i < text.size() &&
+         (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r'))
     ++i;
   // A UTF-8 byte order mark, as some editors write it.
   if (text.compare(i, 3, "\xEF\xBB\xBF") == 0) {

@@ -26,21 +26,21 @@ inline constexpr std::size_t kMaxNameLength = 200;
 /// One step as the student wrote it; nodes named by their lecture labels.
 /// Members the student left out are empty optionals.
 struct SubmittedStep {
-  bool start = false;  ///< the optional first step: only the stack (the root)
-  std::string node;    ///< the node popped
+  bool start = false;                  ///< the optional first step: only the stack (the root)
+  std::string node;                    ///< the node popped
   std::optional<std::string> kd_case;  ///< "near", "far" or "both"
   std::optional<std::vector<std::string>> pushed;
   std::optional<std::vector<std::string>> stack;   ///< after the step, bottom first
   std::optional<std::vector<std::string>> tested;  ///< the bodies tested in a leaf
-  std::string where;  ///< "/steps/3" or "line 5" (for messages)
+  std::string where;                               ///< "/steps/3" or "line 5" (for messages)
 };
 
 /// One node of a submitted tree. Cells are not written: they follow from the
 /// splits. A cut may lie anywhere (checking it is the grader's job).
 struct SubmittedNode {
   bool inner = false;
-  int axis = -1;  ///< kdtree inner: 0 = x, 1 = y
-  double at = 0;  ///< kdtree inner: the cut coordinate
+  int axis = -1;                     ///< kdtree inner: 0 = x, 1 = y
+  double at = 0;                     ///< kdtree inner: the cut coordinate
   std::vector<int> children;         ///< indices into SubmittedTree::nodes
   std::vector<std::string> objects;  ///< leaf: body ids as written
   int depth = 0;
@@ -48,7 +48,7 @@ struct SubmittedNode {
 };
 
 struct SubmittedTree {
-  std::string structure;  ///< "kdtree" or "quadtree"
+  std::string structure;             ///< "kdtree" or "quadtree"
   std::vector<SubmittedNode> nodes;  ///< preorder, root = 0
   std::string where;
 };

@@ -49,9 +49,8 @@ const std::vector<std::string>& exercise_kinds() {
 Exercise exercise_from_json(const json& value, const std::string& file,
                             const std::string& base_dir) {
   Reader root(value, file, "");
-  ObjectReader o(
-      root, {"format", "id", "kind", "title", "task", "scene", "tree", "ray", "params", "points", "rubric",
-             "parts"});
+  ObjectReader o(root, {"format", "id", "kind", "title", "task", "scene", "tree", "ray", "params",
+                        "points", "rubric", "parts"});
   Exercise ex;
   ex.file = file;
   const Reader format = o.required("format");
