@@ -625,7 +625,8 @@ std::string result_label(const Scene& scene, const RayHit& hit) {
 
 PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub) {
   PartGrade g;
-  const Trace trace = reference_trace(gx.exercise, part);
+  const Trace trace =
+      part.reference.trace ? *part.reference.trace : reference_trace(gx.exercise, part);
   std::vector<Expected> ref;
   for (const TraceStep& s : trace.steps)
     if (s.action == StepAction::inner || s.action == StepAction::leaf)
@@ -989,7 +990,9 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
   const io::Exercise& ex = gx.exercise;
   const Scene& scene = ex.scene;
   const bool quad = structure_of(part.kind) == "quadtree";
-  const TreeModel ref = part.model_tree ? *part.model_tree : built_tree(ex, part);
+  const TreeModel ref = part.reference.tree ? *part.reference.tree
+                        : part.model_tree   ? *part.model_tree
+                                            : built_tree(ex, part);
   const Rubric& rubric = part.rubric;
   auto test = [&](const std::string& name, double max, bool ok, const Caption& out) {
     g.tests.push_back({part.id + ": " + name, ok ? round2(max) : 0, round2(max), out});
@@ -1323,11 +1326,13 @@ GradingExercise prepare(const io::Exercise& exercise) {
     if (is_build(p.kind) && exercise.tree && exercise.tree->structure == structure_of(p.kind))
       p.model_tree = exercise.tree;
     fill_defaults(p);
+    p.reference = solve_part(gx, p);
   }
   return gx;
 }
 
 Reference solve_part(const GradingExercise& gx, const Part& part) {
+  if (part.reference.trace || part.reference.tree) return part.reference;
   Reference r;
   if (is_traversal(part.kind))
     r.trace = reference_trace(gx.exercise, part);
@@ -1415,10 +1420,11 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
 }
 
 GradeResult grade_file(const GradingExercise& gx, const std::string& path) {
+  // Only reading can fail on the student's side: an error while grading is
+  // the exercise's (and reaches the caller).
+  std::optional<Submission> submission;
   try {
-    GradeResult r = grade_submission(gx, read_submission(path));
-    if (r.student.empty()) r.student = std::filesystem::path(path).stem().string();
-    return r;
+    submission = read_submission(path);
   } catch (const InputError& e) {
     GradeResult r;
     r.exercise = gx.exercise.id;
@@ -1436,6 +1442,9 @@ GradeResult grade_file(const GradingExercise& gx, const std::string& path) {
                        {"could not be read: " + message, "nelze přečíst: " + message}});
     return r;
   }
+  GradeResult r = grade_submission(gx, *submission);
+  if (r.student.empty()) r.student = std::filesystem::path(path).stem().string();
+  return r;
 }
 
 json grade_to_json(const GradeResult& r, const std::string& lang) {

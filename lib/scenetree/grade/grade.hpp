@@ -37,6 +37,12 @@ struct Rubric {
   double match = -1;       ///< the comparison with the reference; default 40 %
 };
 
+/// The reference of one part: the trace of a traversal or the tree of a build.
+struct Reference {
+  std::optional<Trace> trace;
+  std::optional<TreeModel> tree;
+};
+
 /// One graded part of an exercise: the exercise itself, or one of its
 /// "parts" (SD1: the quadtree, then the kD-tree).
 struct Part {
@@ -48,6 +54,8 @@ struct Part {
   /// A build whose answer is not unique: the lecture's answer, measured
   /// against instead of compared node by node.
   std::optional<TreeModel> model_tree;
+  /// Computed by prepare(), so that a wrong exercise fails before grading.
+  Reference reference;
 };
 
 struct GradingExercise {
@@ -56,16 +64,11 @@ struct GradingExercise {
   double max_score() const;
 };
 
-/// Checks the exercise's rubric and parts (InputError with the JSON pointer)
-/// and fills in the defaults.
+/// Checks the exercise's rubric and parts (InputError with the JSON pointer),
+/// fills in the defaults and computes every part's reference (InputError
+/// when the exercise cannot be solved, e.g. a traversal without a ray).
 GradingExercise prepare(const io::Exercise& exercise);
 
-/// The reference of one part: the trace of a traversal or the tree of a build.
-struct Reference {
-  std::optional<Trace> trace;
-  std::optional<TreeModel> tree;
-  Scene scene;  ///< with `tree`: the scene it is drawn over
-};
 Reference solve_part(const GradingExercise& exercise, const Part& part);
 /// The reference solution as a submission (student "reference").
 Submission solve(const GradingExercise& exercise);
