@@ -103,9 +103,8 @@ TEST(KD1Grade, StopRuleGivesOnlyTheStepsBeforeTheMistake) {
   EXPECT_NEAR(r.score, 3.2 + 2, 1e-9);
   EXPECT_EQ(r.first_mistake->step, 3);
   // The steps a mistake brings after it are not extra steps (docs' example).
-  const std::string longer =
-      replace(replace(kKd1, "2: far; stack 3", "2: both; stack 3 D"), "3: both",
-              "D: test D; stack 3\n3: both");
+  const std::string longer = replace(replace(kKd1, "2: far; stack 3", "2: both; stack 3 D"),
+                                     "3: both", "D: test D; stack 3\n3: both");
   EXPECT_NEAR(grade_text(ex, longer).score, 5.2, 1e-9);
 }
 
@@ -238,6 +237,41 @@ TEST(Notation, ParseErrorsGiveLineColumnAndWhatWasExpected) {
   EXPECT_NE(read_error("1: both; both\n").find("given twice"), std::string::npos);
   EXPECT_NE(read_error("student \xff\n").find("not UTF-8"), std::string::npos);
   EXPECT_NE(read_error("").find("no steps"), std::string::npos);
+}
+
+TEST(Submission, JsonErrorsNameThePointer) {
+  auto error = [](const std::string& text) {
+    try {
+      parse_submission(text, "s.json");
+    } catch (const InputError& e) {
+      return e.message();
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(R"({"format": "scenetree/submission@1", "steps": [{"node": "1", "case": "both"},
+                {"node": "2", "case": "sideways"}]})"),
+            "s.json: /steps/1/case: expected \"near\" (6.1), \"far\" (6.2) or \"both\" (6.3), "
+            "got \"sideways\"");
+  EXPECT_NE(
+      error(R"({"format": "scenetree/submission@1", "steps": [{"nod": "1"}]})").find("/steps/0"),
+      std::string::npos);
+  EXPECT_NE(error(R"({"format": "scenetree/submission@1", "steps": [], "result": 5})")
+                .find("s.json: /result"),
+            std::string::npos);
+  EXPECT_NE(error(R"({"format": "scenetree/grade@1"})").find("/format"), std::string::npos);
+  EXPECT_NE(error(R"({"format": "scenetree/submission@1", "tree": {"structure": "quadtree",
+                "root": {"children": [{}, {}]}}})")
+                .find("/tree/root/children: a quadtree inner node has 4 children"),
+            std::string::npos);
+}
+
+TEST(KD1Grade, StartStepIsOptionalAndChecked) {
+  const GradingExercise ex = load("KD1");
+  EXPECT_EQ(grade_text(ex, "start: stack 1\n" + kKd1).score, 10);
+  const GradeResult wrong = grade_text(ex, "start: stack 2\n" + kKd1);
+  ASSERT_TRUE(wrong.first_mistake);
+  EXPECT_EQ(wrong.first_mistake->step, 0);
+  EXPECT_NEAR(wrong.score, 10 - 1.6, 1e-9);
 }
 
 TEST(Notation, RoundTripsThroughJsonAndText) {
