@@ -56,6 +56,23 @@ std::string listing(const std::vector<std::string>& v) {
   return "[" + join(v) + "]";
 }
 
+// "line 4, column 1" in Czech; JSON pointers stay as they are.
+std::string where_cs(std::string where) {
+  if (where.rfind("line ", 0) == 0) {
+    where.replace(0, 5, "řádek ");
+    const std::size_t column = where.find(", column ");
+    if (column != std::string::npos) where.replace(column, 9, ", sloupec ");
+  }
+  return where;
+}
+
+// A build part's structure in words.
+std::string part_name(const std::string& id, bool czech) {
+  if (id == "kdtree") return czech ? "kD-strom" : "kD-tree";
+  if (id == "quadtree") return czech ? "kvadrantový strom" : "quadtree";
+  return id;
+}
+
 json names_json(const std::vector<std::string>& v) {
   json a = json::array();
   for (const std::string& s : v) a.push_back(s);
@@ -469,10 +486,10 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
   }
   if (s.node != e.label) {
     return Difference{"node", e.label, s.node,
-                      cat({"Step 1 takes the node on the top of the stack: " +
+                      cat({"The lecture's step 1 takes the node on the top of the stack: " +
                                captions::node_name(e.label, e.action == StepAction::leaf, false) +
                                ", not " + quote(s.node) + ".",
-                           "Krok 1 bere uzel z vrcholu zásobníku: " +
+                           "Krok 1 algoritmu bere uzel z vrcholu zásobníku: " +
                                captions::node_name(e.label, e.action == StepAction::leaf, true) +
                                ", ne " + quote(s.node) + "."},
                           e.caption)};
@@ -857,7 +874,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       g.feedback.push_back({"Step " + std::to_string(k + 1) + " (" + m.where + "): the " +
                                 first_diff->field + " is " + first_diff->expected.dump() +
                                 ", you wrote " + first_diff->got.dump() + ". " + m.why.en,
-                            "Krok " + std::to_string(k + 1) + " (" + m.where +
+                            "Krok " + std::to_string(k + 1) + " (" + where_cs(m.where) +
                                 "): " + field_cs(first_diff->field) + " má být " +
                                 first_diff->expected.dump() + ", uvedeno " +
                                 first_diff->got.dump() + ". " + m.why.cs});
@@ -1003,13 +1020,14 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
   expected_figure.tree = ref;
   expected_figure.scene = scene;
   if (!given) {
-    const Caption missing{"no " + part.id + " in the submission",
-                          "odevzdání neobsahuje " + part.id};
+    const Caption missing{"no " + part_name(part.id, false) + " in the submission",
+                          "odevzdání neobsahuje " + part_name(part.id, true)};
     if (!quad) test("cuts", rubric.cuts, false, missing);
     test("stop rule", rubric.stop, false, missing);
     test("references", rubric.references, false, missing);
     test("match", rubric.match, false, missing);
-    g.feedback.push_back({"The " + part.id + " is missing.", "Chybí " + part.id + "."});
+    g.feedback.push_back({"The " + part_name(part.id, false) + " is missing.",
+                          "Chybí " + part_name(part.id, true) + "."});
     g.first_mistake = Mistake{part.id,
                               0,
                               "",
@@ -1261,10 +1279,11 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
     const SubmittedNode& n = t.nodes[static_cast<std::size_t>(worst->node)];
     g.first_mistake = Mistake{part.id,         worst->node, n.where.empty() ? t.where : n.where,
                               worst->expected, worst->got,  worst->why};
-    g.feedback.push_back(
-        {"The " + part.id + " (" + (n.where.empty() ? t.where : n.where) + "): " + worst->why.en,
-         "Strom " + part.id + " (" + (n.where.empty() ? t.where : n.where) +
-             "): " + worst->why.cs});
+    g.feedback.push_back({"The " + part_name(part.id, false) + " (" +
+                              (n.where.empty() ? t.where : n.where) + "): " + worst->why.en,
+                          part_name(part.id, true) + " (" +
+                              where_cs(n.where.empty() ? t.where : n.where) +
+                              "): " + worst->why.cs});
     Figure given_figure;
     given_figure.name = part.id + "-given";
     given_figure.tree = m;
@@ -1272,7 +1291,8 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
     g.figures.push_back(std::move(expected_figure));
     g.figures.push_back(std::move(given_figure));
   } else {
-    g.feedback.push_back({"The " + part.id + " is right.", "Strom " + part.id + " je správně."});
+    g.feedback.push_back({"The " + part_name(part.id, false) + " is right.",
+                          part_name(part.id, true) + " je správně."});
   }
   return g;
 }
