@@ -66,6 +66,21 @@ expect_exit 0 "$ST" grade SD1 "$TMP/sd1-cut.json" -o "$TMP/sd1"
 expect_json_value "cut outside its cell" "$TMP/sd1/reference/grade.json" '"does not lie inside its cell" in d["first_mistake"]["why"]["en"]' true
 expect_png "$TMP/sd1/reference/kdtree-expected.png"
 
+# The examples of docs/grading.md give the feedback printed there.
+for pair in "KD1 xnovak01" "SD1 xdvora02"; do
+  set -- $pair
+  file=$([ "$1" = KD1 ] && echo xnovak01.txt || echo sd1-cut-outside.txt)
+  CASE="docs: $1"
+  expect_exit 0 "$ST" grade "$1" "$SRC/docs/examples/grading/$file" -o "$TMP/docs"
+  check "every feedback line is in docs/grading.md" "$PY" - "$TMP/docs/$2/feedback.txt" "$SRC/docs/grading.md" <<'PYEOF'
+import sys
+doc = open(sys.argv[2], encoding="utf-8").read()
+for line in open(sys.argv[1], encoding="utf-8"):
+    assert line.rstrip("\n") in doc, line
+PYEOF
+done
+CASE=""
+
 # Exit 2: the exercise or the command line is wrong.
 expect_error 2 'KD9: no built-in exercise' "$ST" grade KD9 "$TMP/novak.txt"
 echo '{"format": "scenetree/exercise@1"}' >"$TMP/bad-ex.json"
