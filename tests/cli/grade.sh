@@ -39,6 +39,7 @@ expect_json_value "score" "$G" 'd["score"]' 8.4
 expect_json_value "first mistake: step 3, case" "$G" '[d["first_mistake"]["step"], d["first_mistake"]["expected"]["case"], d["first_mistake"]["got"]["case"]]' '[3, "far", "both"]'
 expect_json_value "why, in the lecture's words" "$G" '"P_2 lies before P_N" in d["first_mistake"]["why"]["en"] and "6(2)" in d["first_mistake"]["why"]["cs"]' true
 expect_png "$TMP/out/xnovak01/KD1-step-03.png"
+expect_png "$TMP/out/xnovak01/KD1-step-03-given.png"
 expect_pdf_pages "$TMP/out/xnovak01/KD1-step-03.pdf" 1
 expect_file "$TMP/out/xnovak01/feedback.txt"
 check "feedback says what was right" grep -q 'Steps 1-2 are right' "$TMP/out/xnovak01/feedback.txt"

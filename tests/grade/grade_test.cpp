@@ -90,8 +90,13 @@ TEST(KD1Grade, WrongCaseIsTheFirstMistakeExplainedBy62) {
   // continue (the default): steps 1, 2 right; 3 wrong; D, 3, C right from the
   // student's stack; one step's credit lost: 4 of 5 steps (8 * 4/5) + result 2.
   EXPECT_NEAR(r.score, 8.4, 1e-9);
-  ASSERT_EQ(r.figures.size(), 1u);
+  // The correct frame, and the student's step drawn beside it.
+  ASSERT_EQ(r.figures.size(), 2u);
   EXPECT_EQ(r.figures[0].step, 3);
+  EXPECT_EQ(r.figures[1].name, "KD1-step-03-given");
+  ASSERT_TRUE(r.figures[1].trace);
+  EXPECT_EQ(r.figures[1].trace->steps[3].kd_case, KdCase::both);
+  EXPECT_EQ(r.figures[1].trace->steps[3].stack.size(), 2u);
 }
 
 TEST(KD1Grade, StopRuleGivesOnlyTheStepsBeforeTheMistake) {

@@ -892,7 +892,47 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
              std::to_string(ref[ref_index].trace_index);
     f.trace = trace;
     f.step = ref[ref_index].trace_index;
-    g.figures.push_back(std::move(f));
+    // The student's step beside it, as far as it can be drawn: the same node
+    // with the case, the children pushed, the bodies tested and the stack
+    // they wrote (names the tree does not have are left out).
+    if (k < steps.size() && steps[k].node == ref[ref_index].label) {
+      Trace theirs = trace;
+      TraceStep& st = theirs.steps[static_cast<std::size_t>(f.step)];
+      const SubmittedStep& s = steps[k];
+      if (s.stack)
+        if (auto ids = resolve_stack(trace.tree, *s.stack, st.stack)) st.stack = *ids;
+      if (s.kd_case && st.kd_case) {
+        st.kd_case = *s.kd_case == "near"  ? KdCase::near
+                     : *s.kd_case == "far" ? KdCase::far
+                                           : KdCase::both;
+      }
+      if (st.action == StepAction::inner) {
+        const std::vector<int>& children =
+            trace.tree.nodes[static_cast<std::size_t>(st.node)].children;
+        std::vector<int> pushed;
+        for (int id : st.stack)
+          if (std::find(children.begin(), children.end(), id) != children.end())
+            pushed.push_back(id);
+        st.pushed = pushed;
+      }
+      if (st.action == StepAction::leaf && s.tested) {
+        std::vector<ObjectTest> tested;
+        for (const std::string& id : *s.tested)
+          if (const int o = trace.scene.find(id); o >= 0)
+            for (const ObjectTest& t : st.tested)
+              if (t.object == o) tested.push_back(t);
+        st.tested = tested;
+      }
+      st.caption = cat({"Your step:", "Váš krok:"}, m.why);
+      Figure given;
+      given.name = f.name + "-given";
+      given.trace = std::move(theirs);
+      given.step = f.step;
+      g.figures.push_back(std::move(f));
+      g.figures.push_back(std::move(given));
+    } else {
+      g.figures.push_back(std::move(f));
+    }
   } else if (g.first_mistake) {
     Figure f;
     f.name = part.id + "-step-00";
