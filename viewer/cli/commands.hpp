@@ -16,5 +16,6 @@ Run register_trace(CLI::App& app);
 Run register_render(CLI::App& app);
 Run register_walkthrough(CLI::App& app);
 Run register_demo(CLI::App& app);
+Run register_scenegraph(CLI::App& app);
 
 }  // namespace scenetree::cli

@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   add(cli::register_trace, "trace", "Cast a ray and record every step of the traversal");
   add(cli::register_render, "render", "Draw a scene, tree or trace file as SVG, PDF or PNG");
   add(cli::register_walkthrough, "walkthrough", "Frames, PDF, trace and index.html of a traversal");
+  add(cli::register_scenegraph, "scenegraph", "Check or evaluate a scene graph (check, eval)");
 
   // No command, or a first argument that is neither an option nor a command:
   // CLI11 would only say "A subcommand is required".
