@@ -19,10 +19,9 @@ namespace scenetree {
 
 // Readable failures: gtest finds these by argument-dependent lookup.
 void PrintTo(const Appearance& a, std::ostream* out) {
-  *out << "{texture " << a.texture.value_or("-") << ", fill " << a.fill.value_or("-")
-       << ", stroke " << a.stroke.value_or("-") << ", kd "
-       << (a.kd ? std::to_string(*a.kd) : "-") << ", ks " << (a.ks ? std::to_string(*a.ks) : "-")
-       << "}";
+  *out << "{texture " << a.texture.value_or("-") << ", fill " << a.fill.value_or("-") << ", stroke "
+       << a.stroke.value_or("-") << ", kd " << (a.kd ? std::to_string(*a.kd) : "-") << ", ks "
+       << (a.ks ? std::to_string(*a.ks) : "-") << "}";
 }
 
 namespace {
@@ -77,7 +76,8 @@ class GraphGenerator {
     const int kind = integer(0, 2);
     if (kind == 0 && depth > 0) {
       Transform t;
-      if (chance(0.6)) t.translate = Vec2{static_cast<double>(integer(-4, 4)), 0.5 * integer(-4, 4)};
+      if (chance(0.6))
+        t.translate = Vec2{static_cast<double>(integer(-4, 4)), 0.5 * integer(-4, 4)};
       if (chance(0.4)) t.rotate = 15.0 * integer(-12, 12);
       if (chance(0.3)) t.scale = Vec2{0.5 * integer(1, 4), 0.5 * integer(1, 4)};
       return GraphNode::make_transform(t);
@@ -142,7 +142,8 @@ class GraphGenerator {
       if (!ancestor) candidates.push_back(i);
     }
     if (candidates.empty()) return -1;
-    return candidates[static_cast<std::size_t>(integer(0, static_cast<int>(candidates.size()) - 1))];
+    return candidates[static_cast<std::size_t>(
+        integer(0, static_cast<int>(candidates.size()) - 1))];
   }
 
   // Whether a node would set the state where a pointer to it stands.
@@ -365,7 +366,8 @@ TEST(SceneGraphProperty, EveryBrokenRuleIsRejectedWithItsMessage) {
     std::vector<int> groupings;
     for (int i = 0; i < n; ++i)
       if (g.node(i).can_have_children()) groupings.push_back(i);
-    const int p = groupings[static_cast<std::size_t>(gen.integer(0, static_cast<int>(groupings.size()) - 1))];
+    const int p =
+        groupings[static_cast<std::size_t>(gen.integer(0, static_cast<int>(groupings.size()) - 1))];
     const std::string use_at = "use \"bad\" at " + g.display_path(p) + "/bad";
     auto with_use = [&](const std::string& ref) {
       Spec bad = spec;
@@ -379,7 +381,8 @@ TEST(SceneGraphProperty, EveryBrokenRuleIsRejectedWithItsMessage) {
     for (int a : g.ancestors_and_self(p))
       if (!g.node(a).id.empty()) ancestors.push_back(a);
     if (!ancestors.empty()) {
-      const int a = ancestors[static_cast<std::size_t>(gen.integer(0, static_cast<int>(ancestors.size()) - 1))];
+      const int a = ancestors[static_cast<std::size_t>(
+          gen.integer(0, static_cast<int>(ancestors.size()) - 1))];
       const auto problems = with_use(g.node(a).id);
       const GraphProblem* found = find_rule(problems, GraphRule::target_is_ancestor);
       ASSERT_NE(found, nullptr) << listed(problems);
@@ -396,7 +399,8 @@ TEST(SceneGraphProperty, EveryBrokenRuleIsRejectedWithItsMessage) {
     for (int r = g.subtree_end(p); r < n; ++r)
       if (!g.node(r).id.empty()) right.push_back(r);
     if (!right.empty()) {
-      const int r = right[static_cast<std::size_t>(gen.integer(0, static_cast<int>(right.size()) - 1))];
+      const int r =
+          right[static_cast<std::size_t>(gen.integer(0, static_cast<int>(right.size()) - 1))];
       const auto problems = with_use(g.node(r).id);
       const GraphProblem* found = find_rule(problems, GraphRule::target_to_the_right);
       ASSERT_NE(found, nullptr) << listed(problems);
@@ -412,8 +416,9 @@ TEST(SceneGraphProperty, EveryBrokenRuleIsRejectedWithItsMessage) {
       const auto problems = with_use("nowhere");
       const GraphProblem* found = find_rule(problems, GraphRule::unknown_target);
       ASSERT_NE(found, nullptr) << listed(problems);
-      EXPECT_EQ(found->message, use_at + " points to \"nowhere\", and no node has that id; the "
-                                         "rule: a pointer names the node it points to by its id");
+      EXPECT_EQ(found->message, use_at +
+                                    " points to \"nowhere\", and no node has that id; the "
+                                    "rule: a pointer names the node it points to by its id");
       ++checked[2];
     }
 
@@ -422,7 +427,8 @@ TEST(SceneGraphProperty, EveryBrokenRuleIsRejectedWithItsMessage) {
     for (int i = 1; i < n; ++i)
       if (!g.node(i).id.empty()) with_id.push_back(i);
     if (with_id.size() >= 2) {
-      const int i = with_id[static_cast<std::size_t>(gen.integer(0, static_cast<int>(with_id.size()) - 2))];
+      const int i =
+          with_id[static_cast<std::size_t>(gen.integer(0, static_cast<int>(with_id.size()) - 2))];
       const int j = with_id.back();
       Spec bad = spec;
       const std::string id = g.node(i).id;

@@ -16,7 +16,8 @@ namespace {
 void expect_matrix(const Affine2& m, std::vector<double> want, double tolerance = 1e-12) {
   ASSERT_EQ(want.size(), 6u);
   const double got[] = {m.a, m.b, m.c, m.d, m.e, m.f};
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(got[i], want[static_cast<std::size_t>(i)], tolerance) << i;
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(got[i], want[static_cast<std::size_t>(i)], tolerance) << i;
 }
 
 std::vector<std::string> labels(const SceneGraph& g, const std::vector<int>& path) {
@@ -251,7 +252,8 @@ TEST(Evaluation, TheCorridorLightDoesNotReachTheRoom) {
   b.add(room, GraphNode::make_shape(Rect{}, "table"));
   const int corridor = b.add(house, GraphNode::make_separator("corridor"));
   b.add(corridor, GraphNode::make_shape(Rect{}, "before"));
-  b.add(corridor, GraphNode::make_light({Vec2{1, 1}, std::nullopt, LightScope::subtree}, "corridor-light"));
+  b.add(corridor,
+        GraphNode::make_light({Vec2{1, 1}, std::nullopt, LightScope::subtree}, "corridor-light"));
   const int deep = b.add(corridor, GraphNode::make_group());
   b.add(deep, GraphNode::make_shape(Rect{}, "after"));
   b.add(house, GraphNode::make_light({Vec2{0, 0}, std::nullopt, LightScope::following}, "torch"));
@@ -333,9 +335,9 @@ TEST(Evaluation, ExpandedPointersEvaluateTheSame) {
   ASSERT_EQ(a.drawables.size(), b.drawables.size());
   for (std::size_t i = 0; i < a.drawables.size(); ++i) {
     EXPECT_EQ(labels(g, a.drawables[i].path), labels(full, b.drawables[i].path));
-    expect_matrix(b.drawables[i].matrix, {a.drawables[i].matrix.a, a.drawables[i].matrix.b,
-                                          a.drawables[i].matrix.c, a.drawables[i].matrix.d,
-                                          a.drawables[i].matrix.e, a.drawables[i].matrix.f},
+    expect_matrix(b.drawables[i].matrix,
+                  {a.drawables[i].matrix.a, a.drawables[i].matrix.b, a.drawables[i].matrix.c,
+                   a.drawables[i].matrix.d, a.drawables[i].matrix.e, a.drawables[i].matrix.f},
                   0);
   }
 }
@@ -538,7 +540,9 @@ TEST(Limits, OverflowingMatricesAreRejected) {
 
 TEST(Limits, TraceSteps) {
   EvaluationTrace trace;
-  EXPECT_EQ(problem_of([&] { evaluate(contract_graph(), trace, limits(1'000'000, 10'000'000, 1000, 5)); }).rule,
+  EXPECT_EQ(problem_of([&] {
+              evaluate(contract_graph(), trace, limits(1'000'000, 10'000'000, 1000, 5));
+            }).rule,
             GraphRule::too_many_steps);
 }
 
