@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -84,9 +86,15 @@ TEST(Transform, QuarterTurnsAreExact) {
   expect_matrix(Transform::rotation(180).to_matrix(), {-1, 0, 0, -1, 0, 0}, 0);
   expect_matrix(Transform::rotation(-90).to_matrix(), {0, -1, 1, 0, 0, 0}, 0);
   expect_matrix(Transform::rotation(450).to_matrix(), {0, 1, -1, 0, 0, 0}, 0);
+  // The lecture's angles give clean matrices: sin 30 is 0.5, not 0.49999999999999994.
   const Affine2 r = Transform::rotation(30).to_matrix();
-  EXPECT_NEAR(r.a, std::sqrt(3.0) / 2, 1e-15);
-  EXPECT_NEAR(r.b, 0.5, 1e-15);
+  EXPECT_EQ(r.a, std::sqrt(3.0) / 2);
+  EXPECT_EQ(r.b, 0.5);
+  EXPECT_EQ(Transform::rotation(-150).to_matrix().a, -std::sqrt(3.0) / 2);
+  EXPECT_EQ(Transform::rotation(-150).to_matrix().b, -0.5);
+  EXPECT_EQ(Transform::rotation(135).to_matrix().a, -std::sqrt(0.5));
+  const Affine2 odd = Transform::rotation(10).to_matrix();
+  EXPECT_NEAR(odd.b, std::sin(10 * std::numbers::pi / 180), 1e-16);
 }
 
 TEST(Transform, MatrixIsTakenAsGiven) {

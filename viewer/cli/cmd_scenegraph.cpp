@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
 #include <scenetree/scenegraph/evaluation.hpp>
@@ -92,7 +93,8 @@ int run_eval(const SceneGraphOptions& options) {
 
 Run register_scenegraph(CLI::App& app) {
   auto options = std::make_shared<SceneGraphOptions>();
-  app.require_subcommand(1);
+  // Not require_subcommand: CLI11 would only say "A subcommand is required".
+  app.require_subcommand(0, 1);
   CLI::App* check = app.add_subcommand("check", "Check a scene-graph file against every rule");
   check->add_option("GRAPH", options->graph, "The scene-graph file (- for stdin)")->required();
 
@@ -111,7 +113,9 @@ Run register_scenegraph(CLI::App& app) {
   return [options, check, eval] {
     if (check->parsed()) return run_check(*options);
     if (eval->parsed()) return run_eval(*options);
-    return 2;
+    throw InputError("", "",
+                     "scenegraph: a command is required: check or eval (see scenetree "
+                     "scenegraph --help)");
   };
 }
 

@@ -36,16 +36,38 @@ Transform Transform::from_matrix(const Affine2& m) {
 
 namespace {
 
-// cos and sin of an angle in degrees; exact for multiples of 90, so that a
-// quarter turn gives [0, 1, -1, 0] and not 6e-17.
+// cos and sin of an angle in degrees; exact for multiples of 90 (a quarter
+// turn gives [0, 1, -1, 0], not 6e-17) and as close as a double gets for
+// multiples of 30 and 45 (sin 30 = 0.5), so the lecture's angles give clean
+// matrices.
 void cos_sin_degrees(double degrees, double& c, double& s) {
   const double turn = std::fmod(degrees, 360.0);
-  if (turn == std::trunc(turn) && std::fmod(turn, 90.0) == 0) {
-    const int quarter = ((static_cast<int>(turn) / 90) % 4 + 4) % 4;
-    static constexpr double kCos[] = {1, 0, -1, 0};
-    static constexpr double kSin[] = {0, 1, 0, -1};
-    c = kCos[quarter];
-    s = kSin[quarter];
+  if (turn == std::trunc(turn) && std::fmod(turn, 15.0) == 0) {
+    const int whole = (static_cast<int>(turn) % 360 + 360) % 360;
+    const int quarter = whole / 90;
+    const int rest = whole % 90;
+    double rc = 1, rs = 0;  // cos and sin of `rest`
+    if (rest == 30) {
+      rc = std::sqrt(3.0) / 2;
+      rs = 0.5;
+    } else if (rest == 45) {
+      rc = rs = std::sqrt(0.5);
+    } else if (rest == 60) {
+      rc = 0.5;
+      rs = std::sqrt(3.0) / 2;
+    } else if (rest != 0) {
+      const double radians = rest * std::numbers::pi / 180.0;
+      rc = std::cos(radians);
+      rs = std::sin(radians);
+    }
+    // Turn by whole quarters: (c, s) -> (-s, c).
+    for (int q = 0; q < quarter; ++q) {
+      const double t = rc;
+      rc = -rs;
+      rs = t;
+    }
+    c = rc;
+    s = rs;
     return;
   }
   const double radians = turn * std::numbers::pi / 180.0;
