@@ -124,12 +124,12 @@ TEST(LectureSceneGraph, TheCopyGetsOnlyT2UnlessThePointerPointsToT1) {
   EXPECT_DOUBLE_EQ(a.drawables[1].matrix.e, (t2 * t1).e);
 }
 
-TEST(SG1, ATableIsABoardOnFourLegs) {
+TEST(SceneGraphSG1, ATableIsABoardOnFourLegs) {
   const SceneGraph g = load("sg1");
   EXPECT_EQ(evaluate(g).drawables.size(), 5u);
 }
 
-TEST(SG3, PointersLeaveTwoGeometryNodesForFiveDrawables) {
+TEST(SceneGraphSG3, PointersLeaveTwoGeometryNodesForFiveDrawables) {
   const SceneGraph sg1 = load("sg1");
   const SceneGraph sg3 = load("sg3");
   int shapes = 0;
@@ -147,14 +147,14 @@ TEST(SG3, PointersLeaveTwoGeometryNodesForFiveDrawables) {
   }
 }
 
-TEST(SG3, TheSecondChairIsAPointerWithItsOwnTransform) {
+TEST(SceneGraphSG3, TheSecondChairIsAPointerWithItsOwnTransform) {
   const SceneGraph g = load("sg3-2");
   const Evaluation e = evaluate(g);
   EXPECT_EQ(e.drawables.size(), 8u);  // two chairs of four parts
   EXPECT_EQ(product_of(g, e.drawables[4]), "C2·T-seat");
 }
 
-TEST(SG4, SequentialSemanticsLeaksTheRedOutOfT1ButNotTheBlueOutOfTheSeparator) {
+TEST(SceneGraphSG4, SequentialSemanticsLeaksTheRedOutOfT1ButNotTheBlueOutOfTheSeparator) {
   const SceneGraph g = load("sg4-2");
   const Evaluation sequential = evaluate(g);
   const Evaluation scoped = evaluate(g, {.semantics = Semantics::scoped});

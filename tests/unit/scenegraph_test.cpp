@@ -65,7 +65,7 @@ SceneGraph contract_graph(Semantics semantics = Semantics::scoped) {
 // ---------------------------------------------------------------------------
 // Transforms
 
-TEST(Transform, ScaleThenRotateThenTranslate) {
+TEST(SceneGraphTransform, ScaleThenRotateThenTranslate) {
   Transform t;
   t.translate = Vec2{5, 1};
   t.rotate = 90;
@@ -81,7 +81,7 @@ TEST(Transform, ScaleThenRotateThenTranslate) {
   EXPECT_DOUBLE_EQ(q.y, 1);
 }
 
-TEST(Transform, QuarterTurnsAreExact) {
+TEST(SceneGraphTransform, QuarterTurnsAreExact) {
   expect_matrix(Transform::rotation(90).to_matrix(), {0, 1, -1, 0, 0, 0}, 0);
   expect_matrix(Transform::rotation(180).to_matrix(), {-1, 0, 0, -1, 0, 0}, 0);
   expect_matrix(Transform::rotation(-90).to_matrix(), {0, -1, 1, 0, 0, 0}, 0);
@@ -97,14 +97,14 @@ TEST(Transform, QuarterTurnsAreExact) {
   EXPECT_NEAR(odd.b, std::sin(10 * std::numbers::pi / 180), 1e-16);
 }
 
-TEST(Transform, MatrixIsTakenAsGiven) {
+TEST(SceneGraphTransform, MatrixIsTakenAsGiven) {
   expect_matrix(Transform::from_matrix({1, 2, 3, 4, 5, 6}).to_matrix(), {1, 2, 3, 4, 5, 6}, 0);
 }
 
 // ---------------------------------------------------------------------------
 // Evaluation: the contract's example
 
-TEST(Evaluation, ContractExample) {
+TEST(SceneGraphEvaluation, ContractExample) {
   const SceneGraph g = contract_graph();
   const Evaluation e = evaluate(g);
   ASSERT_EQ(e.drawables.size(), 2u);
@@ -128,7 +128,7 @@ TEST(Evaluation, ContractExample) {
   EXPECT_EQ(e.stats.max_transforms, 2);
 }
 
-TEST(Evaluation, ThePointersCopyGetsOnlyT2AndT2T1WhenItPointsToT1) {
+TEST(SceneGraphEvaluation, ThePointersCopyGetsOnlyT2AndT2T1WhenItPointsToT1) {
   // The lecture's blue pattern under T1 and the green copy under T2.
   for (const bool point_to_t1 : {false, true}) {
     SceneGraphBuilder b;
@@ -157,7 +157,7 @@ TEST(Evaluation, ThePointersCopyGetsOnlyT2AndT2T1WhenItPointsToT1) {
   }
 }
 
-TEST(Evaluation, AShapeGetsTheProductFromTheRootDown) {
+TEST(SceneGraphEvaluation, AShapeGetsTheProductFromTheRootDown) {
   // chair T1·T2, table T1·T3, vase T4.
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group());
@@ -203,12 +203,12 @@ std::vector<std::string> fills(const Evaluation& e) {
   return out;
 }
 
-TEST(Evaluation, ScopedPropertiesEndWithTheirParent) {
+TEST(SceneGraphEvaluation, ScopedPropertiesEndWithTheirParent) {
   const Evaluation e = evaluate(semantics_graph(Semantics::scoped));
   EXPECT_EQ(fills(e), (std::vector<std::string>{"red", "-", "blue", "-", "green", "-"}));
 }
 
-TEST(Evaluation, SequentialPropertiesLeakOutOfGroupsAndTransformsButNotSeparators) {
+TEST(SceneGraphEvaluation, SequentialPropertiesLeakOutOfGroupsAndTransformsButNotSeparators) {
   const SceneGraph g = semantics_graph(Semantics::sequential);
   const Evaluation e = evaluate(g);
   EXPECT_EQ(fills(e), (std::vector<std::string>{"red", "red", "blue", "red", "green", "green"}));
@@ -220,7 +220,7 @@ TEST(Evaluation, SequentialPropertiesLeakOutOfGroupsAndTransformsButNotSeparator
             fills(evaluate(semantics_graph(Semantics::scoped))));
 }
 
-TEST(Evaluation, UnsetKeysAreInheritedAndTheLastValueWins) {
+TEST(SceneGraphEvaluation, UnsetKeysAreInheritedAndTheLastValueWins) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group());
   Appearance wood;
@@ -238,7 +238,7 @@ TEST(Evaluation, UnsetKeysAreInheritedAndTheLastValueWins) {
   EXPECT_EQ(e.drawables[0].appearance.fill, "#000");
 }
 
-TEST(Evaluation, APointerToAPropertySetsItAtThePointersPlace) {
+TEST(SceneGraphEvaluation, APointerToAPropertySetsItAtThePointersPlace) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group());
   const int s = b.add(root, GraphNode::make_separator());
@@ -252,7 +252,7 @@ TEST(Evaluation, APointerToAPropertySetsItAtThePointersPlace) {
 // ---------------------------------------------------------------------------
 // Lights
 
-TEST(Evaluation, TheCorridorLightDoesNotReachTheRoom) {
+TEST(SceneGraphEvaluation, TheCorridorLightDoesNotReachTheRoom) {
   SceneGraphBuilder b;
   const int house = b.add(-1, GraphNode::make_group("house"));
   b.add(house, GraphNode::make_light({std::nullopt, Vec2{0, -1}, LightScope::global}, "sun"));
@@ -283,7 +283,7 @@ TEST(Evaluation, TheCorridorLightDoesNotReachTheRoom) {
   EXPECT_EQ(e.lights.size(), 3u);
 }
 
-TEST(Evaluation, AnInstancedLightIsOneInstancePerPointer) {
+TEST(SceneGraphEvaluation, AnInstancedLightIsOneInstancePerPointer) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group());
   const int lamp = b.add(root, GraphNode::make_transform(Transform::translation({1, 0}), "L"));
@@ -300,7 +300,7 @@ TEST(Evaluation, AnInstancedLightIsOneInstancePerPointer) {
   EXPECT_EQ(e.drawables[1].lights, std::vector<int>{1});
 }
 
-TEST(Evaluation, TheFirstCameraIsTheActiveOneAndTransformsPlaceIt) {
+TEST(SceneGraphEvaluation, TheFirstCameraIsTheActiveOneAndTransformsPlaceIt) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group());
   const int t = b.add(root, GraphNode::make_transform(Transform::translation({3, 4})));
@@ -316,7 +316,7 @@ TEST(Evaluation, TheFirstCameraIsTheActiveOneAndTransformsPlaceIt) {
 // ---------------------------------------------------------------------------
 // Pointers
 
-TEST(Evaluation, PointerChainsEvaluateTheFinalTarget) {
+TEST(SceneGraphEvaluation, PointerChainsEvaluateTheFinalTarget) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group("r"));
   b.add(root, GraphNode::make_shape(Rect{}, "s"));
@@ -332,7 +332,7 @@ TEST(Evaluation, PointerChainsEvaluateTheFinalTarget) {
   EXPECT_EQ(e.stats.pointers_followed, 3);
 }
 
-TEST(Evaluation, ExpandedPointersEvaluateTheSame) {
+TEST(SceneGraphEvaluation, ExpandedPointersEvaluateTheSame) {
   const SceneGraph g = contract_graph();
   const SceneGraph full = expand_pointers(g);
   EXPECT_TRUE(full.expanded());
@@ -353,7 +353,7 @@ TEST(Evaluation, ExpandedPointersEvaluateTheSame) {
 // ---------------------------------------------------------------------------
 // Rules: every error names both nodes, their paths and the rule
 
-TEST(Rules, DuplicateIdNamesBothNodes) {
+TEST(SceneGraphRules, DuplicateIdNamesBothNodes) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group("room"));
   const int t = b.add(root, GraphNode::make_transform({}, "leg"));
@@ -366,7 +366,7 @@ TEST(Rules, DuplicateIdNamesBothNodes) {
             "room/leg; the rule: every id names one node");
 }
 
-TEST(Rules, APointerToAnAncestorIsACycle) {
+TEST(SceneGraphRules, APointerToAnAncestorIsACycle) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group("room"));
   const int t1 = b.add(root, GraphNode::make_transform({}, "T1"));
@@ -381,7 +381,7 @@ TEST(Rules, APointerToAnAncestorIsACycle) {
   EXPECT_EQ(to_string(p.rule), "target-is-ancestor");
 }
 
-TEST(Rules, APointerToItself) {
+TEST(SceneGraphRules, APointerToItself) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group("room"));
   b.add(root, GraphNode::make_use("me", "me"));
@@ -392,7 +392,7 @@ TEST(Rules, APointerToItself) {
             "or an ancestor (that would be a cycle)");
 }
 
-TEST(Rules, APointerToTheRight) {
+TEST(SceneGraphRules, APointerToTheRight) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group("room"));
   const int g = b.add(root, GraphNode::make_group());
@@ -406,7 +406,7 @@ TEST(Rules, APointerToTheRight) {
             "before it in left-to-right order");
 }
 
-TEST(Rules, APointerIntoAnUnfinishedSubtreeIsToTheRight) {
+TEST(SceneGraphRules, APointerIntoAnUnfinishedSubtreeIsToTheRight) {
   // The target is the pointer's sibling, added after it: its subtree is not
   // complete before the pointer.
   SceneGraphBuilder b;
@@ -416,7 +416,7 @@ TEST(Rules, APointerIntoAnUnfinishedSubtreeIsToTheRight) {
   EXPECT_EQ(problem_of([&] { b.build(); }).rule, GraphRule::target_to_the_right);
 }
 
-TEST(Rules, UnknownAndMissingTargets) {
+TEST(SceneGraphRules, UnknownAndMissingTargets) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group("r"));
   b.add(root, GraphNode::make_use("vase", "u"));
@@ -430,7 +430,7 @@ TEST(Rules, UnknownAndMissingTargets) {
   EXPECT_EQ(all[1].rule, GraphRule::missing_ref);
 }
 
-TEST(Rules, OnlyGroupsSeparatorsAndTransformsHaveChildren) {
+TEST(SceneGraphRules, OnlyGroupsSeparatorsAndTransformsHaveChildren) {
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group("r"));
   const int s = b.add(root, GraphNode::make_shape(Rect{}, "s"));
@@ -441,7 +441,7 @@ TEST(Rules, OnlyGroupsSeparatorsAndTransformsHaveChildren) {
   EXPECT_EQ(problem_of([&] { SceneGraphBuilder().build(); }).rule, GraphRule::no_root);
 }
 
-TEST(Rules, ValuesAreChecked) {
+TEST(SceneGraphRules, ValuesAreChecked) {
   auto bad = [](GraphNode n) {
     SceneGraphBuilder b;
     const int root = b.add(-1, GraphNode::make_group("r"));
@@ -466,7 +466,7 @@ TEST(Rules, ValuesAreChecked) {
             "name)");
 }
 
-TEST(Rules, Colours) {
+TEST(SceneGraphRules, Colours) {
   EXPECT_TRUE(is_colour("#a0522d"));
   EXPECT_TRUE(is_colour("#FFF"));
   EXPECT_TRUE(is_colour("brown"));
@@ -476,7 +476,7 @@ TEST(Rules, Colours) {
   EXPECT_FALSE(is_colour("Brown"));
 }
 
-TEST(Rules, TooDeep) {
+TEST(SceneGraphRules, TooDeep) {
   SceneGraphBuilder b;
   int parent = b.add(-1, GraphNode::make_group());
   for (int i = 0; i <= kMaxGraphDepth; ++i) parent = b.add(parent, GraphNode::make_group());
@@ -502,7 +502,7 @@ EvaluationOptions limits(int max_drawables, long long max_visits, int max_depth,
   return o;
 }
 
-TEST(Limits, DoublingPointersStopAtTheDrawableLimit) {
+TEST(SceneGraphLimits, DoublingPointersStopAtTheDrawableLimit) {
   // g0 = a shape; g_k = group [use g_{k-1}, use g_{k-1}]: 2^k drawables.
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group("r"));
@@ -523,7 +523,7 @@ TEST(Limits, DoublingPointersStopAtTheDrawableLimit) {
             GraphRule::too_many_visits);
 }
 
-TEST(Limits, PointerChainsNestTheEvaluationBoundedly) {
+TEST(SceneGraphLimits, PointerChainsNestTheEvaluationBoundedly) {
   // g_k = group [use g_{k-1}]: the tree is flat, the evaluation 2k deep.
   SceneGraphBuilder b;
   const int root = b.add(-1, GraphNode::make_group("r"));
@@ -537,7 +537,7 @@ TEST(Limits, PointerChainsNestTheEvaluationBoundedly) {
   EXPECT_NO_THROW(evaluate(g, limits(1'000'000, 10'000'000, 5000)));
 }
 
-TEST(Limits, OverflowingMatricesAreRejected) {
+TEST(SceneGraphLimits, OverflowingMatricesAreRejected) {
   SceneGraphBuilder b;
   int parent = b.add(-1, GraphNode::make_group("r"));
   for (int i = 0; i < 30; ++i)
@@ -546,7 +546,7 @@ TEST(Limits, OverflowingMatricesAreRejected) {
   EXPECT_EQ(problem_of([&] { evaluate(b.build()); }).rule, GraphRule::not_finite);
 }
 
-TEST(Limits, TraceSteps) {
+TEST(SceneGraphLimits, TraceSteps) {
   EvaluationTrace trace;
   EXPECT_EQ(problem_of([&] {
               evaluate(contract_graph(), trace, limits(1'000'000, 10'000'000, 1000, 5));
@@ -557,7 +557,7 @@ TEST(Limits, TraceSteps) {
 // ---------------------------------------------------------------------------
 // The trace
 
-TEST(Trace, OneStepPerNodeEnteredAndLeft) {
+TEST(SceneGraphTrace, OneStepPerNodeEnteredAndLeft) {
   const SceneGraph g = contract_graph();
   EvaluationTrace trace;
   const Evaluation e = evaluate(g, trace);
@@ -581,7 +581,7 @@ TEST(Trace, OneStepPerNodeEnteredAndLeft) {
   EXPECT_EQ(trace.steps.back().drawn, 2);
 }
 
-TEST(Trace, TheStepsTellTheStory) {
+TEST(SceneGraphTrace, TheStepsTellTheStory) {
   const SceneGraph g = contract_graph();
   EvaluationTrace trace;
   evaluate(g, trace);
@@ -617,7 +617,7 @@ TEST(Trace, TheStepsTellTheStory) {
   EXPECT_EQ(leave_t3.transforms.size(), 1u);
 }
 
-TEST(Trace, TracingDoesNotChangeTheEvaluation) {
+TEST(SceneGraphTrace, TracingDoesNotChangeTheEvaluation) {
   const SceneGraph g = semantics_graph(Semantics::sequential);
   EvaluationTrace trace;
   const Evaluation traced = evaluate(g, trace);
@@ -626,7 +626,7 @@ TEST(Trace, TracingDoesNotChangeTheEvaluation) {
   EXPECT_EQ(traced.stats.nodes_visited, plain.stats.nodes_visited);
 }
 
-TEST(Trace, SequentialGroupsDoNotSaveTheState) {
+TEST(SceneGraphTrace, SequentialGroupsDoNotSaveTheState) {
   const SceneGraph g = semantics_graph(Semantics::sequential);
   EvaluationTrace trace;
   evaluate(g, trace);
