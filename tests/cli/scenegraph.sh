@@ -172,7 +172,7 @@ expect_error 2 'deep\.json: /root(/children/0)+: nodes nested deeper than 200 le
 CASE=deeper
 expect_error 2 'deeper\.json: line 1, column [0-9]+: arrays and objects nested deeper than 512 levels' "$ST" scenegraph check "$D/deeper.json"
 CASE=doubling
-RUN_TIMEOUT=30 expect_error 2 'doubling\.json: /root/children/0: the pointers multiply the drawn shapes beyond 1000000' \
+RUN_TIMEOUT=30 expect_error 2 'doubling\.json: /root/children/0: the pointers multiply the drawn shapes beyond 100000 ' \
   "$ST" scenegraph eval "$D/doubling.json" -o "$TMP/never.json"
 expect_no_file "$TMP/never.json"
 RUN_TIMEOUT=30 expect_error 2 'doubling\.json: /root/children/0: the pointers multiply the drawn shapes' \

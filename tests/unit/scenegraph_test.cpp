@@ -546,6 +546,22 @@ TEST(SceneGraphLimits, OverflowingMatricesAreRejected) {
   EXPECT_EQ(problem_of([&] { evaluate(b.build()); }).rule, GraphRule::not_finite);
 }
 
+TEST(SceneGraphLimits, TraceEntries) {
+  // Few steps, but each copies a deep stack.
+  SceneGraphBuilder b;
+  int parent = b.add(-1, GraphNode::make_group("r"));
+  for (int i = 0; i < 150; ++i) parent = b.add(parent, GraphNode::make_group());
+  b.add(parent, GraphNode::make_shape(Rect{}, "s"));
+  const SceneGraph g = b.build();
+  EvaluationTrace trace;
+  EvaluationOptions o;
+  o.max_trace_entries = 10'000;
+  const GraphProblem p = problem_of([&] { evaluate(g, trace, o); });
+  EXPECT_EQ(p.rule, GraphRule::too_many_steps);
+  EXPECT_NE(p.message.find("more than 10000 stack entries"), std::string::npos) << p.message;
+  EXPECT_NO_THROW(evaluate(g, trace));
+}
+
 TEST(SceneGraphLimits, TraceSteps) {
   EvaluationTrace trace;
   EXPECT_EQ(problem_of([&] {

@@ -36,8 +36,13 @@ LoadedGraph load_graph(const std::string& path) {
   return loaded;
 }
 
+// The evaluation file of 100,000 drawables is some 25 MB of JSON and takes
+// seconds to write; the library's 1,000,000 would take minutes and gigabytes.
+constexpr int kMaxDrawables = 100'000;
+
 EvaluationOptions evaluation_options(const SceneGraphOptions& options) {
   EvaluationOptions e;
+  e.max_drawables = kMaxDrawables;
   Semantics s;
   if (!options.semantics.empty() && parse_semantics(options.semantics, s)) e.semantics = s;
   return e;

@@ -246,6 +246,14 @@ class Evaluator {
                " steps; the rule: a trace has at most " + std::to_string(options_.max_trace_steps) +
                " steps (evaluate without a trace)");
     }
+    trace_entries_ +=
+        static_cast<long long>(path_.size() + stack_.size() + transforms_.size() + saved_.size());
+    if (trace_entries_ > options_.max_trace_entries) {
+      fail(GraphRule::too_many_steps, node,
+           "the trace would hold more than " + std::to_string(options_.max_trace_entries) +
+               " stack entries; the rule: a trace holds at most " +
+               std::to_string(options_.max_trace_entries) + " (evaluate without a trace)");
+    }
     EvaluationStep s;
     s.index = static_cast<int>(trace_->steps.size());
     s.action = action;
@@ -476,6 +484,7 @@ class Evaluator {
   std::vector<int> subtree_lights_;
   std::vector<int> global_;
   long long drawn_ = 0;
+  long long trace_entries_ = 0;
 };
 
 Evaluation run_evaluation(const SceneGraph& graph, EvaluationTrace* trace,

@@ -26,7 +26,10 @@ struct EvaluationOptions {
   int max_drawables = 1'000'000;
   long long max_visits = 10'000'000;  ///< nodes entered, pointers' copies included
   int max_depth = 1000;               ///< nested nodes entered, through pointers too
-  int max_trace_steps = 200'000;      ///< only when tracing
+  int max_trace_steps = 100'000;      ///< only when tracing
+  /// Only when tracing: the stacks, paths and saved states of all steps
+  /// together (each step copies them, so a deep graph fills memory fast).
+  long long max_trace_entries = 4'000'000;
 };
 
 /// One entry of the transform stack: the transform node and its matrix.
