@@ -350,7 +350,7 @@ std::vector<GraphProblem> check_rules(std::vector<GraphNode>& nodes, const Scene
                                      std::to_string(kMaxGraphDepth) +
                                      " levels; the rule: a scene graph is at most " +
                                      std::to_string(kMaxGraphDepth) + " levels deep"));
-      break;  // its subtree is deeper still
+      return problems;  // the rest would be checked on a graph cut short
     }
     if (!n.id.empty() && !g.expanded()) {
       auto [it, inserted] = first_with_id.emplace(n.id, i);
