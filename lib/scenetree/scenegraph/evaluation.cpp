@@ -100,34 +100,40 @@ class Evaluator {
     return light_index_->at(path);
   }
 
-  void visit(int node) {
+  [[gnu::noinline]] void visit(int node) {
     path_.push_back(node);
     evaluate_node(node, -1);
     path_.pop_back();
   }
 
+  // The recursion: kept small, since a pointer chain nests it up to
+  // max_depth levels; everything else lives in the functions it calls,
+  // which are not inlined so that their locals stay off the recursion's
+  // frames.
   void evaluate_node(int node, int through) {
-    const GraphNode& n = g_.node(node);
-    if (++out_.stats.nodes_visited > options_.max_visits) {
-      fail(GraphRule::too_many_visits, node,
-           "the pointers multiply the nodes to evaluate beyond " +
-               std::to_string(options_.max_visits) + " (at " + g_.describe(node) +
-               "); the rule: an evaluation enters at most " + std::to_string(options_.max_visits) +
-               " nodes");
-    }
-    if (static_cast<int>(stack_.size()) >= options_.max_depth) {
-      fail(GraphRule::evaluation_too_deep, node,
-           "pointers nest the evaluation deeper than " + std::to_string(options_.max_depth) +
-               " levels (at " + g_.describe(node) + "); the rule: an evaluation is at most " +
-               std::to_string(options_.max_depth) + " levels deep");
-    }
+    if (++out_.stats.nodes_visited > options_.max_visits) fail_visits(node);
+    if (static_cast<int>(stack_.size()) >= options_.max_depth) fail_depth(node);
     stack_.push_back(node);
     out_.stats.max_depth = std::max(out_.stats.max_depth, static_cast<int>(stack_.size()));
+    const GraphNode& n = g_.node(node);
+    const bool saves = n.can_have_children() && saves_state(n);
+    const std::size_t lit = enter(node, through, saves);
 
-    // On the way down.
+    // The children, left to right; a pointer's target at the pointer's place.
+    if (n.can_have_children()) {
+      for (int child : n.children) visit(child);
+    } else if (n.type == GraphNodeType::use) {
+      evaluate_node(n.target, node);
+    }
+    leave(node, through, saves, lit);
+  }
+
+  // On the way down: the node's effect, then its step. Returns how many
+  // subtree lights it brought into force.
+  [[gnu::noinline]] std::size_t enter(int node, int through, bool saves) {
+    const GraphNode& n = g_.node(node);
     int drawable = -1;
     std::vector<int> lit_here;  // subtree lights this node brings into force
-    const bool saves = n.can_have_children() && saves_state(n);
     switch (n.type) {
       case GraphNodeType::transform: {
         const Affine2 m = n.transform.to_matrix();
@@ -184,17 +190,14 @@ class Evaluator {
       subtree_lights_.insert(subtree_lights_.end(), lit_here.begin(), lit_here.end());
     }
     record(EvaluationAction::enter, node, through, drawable, false, &lit_here);
+    return lit_here.size();
+  }
 
-    // The children, left to right; a pointer's target at the pointer's place.
+  // On the way up: what the node saved is restored, its transform popped.
+  [[gnu::noinline]] void leave(int node, int through, bool saves, std::size_t lit) {
+    const GraphNode& n = g_.node(node);
     if (n.can_have_children()) {
-      for (int child : n.children) visit(child);
-    } else if (n.type == GraphNodeType::use) {
-      evaluate_node(n.target, node);
-    }
-
-    // On the way up.
-    if (n.can_have_children()) {
-      subtree_lights_.resize(subtree_lights_.size() - lit_here.size());
+      subtree_lights_.resize(subtree_lights_.size() - lit);
       if (saves) {
         state_ = std::move(saved_.back().state);
         saved_.pop_back();
@@ -206,6 +209,21 @@ class Evaluator {
     }
     stack_.pop_back();
     record(EvaluationAction::leave, node, through, -1, saves);
+  }
+
+  [[noreturn, gnu::noinline]] void fail_visits(int node) const {
+    fail(GraphRule::too_many_visits, node,
+         "the pointers multiply the nodes to evaluate beyond " +
+             std::to_string(options_.max_visits) + " (at " + g_.describe(node) +
+             "); the rule: an evaluation enters at most " + std::to_string(options_.max_visits) +
+             " nodes");
+  }
+
+  [[noreturn, gnu::noinline]] void fail_depth(int node) const {
+    fail(GraphRule::evaluation_too_deep, node,
+         "pointers nest the evaluation deeper than " + std::to_string(options_.max_depth) +
+             " levels (at " + g_.describe(node) + "); the rule: an evaluation is at most " +
+             std::to_string(options_.max_depth) + " levels deep");
   }
 
   int draw(int node) {
@@ -237,8 +255,8 @@ class Evaluator {
     return all;
   }
 
-  void record(EvaluationAction action, int node, int through, int drawable, bool restored,
-              const std::vector<int>* lit_here = nullptr) {
+  [[gnu::noinline]] void record(EvaluationAction action, int node, int through, int drawable,
+                                bool restored, const std::vector<int>* lit_here = nullptr) {
     if (trace_ == nullptr) return;
     if (static_cast<int>(trace_->steps.size()) >= options_.max_trace_steps) {
       fail(GraphRule::too_many_steps, node,
