@@ -19,5 +19,6 @@ Run register_demo(CLI::App& app);
 Run register_locate(CLI::App& app);
 Run register_grade(CLI::App& app);
 Run register_exercise(CLI::App& app);
+Run register_scenegraph(CLI::App& app);
 
 }  // namespace scenetree::cli

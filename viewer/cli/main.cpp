@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   add(cli::register_walkthrough, "walkthrough", "Frames, PDF, trace and index.html of a traversal");
   add(cli::register_exercise, "exercise", "The shipped exercises: list them, solve one");
   add(cli::register_grade, "grade", "Grade students' submissions of an exercise");
+  add(cli::register_scenegraph, "scenegraph", "Check or evaluate a scene graph (check, eval)");
 
   // No command, or a first argument that is neither an option nor a command:
   // CLI11 would only say "A subcommand is required".

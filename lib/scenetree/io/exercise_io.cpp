@@ -42,8 +42,8 @@ Embedded resolve(const Reader& r, const std::string& base_dir) {
 const std::vector<std::string>& exercise_kinds() {
   static const std::vector<std::string> kinds = {
       "kdtree-build",       "quadtree-build", "bvh-build",       "kdtree-traversal",
-      "quadtree-traversal", "bvh-traversal",  "bvh-point-query", "grid-traversal", "bsp-build",
-      "bsp-traversal"};
+      "quadtree-traversal", "bvh-traversal",  "bvh-point-query", "grid-traversal",
+      "bsp-build",          "bsp-traversal"};
   return kinds;
 }
 
@@ -82,9 +82,8 @@ Exercise exercise_from_json(const json& value, const std::string& file,
     ex.ray = r->integer(0, count - 1);
   }
   if (auto p = o.optional("params")) {
-    ObjectReader params(
-        *p, {"max_depth", "max_objects", "split", "mode", "mailbox", "method", "cells",
-             "after_mistake"});
+    ObjectReader params(*p, {"max_depth", "max_objects", "split", "mode", "mailbox", "method",
+                             "cells", "after_mistake"});
     if (auto v = params.optional("method")) {
       ex.params.method = v->string();
       if (ex.params.method != "bottom-up" && ex.params.method != "median" &&

@@ -565,22 +565,25 @@ Vec2 computed_point(const Reader& at) {
   return {at.element(0).number(), at.element(1).number()};
 }
 
-Shape shape_from_json(const ObjectReader& object) {
+}  // namespace
+
+Shape shape_from_json(const ObjectReader& object, const std::string& holder,
+                      const std::string& part) {
   static constexpr const char* kKinds[] = {"rect", "circle", "polygon", "segment"};
   std::optional<Reader> found;
   std::string kind;
   for (const char* k : kKinds) {
     if (auto member = object.optional(k)) {
       if (found)
-        member->fail("an object has exactly one shape, and this one has " + quote(kind) +
+        member->fail(holder + " has exactly one " + part + ", and this one has " + quote(kind) +
                      " already");
       found = member;
       kind = k;
     }
   }
   if (!found)
-    object.self().fail(
-        "an object needs one shape: \"rect\", \"circle\", \"polygon\" or \"segment\"");
+    object.self().fail(holder + " needs one " + part +
+                       ": \"rect\", \"circle\", \"polygon\" or \"segment\"");
   const Reader& at = *found;
 
   if (kind == "rect") return at.rect();
@@ -613,7 +616,7 @@ Shape shape_from_json(const ObjectReader& object) {
   return Segment{at.element(0).point(), at.element(1).point()};
 }
 
-}  // namespace
+namespace {}  // namespace
 
 // ===========================================================================
 // Scene

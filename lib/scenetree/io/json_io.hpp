@@ -67,6 +67,12 @@ json shape_to_json(const Shape& shape);
 // Unknown members are rejected, except names starting with "_" or "x-".
 // Coordinates must be finite and within +-kMaxCoordinate; object ids are
 // unique, non-empty and free of "," (leaf labels join ids with ",").
+/// The one geometry member of an object ("rect", "circle", "polygon" or
+/// "segment"); `holder` and `part` name them in the errors ("an object",
+/// "shape").
+Shape shape_from_json(const ObjectReader& object, const std::string& holder = "an object",
+                      const std::string& part = "shape");
+
 Scene scene_from_json(const json& value, const std::string& file, const std::string& pointer = "");
 json scene_to_json(const Scene& scene);
 
