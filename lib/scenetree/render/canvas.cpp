@@ -118,6 +118,12 @@ std::string caption_markup(const std::string& text) {
       i = end;
       continue;
     }
+    // "t = 4.20" never breaks across lines.
+    if (plain.compare(i, 4, "t = ") == 0 && (i == 0 || !is_alnum(plain[i - 1]))) {
+      out += "t\u00A0=\u00A0";
+      i += 4;
+      continue;
+    }
     append_escaped(out, plain[i]);
     ++i;
   }

@@ -161,7 +161,12 @@ std::string action_text(const Theme& theme, const Trace& trace, const TraceStep&
       return c.empty() ? out : out + dot + escape_markup(c);
     }
     case StepAction::leaf: {
-      std::string out = std::string(tr(theme, "leaf ", "list ")) + "<b>" + label + "</b>" + dot;
+      // A grid's cell is named by its column and row, its bodies after it.
+      std::string out =
+          step.grid ? std::string(tr(theme, "cell ", "buňka ")) + "<b>(" +
+                          std::to_string(step.grid->cell.ix) + ", " +
+                          std::to_string(step.grid->cell.iy) + ")</b> " + label + dot
+                    : std::string(tr(theme, "leaf ", "list ")) + "<b>" + label + "</b>" + dot;
       if (step.tested.empty()) {
         out += tr(theme, "nothing to test", "nic k testování");
       } else {
@@ -177,15 +182,15 @@ std::string action_text(const Theme& theme, const Trace& trace, const TraceStep&
     case StepAction::prune:
       return std::string(tr(theme, "pruned ", "zahozeno ")) + "<b>" + label + "</b>" + dot +
              tr(theme, "its box begins beyond the nearest hit",
-                "obálka začíná za nejbližším zásahem");
+                "obálka začíná za nejbližším průsečíkem");
     case StepAction::done: {
       std::string out = tr(theme, "done", "konec");
       if (trace.result.hit()) {
-        out += dot + tr(theme, "nearest hit ", "nejbližší zásah ") + "<b>" +
+        out += dot + tr(theme, "nearest hit ", "nejbližší průsečík ") + "<b>" +
                escape_markup(object_name(trace, trace.result.object)) +
                "</b>, t = " + format_number(trace.result.t, theme.language == "cs");
       } else {
-        out += dot + tr(theme, "no hit", "žádný zásah");
+        out += dot + tr(theme, "no hit", "žádný průsečík");
       }
       return out;
     }

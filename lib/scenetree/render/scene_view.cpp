@@ -789,7 +789,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     style.size = theme.font_size * 0.9;
     style.color = mix(hit, black, 0.35);
     style.halo = false;
-    const std::string markup = std::string(tr(theme, "nearest hit: ", "nejbližší zásah: ")) +
+    const std::string markup = std::string(tr(theme, "nearest hit: ", "nejbližší průsečík: ")) +
                                escape_markup(scene.objects[marks.best.object].id) +
                                ", t = " + format_number(marks.best.t, theme.language == "cs");
     const Box size = canvas.measure(markup, style);
@@ -814,22 +814,34 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     const Rgb color = test.hit ? hit : miss;
     TextStyle style = tag_style;
     style.color = mix(color, black, 0.35);
-    std::string markup = test.hit ? std::string(tr(theme, "hit", "zásah")) +
+    std::string markup = test.hit ? std::string(tr(theme, "hit", "průsečík")) +
                                         " t=" + format_number(test.t, theme.language == "cs")
                                   : std::string(tr(theme, "miss", "mimo"));
     if (test.cached) markup += tr(theme, " (cached)", " (z paměti)");
     const Box size = canvas.measure(markup, style);
     const double w = size.w + 10, h = size.h + 4;
     const Box ob = page_box_of(v, bounds(shape));
-    const Box b = placer.place(w, h,
-                               {{ob.cx(), ob.y - 4, 0.5, 1},
-                                {ob.cx(), ob.bottom() + 4, 0.5, 0},
-                                {ob.right() + 4, ob.cy(), 0, 0.5},
-                                {ob.x - 4, ob.cy(), 1, 0.5},
-                                {ob.right() + 4, ob.y - 4, 0, 1},
-                                {ob.x - 4, ob.bottom() + 4, 1, 0},
-                                {ob.x - 4, ob.y - 4, 1, 1},
-                                {ob.right() + 4, ob.bottom() + 4, 0, 0}});
+    // A hit is tagged beside its point first (above or below the ray), a
+    // miss beside the body.
+    std::vector<Placer::Spot> spots;
+    if (test.hit && main_ray) {
+      // The box grows away from the point diagonally, off the ray: above
+      // and behind, above and ahead, then below.
+      const Vec2 at = page_at(test.t);
+      const Vec2 d = main_ray->dir;
+      for (const Vec2 away : {up - d, up + d, -up - d, -up + d}) {
+        const double off = 8;
+        spots.push_back({at.x + away.x * off, at.y + away.y * off, away.x > 0 ? 0.0 : 1.0,
+                         away.y > 0 ? 0.0 : 1.0});
+      }
+    }
+    const Placer::Spot around[] = {
+        {ob.cx(), ob.y - 4, 0.5, 1},       {ob.cx(), ob.bottom() + 4, 0.5, 0},
+        {ob.right() + 4, ob.cy(), 0, 0.5}, {ob.x - 4, ob.cy(), 1, 0.5},
+        {ob.right() + 4, ob.y - 4, 0, 1},  {ob.x - 4, ob.bottom() + 4, 1, 0},
+        {ob.x - 4, ob.y - 4, 1, 1},        {ob.right() + 4, ob.bottom() + 4, 0, 0}};
+    for (const Placer::Spot& spot : around) spots.push_back(spot);
+    const Box b = placer.place(w, h, spots);
     draw_tag(canvas, markup, style, b, color);
   }
 

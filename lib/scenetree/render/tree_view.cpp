@@ -44,10 +44,10 @@ std::vector<int> node_depths(const TreeModel& tree) {
 
 std::string structure_title(const Theme& theme, const std::string& structure) {
   if (structure == "kdtree") return tr(theme, "kD-tree", "kD-strom");
-  if (structure == "quadtree") return tr(theme, "quadtree", "kvadrantový strom");
+  if (structure == "quadtree") return tr(theme, "Quadtree", "Kvadrantový strom");
   if (structure == "bsp") return tr(theme, "BSP tree", "BSP strom");
   if (structure == "bvh") return tr(theme, "BVH", "hierarchie obálek (BVH)");
-  if (structure == "grid") return tr(theme, "grid", "mřížka");
+  if (structure == "grid") return tr(theme, "Grid", "Mřížka");
   return structure.empty() ? std::string(tr(theme, "tree", "strom")) : structure;
 }
 

@@ -387,7 +387,7 @@ void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> sta
     cs += " Neobsahuje žádná tělesa: není co testovat.";
   } else {
     en += " By 2.1 we test its bodies:";
-    cs += " Podle 2(1) testujeme jeho tělesa:";
+    cs += grid ? " Podle 2(1) testujeme její tělesa:" : " Podle 2(1) testujeme jeho tělesa:";
     bool first = true;
     for (const ObjectTest& test : event.tested) {
       const std::string id = object_id(test.object);
@@ -482,10 +482,11 @@ void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> sta
     }
   } else {
     const std::string id = object_id(best.object);
-    en += " The nearest hit in this leaf is " + id + " at t = " + t_en +
-          "; by 2.2 a hit ends the traversal.";
-    cs += " Nejbližší průsečík v tomto listu je " + id + " v t = " + t_cs +
-          "; podle 2(2) nalezený průsečík procházení ukončí.";
+    en += (grid ? " The nearest hit in this cell is " : " The nearest hit in this leaf is ") + id +
+          " at t = " + t_en + "; by 2.2 a hit ends the traversal.";
+    cs +=
+        (grid ? " Nejbližší průsečík v této buňce je " : " Nejbližší průsečík v tomto listu je ") +
+        id + " v t = " + t_cs + "; podle 2(2) nalezený průsečík procházení ukončí.";
     if (event.best_outside_cell) {
       en += " But the hit lies outside this cell (beyond P_F at t = " + exit_en + ")";
       cs += " Průsečík ale leží mimo tuto buňku (za P_F v t = " + exit_cs + ")";
@@ -821,6 +822,10 @@ std::string format_trace_table(const Trace& trace, const std::string& lang) {
     }
     return to_string(a);
   };
+  auto case_word = [cs](KdCase c) -> std::string {
+    if (!cs) return to_string(c);
+    return c == KdCase::near ? "bližší" : c == KdCase::far ? "vzdál." : "oba";
+  };
   // Pads to a width in characters (labels hold "∅", three bytes in UTF-8).
   auto pad = [](std::string text, std::size_t width) {
     std::size_t chars = 0;
@@ -847,7 +852,7 @@ std::string format_trace_table(const Trace& trace, const std::string& lang) {
     out << num(s.interval ? std::optional<double>(s.interval->t_enter) : std::nullopt)
         << num(s.interval ? std::optional<double>(s.interval->t_exit) : std::nullopt)
         << num(s.t_split);
-    out << pad(s.kd_case ? to_string(*s.kd_case) : "-", 7)
+    out << pad(s.kd_case ? case_word(*s.kd_case) : "-", 7)
         << pad(s.pushed.empty() ? "-" : list(s.pushed), 9) << pad(list(s.stack), 11);
     std::string tested;
     if (s.grid) {
