@@ -27,6 +27,7 @@
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/structures/kdtree.hpp>
 #include <scenetree/structures/leaf_visit.hpp>
+#include <scenetree/structures/traversal_stack.hpp>
 #include <scenetree/trace/trace.hpp>
 
 #include "bench_scene.hpp"
@@ -60,30 +61,30 @@ KdBuildOptions build_options(KdSplitRule split) {
 // tracer hook and without the mailbox, on the tree's own arrays. If the
 // library's untraced run is as fast as this, its hooks cost nothing.
 //
-// `Stack` is where the stack lives. The library's choice, a std::vector with
-// room for 64 entries, is the yardstick; FixedStack (below) shows what the
-// vector costs.
+// `Stack` is where the stack lives. The library's choice, a fixed array
+// (BoundedStack, uninitialised, room for depth + 1 entries), is the
+// yardstick: FixedStack (below); HeapStack, the std::vector with room for 64
+// entries that KdTree::traverse used before, shows what the vector costs.
 
-// A stack in a fixed array, never on the heap. The traversal pushes at most
-// two children per popped node and finishes the near one first, so the stack
-// holds at most one entry per level: depth + 1 entries. (The array is zeroed
-// for every ray, 1.5 KB; the figures include that.)
+// The library's own fixed stack behind the std::vector interface. The
+// traversal pushes at most two children per popped node and finishes the
+// near one first, so the stack holds at most depth + 1 entries.
 class FixedStack {
  public:
-  static constexpr std::size_t kCapacity = 64;
+  static constexpr std::size_t kCapacity = 65;
 
-  bool empty() const { return size_ == 0; }
-  const StackEntry& back() const { return entries_[size_ - 1]; }
-  void pop_back() { --size_; }
-  void push_back(const StackEntry& entry) { entries_[size_++] = entry; }
-  const StackEntry* begin() const { return entries_.data(); }
-  const StackEntry* end() const { return entries_.data() + size_; }
-  const StackEntry* data() const { return entries_.data(); }
-  std::size_t size() const { return size_; }
+  FixedStack() : stack_(kCapacity) {}
+  bool empty() const { return stack_.empty(); }
+  const StackEntry& back() const { return stack_.data()[stack_.size() - 1]; }
+  void pop_back() { stack_.pop(); }
+  void push_back(const StackEntry& entry) { stack_.push(entry); }
+  const StackEntry* begin() const { return stack_.data(); }
+  const StackEntry* end() const { return stack_.data() + stack_.size(); }
+  const StackEntry* data() const { return stack_.data(); }
+  std::size_t size() const { return stack_.size(); }
 
  private:
-  std::array<StackEntry, kCapacity> entries_;
-  std::size_t size_ = 0;
+  BoundedStack<StackEntry, kCapacity> stack_;
 };
 using HeapStack = std::vector<StackEntry>;
 
@@ -96,7 +97,7 @@ TraversalResult hook_free_exact_traverse(const KdTree& tree, const Scene& scene,
   RayHit best;  // the nearest hit found so far
 
   Stack stack;
-  if constexpr (std::is_same_v<Stack, HeapStack>) stack.reserve(64);  // as KdTree::traverse
+  if constexpr (std::is_same_v<Stack, HeapStack>) stack.reserve(64);  // as KdTree::traverse had
   if (auto root = clip_ray(ray, nodes.front().cell)) stack.push_back({0, *root});
 
   while (!stack.empty()) {
@@ -169,8 +170,9 @@ TraversalResult hook_free_exact_traverse(const KdTree& tree, const Scene& scene,
 
 // KdTree::traverse as lib/ has it, with its tracer hooks left out and the
 // stack's storage a parameter; leaves go through the library's own
-// LeafVisitor (mailbox and lecture mode included). Against the library it
-// prices the hooks alone; with FixedStack it previews a fixed stack in lib/.
+// LeafVisitor (mailbox and lecture mode included). With FixedStack, against
+// the library, it prices the hooks alone; with HeapStack it is the library
+// as it was before its fixed stack.
 template <class Stack>
 TraversalResult library_copy_traverse(const KdTree& tree, const Scene& scene, const Ray& ray,
                                       const TraversalOptions& options) {
@@ -511,7 +513,7 @@ void register_benchmarks(const Fixture& f) {
   };
   register_query("Query/kdtree_sah/exact/" + all, all_rays, library(f.sah_tree, exact));
   register_query("Query/kdtree_sah/exact_hookfree/" + all, all_rays, [&f](const Ray& ray) {
-    return hook_free_exact_traverse<HeapStack>(f.sah_tree, f.large_scene, ray);
+    return hook_free_exact_traverse<FixedStack>(f.sah_tree, f.large_scene, ray);
   });
   register_query("Query/kdtree_sah/exact_mailbox/" + all, all_rays,
                  library(f.sah_tree, exact_mailbox));
@@ -526,34 +528,36 @@ void register_benchmarks(const Fixture& f) {
       run_paired(state, all_rays, first, second);
     })->Unit(benchmark::kMillisecond);
   };
-  // `stack_kind` is an empty HeapStack or FixedStack: it names the Stack type.
+  // `stack_kind` is std::type_identity<HeapStack or FixedStack>: it names the Stack type.
   const auto hook_free = [](const KdTree& tree, const Scene& on, auto stack_kind) {
     return [&tree, &on](const Ray& ray) {
-      return hook_free_exact_traverse<decltype(stack_kind)>(tree, on, ray);
+      return hook_free_exact_traverse<typename decltype(stack_kind)::type>(tree, on, ray);
     };
   };
   const auto library_copy = [exact](const KdTree& tree, const Scene& on, auto stack_kind) {
     return [&tree, &on, exact](const Ray& ray) {
-      return library_copy_traverse<decltype(stack_kind)>(tree, on, ray, exact);
+      return library_copy_traverse<typename decltype(stack_kind)::type>(tree, on, ray, exact);
     };
   };
+  constexpr std::type_identity<HeapStack> heap;
+  constexpr std::type_identity<FixedStack> fixed;
   // The requirement: the untraced library traversal against the hook-free one.
   paired("Paired/kdtree_sah/exact_vs_hookfree/" + all, library(f.sah_tree, exact),
-         hook_free(f.sah_tree, scene, HeapStack{}));
+         hook_free(f.sah_tree, scene, fixed));
   // A scene whose tree fits in the L2 cache: the traversal's own instructions,
   // not memory, set the pace, so an overhead shows more.
   paired(
       "Paired/kdtree_sah/exact_vs_hookfree_10k_boxes/" + all,
       [&f, exact](const Ray& ray) { return f.small_sah_tree.traverse(f.small_scene, ray, exact); },
-      hook_free(f.small_sah_tree, f.small_scene, HeapStack{}));
+      hook_free(f.small_sah_tree, f.small_scene, fixed));
   // Where a difference comes from: the hooks alone (the library against its
   // own code without them), and the stack's storage.
   paired("Paired/kdtree_sah/exact_vs_library_copy/" + all, library(f.sah_tree, exact),
-         library_copy(f.sah_tree, scene, HeapStack{}));
-  paired("Paired/kdtree_sah/library_copy_fixed_stack_vs_hookfree/" + all,
-         library_copy(f.sah_tree, scene, FixedStack{}), hook_free(f.sah_tree, scene, HeapStack{}));
+         library_copy(f.sah_tree, scene, fixed));
+  paired("Paired/kdtree_sah/library_copy_heap_stack_vs_exact/" + all,
+         library_copy(f.sah_tree, scene, heap), library(f.sah_tree, exact));
   paired("Paired/kdtree_sah/hookfree_heap_vs_fixed_stack/" + all,
-         hook_free(f.sah_tree, scene, HeapStack{}), hook_free(f.sah_tree, scene, FixedStack{}));
+         hook_free(f.sah_tree, scene, heap), hook_free(f.sah_tree, scene, fixed));
 
   // The recording tracer: a TraceRecorder per ray, as `scenetree trace` does.
   register_query("Query/kdtree_sah/exact_recording/" + few, few_rays, [&f, exact](const Ray& ray) {

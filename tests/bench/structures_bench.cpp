@@ -72,110 +72,6 @@ constexpr BvhBuildMethod kBvhMethods[] = {BvhBuildMethod::bottom_up, BvhBuildMet
                                           BvhBuildMethod::sah};
 
 // ---------------------------------------------------------------------------
-// A preview of a BVH layout for the query, not the library's: Bvh::traverse
-// reads a child's box from the child's own node, through child_refs() (two
-// dependent loads per child, and the second child lies far from its parent
-// in preorder), and perf puts some 40 % of its samples on the first load of
-// a child's box (its node array is 9 MB, the L2 cache 2 MiB). Here
-// an inner node holds both children's boxes and what the children are, so
-// opening a node is one load of 80 bytes. The traversal is Bvh::traverse's
-// exact mode (without tracer and mailbox) on this layout, with a fixed stack;
-// the gate checks that it gives the same hit and the same counters.
-
-class PackedBvh {
- public:
-  struct Child {
-    std::int32_t ref = 0;     // inner: its packed node; leaf: first index into object_refs
-    std::int32_t count = -1;  // leaf: its number of objects; -1 for an inner node
-  };
-  struct Node {
-    Rect box[2];
-    Child child[2];
-  };
-  // At most depth + 1 entries: a node pushes at most two children and the
-  // nearer is finished (or pruned) before the other is popped.
-  static constexpr int kStackCapacity = 128;
-
-  // Nullopt when the hierarchy is not binary, its root is a leaf, or it is
-  // too deep for the stack.
-  static std::optional<PackedBvh> pack(const Bvh& bvh) {
-    const std::vector<Bvh::Node>& nodes = bvh.nodes();
-    if (nodes.front().is_leaf() || bvh_stats(bvh).depth + 1 > kStackCapacity) return std::nullopt;
-    PackedBvh packed;
-    std::vector<std::int32_t> packed_of(nodes.size(), -1);
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      if (nodes[i].is_leaf()) continue;
-      if (nodes[i].child_count != 2) return std::nullopt;
-      packed_of[i] = static_cast<std::int32_t>(packed.nodes_.size());
-      packed.nodes_.emplace_back();
-    }
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      if (nodes[i].is_leaf()) continue;
-      Node& p = packed.nodes_[packed_of[i]];
-      for (int k = 0; k < 2; ++k) {
-        const int c = bvh.children(static_cast<int>(i))[k];
-        p.box[k] = nodes[c].box;
-        p.child[k] =
-            nodes[c].is_leaf() ? Child{nodes[c].first, nodes[c].count} : Child{packed_of[c], -1};
-      }
-    }
-    packed.root_box_ = nodes.front().box;
-    packed.object_refs_ = bvh.object_refs();
-    return packed;
-  }
-
-  TraversalResult traverse(const Scene& scene, const Ray& ray) const {
-    struct Entry {
-      Child child;
-      RayInterval interval;
-    };
-    TraversalResult result;
-    TraversalStats& stats = result.stats;
-    const RayBoxTest box_test(ray);
-    RayHit best;
-    Entry stack[kStackCapacity];
-    int size = 0;
-    if (auto root = box_test(root_box_)) stack[size++] = {{0, -1}, *root};
-    while (size > 0) {
-      const Entry entry = stack[--size];
-      if (best.hit() && entry.interval.t_enter > best.t) continue;  // pruned
-      if (entry.child.count >= 0) {
-        ++stats.leaves_visited;
-        for (std::int32_t k = 0; k < entry.child.count; ++k) {
-          const int object = object_refs_[entry.child.ref + k];
-          ++stats.object_tests;
-          const std::optional<double> t = intersect(ray, scene.objects[object].shape);
-          if (t && (!best.hit() || *t < best.t)) best = {object, *t, {}};
-        }
-        continue;
-      }
-      ++stats.inner_visited;
-      const Node& u = nodes_[entry.child.ref];
-      const std::optional<RayInterval> in0 = box_test(u.box[0]);
-      const std::optional<RayInterval> in1 = box_test(u.box[1]);
-      // The nearer on top; on a tie the first child.
-      if (in0 && in1) {
-        const bool second_first = in1->t_enter < in0->t_enter;
-        stack[size++] = second_first ? Entry{u.child[0], *in0} : Entry{u.child[1], *in1};
-        stack[size++] = second_first ? Entry{u.child[1], *in1} : Entry{u.child[0], *in0};
-      } else if (in0) {
-        stack[size++] = {u.child[0], *in0};
-      } else if (in1) {
-        stack[size++] = {u.child[1], *in1};
-      }
-    }
-    if (best.hit()) best.point = ray.at(best.t);
-    result.hit = best;
-    return result;
-  }
-
- private:
-  std::vector<Node> nodes_;  // the inner nodes, in the preorder of the library's
-  Rect root_box_;
-  std::vector<std::int32_t> object_refs_;
-};
-
-// ---------------------------------------------------------------------------
 // The workload, built once, on first use.
 
 struct Fixture {
@@ -185,8 +81,7 @@ struct Fixture {
   QuadTree quadtree;
   Bvh bvh[3];  // by kBvhMethods
   std::optional<Grid> grid;
-  std::optional<PackedBvh> packed_sah;  // bvh[2] in PackedBvh's layout
-  std::string error;                    // why the benchmarks cannot run; empty when the gate passed
+  std::string error;  // why the benchmarks cannot run; empty when the gate passed
 };
 
 const Bvh& bvh_of(const Fixture& f, BvhBuildMethod method) {
@@ -248,14 +143,6 @@ std::string run_gate(const Fixture& f) {
     }
     answers.push_back({"grid", f.grid->traverse(f.scene, ray, exact),
                        f.grid->traverse(f.scene, ray, exact_mailbox)});
-    const TraversalResult library_sah =
-        bvh_of(f, BvhBuildMethod::sah).traverse(f.scene, ray, exact);
-    const TraversalResult packed = f.packed_sah->traverse(f.scene, ray);
-    if (packed.hit.object != library_sah.hit.object || packed.hit.t != library_sah.hit.t ||
-        packed.stats.inner_visited != library_sah.stats.inner_visited ||
-        packed.stats.leaves_visited != library_sah.stats.leaves_visited ||
-        packed.stats.object_tests != library_sah.stats.object_tests)
-      return "the packed copy of the sah BVH and the library's differ at " + describe_ray(i, ray);
     for (const Answer& a : answers) {
       for (const RayHit& hit : {a.plain.hit, a.mailbox.hit}) {
         if (!same_hit_as(hit, reference) || !agrees_with_brute_force(hit, truth))
@@ -278,8 +165,6 @@ Fixture make_fixture() {
     f.quadtree = QuadTree::build(f.scene, quadtree_options());
     for (int m = 0; m < 3; ++m) f.bvh[m] = Bvh::build(f.scene, bvh_options(kBvhMethods[m]));
     f.grid.emplace(Grid::build(f.scene, grid_options()));
-    f.packed_sah = PackedBvh::pack(bvh_of(f, BvhBuildMethod::sah));
-    if (!f.packed_sah) f.error = "the sah BVH does not fit PackedBvh";
   } catch (const InputError& e) {
     f.error = "building the workload: " + e.message();
   } catch (const std::exception& e) {
@@ -466,10 +351,6 @@ void register_benchmarks() {
         },
         true);
   }
-  // The preview of the packed layout (above), for the same tree.
-  register_query(
-      "Query/bvh_sah/exact_packed_copy/" + rays,
-      [](const Fixture& f, const Ray& ray) { return f.packed_sah->traverse(f.scene, ray); }, true);
   register_query("Query/grid/exact/" + rays, [exact](const Fixture& f, const Ray& ray) {
     return f.grid->traverse(f.scene, ray, exact);
   });

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <span>
 #include <string>
@@ -36,6 +37,14 @@ Rect box(double x0, double y0, double x1, double y1) {
 }
 
 using Ids = std::vector<int>;
+
+// "O7": the id of a generated object (appended, not "O" + string, which
+// g++ 12 takes for an overlapping copy).
+std::string object_name(int i) {
+  std::string name = "O";
+  name += std::to_string(i);
+  return name;
+}
 
 // What a traversal reported, in order.
 struct RecordingTracer {
@@ -513,6 +522,85 @@ TEST(BvhTraversal, MailboxSkipsAnObjectInTwoLeaves) {
   EXPECT_EQ(plain.stats.object_tests, 3);
   EXPECT_EQ(boxed.stats.object_tests, 2);
   EXPECT_EQ(boxed.stats.mailbox_skips, 1);
+}
+
+// A node with many children pushes those the ray meets farthest first, ties
+// in the node's order, so that the nearest (ties: the first) is on top.
+TEST(BvhTraversal, AWideNodePushesItsChildrenFarthestFirst) {
+  // Twelve boxes in a row, listed out of order; boxes 4 and 9 share their
+  // span, so the ray enters them at the same t; boxes 2 and 7 lie off the ray.
+  const double at[] = {5, 0, 9, 2, 6, 1, 8, 3, 10, 6, 4, 7};
+  std::vector<Named> objects;
+  for (int i = 0; i < 12; ++i) {
+    const double y = i == 2 || i == 7 ? 3 : 0;
+    objects.push_back({object_name(i), box(at[i], y, at[i] + 0.5, y + 1)});
+  }
+  const Scene scene = make_scene(box(0, 0, 11, 4), objects);
+  TreeModel m;
+  m.nodes.resize(13);
+  m.nodes[0].cell = box(0, 0, 11, 4);
+  for (int i = 0; i < 12; ++i) {
+    m.nodes[0].children.push_back(i + 1);
+    m.nodes[i + 1].cell = bounds(scene.objects[i].shape);
+    m.nodes[i + 1].objects = {i};
+  }
+  const Bvh bvh = Bvh::from_model(m, scene);
+  RecordingTracer tracer;
+  const TraversalResult r = bvh.traverse(scene, {{-1, 0.5}, {1, 0}}, {}, tracer);
+  EXPECT_EQ(r.hit.object, 1);
+  EXPECT_EQ(r.hit.t, 1);
+  const BvhNodeEvent& root = tracer.node_events.at(0);
+  ASSERT_EQ(root.children.size(), 12u);
+  for (int i = 0; i < 12; ++i) {
+    EXPECT_EQ(root.children[i].node, i + 1);
+    EXPECT_EQ(root.children[i].hit, i != 2 && i != 7) << i;
+  }
+  // Farthest first by entry t: 9 (t 11), 7 (9), 12 (8), 10 and 5 (both 7;
+  // 5 comes first in the node's order, so it goes above 10), 1 (6), 11 (5),
+  // 4 (3), 6 (2), 2 (1) on top.
+  EXPECT_EQ(root.pushed, Ids({9, 7, 12, 10, 5, 1, 11, 4, 6, 2}));
+  EXPECT_EQ(tracer.steps.at(0).stack, root.pushed);
+}
+
+// Deeper than the fixed stack (a chain of 200 levels from a file): the
+// traversal falls back to the heap and still finds the nearest hit.
+TEST(BvhTraversal, AChainDeeperThanTheFixedStackStillWorks) {
+  constexpr int kLevels = 200;
+  std::vector<Named> objects;
+  for (int i = 0; i < kLevels; ++i)
+    objects.push_back({object_name(i), box(i + 0.25, 0, i + 0.75, 1)});
+  const Scene scene = make_scene(box(0, 0, kLevels, 1), objects);
+  // Inner node k (id 2k) holds objects k.. and has the leaf of object k (id
+  // 2k + 1) and the next inner node as children; the last inner node has
+  // two leaves.
+  TreeModel m;
+  m.nodes.resize(2 * kLevels - 1);
+  for (int k = 0; k + 1 < kLevels; ++k) {
+    TreeNode& inner = m.nodes[2 * k];
+    inner.cell = box(k + 0.25, 0, kLevels - 0.25, 1);
+    inner.children = {2 * k + 1, 2 * k + 2};
+    m.nodes[2 * k + 1].cell = bounds(scene.objects[k].shape);
+    m.nodes[2 * k + 1].objects = {k};
+  }
+  m.nodes[2 * kLevels - 2].cell = bounds(scene.objects[kLevels - 1].shape);
+  m.nodes[2 * kLevels - 2].objects = {kLevels - 1};
+  const Bvh bvh = Bvh::from_model(m, scene);
+  // From the right end leftwards: every level's leaf waits on the stack
+  // while the chain is walked down to the nearest object, the last one.
+  RecordingTracer tracer;
+  const TraversalResult left = bvh.traverse(scene, {{kLevels + 1.0, 0.5}, {-1, 0}}, {}, tracer);
+  EXPECT_EQ(left.hit.object, kLevels - 1);
+  EXPECT_EQ(left.hit.t, 1.25);
+  std::size_t deepest = 0;
+  for (const RecordingTracer::Step& step : tracer.steps)
+    deepest = std::max(deepest, step.stack.size());
+  EXPECT_EQ(deepest, static_cast<std::size_t>(kLevels));
+  EXPECT_EQ(left.stats.inner_visited, kLevels - 1);
+  EXPECT_EQ(left.stats.leaves_visited, 1);
+  // From the left: the first leaf answers.
+  const TraversalResult right = bvh.traverse(scene, {{-1, 0.5}, {1, 0}});
+  EXPECT_EQ(right.hit.object, 0);
+  EXPECT_EQ(right.hit.t, 1.25);
 }
 
 TEST(BvhTraversal, RayThroughACornerMeetsTheBox) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <optional>
 #include <span>
 #include <string>
@@ -36,6 +37,14 @@ std::vector<int> leaf_objects(const KdTree& tree, int node) {
 }
 
 using Ids = std::vector<int>;
+
+// "O7": the id of a generated object (appended, not "O" + string, which
+// g++ 12 takes for an overlapping copy).
+std::string object_name(int i) {
+  std::string name = "O";
+  name += std::to_string(i);
+  return name;
+}
 
 // A (at 1,1), E (at 3,1) in the lower left quarter, B, C, D one per other
 // quarter of [0, 8]^2: with midpoint cuts the tree is x = 4; y = 4 on both
@@ -931,6 +940,51 @@ TEST(KdTraversal, MailboxRemembersAMissToo) {
   EXPECT_FALSE(r.hit.hit());
   EXPECT_EQ(r.stats.object_tests, 2);
   EXPECT_EQ(r.stats.mailbox_skips, 1);
+}
+
+// The most entries the stack held after an inner node's pushes.
+struct DeepestStackTracer {
+  static constexpr bool enabled = true;
+  std::size_t deepest = 0;
+  void start(std::span<const StackEntry>) {}
+  void kd_inner(const KdInnerEvent&, std::span<const StackEntry> s) {
+    deepest = std::max(deepest, s.size());
+  }
+  void leaf(const LeafEvent&, std::span<const StackEntry>) {}
+  void done(const RayHit&, const TraversalStats&) {}
+};
+
+// Deeper than the fixed stack (a tree of 100 levels from a file): the
+// traversal falls back to the heap and still finds the nearest hit.
+TEST(KdTraversal, ATreeDeeperThanTheFixedStackStillWorks) {
+  constexpr int kCuts = 100;
+  std::vector<Named> objects;
+  for (int j = 1; j <= kCuts; ++j)
+    objects.push_back({object_name(j), Rect{{j - 0.75, 0}, {j - 0.25, 1}}});
+  const Scene scene = make_scene({{0, 0}, {kCuts + 1.0, 1}}, objects);
+  // Inner node j (id 2(j-1)) cuts at x = j; its low child is the leaf of
+  // object j - 1 (cell [j - 1, j]), its high child the next inner node.
+  TreeModel m;
+  m.bounds = scene.bounds;
+  m.nodes.resize(2 * kCuts + 1);
+  for (int j = 1; j <= kCuts; ++j) {
+    TreeNode& inner = m.nodes[2 * (j - 1)];
+    inner.split = AxisSplit{0, static_cast<double>(j)};
+    inner.children = {2 * j - 1, 2 * j};
+    m.nodes[2 * j - 1].objects = {j - 1};
+  }
+  const KdTree tree = KdTree::from_model(m, scene);
+  // From the right end leftwards: the ray crosses every cut, so every
+  // level's low leaf waits on the stack until the deepest is reached.
+  DeepestStackTracer tracer;
+  const TraversalOptions exact{.mode = TraversalMode::exact};
+  const TraversalResult left = tree.traverse(scene, {{kCuts + 0.5, 0.5}, {-1, 0}}, exact, tracer);
+  EXPECT_EQ(left.hit.object, kCuts - 1);
+  EXPECT_EQ(left.hit.t, 0.75);
+  EXPECT_EQ(tracer.deepest, static_cast<std::size_t>(kCuts + 1));
+  const TraversalResult right = tree.traverse(scene, {{0.1, 0.5}, {1, 0}}, exact);
+  EXPECT_EQ(right.hit.object, 0);
+  EXPECT_DOUBLE_EQ(right.hit.t, 0.15);
 }
 
 }  // namespace

@@ -518,6 +518,7 @@ Bvh Bvh::build(const Scene& scene, const BvhBuildOptions& options) {
     Node root;
     root.box = scene.bounds;
     bvh.nodes_.push_back(root);
+    bvh.lay_out();
     return bvh;
   }
   DraftTree draft;
@@ -529,6 +530,7 @@ Bvh Bvh::build(const Scene& scene, const BvhBuildOptions& options) {
     TopDownBuilder(boxes, options, draft).build();
   }
   flatten(draft, bvh.nodes_, bvh.child_refs_, bvh.object_refs_);
+  bvh.lay_out();
   return bvh;
 }
 
@@ -594,7 +596,31 @@ Bvh Bvh::from_model(const TreeModel& model, const Scene& scene,
     if (!in_leaf[o])
       throw InputError("", "/root",
                        "object " + scene.objects[o].id + " is in no leaf of the hierarchy");
+  bvh.lay_out();
   return bvh;
+}
+
+void Bvh::lay_out() {
+  // Every node but the root is one node's child, so it has exactly one slot.
+  std::vector<std::int32_t> slot_of(nodes_.size(), 0);
+  std::vector<std::int32_t> run_of(nodes_.size(), 0);  // inner: its children's first slot
+  std::int32_t next = 1;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (nodes_[i].is_leaf()) continue;
+    run_of[i] = next;
+    for (const std::int32_t c : children(static_cast<int>(i))) slot_of[c] = next++;
+  }
+  slots_.assign(static_cast<std::size_t>(next), Slot{});
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    Slot& slot = slots_[slot_of[i]];
+    slot.box = n.box;
+    slot.node = static_cast<std::int32_t>(i);
+    slot.link = n.is_leaf() ? Link{n.first, -1 - n.count} : Link{run_of[i], n.child_count};
+  }
+  stack_bound_ = stack_bound(
+      nodes_.size(), [&](std::size_t i) { return nodes_[i].child_count; },
+      [&](std::size_t i, std::size_t k) { return child_refs_[nodes_[i].first_child + k]; });
 }
 
 TreeModel Bvh::to_model(const Scene& scene) const {

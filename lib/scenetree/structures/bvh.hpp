@@ -27,6 +27,7 @@
 #include <scenetree/core/scene.hpp>
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/structures/leaf_visit.hpp>
+#include <scenetree/structures/traversal_stack.hpp>
 
 namespace scenetree {
 
@@ -234,9 +235,36 @@ class Bvh {
   BvhPointQuery locate(const Scene& scene, Vec2 p) const;
 
  private:
+  /// What traverse() needs to open a node, without reading the node.
+  struct Link {
+    std::int32_t first = 0;  ///< inner: its children's first slot; leaf: first into object_refs_
+    std::int32_t count = 0;  ///< inner: its number of children (> 0); leaf: -1 - its objects
+
+    bool leaf() const { return count < 0; }
+    std::int32_t objects() const { return -1 - count; }
+  };
+  /// A node as its parent sees it. The children of a node have consecutive
+  /// slots in their order, so opening a node reads its children's boxes and
+  /// what they are from one run of memory, never the children's own nodes
+  /// (which lie far apart in preorder). Slot 0 is the root; the runs follow
+  /// their parents' preorder, so a first child's run is next to its parent's.
+  struct Slot {
+    Rect box;
+    std::int32_t node = 0;  ///< the index in nodes_
+    Link link;
+  };
+  /// A builder's tree (binary, max_depth 64) needs at most depth + 1
+  /// entries; a wider or deeper one from a file falls back to the heap.
+  static constexpr std::size_t kStackCapacity = 128;
+
+  /// Fills slots_ and stack_bound_ from nodes_ and child_refs_.
+  void lay_out();
+
   std::vector<Node> nodes_;  ///< preorder, root = 0
   std::vector<std::int32_t> child_refs_;
   std::vector<std::int32_t> object_refs_;
+  std::vector<Slot> slots_;      ///< the traversal's layout of the same tree
+  std::size_t stack_bound_ = 1;  ///< the most entries traverse() can hold
 };
 
 /// Counts the shape of a hierarchy: nodes, depth, areas, sibling overlap.
@@ -259,21 +287,23 @@ TraversalResult Bvh::traverse(const Scene& scene, const Ray& ray, const Traversa
   const RayBoxTest box_test(ray);
   RayHit best;  // the nearest hit so far (lecture mode: set only by the last leaf)
 
-  // Start with the root: it goes on the stack if the ray meets its box.
-  std::vector<StackEntry> stack;
-  stack.reserve(64);
-  if (auto root = box_test(nodes_.front().box)) stack.push_back({0, *root});
-  if constexpr (Tracer::enabled) tracer.start(stack);
+  // Start with the root: it goes on the stack if the ray meets its box. Each
+  // entry's Link waits beside it in `links`, so popping reads no node.
+  BoundedStack<StackEntry, kStackCapacity> stack(stack_bound_);
+  BoundedStack<Link, kStackCapacity> links(stack_bound_);
+  const Slot& root = slots_.front();
+  if (auto in = box_test(root.box)) {
+    stack.push({root.node, *in});
+    links.push(root.link);
+  }
+  if constexpr (Tracer::enabled) tracer.start(stack.view());
 
-  std::vector<StackEntry> entered;  // the children whose boxes the ray meets
-  entered.reserve(4);
   [[maybe_unused]] std::vector<ObjectTest> tested;  // only filled when tracing
 
   while (!stack.empty()) {
     // Pop the node on top: the one whose box the ray enters first.
-    const StackEntry entry = stack.back();
-    stack.pop_back();
-    const Node& u = nodes_[entry.node];
+    const StackEntry entry = stack.pop();
+    const Link link = links.pop();
 
     // Pruning: a box that begins beyond the nearest hit holds nothing nearer.
     if (best.hit() && entry.interval.t_enter > best.t) {
@@ -284,18 +314,19 @@ TraversalResult Bvh::traverse(const Scene& scene, const Ray& ray, const Traversa
         event.best = best;
         event.best.point = ray.at(best.t);
         event.pruned = true;
-        tracer.bvh_node(event, stack);
+        tracer.bvh_node(event, stack.view());
       }
       continue;
     }
 
-    if (u.is_leaf()) {
+    if (link.leaf()) {
       // A leaf: test its objects, remember the nearest hit.
       ++stats.leaves_visited;
       if constexpr (Tracer::enabled) tested.clear();
       RayHit leaf_best;
-      for (std::int32_t k = 0; k < u.count; ++k) {
-        const int object = object_refs_[u.first + k];
+      const std::int32_t count = link.objects();
+      for (std::int32_t k = 0; k < count; ++k) {
+        const int object = object_refs_[link.first + k];
         std::optional<double> t;
         bool cached = false;
         if (mailbox && mailbox->tested(object)) {
@@ -329,43 +360,52 @@ TraversalResult Bvh::traverse(const Scene& scene, const Ray& ray, const Traversa
         event.accepted = ends && best.hit() ? best.object : -1;
         event.best_outside_cell = event.best.hit() && event.best.t > entry.interval.t_exit;
         if (event.best.hit())
-          for (const StackEntry& s : stack) event.stack_blocks |= s.interval.t_enter < event.best.t;
-        tracer.bvh_leaf(event, stack);
+          for (const StackEntry& s : stack.view())
+            event.stack_blocks |= s.interval.t_enter < event.best.t;
+        tracer.bvh_leaf(event, stack.view());
       }
       if (!exact && leaf_best.hit()) break;
       continue;
     }
 
     // An inner node: pre-test its children's boxes; a box the ray misses is
-    // skipped with everything below it.
+    // skipped with everything below it. The children met go straight onto
+    // the stack, kept ordered so that the one entered first is on top (ties:
+    // the node's order), which is pushing them farthest first.
     ++stats.inner_visited;
-    entered.clear();
     [[maybe_unused]] BvhNodeEvent event;
-    for (std::int32_t k = 0; k < u.child_count; ++k) {
-      const int child = child_refs_[u.first_child + k];
-      const std::optional<RayInterval> in = box_test(nodes_[child].box);
+    const Slot* const kids = slots_.data() + link.first;
+    const std::size_t base = stack.size();
+    std::size_t met = 0;
+    for (std::int32_t k = 0; k < link.count; ++k) {
+      const Slot& kid = kids[k];
+      const std::optional<RayInterval> in = box_test(kid.box);
       if (in) {
-        // Keep them ordered by entry t (ties: the node's order): at most a few.
-        StackEntry e{child, *in};
-        entered.push_back(e);
-        std::size_t j = entered.size() - 1;
-        for (; j > 0 && entered[j - 1].interval.t_enter > e.interval.t_enter; --j)
-          entered[j] = entered[j - 1];
-        entered[j] = e;
+        StackEntry* const s = stack.grow(1) - met;
+        Link* const l = links.grow(1) - met;
+        // Below every entry that the ray enters later: the same place as a
+        // stable sort by entry t followed by pushing in reverse.
+        std::size_t i = 0;
+        while (i < met && s[i].interval.t_enter > in->t_enter) ++i;
+        for (std::size_t j = met; j > i; --j) {
+          s[j] = s[j - 1];
+          l[j] = l[j - 1];
+        }
+        s[i] = {kid.node, *in};
+        l[i] = kid.link;
+        ++met;
       }
       if constexpr (Tracer::enabled)
         event.children.push_back(
-            {child, static_cast<int>(k), in.has_value(), in.value_or(RayInterval{})});
+            {kid.node, static_cast<int>(k), in.has_value(), in.value_or(RayInterval{})});
     }
-    // Push the farther first, so that the nearer child is popped first.
-    for (std::size_t k = entered.size(); k-- > 0;) stack.push_back(entered[k]);
     if constexpr (Tracer::enabled) {
       event.node = entry.node;
       event.interval = entry.interval;
       event.best = best;
       if (best.hit()) event.best.point = ray.at(best.t);
-      for (std::size_t k = entered.size(); k-- > 0;) event.pushed.push_back(entered[k].node);
-      tracer.bvh_node(event, stack);
+      for (std::size_t k = 0; k < met; ++k) event.pushed.push_back(stack.data()[base + k].node);
+      tracer.bvh_node(event, stack.view());
     }
   }
 

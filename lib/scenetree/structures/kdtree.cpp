@@ -188,6 +188,7 @@ KdTree KdTree::build(const Scene& scene, const KdBuildOptions& options) {
     if (builder.reaches_into(static_cast<int>(i), scene.bounds))
       objects.push_back(static_cast<std::int32_t>(i));
   builder.build(scene.bounds, std::move(objects), 0);
+  tree.stack_bound_ = tree.find_stack_bound();
   return tree;
 }
 
@@ -228,7 +229,14 @@ KdTree KdTree::from_model(const TreeModel& model, const Scene& scene,
     cells[n.low] = n.cell.half(axis, at, false);
     cells[n.high] = n.cell.half(axis, at, true);
   }
+  tree.stack_bound_ = tree.find_stack_bound();
   return tree;
+}
+
+std::size_t KdTree::find_stack_bound() const {
+  return stack_bound(
+      nodes_.size(), [&](std::size_t i) { return nodes_[i].is_leaf() ? 0 : 2; },
+      [&](std::size_t i, std::size_t k) { return k == 0 ? nodes_[i].low : nodes_[i].high; });
 }
 
 TreeModel KdTree::to_model(const Scene& scene) const {

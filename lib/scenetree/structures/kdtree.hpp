@@ -16,6 +16,7 @@
 #include <scenetree/core/scene.hpp>
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/structures/leaf_visit.hpp>
+#include <scenetree/structures/traversal_stack.hpp>
 
 namespace scenetree {
 
@@ -78,8 +79,14 @@ class KdTree {
   }
 
  private:
+  /// Depth 64 (the deepest exercise) + 1: a node pushes at most two children
+  /// and the near one is finished before the far one is popped.
+  static constexpr std::size_t kStackCapacity = 65;
+  std::size_t find_stack_bound() const;
+
   std::vector<Node> nodes_;  ///< preorder, root = 0
   std::vector<std::int32_t> object_refs_;
+  std::size_t stack_bound_ = 1;  ///< the most entries traverse() can hold (depth + 1)
 };
 
 std::string to_string(KdSplitRule rule);
@@ -98,15 +105,13 @@ TraversalResult KdTree::traverse(const Scene& scene, const Ray& ray,
   LeafVisitor leaves(scene, ray, options);
 
   // Start with the whole space: the root goes on the stack if the ray meets it.
-  std::vector<StackEntry> stack;
-  stack.reserve(64);
-  if (auto root = clip_ray(ray, nodes_.front().cell)) stack.push_back({0, *root});
-  if constexpr (Tracer::enabled) tracer.start(stack);
+  BoundedStack<StackEntry, kStackCapacity> stack(stack_bound_);
+  if (auto root = clip_ray(ray, nodes_.front().cell)) stack.push({0, *root});
+  if constexpr (Tracer::enabled) tracer.start(stack.view());
 
   while (!stack.empty()) {
     // Step 1: pop U.
-    const StackEntry entry = stack.back();
-    stack.pop_back();
+    const StackEntry entry = stack.pop();
     const Node& u = nodes_[entry.node];
     const double t_enter = entry.interval.t_enter;  // P_N
     const double t_exit = entry.interval.t_exit;    // P_F
@@ -114,7 +119,7 @@ TraversalResult KdTree::traverse(const Scene& scene, const Ray& ray,
     if (u.is_leaf()) {
       // Step 2: test the leaf's bodies; a hit ends the traversal.
       const std::span<const std::int32_t> objects(object_refs_.data() + u.first, u.count);
-      if (leaves.visit(entry.node, entry.interval, objects, stack, stats, tracer)) {
+      if (leaves.visit(entry.node, entry.interval, objects, stack.view(), stats, tracer)) {
         result.hit = leaves.best();
         break;
       }
@@ -164,21 +169,21 @@ TraversalResult KdTree::traverse(const Scene& scene, const Ray& ray,
     }
     switch (kd_case) {
       case KdCase::near:
-        stack.push_back({near_child, entry.interval});
+        stack.push({near_child, entry.interval});
         break;
       case KdCase::far:
-        stack.push_back({far_child, entry.interval});
+        stack.push({far_child, entry.interval});
         break;
       case KdCase::both:
         if (reason == KdCaseReason::along_cut) {
-          stack.push_back({far_child, entry.interval});
-          stack.push_back({near_child, entry.interval});
+          stack.push({far_child, entry.interval});
+          stack.push({near_child, entry.interval});
         } else if (reason == KdCaseReason::origin_on_cut) {
-          stack.push_back({far_child, {0, 0}});
-          stack.push_back({near_child, entry.interval});
+          stack.push({far_child, {0, 0}});
+          stack.push({near_child, entry.interval});
         } else {
-          stack.push_back({far_child, {t_split, t_exit}});
-          stack.push_back({near_child, {t_enter, t_split}});
+          stack.push({far_child, {t_split, t_exit}});
+          stack.push({near_child, {t_enter, t_split}});
         }
         break;
     }
@@ -195,7 +200,7 @@ TraversalResult KdTree::traverse(const Scene& scene, const Ray& ray,
         event.pushed = {far_child, near_child};
       else
         event.pushed = {kd_case == KdCase::near ? near_child : far_child};
-      tracer.kd_inner(event, stack);
+      tracer.kd_inner(event, stack.view());
     }
   }
 

@@ -68,6 +68,7 @@ QuadTree QuadTree::build(const Scene& scene, const QuadBuildOptions& options) {
       objects.push_back(static_cast<std::int32_t>(i));
   build_node(scene, boxes, options, scene.bounds, std::move(objects), 0, tree.nodes_,
              tree.object_refs_);
+  tree.stack_bound_ = tree.find_stack_bound();
   return tree;
 }
 
@@ -100,7 +101,14 @@ QuadTree QuadTree::from_model(const TreeModel& model, const Scene& scene,
       cells[c] = quadrant(n.cell, position);
     }
   }
+  tree.stack_bound_ = tree.find_stack_bound();
   return tree;
+}
+
+std::size_t QuadTree::find_stack_bound() const {
+  return stack_bound(
+      nodes_.size(), [&](std::size_t i) { return nodes_[i].is_leaf() ? 0 : 4; },
+      [&](std::size_t i, std::size_t k) { return nodes_[i].children[k]; });
 }
 
 TreeModel QuadTree::to_model(const Scene& scene) const {

@@ -17,6 +17,7 @@
 #include <scenetree/core/scene.hpp>
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/structures/leaf_visit.hpp>
+#include <scenetree/structures/traversal_stack.hpp>
 
 namespace scenetree {
 
@@ -79,8 +80,14 @@ class QuadTree {
   PointQueryResult locate(const Scene& scene, Vec2 p) const;
 
  private:
+  /// 3 * depth 64 (the deepest exercise) + 1: a node pushes at most its four
+  /// children, three of which wait while the first one's subtree is walked.
+  static constexpr std::size_t kStackCapacity = 193;
+  std::size_t find_stack_bound() const;
+
   std::vector<Node> nodes_;  ///< preorder, root = 0
   std::vector<std::int32_t> object_refs_;
+  std::size_t stack_bound_ = 1;  ///< the most entries traverse() can hold
 };
 
 template <class Tracer>
@@ -90,18 +97,16 @@ TraversalResult QuadTree::traverse(const Scene& scene, const Ray& ray,
   TraversalStats& stats = result.stats;
   LeafVisitor leaves(scene, ray, options);
 
-  std::vector<StackEntry> stack;
-  stack.reserve(64);
-  if (auto root = clip_ray(ray, nodes_.front().cell)) stack.push_back({0, *root});
-  if constexpr (Tracer::enabled) tracer.start(stack);
+  BoundedStack<StackEntry, kStackCapacity> stack(stack_bound_);
+  if (auto root = clip_ray(ray, nodes_.front().cell)) stack.push({0, *root});
+  if constexpr (Tracer::enabled) tracer.start(stack.view());
 
   while (!stack.empty()) {
-    const StackEntry entry = stack.back();
-    stack.pop_back();
+    const StackEntry entry = stack.pop();
     const Node& u = nodes_[entry.node];
     if (u.is_leaf()) {
       const std::span<const std::int32_t> objects(object_refs_.data() + u.first, u.count);
-      if (leaves.visit(entry.node, entry.interval, objects, stack, stats, tracer)) {
+      if (leaves.visit(entry.node, entry.interval, objects, stack.view(), stats, tracer)) {
         result.hit = leaves.best();
         break;
       }
@@ -130,14 +135,14 @@ TraversalResult QuadTree::traverse(const Scene& scene, const Ray& ray,
       crossed[j] = c;
     }
     // Push the last entered first, so that the first entered is on top.
-    for (int k = count - 1; k >= 0; --k) stack.push_back({crossed[k].child, crossed[k].interval});
+    for (int k = count - 1; k >= 0; --k) stack.push({crossed[k].child, crossed[k].interval});
     if constexpr (Tracer::enabled) {
       QuadInnerEvent event;
       event.node = entry.node;
       event.interval = entry.interval;
       event.crossed.assign(crossed.begin(), crossed.begin() + count);
       for (int k = count - 1; k >= 0; --k) event.pushed.push_back(crossed[k].child);
-      tracer.quad_inner(event, stack);
+      tracer.quad_inner(event, stack.view());
     }
   }
   if (options.mode == TraversalMode::exact && !result.hit.hit()) result.hit = leaves.best();
