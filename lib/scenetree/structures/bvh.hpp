@@ -163,9 +163,10 @@ class RayBoxTest {
 
 class Bvh {
  public:
-  /// One node of the compact layout: preorder, root = 0. Children are listed
-  /// in child_refs() (so that a hierarchy read from a file may have any
-  /// number per node; the builders always make two), objects in object_refs().
+  /// One node of the hierarchy: preorder, root = 0. Children are listed in
+  /// child_refs() (so that a hierarchy read from a file may have any number
+  /// per node; the builders always make two), objects in object_refs().
+  /// traverse() reads a copy of the same tree laid out for it (Slot, below).
   struct Node {
     Rect box;  ///< the bounding volume: holds the children's boxes (leaf: its objects')
     std::int32_t first_child = 0;  ///< inner: first index into child_refs()
@@ -253,8 +254,9 @@ class Bvh {
     std::int32_t node = 0;  ///< the index in nodes_
     Link link;
   };
-  /// A builder's tree (binary, max_depth 64) needs at most depth + 1
-  /// entries; a wider or deeper one from a file falls back to the heap.
+  /// Room for a binary tree 127 deep (depth + 1 entries; the top-down
+  /// builders stop at max_depth, 64 by default); a deeper or wider one, as a
+  /// file may give, falls back to the heap.
   static constexpr std::size_t kStackCapacity = 128;
 
   /// Fills slots_ and stack_bound_ from nodes_ and child_refs_.
