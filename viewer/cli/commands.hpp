@@ -17,5 +17,6 @@ Run register_render(CLI::App& app);
 Run register_walkthrough(CLI::App& app);
 Run register_demo(CLI::App& app);
 Run register_locate(CLI::App& app);
+Run register_volumes(CLI::App& app);
 
 }  // namespace scenetree::cli

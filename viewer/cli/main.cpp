@@ -76,6 +76,8 @@ int main(int argc, char** argv) {
       "Point location: the leaves whose cells hold a point and the bodies that contain it");
   add(cli::register_render, "render", "Draw a scene, tree or trace file as SVG, PDF or PNG");
   add(cli::register_walkthrough, "walkthrough", "Frames, PDF, trace and index.html of a traversal");
+  add(cli::register_volumes, "volumes",
+      "The five bounding volumes of a scene's objects: a volumes file or a figure");
 
   // No command, or a first argument that is neither an option nor a command:
   // CLI11 would only say "A subcommand is required".
