@@ -44,7 +44,7 @@ VolumeLook look_of(VolumeKind kind) {
 std::string volume_title(const Theme& theme, VolumeKind kind, int k) {
   switch (kind) {
     case VolumeKind::circle:
-      return tr(theme, "circle", "kružnice");
+      return tr(theme, "circle", "kruh");
     case VolumeKind::aabb:
       return "AABB";
     case VolumeKind::obb:
