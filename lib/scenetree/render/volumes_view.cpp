@@ -58,7 +58,13 @@ std::string volume_title(const Theme& theme, VolumeKind kind, int k) {
 }
 
 std::string number_text(const Theme& theme, double value) {
-  return format_number(value, theme.language == "cs");
+  if (std::fabs(value) < 1e6) return format_number(value, theme.language == "cs");
+  // Large areas in three digits and a power of ten: they must fit their column.
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  std::string out = buffer;
+  if (theme.language == "cs") std::replace(out.begin(), out.end(), '.', ',');
+  return out;
 }
 
 std::string percent_text(const std::optional<double>& value) {
