@@ -165,6 +165,24 @@ TEST(Kdop, NormalsAreExactAtQuarterTurns) {
   EXPECT_NEAR(Kdop::normal(6, 1).x, 0.5, 1e-15);
 }
 
+TEST(Merging, HoldsBothAndKeepsWhatIsExact) {
+  const Shape left = Rect{{0, 0}, {1, 1}};
+  const Shape right = Polygon{{{3, 0}, {4, 0}, {4, 1}}};
+  const BoundingVolumes a = bounding_volumes(left), b = bounding_volumes(right);
+  // The k-DOPs' slabs are the outer bounds of both: the same as of the set.
+  const Kdop k = united(a.kdop, b.kdop);
+  const Kdop of_set = kdop(std::vector<Shape>{left, right});
+  EXPECT_EQ(k.min, of_set.min);
+  EXPECT_EQ(k.max, of_set.max);
+  // The hull of both: (0,0), (4,0), (4,1), (0,1) = area 4.
+  EXPECT_NEAR(united(a.hull, b.hull).area(), 4, kTol);
+  // The box around both boxes: here the 4 x 1 box.
+  const OrientedBox box = united(a.obb, b.obb);
+  EXPECT_NEAR(box.area(), 4, kTol);
+  for (const Vec2 p : outline_points(right)) EXPECT_TRUE(volume_contains(box, p));
+  EXPECT_THROW(united(kdop(left, 8), kdop(left, 6)), std::invalid_argument);
+}
+
 TEST(Pretest, EntryParameterOfEachVolume) {
   // The unit square [0,1]^2 from (-2, 0.5) to the right: every box enters at t = 2.
   const Shape square = Rect{{0, 0}, {1, 1}};

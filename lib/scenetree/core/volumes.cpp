@@ -467,6 +467,32 @@ Kdop kdop(const std::vector<Shape>& shapes, int k) {
   return d;
 }
 
+Kdop united(const Kdop& a, const Kdop& b) {
+  if (a.k != b.k || a.min.size() != b.min.size() || a.max.size() != b.max.size())
+    throw std::invalid_argument("k-DOPs of different k cannot be merged");
+  Kdop out = a;
+  for (std::size_t i = 0; i < out.min.size(); ++i) {
+    out.min[i] = std::min(a.min[i], b.min[i]);
+    out.max[i] = std::max(a.max[i], b.max[i]);
+  }
+  return out;
+}
+
+ConvexHull united(const ConvexHull& a, const ConvexHull& b) {
+  std::vector<Vec2> points = a.points;
+  points.insert(points.end(), b.points.begin(), b.points.end());
+  return convex_hull(std::move(points));
+}
+
+OrientedBox united(const OrientedBox& a, const OrientedBox& b) {
+  std::vector<Vec2> points;
+  for (const OrientedBox* box : {&a, &b}) {
+    const auto corners = box->corners();
+    points.insert(points.end(), corners.begin(), corners.end());
+  }
+  return min_area_box(convex_hull(std::move(points)));
+}
+
 BoundingVolumes bounding_volumes(const Shape& shape, int k) {
   BoundingVolumes v;
   v.circle = enclosing_circle(shape);

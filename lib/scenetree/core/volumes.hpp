@@ -113,6 +113,16 @@ OrientedBox min_area_box(const std::vector<Shape>& shapes);
 Kdop kdop(const Shape& shape, int k = 8);
 Kdop kdop(const std::vector<Shape>& shapes, int k = 8);
 
+// Merging two volumes of one kind into one that holds both (a hierarchy's
+// parent from its children; Rect::united does it for the AABB). The circle's
+// merge is exact and the hull's is the hull of both; the k-DOPs must share k
+// (throws std::invalid_argument otherwise); the box is the least box around
+// both boxes' corners, which holds them, though a box around the children's
+// shapes could be smaller.
+Kdop united(const Kdop& a, const Kdop& b);
+ConvexHull united(const ConvexHull& a, const ConvexHull& b);
+OrientedBox united(const OrientedBox& a, const OrientedBox& b);
+
 BoundingVolumes bounding_volumes(const Shape& shape, int k = 8);
 BoundingVolumes bounding_volumes(const std::vector<Shape>& shapes, int k = 8);
 
