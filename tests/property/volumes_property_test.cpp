@@ -179,6 +179,30 @@ TEST(VolumesProperty, PretestNeverMissesARayThatHitsTheShape) {
   EXPECT_GT(hits, 10000);  // the rays do hit
 }
 
+TEST(VolumesProperty, PretestOfASetNeverMissesARayThatHitsOneOfItsShapes) {
+  SceneGenerator gen(616);
+  for (int iteration = 0; iteration < 1000; ++iteration) {
+    const Scene scene = gen.scene(gen.integer(2, 5));
+    std::vector<Shape> shapes;
+    std::vector<Vec2> specials;
+    for (const SceneObject& o : scene.objects) {
+      shapes.push_back(o.shape);
+      for (const Vec2 p : outline_points(o.shape)) specials.push_back(p);
+    }
+    const BoundingVolumes v = bounding_volumes(shapes, 8);
+    for (int r = 0; r < 20; ++r) {
+      const Ray ray = gen.ray(scene, specials);
+      const BruteForceHit hit = brute_force_closest_hit(scene, ray);
+      if (hit.object < 0) continue;
+      for (const VolumeKind kind : kVolumeKinds) {
+        const auto t = pretest(ray, v, kind);
+        ASSERT_TRUE(t) << volume_name(kind) << " says miss at " << iteration << "/" << r;
+        ASSERT_LE(*t, hit.t + 1e-9 * (1 + hit.t)) << volume_name(kind);
+      }
+    }
+  }
+}
+
 TEST(VolumesProperty, ContainedPointsAreInEveryVolume) {
   SceneGenerator gen(707);
   for (int iteration = 0; iteration < 2000; ++iteration) {

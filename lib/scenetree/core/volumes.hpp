@@ -96,7 +96,7 @@ Circle enclosing_circle(const Circle& a, const Circle& b);
 /// The union of the shapes' bounds (a unit square at the origin for none).
 Rect aabb(const std::vector<Shape>& shapes);
 
-/// Andrew's monotone chain: the hull counter-clockwise from the lowest-leftmost
+/// Andrew's monotone chain: the hull counter-clockwise from the leftmost (lowest)
 /// point, collinear points dropped.
 ConvexHull convex_hull(std::vector<Vec2> points);
 ConvexHull convex_hull(const Shape& shape);
