@@ -254,7 +254,7 @@ void draw_single(const Canvas& canvas, const Theme& theme, const VolumeFigure& f
   heading += escape_markup(object.id) + " (" + shape_kind(theme, object.shape) + ")";
   std::string markup = "<b>";
   markup += heading;
-  markup += "</b>  ";
+  markup += "</b>  \xC2\xB7  ";
   markup += tr(theme, "bounding volumes", "obalová tělesa");
   const Box head = canvas.draw_text(markup, title, margin, margin);
   draw_rule(canvas, margin, head.bottom() + 4, W - margin, head.bottom() + 4);
@@ -324,7 +324,7 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const VolumeFigure& fi
       figure.title.empty() ? std::string(tr(theme, "scene", "scéna")) : escape_markup(figure.title);
   std::string markup = "<b>";
   markup += heading;
-  markup += "</b>  ";
+  markup += "</b>  \xC2\xB7  ";
   markup += tr(theme, "bounding volumes of every object", "obalová tělesa všech objektů");
   const Box head = canvas.draw_text(markup, title, margin, margin);
   draw_rule(canvas, margin, head.bottom() + 4, W - margin, head.bottom() + 4);
