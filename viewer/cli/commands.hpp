@@ -20,5 +20,6 @@ Run register_locate(CLI::App& app);
 Run register_grade(CLI::App& app);
 Run register_exercise(CLI::App& app);
 Run register_scenegraph(CLI::App& app);
+Run register_volumes(CLI::App& app);
 
 }  // namespace scenetree::cli

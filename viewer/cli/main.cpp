@@ -79,6 +79,8 @@ int main(int argc, char** argv) {
   add(cli::register_exercise, "exercise", "The shipped exercises: list them, solve one");
   add(cli::register_grade, "grade", "Grade students' submissions of an exercise");
   add(cli::register_scenegraph, "scenegraph", "Check or evaluate a scene graph (check, eval)");
+  add(cli::register_volumes, "volumes",
+      "The five bounding volumes of a scene's objects: a volumes file or a figure");
 
   // No command, or a first argument that is neither an option nor a command:
   // CLI11 would only say "A subcommand is required".
