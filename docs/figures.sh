@@ -111,6 +111,19 @@ frame kd1-slides/frames/step-03.png theme-slides-step-03.png
 scenetree render docs/examples/lecture-kd.json -o docs/images/lecture-kd-scene.png
 made lecture-kd-scene.png
 
+# bsp.md
+scenetree build exercises/scenes/bsp1.json --structure bsp -o bsp1.json 2>/dev/null
+scenetree render bsp1.json --scene exercises/scenes/bsp1.json -o docs/images/bsp1-tree.png
+made bsp1-tree.png
+scenetree walkthrough exercises/BSP1.json -o bsp1 --png >/dev/null
+frame bsp1/frames/step-03.png bsp1-step-03.png
+
+# volumes.md
+scenetree volumes exercises/scenes/bv-shapes.json -o docs/images/volumes-bv-shapes.png
+made volumes-bv-shapes.png
+scenetree volumes exercises/scenes/bv-shapes.json --object wedge -o docs/images/volumes-wedge.png
+made volumes-wedge.png
+
 # ---------------------------------------------------------------- Czech
 workdir cs
 
@@ -165,6 +178,16 @@ scenetree walkthrough exercises/scenes/sd1.json --structure grid --lang cs -o gr
 frame grid/frames/step-03.png cs/sd1-grid-step-03.png
 scenetree walkthrough docs/examples/lecture-wrong.json --structure grid --cells 2,1 --mode lecture --lang cs -o grid-lw --png >/dev/null
 frame grid-lw/frames/step-01.png cs/lecture-wrong-grid-step-01.png
+
+# cs/bsp.md
+scenetree walkthrough exercises/BSP1.json -o bsp1 --png --lang cs >/dev/null
+frame bsp1/frames/step-03.png cs/bsp1-step-03.png
+
+# cs/volumes.md
+scenetree volumes exercises/scenes/bv-shapes.json --lang cs -o docs/images/cs/volumes-bv-shapes.png
+made cs/volumes-bv-shapes.png
+scenetree volumes exercises/scenes/bv-shapes.json --object wedge --lang cs -o docs/images/cs/volumes-wedge.png
+made cs/volumes-wedge.png
 
 # ---------------------------------------------------------------- the player
 # README.md, player.md: the demo's index.html at #step=6, taken by the
