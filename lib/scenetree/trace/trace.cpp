@@ -355,7 +355,8 @@ void TraceRecorder::quad_inner(const QuadInnerEvent& event, std::span<const Stac
   steps_.push_back(std::move(step));
 }
 
-void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> stack) {
+TraceStep TraceRecorder::leaf_step(const LeafEvent& event,
+                                   std::span<const StackEntry> stack) const {
   TraceStep step;
   step.index = static_cast<int>(steps_.size());
   step.action = StepAction::leaf;
@@ -369,6 +370,35 @@ void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> sta
   step.best_outside_cell = event.best_outside_cell;
   step.stack_blocks = event.stack_blocks;
   step.stack = stack_nodes(stack);
+  return step;
+}
+
+void TraceRecorder::append_tests(const std::vector<ObjectTest>& tested, std::string& en,
+                                 std::string& cs) const {
+  bool first = true;
+  for (const ObjectTest& test : tested) {
+    const std::string id = object_id(test.object);
+    en += first ? " " : "; ";
+    cs += first ? " " : "; ";
+    first = false;
+    if (test.hit) {
+      en += id + " is hit at t = " + number(test.t, false);
+      cs += "těleso " + id + " je protnuto v t = " + number(test.t, true);
+    } else {
+      en += id + " is missed";
+      cs += "těleso " + id + " protnuto není";
+    }
+    if (test.cached) {
+      en += " (tested before: the mailbox remembers it)";
+      cs += " (testováno dříve: pamatujeme si výsledek)";
+    }
+  }
+  en += ".";
+  cs += ".";
+}
+
+void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> stack) {
+  TraceStep step = leaf_step(event, stack);
 
   const bool exact = options_.mode == TraversalMode::exact;
   std::string en = "Pop " + node_name(step.label, true, false) + ".";
@@ -388,26 +418,7 @@ void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> sta
   } else {
     en += " By 2.1 we test its bodies:";
     cs += grid ? " Podle 2(1) testujeme její tělesa:" : " Podle 2(1) testujeme jeho tělesa:";
-    bool first = true;
-    for (const ObjectTest& test : event.tested) {
-      const std::string id = object_id(test.object);
-      en += first ? " " : "; ";
-      cs += first ? " " : "; ";
-      first = false;
-      if (test.hit) {
-        en += id + " is hit at t = " + number(test.t, false);
-        cs += "těleso " + id + " je protnuto v t = " + number(test.t, true);
-      } else {
-        en += id + " is missed";
-        cs += "těleso " + id + " protnuto není";
-      }
-      if (test.cached) {
-        en += " (tested before: the mailbox remembers it)";
-        cs += " (testováno dříve: pamatujeme si výsledek)";
-      }
-    }
-    en += ".";
-    cs += ".";
+    append_tests(event.tested, en, cs);
   }
 
   std::string next_en = stack.empty()
@@ -589,19 +600,7 @@ void TraceRecorder::bvh_node(const BvhNodeEvent& event, std::span<const StackEnt
 }
 
 void TraceRecorder::bvh_leaf(const BvhLeafEvent& event, std::span<const StackEntry> stack) {
-  TraceStep step;
-  step.index = static_cast<int>(steps_.size());
-  step.action = StepAction::leaf;
-  step.node = event.node;
-  step.label = label(event.node);
-  step.interval = event.interval;
-  step.tested = event.tested;
-  step.has_accepted = true;
-  step.accepted = event.accepted;
-  step.best = event.best;
-  step.best_outside_cell = event.best_outside_cell;
-  step.stack_blocks = event.stack_blocks;
-  step.stack = stack_nodes(stack);
+  TraceStep step = leaf_step(event, stack);
 
   std::string en = "Pop " + node_name(step.label, true, false) + ".";
   std::string cs = "Ze zásobníku vezmeme " + node_name(step.label, true, true) + ".";
@@ -611,22 +610,7 @@ void TraceRecorder::bvh_leaf(const BvhLeafEvent& event, std::span<const StackEnt
   } else {
     en += " We test its bodies:";
     cs += " Testujeme jeho tělesa:";
-    bool first = true;
-    for (const ObjectTest& test : event.tested) {
-      const std::string id = object_id(test.object);
-      en += first ? " " : "; ";
-      cs += first ? " " : "; ";
-      first = false;
-      en += test.hit ? id + " is hit at t = " + number(test.t, false) : id + " is missed";
-      cs += test.hit ? "těleso " + id + " je protnuto v t = " + number(test.t, true)
-                     : "těleso " + id + " protnuto není";
-      if (test.cached) {
-        en += " (tested before: the mailbox remembers it)";
-        cs += " (testováno dříve: pamatujeme si výsledek)";
-      }
-    }
-    en += ".";
-    cs += ".";
+    append_tests(event.tested, en, cs);
   }
   const RayHit& best = event.best;
   const bool exact = options_.mode == TraversalMode::exact;

@@ -99,6 +99,10 @@ class TraceRecorder {
 
  private:
   std::vector<int> stack_nodes(std::span<const StackEntry> stack) const;
+  /// The fields of a leaf step (the grid's and the BVH's too), caption aside.
+  TraceStep leaf_step(const LeafEvent& event, std::span<const StackEntry> stack) const;
+  /// " A is hit at t = 1.00; B is missed." in both languages.
+  void append_tests(const std::vector<ObjectTest>& tested, std::string& en, std::string& cs) const;
   const std::string& label(int node) const;
   std::string object_id(int object) const;
 
