@@ -231,7 +231,7 @@ TEST(SD1Grade, StopRuleBroken) {
 TEST(Notation, ParseErrorsGiveLineColumnAndWhatWasExpected) {
   EXPECT_EQ(read_error("1: both; stak 2 A\n"),
             "s.txt: line 1, column 10: expected a case (near, far, both, or 6.1, 6.2, 6.3), "
-            "\"push\", \"stack\" or \"test\", got \"stak\"");
+            "\"push\", \"stack\", \"test\" or \"prune\", got \"stak\"");
   EXPECT_NE(read_error("1 both\n").find("line 1, column 1: expected a step"), std::string::npos);
   EXPECT_NE(read_error("tree kdtree\n  x=five\n").find("line 2, column 3: expected a number"),
             std::string::npos);

@@ -1,4 +1,5 @@
 #include <scenetree/grade/grade.hpp>
+#include <scenetree/grade/structures.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -6,6 +7,7 @@
 #include <map>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/core/point_query.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/structures/kdtree.hpp>
@@ -31,6 +33,9 @@ bool is_traversal(const std::string& kind) {
 }
 bool is_build(const std::string& kind) {
   return kind.ends_with("-build");
+}
+bool is_point_query(const std::string& kind) {
+  return kind.ends_with("-point-query");
 }
 
 double round2(double v) {
@@ -73,6 +78,10 @@ std::string part_name(const std::string& id, bool czech) {
   return id;
 }
 
+std::string method_name(const std::string& method) {
+  return method == "bottom-up" ? "bottom-up merging" : method;
+}
+
 json names_json(const std::vector<std::string>& v) {
   json a = json::array();
   for (const std::string& s : v) a.push_back(s);
@@ -106,7 +115,7 @@ void read_rubric(const json& value, const std::string& file, const std::string& 
 void fill_defaults(Part& part) {
   Rubric& r = part.rubric;
   const double p = part.points;
-  if (is_traversal(part.kind)) {
+  if (is_traversal(part.kind) || is_point_query(part.kind)) {
     if (r.steps < 0 && r.result < 0) {
       r.steps = 0.8 * p;
       r.result = 0.2 * p;
@@ -172,65 +181,21 @@ io::ExerciseParams read_params(const Reader& at, io::ExerciseParams params) {
 
 void check_kind(const Part& part, const std::string& file, const std::string& pointer) {
   const std::string s = structure_of(part.kind);
-  const bool known =
-      (is_traversal(part.kind) || is_build(part.kind)) && (s == "kdtree" || s == "quadtree");
+  const bool known = (is_traversal(part.kind) && detail::traversal_gradable(s)) ||
+                     (is_build(part.kind) && detail::build_gradable(s)) ||
+                     (is_point_query(part.kind) && detail::point_query_gradable(s));
   if (!known)
     throw InputError(file, pointer,
                      "exercises of kind " + quote(part.kind) +
-                         " cannot be graded yet (kdtree and quadtree traversals and builds can)");
+                         " cannot be graded yet (traversals of kdtree, quadtree, bvh and bsp; "
+                         "builds of kdtree, quadtree and bvh; point queries can)");
 }
 
 // ===========================================================================
 // References
 
-TreeModel built_tree(const io::Exercise& ex, const Part& part) {
-  if (structure_of(part.kind) == "quadtree") {
-    QuadBuildOptions options;
-    options.max_depth = part.params.max_depth;
-    options.max_objects = part.params.max_objects;
-    return QuadTree::build(ex.scene, options).to_model(ex.scene);
-  }
-  KdBuildOptions options;
-  options.max_depth = part.params.max_depth;
-  options.max_objects = part.params.max_objects;
-  parse_split_rule(part.params.split, options.split);
-  return KdTree::build(ex.scene, options).to_model(ex.scene);
-}
-
-template <class Structure>
-Trace trace_of(const Structure& s, const std::string& name, const io::Exercise& ex,
-               const Part& part) {
-  const TraversalOptions options{part.params.mode, part.params.mailbox};
-  return record_trace(s, name, ex.scene, ex.scene.rays.at(static_cast<std::size_t>(ex.ray)),
-                      options);
-}
-
-Trace reference_trace(const io::Exercise& ex, const Part& part) {
-  if (ex.scene.rays.empty())
-    throw InputError(ex.file, "/scene", "a traversal exercise needs a ray in its scene");
-  const bool quad = structure_of(part.kind) == "quadtree";
-  try {
-    if (quad) {
-      const QuadTree tree =
-          ex.tree && ex.tree->structure == "quadtree"
-              ? QuadTree::from_model(*ex.tree, ex.scene, ex.leaf_objects_given)
-              : QuadTree::build(ex.scene, {.max_depth = part.params.max_depth,
-                                           .max_objects = part.params.max_objects});
-      return trace_of(tree, "quadtree", ex, part);
-    }
-    if (ex.tree && ex.tree->structure == "kdtree")
-      return trace_of(KdTree::from_model(*ex.tree, ex.scene, ex.leaf_objects_given), "kdtree", ex,
-                      part);
-    KdBuildOptions options;
-    options.max_depth = part.params.max_depth;
-    options.max_objects = part.params.max_objects;
-    parse_split_rule(part.params.split, options.split);
-    return trace_of(KdTree::build(ex.scene, options), "kdtree", ex, part);
-  } catch (InputError& e) {
-    if (e.file().empty()) e.set_file(ex.tree_file.empty() ? ex.file : ex.tree_file);
-    throw;
-  }
-}
+using detail::built_tree;
+using detail::reference_trace;
 
 SubmittedTree submitted_from_model(const TreeModel& tree, const Scene& scene) {
   SubmittedTree out;
@@ -243,6 +208,7 @@ SubmittedTree submitted_from_model(const TreeModel& tree, const Scene& scene) {
       s.at = n.split->at;
     }
     s.children = n.children;
+    if (tree.structure == "bvh") s.box = n.cell;
     for (int o : n.objects) s.objects.push_back(scene.objects[static_cast<std::size_t>(o)].id);
     s.depth = n.depth;
     out.nodes.push_back(std::move(s));
@@ -261,8 +227,10 @@ struct Expected {
   std::optional<std::string> kd_case;
   std::vector<int> pushed;
   std::vector<int> stack;
-  std::vector<int> tested;  ///< object indices actually tested (not cached)
-  bool ends = false;        ///< the traversal ends with this step
+  std::vector<int> tested;              ///< object indices actually tested (not cached)
+  bool ends = false;                    ///< the traversal ends with this step
+  std::optional<RayInterval> interval;  ///< the part of the ray in the node's cell or box
+  std::optional<double> best_t;         ///< the nearest hit known when the node was popped
   Caption caption;
   int trace_index = -1;  ///< the step in the reference trace (-1: continued)
 };
@@ -278,6 +246,7 @@ Expected expected_from(const TraceStep& s) {
   for (const ObjectTest& t : s.tested)
     if (!t.cached) e.tested.push_back(t.object);
   e.ends = s.has_accepted && s.accepted >= 0;
+  e.interval = s.interval;
   e.caption = s.caption;
   e.trace_index = s.index;
   return e;
@@ -293,40 +262,6 @@ std::vector<std::string> object_ids(const Scene& scene, std::vector<int> objects
   std::vector<std::string> out;
   for (int o : objects) out.push_back(scene.objects[static_cast<std::size_t>(o)].id);
   return out;
-}
-
-/// The subtree below `node` as a tree of its own (for the first step of a
-/// traversal that starts there: the step the lecture takes on popping it).
-TreeModel subtree(const TreeModel& tree, int node, std::vector<int>& old_ids) {
-  TreeModel sub;
-  sub.structure = tree.structure;
-  sub.bounds = tree.nodes[static_cast<std::size_t>(node)].cell;
-  old_ids.clear();
-  std::map<int, int> new_id;
-  std::vector<int> todo{node};
-  // Preorder: a node, then its children's subtrees in order.
-  std::vector<int> order;
-  while (!todo.empty()) {
-    const int n = todo.back();
-    todo.pop_back();
-    order.push_back(n);
-    const auto& children = tree.nodes[static_cast<std::size_t>(n)].children;
-    for (auto it = children.rbegin(); it != children.rend(); ++it) todo.push_back(*it);
-  }
-  for (int n : order) {
-    new_id[n] = static_cast<int>(old_ids.size());
-    old_ids.push_back(n);
-  }
-  const int base_depth = tree.nodes[static_cast<std::size_t>(node)].depth;
-  for (int n : order) {
-    TreeNode copy = tree.nodes[static_cast<std::size_t>(n)];
-    copy.id = new_id[n];
-    copy.depth -= base_depth;
-    copy.parent = n == node ? -1 : new_id[copy.parent];
-    for (int& c : copy.children) c = new_id[c];
-    sub.nodes.push_back(std::move(copy));
-  }
-  return sub;
 }
 
 /// Continues the lecture's traversal from any stack: what popping the top
@@ -351,10 +286,27 @@ class Continuation {
     e.node = node;
     e.label = n.label;
     e.action = n.is_leaf() ? StepAction::leaf : StepAction::inner;
-    if (n.is_leaf()) {
+    const bool bvh = trace_.structure == "bvh";
+    const auto interval = detail::node_interval(trace_.tree, node, trace_.ray);
+    e.interval = interval;
+    if (state.best.hit()) e.best_t = state.best.t;
+    if (bvh && state.best.hit() && interval && interval->t_enter > state.best.t) {
+      // A box that begins beyond the nearest hit holds nothing nearer.
+      e.action = StepAction::prune;
+      e.caption = {"Drop node " + n.label +
+                       ": its box begins at t = " + io::format_number(interval->t_enter) +
+                       ", beyond the nearest hit (t = " + io::format_number(state.best.t) + ").",
+                   "Uzel " + n.label + " zahodíme: jeho obálka začíná v t = " +
+                       io::format_number(interval->t_enter) +
+                       ", za nejbližším průsečíkem (t = " + io::format_number(state.best.t) + ")."};
+      if (part_.params.mode == TraversalMode::exact && state.stack.empty()) state.ended = true;
+    } else if (n.is_leaf()) {
       leaf(n, state, e);
     } else {
-      inner(node, e);
+      const detail::InnerStep step = detail::inner_step(trace_, node);
+      if (step.kd_case) e.kd_case = to_string(*step.kd_case);
+      e.pushed = step.pushed;
+      e.caption = step.caption;
       for (int c : e.pushed) state.stack.push_back(c);
     }
     e.stack = state.stack;
@@ -363,37 +315,11 @@ class Continuation {
   }
 
  private:
-  void inner(int node, Expected& e) const {
-    std::vector<int> old_ids;
-    const TreeModel sub = subtree(trace_.tree, node, old_ids);
-    std::vector<bool> given(sub.nodes.size(), true);
-    const TraversalOptions options{part_.params.mode, part_.params.mailbox};
-    Trace t;
-    if (sub.structure == "quadtree")
-      t = record_trace(QuadTree::from_model(sub, trace_.scene, given), "quadtree", trace_.scene,
-                       trace_.ray, options);
-    else
-      t = record_trace(KdTree::from_model(sub, trace_.scene, given), "kdtree", trace_.scene,
-                       trace_.ray, options);
-    if (t.steps.size() < 2 || t.steps[1].action != StepAction::inner) {
-      // The ray misses this cell: nothing is pushed.
-      e.caption = {"The ray does not pass through the cell of " +
-                       captions::node_name(e.label, false, false) + ": nothing is pushed.",
-                   "Paprsek buňkou " + captions::node_name(e.label, false, true) +
-                       " neprochází: nic nevkládáme."};
-      return;
-    }
-    const TraceStep& s = t.steps[1];
-    if (s.kd_case) e.kd_case = to_string(*s.kd_case);
-    for (int c : s.pushed) e.pushed.push_back(old_ids[static_cast<std::size_t>(c)]);
-    e.caption = s.caption;
-  }
-
   void leaf(const TreeNode& n, State& state, Expected& e) const {
     const Scene& scene = trace_.scene;
     if (state.tested.size() != scene.objects.size())
       state.tested.assign(scene.objects.size(), false);
-    const auto interval = clip_ray(trace_.ray, n.cell);
+    const auto interval = detail::node_interval(trace_.tree, n.id, trace_.ray);
     RayHit leaf_best;
     for (int o : n.objects) {
       const bool cached = part_.params.mailbox && state.tested[static_cast<std::size_t>(o)];
@@ -408,10 +334,13 @@ class Continuation {
     const std::string name_cs = captions::node_name(e.label, true, true);
     if (part_.params.mode == TraversalMode::lecture) {
       state.ended = leaf_best.hit();
+    } else if (trace_.structure == "bvh") {
+      // Exact: the BVH goes on until its stack is empty (pruning on the way).
+      state.ended = state.stack.empty();
     } else if (state.best.hit() && interval) {
       bool blocked = false;
       for (int s : state.stack)
-        if (auto i = clip_ray(trace_.ray, trace_.tree.nodes[static_cast<std::size_t>(s)].cell))
+        if (auto i = detail::node_interval(trace_.tree, s, trace_.ray))
           blocked |= i->t_enter < state.best.t;
       state.ended = state.best.t <= interval->t_exit && !blocked;
     }
@@ -441,6 +370,7 @@ json step_json(const Expected& e, const Trace& trace) {
   if (e.kd_case) j["case"] = *e.kd_case;
   if (e.action == StepAction::inner) j["pushed"] = names_json(labels(trace.tree, e.pushed));
   if (e.action == StepAction::leaf) j["tested"] = names_json(object_ids(trace.scene, e.tested));
+  if (e.action == StepAction::prune) j["pruned"] = true;
   j["stack"] = names_json(labels(trace.tree, e.stack));
   return j;
 }
@@ -454,6 +384,7 @@ json submitted_json(const SubmittedStep& s) {
   if (s.kd_case) j["case"] = *s.kd_case;
   if (s.pushed) j["pushed"] = names_json(*s.pushed);
   if (s.tested) j["tested"] = names_json(*s.tested);
+  if (s.pruned) j["pruned"] = true;
   if (s.stack) j["stack"] = names_json(*s.stack);
   return j;
 }
@@ -471,11 +402,13 @@ std::string field_cs(const std::string& field) {
   if (field == "pushed") return "vloženo";
   if (field == "tested") return "testováno";
   if (field == "stack") return "zásobník";
+  if (field == "pruned") return "zahozeno";
   return field;
 }
 
 std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, const Trace& trace) {
   const bool quad = trace.structure == "quadtree";
+  const bool bvh = trace.structure == "bvh";
   const std::vector<std::string> stack = labels(trace.tree, e.stack);
   if (s.start) {
     return Difference{"node",
@@ -494,14 +427,48 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
                                ", ne " + quote(s.node) + "."},
                           e.caption)};
   }
-  if (e.action == StepAction::inner) {
+  if (e.action == StepAction::prune || s.pruned) {
+    if (e.action != StepAction::prune) {
+      const auto& step_interval = e.interval;
+      return Difference{
+          "pruned", false, true,
+          cat({"Node " + e.label + " is not dropped: its box begins at t = " +
+                   (step_interval ? io::format_number(step_interval->t_enter) : std::string("?")) +
+                   (e.best_t ? ", before the nearest hit (t = " + io::format_number(*e.best_t) + ")"
+                             : ", and no hit is known yet") +
+                   ", so it may hold a nearer hit.",
+               "Uzel " + e.label + " se nezahazuje: jeho obálka začíná v t = " +
+                   (step_interval ? io::format_number(step_interval->t_enter) : std::string("?")) +
+                   (e.best_t
+                        ? ", před nejbližším průsečíkem (t = " + io::format_number(*e.best_t) + ")"
+                        : " a žádný průsečík zatím neznáme") +
+                   ", takže může obsahovat bližší průsečík."},
+              e.caption)};
+    }
+    if (!s.pruned) return Difference{"pruned", true, false, e.caption};
+    if ((s.pushed && !s.pushed->empty()) || (s.tested && !s.tested->empty()))
+      return Difference{"pushed",
+                        json::array(),
+                        names_json(s.pushed ? *s.pushed : *s.tested),
+                        {"A dropped node is not opened: nothing is pushed or tested.",
+                         "Zahozený uzel se neotevírá: nic se nevkládá ani netestuje."}};
+  } else if (e.action == StepAction::inner) {
     if (s.tested && !s.tested->empty())
       return Difference{"tested",
                         json::array(),
                         names_json(*s.tested),
                         {"Node " + e.label + " is an inner node: no bodies are tested there.",
                          "Uzel " + e.label + " je vnitřní: tělesa se v něm netestují."}};
-    if (!quad) {
+    if (bvh) {
+      if (s.kd_case)
+        return Difference{"case",
+                          nullptr,
+                          *s.kd_case,
+                          {"A BVH node has no case 6.1-6.3: it pushes the children whose boxes the "
+                           "ray meets, the one it enters first on top.",
+                           "Uzel BVH nemá případy 6(1)-6(3): vkládá potomky, jejichž obálky "
+                           "paprsek protíná, tu, do které vstoupí nejdřív, navrch."}};
+    } else if (!quad) {
       if (!s.kd_case)
         return Difference{"case", e.kd_case ? json(*e.kd_case) : json(nullptr), nullptr,
                           cat({"The step does not say which case of step 6 applies.",
@@ -646,8 +613,12 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       part.reference.trace ? *part.reference.trace : reference_trace(gx.exercise, part);
   std::vector<Expected> ref;
   for (const TraceStep& s : trace.steps)
-    if (s.action == StepAction::inner || s.action == StepAction::leaf)
+    if (s.action == StepAction::inner || s.action == StepAction::leaf ||
+        s.action == StepAction::prune) {
       ref.push_back(expected_from(s));
+      if (s.index > 0 && trace.steps[static_cast<std::size_t>(s.index - 1)].best.hit())
+        ref.back().best_t = trace.steps[static_cast<std::size_t>(s.index - 1)].best.t;
+    }
   const Rubric& rubric = part.rubric;
   const std::size_t n = ref.size();
   const double per = n > 0 ? rubric.steps / static_cast<double>(n) : 0;
@@ -1042,8 +1013,319 @@ struct Violation {
   json got;
 };
 
+// ---------------------------------------------------------------------------
+// BVH builds: many groupings are right, so the rules first (every body in
+// one leaf, groups of two or more, boxes tight and covering) and then the
+// quality against the reference: the total area of the boxes.
+
+/// The tight box of every node of a submitted BVH: a leaf's bodies, a
+/// group's members (whatever boxes the student wrote).
+std::vector<Rect> tight_boxes(const SubmittedTree& t, const Scene& scene) {
+  std::vector<Rect> box(t.nodes.size());
+  std::vector<char> set(t.nodes.size(), 0);
+  for (std::size_t i = t.nodes.size(); i-- > 0;) {  // children follow their parent
+    const SubmittedNode& n = t.nodes[i];
+    for (const std::string& id : n.objects)
+      if (const int o = scene.find(id); o >= 0) {
+        const Rect b = bounds(scene.objects[static_cast<std::size_t>(o)].shape);
+        box[i] = set[i] ? box[i].united(b) : b;
+        set[i] = 1;
+      }
+    for (int c : n.children)
+      if (set[static_cast<std::size_t>(c)]) {
+        box[i] = set[i] ? box[i].united(box[static_cast<std::size_t>(c)])
+                        : box[static_cast<std::size_t>(c)];
+        set[i] = 1;
+      }
+  }
+  return box;
+}
+
+/// A grouping written the same way whatever the order of the members.
+std::string canonical(const SubmittedTree& t, int i) {
+  const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
+  std::vector<std::string> parts = n.objects;
+  for (int c : n.children) parts.push_back(canonical(t, c));
+  std::sort(parts.begin(), parts.end());
+  return (n.inner ? "(" : "[") + join(parts, ",") + (n.inner ? ")" : "]");
+}
+
+std::string rect_text(const Rect& r) {
+  auto f = [](double v) { return io::format_number(round2(v)); };
+  return "[" + f(r.min.x) + ", " + f(r.min.y) + ", " + f(r.max.x) + ", " + f(r.max.y) + "]";
+}
+
+/// The expected cost of a query that reaches the root (the BVH's surface
+/// area heuristic with areas, as its builder weighs them): opening a group
+/// costs one box test per member, a member is reached with the chance
+/// area(member) / area(group), a leaf costs 1.5 per body.
+double sah_cost(const SubmittedTree& t, const std::vector<Rect>& boxes, int i = 0) {
+  const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
+  if (!n.inner) return 1.5 * static_cast<double>(n.objects.size());
+  const Rect& b = boxes[static_cast<std::size_t>(i)];
+  const double area = b.width() * b.height();
+  double cost = 0;
+  for (int c : n.children) {
+    const Rect& cb = boxes[static_cast<std::size_t>(c)];
+    const double chance = area > 0 ? std::min(1.0, cb.width() * cb.height() / area) : 1.0;
+    cost += 1.0 + chance * sah_cost(t, boxes, c);
+  }
+  return cost;
+}
+
+/// The student's BVH in the node model (boxes: the tight ones), to draw.
+TreeModel bvh_model_of(const SubmittedTree& t, const Scene& scene, const std::vector<Rect>& boxes,
+                       const Rect& bounds) {
+  TreeModel m;
+  m.structure = "bvh";
+  m.bounds = bounds;
+  m.nodes.resize(t.nodes.size());
+  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+    m.nodes[i].id = static_cast<int>(i);
+    m.nodes[i].children = t.nodes[i].children;
+    m.nodes[i].depth = t.nodes[i].depth;
+    m.nodes[i].cell = boxes[i];
+    for (const std::string& id : t.nodes[i].objects)
+      if (const int o = scene.find(id); o >= 0) m.nodes[i].objects.push_back(o);
+    for (int c : t.nodes[i].children)
+      m.nodes[static_cast<std::size_t>(c)].parent = static_cast<int>(i);
+  }
+  assign_labels(m, scene);
+  return m;
+}
+
+PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given) {
+  PartGrade g;
+  const Scene& scene = gx.exercise.scene;
+  const TreeModel ref = part.reference.tree ? *part.reference.tree : built_tree(gx.exercise, part);
+  const SubmittedTree ref_sub = submitted_from_model(ref, scene);
+  const Rubric& rubric = part.rubric;
+  auto test = [&](const std::string& name, double max, double fraction, const Caption& out) {
+    g.tests.push_back({part.id + ": " + name, round2(max * fraction), round2(max), out});
+    g.score += max * fraction;
+  };
+  Figure expected_figure;
+  expected_figure.name = part.id + "-expected";
+  expected_figure.tree = ref;
+  expected_figure.scene = scene;
+  if (!given) {
+    const Caption missing{"no bvh in the submission", "odevzdání neobsahuje BVH"};
+    for (const char* name : {"boxes", "stop rule", "references", "match"})
+      test(name,
+           std::string(name) == "boxes"        ? rubric.cuts
+           : std::string(name) == "stop rule"  ? rubric.stop
+           : std::string(name) == "references" ? rubric.references
+                                               : rubric.match,
+           0, missing);
+    g.feedback.push_back({"The BVH is missing.", "Chybí BVH."});
+    g.first_mistake = Mistake{part.id,
+                              0,
+                              "",
+                              tree_to_json_light(ref, scene),
+                              nullptr,
+                              {"The submission has no tree of this structure.",
+                               "Odevzdání neobsahuje strom této struktury."}};
+    g.figures.push_back(std::move(expected_figure));
+    return g;
+  }
+  const SubmittedTree& t = *given;
+  const std::vector<Rect> tight = tight_boxes(t, scene);
+  auto where_of = [&](int i) {
+    const std::string& w = t.nodes[static_cast<std::size_t>(i)].where;
+    return w.empty() ? t.where : w;
+  };
+  auto name_of = [&](int i) {
+    const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
+    return n.inner ? "group " + canonical(t, i) : "leaf " + listing(n.objects);
+  };
+
+  // References: every body in exactly one leaf (a BVH partitions the bodies).
+  std::optional<Violation> refs;
+  {
+    std::map<std::string, int> leaf_of;
+    for (std::size_t i = 0; i < t.nodes.size() && !refs; ++i)
+      for (const std::string& id : t.nodes[i].objects) {
+        if (scene.find(id) < 0) {
+          refs = Violation{
+              static_cast<int>(i),
+              {quote(id) + " is not a body of the scene.", quote(id) + " není těleso scény."},
+              nullptr,
+              id};
+          break;
+        }
+        if (leaf_of.count(id)) {
+          refs = Violation{static_cast<int>(i),
+                           {"Body " + id +
+                                " lies in two leaves: a BVH puts every body in one "
+                                "leaf (it groups bodies, it does not cut space).",
+                            "Těleso " + id +
+                                " je ve dvou listech: BVH dává každé těleso do "
+                                "jednoho listu (seskupuje tělesa, nedělí prostor)."},
+                           1,
+                           2};
+          break;
+        }
+        leaf_of[id] = static_cast<int>(i);
+      }
+    for (std::size_t o = 0; o < scene.objects.size() && !refs; ++o)
+      if (!leaf_of.count(scene.objects[o].id))
+        refs = Violation{0,
+                         {"Body " + scene.objects[o].id +
+                              " is in no leaf: the hierarchy bounds every body of the scene.",
+                          "Těleso " + scene.objects[o].id +
+                              " není v žádném listu: hierarchie obaluje všechna tělesa scény."},
+                         scene.objects[o].id,
+                         nullptr};
+  }
+  test("references", rubric.references, refs ? 0 : 1,
+       refs ? refs->why
+            : Caption{"every body in exactly one leaf", "každé těleso právě v jednom listu"});
+
+  // The stop rule: leaves of at most max_objects bodies, groups of two or more.
+  std::optional<Violation> stop;
+  const int max_objects = std::max(1, part.params.max_objects);
+  for (std::size_t i = 0; i < t.nodes.size() && !stop; ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    const int me = static_cast<int>(i);
+    if (n.inner && n.children.size() < 2)
+      stop = Violation{me,
+                       {"The " + name_of(me) +
+                            " has one member: a group merges two or more "
+                            "volumes into a bigger one.",
+                        "Skupina " + canonical(t, me) +
+                            " má jediného člena: skupina slučuje "
+                            "dvě nebo více obálek do větší."},
+                       ">= 2",
+                       static_cast<int>(n.children.size())};
+    else if (!n.inner && n.objects.empty())
+      stop = Violation{me,
+                       {"An empty leaf: every leaf of a BVH bounds bodies.",
+                        "Prázdný list: každý list BVH obaluje tělesa."},
+                       ">= 1",
+                       0};
+    else if (!n.inner && static_cast<int>(n.objects.size()) > max_objects)
+      stop = Violation{me,
+                       {"The " + name_of(me) + " holds " + std::to_string(n.objects.size()) +
+                            " bodies, at most " + std::to_string(max_objects) +
+                            ": group them in a node of their own.",
+                        "List " + listing(n.objects) + " obsahuje " +
+                            std::to_string(n.objects.size()) + " těles, nejvýše " +
+                            std::to_string(max_objects) + ": seskupte je ve vlastním uzlu."},
+                       max_objects,
+                       static_cast<int>(n.objects.size())};
+  }
+  test("stop rule", rubric.stop, stop ? 0 : 1,
+       stop ? stop->why
+            : Caption{"leaves of at most " + std::to_string(max_objects) +
+                          " bod(ies), groups of two or more",
+                      "listy nejvýše po " + std::to_string(max_objects) +
+                          " tělesech, skupiny alespoň po dvou"});
+
+  // Boxes, where written: covering the members and tight.
+  std::optional<Violation> box;
+  int written = 0;
+  for (std::size_t i = 0; i < t.nodes.size() && !box; ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    if (!n.box) continue;
+    ++written;
+    const Rect& b = *n.box;
+    const Rect& want = tight[i];
+    const double tol = 1e-6 * std::max({1.0, std::fabs(want.min.x), std::fabs(want.max.x),
+                                        std::fabs(want.min.y), std::fabs(want.max.y)});
+    const bool covers = b.min.x <= want.min.x + tol && b.min.y <= want.min.y + tol &&
+                        b.max.x >= want.max.x - tol && b.max.y >= want.max.y - tol;
+    const bool is_tight =
+        std::fabs(b.min.x - want.min.x) <= tol && std::fabs(b.min.y - want.min.y) <= tol &&
+        std::fabs(b.max.x - want.max.x) <= tol && std::fabs(b.max.y - want.max.y) <= tol;
+    const int me = static_cast<int>(i);
+    if (!covers)
+      box = Violation{me,
+                      {"The box " + rect_text(b) + " of the " + name_of(me) +
+                           " does not cover its members, which reach " + rect_text(want) +
+                           ": a bounding volume encloses everything below it.",
+                       "Obálka " + rect_text(b) + " uzlu " + canonical(t, me) +
+                           " nepokrývá své členy, které sahají do " + rect_text(want) +
+                           ": obalové těleso obsahuje vše pod sebou."},
+                      io::rect_to_json(want),
+                      io::rect_to_json(b)};
+    else if (!is_tight)
+      box = Violation{me,
+                      {"The box " + rect_text(b) + " of the " + name_of(me) +
+                           " is not tight: the min-max box of its members is " + rect_text(want) +
+                           "; a looser box covers more empty space (space redundancy).",
+                       "Obálka " + rect_text(b) + " uzlu " + canonical(t, me) +
+                           " není těsná: min-max obálka jeho členů je " + rect_text(want) +
+                           "; volnější obálka pokrývá víc prázdného prostoru."},
+                      io::rect_to_json(want),
+                      io::rect_to_json(b)};
+  }
+  test("boxes", rubric.cuts, box ? 0 : 1,
+       box       ? box->why
+       : written ? Caption{"every box written covers its members and is tight",
+                           "každá uvedená obálka pokrývá své členy a je těsná"}
+                 : Caption{"no boxes written: they follow from the groups",
+                           "obálky neuvedeny: plynou ze skupin"});
+
+  // The quality against the reference: the same grouping, or the total area
+  // of the groups' boxes (space redundancy) compared with the reference's.
+  std::optional<Violation> differ;
+  double fraction = 0;
+  const double ref_cost = sah_cost(ref_sub, tight_boxes(ref_sub, scene));
+  const double got_cost = sah_cost(t, tight);
+  if (!refs && !stop) {
+    if (canonical(t, 0) == canonical(ref_sub, 0)) {
+      fraction = 1;
+    } else {
+      // Within 5 % of the reference (or better) is full marks, 50 % worse none.
+      const double ratio = ref_cost > 0 ? got_cost / ref_cost : 1.0;
+      fraction = std::clamp((1.5 - ratio) / 0.45, 0.0, 1.0);
+      differ = Violation{
+          0,
+          {"Another grouping than the reference's (" + method_name(part.params.method) +
+               "): a query through your hierarchy costs " + num(got_cost) +
+               " tests on average (the surface area heuristic), the reference's " + num(ref_cost) +
+               " (" + num(100 * ratio) + " %)." +
+               (ratio > 1.05 ? " Merging the nearest volumes first keeps the boxes small and "
+                               "the groups few."
+                             : ""),
+           "Jiné seskupení než ve vzorovém řešení (" + method_name(part.params.method) +
+               "): dotaz vaší hierarchií stojí v průměru " + num(got_cost) +
+               " testů (heuristika SAH), ve vzorové " + num(ref_cost) + " (" + num(100 * ratio) +
+               " %)." +
+               (ratio > 1.05 ? " Slučování nejbližších obálek napřed drží obálky malé a "
+                               "skupin málo."
+                             : "")},
+          {{"grouping", canonical(ref_sub, 0)}, {"cost", io::number_to_json(round2(ref_cost))}},
+          {{"grouping", canonical(t, 0)}, {"cost", io::number_to_json(round2(got_cost))}}};
+    }
+  }
+  test("match", rubric.match, fraction,
+       fraction >= 1 - 1e-12 && !differ
+           ? Caption{"the same grouping as the reference", "stejné seskupení jako vzorové řešení"}
+       : differ ? differ->why
+                : Caption{"the rules are broken", "pravidla nejsou dodržena"});
+
+  const std::optional<Violation>& worst = refs ? refs : stop ? stop : box ? box : differ;
+  if (worst) {
+    const std::string w = where_of(worst->node);
+    g.first_mistake = Mistake{part.id, worst->node, w, worst->expected, worst->got, worst->why};
+    g.feedback.push_back(
+        {"The BVH (" + w + "): " + worst->why.en, "BVH (" + where_cs(w) + "): " + worst->why.cs});
+    Figure given_figure;
+    given_figure.name = part.id + "-given";
+    given_figure.tree = bvh_model_of(t, scene, tight, ref.bounds);
+    given_figure.scene = scene;
+    g.figures.push_back(std::move(expected_figure));
+    g.figures.push_back(std::move(given_figure));
+  } else {
+    g.feedback.push_back({"The BVH is right.", "BVH je správně."});
+  }
+  return g;
+}
+
 PartGrade grade_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given) {
   PartGrade g;
+  if (structure_of(part.kind) == "bvh") return grade_bvh_build(gx, part, given);
   const io::Exercise& ex = gx.exercise;
   const Scene& scene = ex.scene;
   const bool quad = structure_of(part.kind) == "quadtree";
@@ -1337,6 +1619,191 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
   return g;
 }
 
+// ===========================================================================
+// Point queries: the lecture's descent, only into cells (boxes) that hold
+// the point, depth first with the children in order; the bodies of the
+// leaves reached are tested, each once.
+
+struct PointStep {
+  int node = -1;
+  std::vector<int> tested;  ///< leaves: the bodies tested here for the first time
+};
+
+std::vector<PointStep> point_steps(const TreeModel& tree, const Scene& scene,
+                                   const TreePointQuery& q) {
+  std::vector<PointStep> out;
+  std::vector<char> tested(scene.objects.size(), 0);
+  for (int n : q.nodes_entered) {
+    PointStep step;
+    step.node = n;
+    for (int o : tree.nodes[static_cast<std::size_t>(n)].objects)
+      if (!tested[static_cast<std::size_t>(o)]) {
+        tested[static_cast<std::size_t>(o)] = 1;
+        step.tested.push_back(o);
+      }
+    out.push_back(std::move(step));
+  }
+  return out;
+}
+
+std::string point_text(Vec2 p) {
+  return "(" + io::format_number(p.x) + ", " + io::format_number(p.y) + ")";
+}
+
+PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const Submission& sub) {
+  PartGrade g;
+  const io::Exercise& ex = gx.exercise;
+  const Scene& scene = ex.scene;
+  const Vec2 p = *ex.point;
+  const TreeModel tree = part.reference.tree ? *part.reference.tree : detail::query_tree(ex, part);
+  const TreePointQuery q = locate_point(tree, scene, p);
+  const std::vector<PointStep> ref = point_steps(tree, scene, q);
+  const Rubric& rubric = part.rubric;
+  const std::size_t n = ref.size();
+  const std::size_t m = sub.steps.size();
+  const double per = n > 0 ? rubric.steps / static_cast<double>(n) : 0;
+  const double extra_cost = rubric.extra_step >= 0 ? rubric.extra_step : per;
+  const bool bvh = tree.structure == "bvh";
+
+  auto same = [&](const PointStep& e, const SubmittedStep& s) {
+    if (s.start || s.node != tree.nodes[static_cast<std::size_t>(e.node)].label) return false;
+    std::vector<std::string> a = object_ids(scene, e.tested);
+    std::vector<std::string> b = s.tested.value_or(std::vector<std::string>{});
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    return a == b;
+  };
+  // The student's steps that fit the reference in order earn credit (the
+  // longest common subsequence), so one wrong descent costs only its steps.
+  std::vector<std::vector<int>> lcs(m + 1, std::vector<int>(n + 1, 0));
+  for (std::size_t i = m; i-- > 0;)
+    for (std::size_t j = n; j-- > 0;)
+      lcs[i][j] = same(ref[j], sub.steps[i]) ? lcs[i + 1][j + 1] + 1
+                                             : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+  const std::size_t matched = static_cast<std::size_t>(lcs[0][0]);
+  const std::size_t extra = m > n ? m - n : 0;
+  // Steps beyond the reference's count cost, as in a traversal.
+  double steps_score =
+      per * static_cast<double>(matched) - extra_cost * static_cast<double>(extra);
+  steps_score = std::clamp(steps_score, 0.0, rubric.steps);
+  g.tests.push_back({part.id + ": nodes visited",
+                     round2(steps_score),
+                     round2(rubric.steps),
+                     {std::to_string(matched) + " of " + std::to_string(n) + " right" +
+                          (extra ? ", " + std::to_string(extra) + " too many" : ""),
+                      std::to_string(matched) + " z " + std::to_string(n) + " správně" +
+                          (extra ? ", " + std::to_string(extra) + " navíc" : "")}});
+  g.score += steps_score;
+
+  // The first difference, in order.
+  std::size_t k = 0;
+  while (k < m && k < n && same(ref[k], sub.steps[k])) ++k;
+  if (k > 0)
+    g.feedback.push_back(
+        {k == 1 ? "Step 1 is right." : "Steps 1-" + std::to_string(k) + " are right.",
+         k == 1 ? "Krok 1 je správně." : "Kroky 1-" + std::to_string(k) + " jsou správně."});
+  const char* volume_en = bvh ? "box" : "cell";
+  const char* volume_cs = bvh ? "obálka" : "buňka";
+  auto step_json_of = [&](const PointStep& e) {
+    json j = json::object();
+    j["node"] = tree.nodes[static_cast<std::size_t>(e.node)].label;
+    if (tree.nodes[static_cast<std::size_t>(e.node)].is_leaf())
+      j["tested"] = names_json(object_ids(scene, e.tested));
+    return j;
+  };
+  if (k < std::max(m, n)) {
+    Mistake mistake;
+    mistake.part = part.id;
+    mistake.step = static_cast<int>(k + 1);
+    if (k < n) mistake.expected = step_json_of(ref[k]);
+    if (k < m) {
+      const SubmittedStep& s = sub.steps[k];
+      mistake.where = s.where;
+      mistake.got = submitted_json(s);
+      const int given = [&] {
+        for (const TreeNode& node : tree.nodes)
+          if (node.label == s.node) return node.id;
+        return -1;
+      }();
+      if (k >= n) {
+        mistake.why = {"The query is over: every " + std::string(volume_en) +
+                           " holding the point " + point_text(p) + " has been visited.",
+                       "Dotaz je u konce: všechny uzly, jejichž " + std::string(volume_cs) +
+                           " obsahuje bod " + point_text(p) + ", jsou navštíveny."};
+      } else if (given < 0) {
+        mistake.why = {"The tree has no node " + quote(s.node) + ".",
+                       "Strom nemá uzel " + quote(s.node) + "."};
+      } else if (!node_holds(tree.nodes[static_cast<std::size_t>(given)], p)) {
+        mistake.why = {"The " + std::string(volume_en) + " of node " + s.node +
+                           " does not hold the point " + point_text(p) +
+                           ": the query descends only into volumes that hold it (and skips "
+                           "everything below the others).",
+                       "Uzel " + s.node + " bod " + point_text(p) + " neobsahuje (" + volume_cs +
+                           "): dotaz sestupuje jen do obálek, které bod obsahují (a vše pod "
+                           "ostatními přeskočí)."};
+      } else if (s.node != tree.nodes[static_cast<std::size_t>(ref[k].node)].label) {
+        const std::string want = tree.nodes[static_cast<std::size_t>(ref[k].node)].label;
+        mistake.why = {
+            "Next comes node " + want +
+                ": the query goes depth first, the children of a node in their order.",
+            "Další je uzel " + want + ": dotaz jde do hloubky, potomky uzlu v jejich pořadí."};
+      } else {
+        mistake.why = {"In leaf " + s.node + " the bodies " +
+                           listing(object_ids(scene, ref[k].tested)) +
+                           " are tested: each body of a leaf reached, once (a body tested in an "
+                           "earlier leaf is not tested again).",
+                       "V listu " + s.node + " se testují tělesa " +
+                           listing(object_ids(scene, ref[k].tested)) +
+                           ": každé těleso dosaženého listu, jednou (těleso testované "
+                           "v dřívějším listu se znovu netestuje)."};
+      }
+      g.feedback.push_back(
+          {"Step " + std::to_string(k + 1) + " (" + s.where + "): " + mistake.why.en,
+           "Krok " + std::to_string(k + 1) + " (" + where_cs(s.where) + "): " + mistake.why.cs});
+    } else {
+      mistake.got = nullptr;
+      mistake.why = {"Node " + tree.nodes[static_cast<std::size_t>(ref[k].node)].label +
+                         " is missing: its " + volume_en + " holds the point " + point_text(p) +
+                         ".",
+                     "Chybí uzel " + tree.nodes[static_cast<std::size_t>(ref[k].node)].label +
+                         ": jeho " + volume_cs + " obsahuje bod " + point_text(p) + "."};
+      g.feedback.push_back({"Step " + std::to_string(k + 1) + " is missing. " + mistake.why.en,
+                            "Krok " + std::to_string(k + 1) + " chybí. " + mistake.why.cs});
+    }
+    g.first_mistake = mistake;
+    Figure f;
+    f.name = part.id + "-expected";
+    f.tree = tree;
+    f.scene = scene;
+    g.figures.push_back(std::move(f));
+  }
+
+  // The result: the bodies holding the point.
+  std::vector<std::string> want = object_ids(scene, q.objects);
+  std::vector<std::string> got = sub.result_set;
+  std::sort(want.begin(), want.end());
+  std::sort(got.begin(), got.end());
+  const bool result_ok = sub.has_result && want == got;
+  const std::string want_text = want.empty() ? std::string("none") : join(want, " ");
+  const std::string got_text = got.empty() ? std::string("none") : join(got, " ");
+  g.tests.push_back(
+      {part.id + ": result", result_ok ? round2(rubric.result) : 0, round2(rubric.result),
+       result_ok ? Caption{"right: " + want_text, "správně: " + want_text}
+       : sub.has_result
+           ? Caption{"expected " + want_text + ", got " + got_text,
+                     "správně " + want_text + ", uvedeno " + got_text}
+           : Caption{"missing (expected " + want_text + ")", "chybí (správně " + want_text + ")"}});
+  if (result_ok) g.score += rubric.result;
+  g.feedback.push_back(
+      result_ok ? Caption{"The result is right: " + want_text + ".",
+                          "Výsledek je správně: " + want_text + "."}
+                : Caption{"The point " + point_text(p) + " lies in " + want_text + ", not " +
+                              (sub.has_result ? got_text : std::string("(missing)")) + ".",
+                          "Bod " + point_text(p) + " leží v " + want_text + ", ne " +
+                              (sub.has_result ? got_text : std::string("(chybí)")) + "."});
+  return g;
+}
+
 }  // namespace
 
 double GradingExercise::max_score() const {
@@ -1396,6 +1863,8 @@ Reference solve_part(const GradingExercise& gx, const Part& part) {
   Reference r;
   if (is_traversal(part.kind))
     r.trace = reference_trace(gx.exercise, part);
+  else if (is_point_query(part.kind))
+    r.tree = detail::query_tree(gx.exercise, part);
   else
     r.tree = part.model_tree ? *part.model_tree : built_tree(gx.exercise, part);
   return r;
@@ -1411,10 +1880,13 @@ Submission solve(const GradingExercise& gx) {
       const Trace& t = *r.trace;
       sub.has_steps = true;
       for (const TraceStep& s : t.steps) {
-        if (s.action != StepAction::inner && s.action != StepAction::leaf) continue;
+        if (s.action != StepAction::inner && s.action != StepAction::leaf &&
+            s.action != StepAction::prune)
+          continue;
         const Expected e = expected_from(s);
         SubmittedStep step;
         step.node = e.label;
+        step.pruned = e.action == StepAction::prune;
         step.kd_case = e.kd_case;
         if (e.action == StepAction::inner) step.pushed = labels(t.tree, e.pushed);
         if (e.action == StepAction::leaf) step.tested = object_ids(t.scene, e.tested);
@@ -1425,14 +1897,31 @@ Submission solve(const GradingExercise& gx) {
       if (t.result.hit())
         sub.result = t.scene.objects[static_cast<std::size_t>(t.result.object)].id;
     }
-    if (r.tree) sub.trees.push_back(submitted_from_model(*r.tree, gx.exercise.scene));
+    if (r.tree && is_point_query(part.kind)) {
+      const Scene& scene = gx.exercise.scene;
+      const TreePointQuery q = locate_point(*r.tree, scene, *gx.exercise.point);
+      sub.has_steps = true;
+      for (const PointStep& p : point_steps(*r.tree, scene, q)) {
+        SubmittedStep step;
+        step.node = r.tree->nodes[static_cast<std::size_t>(p.node)].label;
+        if (r.tree->nodes[static_cast<std::size_t>(p.node)].is_leaf())
+          step.tested = object_ids(scene, p.tested);
+        sub.steps.push_back(std::move(step));
+      }
+      sub.has_result = true;
+      sub.result_set = object_ids(scene, q.objects);
+      if (!sub.result_set.empty()) sub.result = sub.result_set.front();
+    } else if (r.tree) {
+      sub.trees.push_back(submitted_from_model(*r.tree, gx.exercise.scene));
+    }
   }
   return sub;
 }
 
 json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
-  return submission_to_json(Submission{
-      "", "", "", {}, false, false, std::nullopt, {submitted_from_model(tree, scene)}})["tree"];
+  Submission sub;
+  sub.trees.push_back(submitted_from_model(tree, scene));
+  return submission_to_json(sub)["tree"];
 }
 
 GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
@@ -1452,6 +1941,8 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
     PartGrade g;
     if (is_traversal(part.kind)) {
       g = grade_traversal(gx, part, sub);
+    } else if (is_point_query(part.kind)) {
+      g = grade_point_query(gx, part, sub);
     } else {
       const SubmittedTree* given = nullptr;
       const std::string want = structure_of(part.kind);

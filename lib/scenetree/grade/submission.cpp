@@ -45,7 +45,8 @@ std::string read_case(const Reader& at) {
 }
 
 SubmittedStep read_step(const Reader& at, std::size_t index) {
-  const io::ObjectReader r(at, {"action", "node", "label", "case", "pushed", "stack", "tested"});
+  const io::ObjectReader r(
+      at, {"action", "node", "label", "case", "pushed", "stack", "tested", "pruned"});
   SubmittedStep step;
   step.where = at.pointer();
   if (auto action = r.optional("action")) {
@@ -53,8 +54,10 @@ SubmittedStep read_step(const Reader& at, std::size_t index) {
     if (a == "start") {
       if (index != 0) action->fail("only the first step can be the start");
       step.start = true;
+    } else if (a == "prune") {
+      step.pruned = true;
     } else if (a != "inner" && a != "leaf") {
-      action->fail("expected \"start\", \"inner\" or \"leaf\", got " + quote(a));
+      action->fail("expected \"start\", \"inner\", \"leaf\" or \"prune\", got " + quote(a));
     }
   }
   auto node = r.optional("node");
@@ -69,6 +72,8 @@ SubmittedStep read_step(const Reader& at, std::size_t index) {
   if (auto p = r.optional("pushed")) step.pushed = read_names(*p, 64);
   if (auto s = r.optional("stack")) step.stack = read_names(*s, 10000);
   if (auto t = r.optional("tested")) step.tested = read_names(*t, 100000);
+  if (auto p = r.optional("pruned")) step.pruned = step.pruned || p->boolean();
+  if (step.start && step.pruned) at.fail("the start step prunes no node");
   return step;
 }
 
@@ -81,7 +86,7 @@ void read_node(const Reader& at, int depth, SubmittedTree& tree) {
     at.fail("the tree is deeper than " + std::to_string(kMaxSubmittedDepth) + " levels");
   if (tree.nodes.size() >= kMaxTreeNodes)
     at.fail("the tree has more than " + std::to_string(kMaxTreeNodes) + " nodes");
-  const io::ObjectReader r(at, {"id", "label", "cell", "split", "children", "objects"});
+  const io::ObjectReader r(at, {"id", "label", "cell", "box", "split", "children", "objects"});
   const int id = static_cast<int>(tree.nodes.size());
   tree.nodes.emplace_back();
   tree.nodes.back().depth = depth;
@@ -89,13 +94,19 @@ void read_node(const Reader& at, int depth, SubmittedTree& tree) {
   if (auto v = r.optional("id")) v->integer(0, 1 << 30);
   if (auto v = r.optional("label")) v->string();
   if (auto v = r.optional("cell")) v->rect();
+  if (auto v = r.optional("box")) {
+    if (tree.structure != "bvh") v->fail("only a BVH's nodes have a \"box\"");
+    tree.nodes.back().box = v->rect();
+  }
   const auto split = r.optional("split");
   const auto children = r.optional("children");
   if (children) {
     if (auto objects = r.optional("objects"))
       objects->fail("only leaves list objects; this node has children");
-    const std::size_t n = children->array(1, 4);
-    if (tree.structure == "kdtree") {
+    const std::size_t n = children->array(1, tree.structure == "bvh" ? 64 : 4);
+    if (tree.structure == "bvh") {
+      if (split) split->fail("a BVH node has no \"split\": its children are groups of bodies");
+    } else if (tree.structure == "kdtree") {
       if (!split) at.fail("a kD-tree node with \"children\" needs a \"split\"");
       const io::ObjectReader s(*split, {"axis", "at"});
       const Reader axis = s.required("axis");
@@ -138,8 +149,8 @@ SubmittedTree read_tree(const Reader& at) {
   tree.where = at.pointer();
   const Reader structure = r.required("structure");
   tree.structure = structure.string();
-  if (tree.structure != "kdtree" && tree.structure != "quadtree")
-    structure.fail("expected \"kdtree\" or \"quadtree\", got " + quote(tree.structure));
+  if (tree.structure != "kdtree" && tree.structure != "quadtree" && tree.structure != "bvh")
+    structure.fail("expected \"kdtree\", \"quadtree\" or \"bvh\", got " + quote(tree.structure));
   if (auto b = r.optional("bounds")) b->rect();
   if (auto s = r.optional("stats"))
     if (!s->value().is_object()) s->fail("expected an object, got " + io::describe(s->value()));
@@ -297,16 +308,20 @@ void TextParser::step_line(std::size_t begin, std::size_t colon, std::size_t end
       } else if (key.text == "test" || key.text == "tested") {
         once(step.tested.has_value());
         step.tested = list(true);
+      } else if (key.text == "prune" || key.text == "pruned" || key.text == "drop") {
+        once(step.pruned);
+        if (clause.size() > 1) fail(clause[1].offset, "expected \";\" after \"prune\"");
+        step.pruned = true;
       } else {
         fail(key.offset,
-             "expected a case (near, far, both, or 6.1, 6.2, 6.3), \"push\", \"stack\" or "
-             "\"test\", got " +
+             "expected a case (near, far, both, or 6.1, 6.2, 6.3), \"push\", \"stack\", "
+             "\"test\" or \"prune\", got " +
                  quote(key.text));
       }
     }
     i = semi + 1;
   }
-  if (step.start && (step.kd_case || step.pushed || step.tested))
+  if (step.start && (step.kd_case || step.pushed || step.tested || step.pruned))
     fail(begin, "the start step has only a \"stack\"");
   sub_.steps.push_back(std::move(step));
   sub_.has_steps = true;
@@ -337,11 +352,13 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
     if (!p.inner)
       fail(tokens[0].offset, "the node above (" + position(text_, node_offsets_[parent]) +
                                  ") is a leaf: only a cut or a split has children");
-    const std::size_t max = tree.structure == "quadtree" ? 4 : 2;
+    const std::size_t max = tree.structure == "quadtree" ? 4 : tree.structure == "bvh" ? 64 : 2;
     if (p.children.size() >= max)
       fail(tokens[0].offset,
            tree.structure == "quadtree"
                ? "a fifth child: a quadtree split has 4 children (SW, SE, NW, NE)"
+           : tree.structure == "bvh"
+               ? "a 65th member: a BVH group has at most 64"
                : "a third child: a kD-tree cut has 2 children (low side, high side)");
   }
   if (tree.nodes.size() >= kMaxTreeNodes)
@@ -384,6 +401,38 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
         std::fabs(node.at) > io::kMaxCoordinate)
       fail(at_offset, "expected a number after \"" + compact.substr(0, 2) +
                           "\" (like x=5 or y=2.5, at most 1e15), got " + quote(number));
+  } else if (tokens[0].text == "group" || tokens[0].text.starts_with("group[")) {
+    // A BVH group, optionally with its box: "group", "group [0, 0, 5, 4]".
+    if (tree.structure.empty()) tree.structure = "bvh";
+    if (tree.structure != "bvh")
+      fail(at_offset, "only a BVH has groups; this tree is a " + tree.structure);
+    node.inner = true;
+    std::string numbers = body.substr(5);
+    for (char& c : numbers)
+      if (c == '[' || c == ']' || c == ',' || c == ';') c = ' ';
+    std::vector<double> values;
+    std::size_t k = 0;
+    while (k < numbers.size()) {
+      while (k < numbers.size() && numbers[k] == ' ') ++k;
+      if (k >= numbers.size()) break;
+      std::size_t e = k;
+      while (e < numbers.size() && numbers[e] != ' ') ++e;
+      double v = 0;
+      const char* first = numbers.data() + k;
+      if (*first == '+') ++first;
+      const auto [ptr, error] = std::from_chars(first, numbers.data() + e, v);
+      if (error != std::errc{} || ptr != numbers.data() + e || !std::isfinite(v) ||
+          std::fabs(v) > io::kMaxCoordinate)
+        fail(at_offset, "expected the group's box as four numbers [xmin, ymin, xmax, ymax], got " +
+                            quote(numbers.substr(k, e - k)));
+      values.push_back(v);
+      k = e;
+    }
+    if (!values.empty()) {
+      if (values.size() != 4 || values[0] > values[2] || values[1] > values[3])
+        fail(at_offset, "expected the group's box as [xmin, ymin, xmax, ymax] with min <= max");
+      node.box = Rect{{values[0], values[1]}, {values[2], values[3]}};
+    }
   } else if (compact == "split" || compact == "+") {
     if (tree.structure.empty()) tree.structure = "quadtree";
     if (tree.structure != "quadtree")
@@ -420,6 +469,11 @@ void TextParser::finish_tree() {
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
     const SubmittedNode& n = tree.nodes[i];
     if (!n.inner) continue;
+    if (tree.structure == "bvh") {
+      if (n.children.empty())
+        fail(node_offsets_[i], "this group has no members: indent its children below it");
+      continue;
+    }
     const std::size_t want = tree.structure == "quadtree" ? 4 : 2;
     if (n.children.size() != want)
       fail(node_offsets_[i],
@@ -471,13 +525,20 @@ Submission TextParser::parse() {
           sub_.trees.emplace_back();
           sub_.trees.back().where = position(text_, i);
           if (!rest.empty()) {
-            if (rest[0].text != "kdtree" && rest[0].text != "quadtree")
+            if (rest[0].text != "kdtree" && rest[0].text != "quadtree" && rest[0].text != "bvh")
               fail(rest[0].offset,
-                   "expected \"kdtree\" or \"quadtree\", got " + quote(rest[0].text));
+                   "expected \"kdtree\", \"quadtree\" or \"bvh\", got " + quote(rest[0].text));
             sub_.trees.back().structure = rest[0].text;
           }
           if (sub_.trees.size() > 16) fail(i, "more than 16 trees");
           in_tree_ = true;
+        } else if (key == "result" && rest.size() > 1) {
+          // A point query's result: every body holding the point.
+          if (sub_.has_result) fail(i, "a second result");
+          sub_.has_result = true;
+          for (const Token& t : words(rest[0].offset, line_end, true))
+            sub_.result_set.push_back(name_token(t));
+          sub_.result = sub_.result_set.front();
         } else {
           if (rest.size() != 1)
             fail(rest.empty() ? line_end : rest[1].offset,
@@ -490,7 +551,10 @@ Submission TextParser::parse() {
           } else {
             if (sub_.has_result) fail(i, "a second result");
             sub_.has_result = true;
-            if (value != "none" && value != "-") sub_.result = value;
+            if (value != "none" && value != "-") {
+              sub_.result = value;
+              sub_.result_set = {value};
+            }
           }
         }
       } else {
@@ -532,10 +596,12 @@ json node_json(const SubmittedTree& tree, int id) {
   if (n.inner) {
     if (tree.structure == "kdtree")
       j["split"] = {{"axis", n.axis == 0 ? "x" : "y"}, {"at", io::number_to_json(n.at)}};
+    if (n.box) j["box"] = io::rect_to_json(*n.box);
     json children = json::array();
     for (int c : n.children) children.push_back(node_json(tree, c));
     j["children"] = std::move(children);
   } else {
+    if (n.box) j["box"] = io::rect_to_json(*n.box);
     j["objects"] = names_json(n.objects);
   }
   return j;
@@ -544,7 +610,12 @@ json node_json(const SubmittedTree& tree, int id) {
 void node_text(const SubmittedTree& tree, int id, int indent, std::string& out) {
   const SubmittedNode& n = tree.nodes[id];
   out += std::string(static_cast<std::size_t>(indent), ' ');
-  if (n.inner) {
+  if (n.inner && tree.structure == "bvh") {
+    out += "group";
+    if (n.box)
+      out += " [" + io::format_number(n.box->min.x) + ", " + io::format_number(n.box->min.y) +
+             ", " + io::format_number(n.box->max.x) + ", " + io::format_number(n.box->max.y) + "]";
+  } else if (n.inner) {
     out += tree.structure == "kdtree"
                ? std::string(n.axis == 0 ? "x=" : "y=") + io::format_number(n.at)
                : std::string("split");
@@ -576,7 +647,14 @@ Submission submission_from_json(const json& value, const std::string& file) {
   }
   if (auto v = r.optional("result")) {
     sub.has_result = true;
-    if (!v->is_null()) sub.result = read_name(*v);
+    if (v->value().is_array()) {
+      // A point query: every body that holds the point.
+      sub.result_set = read_names(*v, 100000);
+      if (!sub.result_set.empty()) sub.result = sub.result_set.front();
+    } else if (!v->is_null()) {
+      sub.result = read_name(*v);
+      sub.result_set = {*sub.result};
+    }
   }
   if (auto v = r.optional("tree")) sub.trees.push_back(read_tree(*v));
   if (auto v = r.optional("trees")) {
@@ -604,12 +682,17 @@ json submission_to_json(const Submission& sub) {
       if (s.kd_case) step["case"] = *s.kd_case;
       if (s.pushed) step["pushed"] = names_json(*s.pushed);
       if (s.tested) step["tested"] = names_json(*s.tested);
+      if (s.pruned) step["pruned"] = true;
       if (s.stack) step["stack"] = names_json(*s.stack);
       steps.push_back(std::move(step));
     }
     j["steps"] = std::move(steps);
   }
-  if (sub.has_result) j["result"] = sub.result ? json(*sub.result) : json(nullptr);
+  if (sub.has_result && !sub.result_set.empty() &&
+      (sub.result_set.size() > 1 || !sub.result || *sub.result != sub.result_set.front()))
+    j["result"] = names_json(sub.result_set);
+  else if (sub.has_result)
+    j["result"] = sub.result ? json(*sub.result) : json(nullptr);
   auto tree_json = [](const SubmittedTree& t) {
     json tj = json::object();
     tj["format"] = io::kTreeFormat;
@@ -640,10 +723,17 @@ std::string submission_to_text(const Submission& sub) {
     if (s.kd_case) clauses.push_back(*s.kd_case);
     if (s.pushed) clauses.push_back("push " + join(*s.pushed, " "));
     if (s.tested) clauses.push_back("test " + (s.tested->empty() ? "-" : join(*s.tested, " ")));
+    if (s.pruned) clauses.push_back("prune");
     if (s.stack) clauses.push_back("stack " + (s.stack->empty() ? "-" : join(*s.stack, " ")));
-    out += (s.start ? std::string("start") : s.node) + ": " + join(clauses, "; ") + "\n";
+    out += (s.start ? std::string("start") : s.node) + ":" +
+           (clauses.empty() ? std::string() : " " + join(clauses, "; ")) + "\n";
   }
-  if (sub.has_result) out += "result " + (sub.result ? *sub.result : std::string("none")) + "\n";
+  if (sub.has_result)
+    out += "result " +
+           (sub.result_set.size() > 1 ? join(sub.result_set, " ")
+            : sub.result              ? *sub.result
+                                      : std::string("none")) +
+           "\n";
   for (const SubmittedTree& t : sub.trees) {
     out += "tree " + t.structure + "\n";
     if (!t.nodes.empty()) node_text(t, 0, 2, out);

@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <scenetree/core/geometry.hpp>
+
 namespace scenetree::grade {
 
 inline constexpr const char* kSubmissionFormat = "scenetree/submission@1";
@@ -32,7 +34,8 @@ struct SubmittedStep {
   std::optional<std::vector<std::string>> pushed;
   std::optional<std::vector<std::string>> stack;   ///< after the step, bottom first
   std::optional<std::vector<std::string>> tested;  ///< the bodies tested in a leaf
-  std::string where;                               ///< "/steps/3" or "line 5" (for messages)
+  bool pruned = false;  ///< bvh: the node is dropped, its box begins beyond the nearest hit
+  std::string where;    ///< "/steps/3" or "line 5" (for messages)
 };
 
 /// One node of a submitted tree. Cells are not written: they follow from the
@@ -40,6 +43,7 @@ struct SubmittedStep {
 struct SubmittedNode {
   bool inner = false;
   int axis = -1;                     ///< kdtree inner: 0 = x, 1 = y
+  std::optional<Rect> box;           ///< bvh: the node's box, when written
   double at = 0;                     ///< kdtree inner: the cut coordinate
   std::vector<int> children;         ///< indices into SubmittedTree::nodes
   std::vector<std::string> objects;  ///< leaf: body ids as written
@@ -48,7 +52,7 @@ struct SubmittedNode {
 };
 
 struct SubmittedTree {
-  std::string structure;             ///< "kdtree" or "quadtree"
+  std::string structure;             ///< "kdtree", "quadtree" or "bvh"
   std::vector<SubmittedNode> nodes;  ///< preorder, root = 0
   std::string where;
 };
@@ -61,6 +65,8 @@ struct Submission {
   bool has_steps = false;
   bool has_result = false;
   std::optional<std::string> result;  ///< the body hit first; nullopt = no hit
+  /// A point query's result: the bodies holding the point (several may).
+  std::vector<std::string> result_set;
   std::vector<SubmittedTree> trees;
 };
 

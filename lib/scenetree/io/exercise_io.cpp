@@ -43,15 +43,16 @@ const std::vector<std::string>& exercise_kinds() {
   static const std::vector<std::string> kinds = {
       "kdtree-build",       "quadtree-build", "bvh-build",       "kdtree-traversal",
       "quadtree-traversal", "bvh-traversal",  "bvh-point-query", "grid-traversal",
-      "bsp-build",          "bsp-traversal"};
+      "bsp-build",          "bsp-traversal",  "quadtree-point-query", "kdtree-point-query",
+      "bsp-point-query"};
   return kinds;
 }
 
 Exercise exercise_from_json(const json& value, const std::string& file,
                             const std::string& base_dir) {
   Reader root(value, file, "");
-  ObjectReader o(root, {"format", "id", "kind", "title", "task", "scene", "tree", "ray", "params",
-                        "points", "rubric", "parts"});
+  ObjectReader o(root, {"format", "id", "kind", "title", "task", "scene", "tree", "ray", "point",
+                        "params", "points", "rubric", "parts"});
   Exercise ex;
   ex.file = file;
   const Reader format = o.required("format");
@@ -81,6 +82,9 @@ Exercise exercise_from_json(const json& value, const std::string& file,
     if (count == 0) r->fail("the scene has no rays");
     ex.ray = r->integer(0, count - 1);
   }
+  if (auto p = o.optional("point")) ex.point = p->point();
+  if (ex.kind.ends_with("-point-query") && !ex.point)
+    root.fail("a point-query exercise needs its \"point\": [x, y]");
   if (auto p = o.optional("params")) {
     ObjectReader params(*p, {"max_depth", "max_objects", "split", "mode", "mailbox", "method",
                              "cells", "after_mistake"});

@@ -43,6 +43,7 @@ struct Exercise {
   std::vector<bool> leaf_objects_given;
   std::string tree_file;
   int ray = 0;  ///< which of the scene's rays the exercise is about
+  std::optional<Vec2> point;  ///< a point query's point ("point": [x, y])
   ExerciseParams params;
   double points = 10;
   /// Read by the grade layer, which checks them ("rubric": weights of the

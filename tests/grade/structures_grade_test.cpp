@@ -1,0 +1,284 @@
+// Grading the BVH, BSP and point-query exercises: the references score full,
+// wrong steps and trees score what docs/grading.md says with the expected
+// first mistake; and the continued traversal (what the lecture's algorithm
+// does when it pops a node the student's stack holds) equals what the
+// structure's own traversal does at that node, on many random trees.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <scenetree/core/error.hpp>
+#include <scenetree/grade/grade.hpp>
+#include <scenetree/grade/structures.hpp>
+#include <scenetree/grade/submission.hpp>
+#include <scenetree/io/exercise_io.hpp>
+#include <scenetree/structures/bsp.hpp>
+#include <scenetree/structures/bvh.hpp>
+#include <scenetree/structures/kdtree.hpp>
+#include <scenetree/structures/quadtree.hpp>
+
+#include "../support/random_scene.hpp"
+
+namespace scenetree::grade {
+namespace {
+
+const std::string kExercises = std::string(SCENETREE_SOURCE_DIR) + "/exercises/";
+
+GradingExercise load(const std::string& id) {
+  return prepare(io::read_exercise(kExercises + id + ".json"));
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+GradeResult grade_text(const GradingExercise& ex, const std::string& text) {
+  return grade_submission(ex, parse_submission(text, "test.txt"));
+}
+
+class StructureExercise : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StructureExercise, ReferenceSolutionScoresFullInJsonAndText) {
+  const GradingExercise ex = load(GetParam());
+  const Submission solution = solve(ex);
+  const GradeResult json_grade =
+      grade_submission(ex, submission_from_json(submission_to_json(solution), "solution.json"));
+  EXPECT_DOUBLE_EQ(json_grade.score, ex.max_score());
+  EXPECT_FALSE(json_grade.first_mistake);
+  const GradeResult text_grade = grade_text(ex, submission_to_text(solution));
+  EXPECT_DOUBLE_EQ(text_grade.score, ex.max_score()) << submission_to_text(solution);
+  EXPECT_FALSE(text_grade.first_mistake);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, StructureExercise,
+                         ::testing::Values("QT1", "BV1", "BV2", "BSP1", "BP1", "QP1"));
+
+const std::string kBv2 =
+    "1: push 2; stack 2\n"
+    "2: push 3; stack 3\n"
+    "3: push 4; stack 4\n"
+    "4: push C B; stack C B\n"
+    "B: test B; stack C\n"
+    "C: prune; stack -\n"
+    "result B\n";
+
+TEST(BV2Grade, HandWrittenSolutionScoresFull) {
+  EXPECT_EQ(grade_text(load("BV2"), kBv2).score, 10);
+}
+
+TEST(BV2Grade, OpeningAPrunedBoxIsTheFirstMistake) {
+  // C's box begins beyond B's hit: it is dropped, not opened.
+  std::string text = kBv2;
+  text = replaced(text, "C: prune; stack -", "C: test C; stack -");
+  const GradeResult r = grade_text(load("BV2"), text);
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_EQ(r.first_mistake->step, 6);
+  EXPECT_EQ(r.first_mistake->expected["pruned"], true);
+  EXPECT_NE(r.first_mistake->why.en.find("beyond the nearest hit"), std::string::npos);
+  // 5 of 6 steps (8 * 5/6) and the result.
+  EXPECT_NEAR(r.score, 8.0 * 5 / 6 + 2, 0.01);
+}
+
+TEST(BV2Grade, PruningTooEarlyIsExplained) {
+  std::string text = kBv2;
+  text = replaced(text, "B: test B; stack C", "B: prune; stack C");
+  const GradeResult r = grade_text(load("BV2"), text);
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_EQ(r.first_mistake->step, 5);
+  EXPECT_EQ(r.first_mistake->got["pruned"], true);
+  EXPECT_NE(r.first_mistake->why.en.find("no hit is known yet"), std::string::npos);
+}
+
+TEST(BV2Grade, WrongPushOrderAndACaseAtABvhNode) {
+  std::string text = kBv2;
+  text = replaced(text, "4: push C B; stack C B", "4: push B C; stack B C");
+  GradeResult r = grade_text(load("BV2"), text);
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_EQ(r.first_mistake->step, 4);
+  text = kBv2;
+  text = replaced(text, "2: push 3", "2: both; push 3");
+  r = grade_text(load("BV2"), text);
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_EQ(r.first_mistake->step, 2);
+  EXPECT_NE(r.first_mistake->why.en.find("A BVH node has no case"), std::string::npos);
+}
+
+TEST(BSP1Grade, ContinuedFromTheStudentsStackThroughANodeTheReferenceNeverOpens) {
+  // The far child 4 on top by mistake: the rest is checked against popping 4.
+  const GradingExercise ex = load("BSP1");
+  const GradeResult r = grade_text(ex, "1: both; stack 2 4\nresult E\n");
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_EQ(r.first_mistake->step, 1);
+  EXPECT_EQ(r.first_mistake->expected["stack"], (nlohmann::ordered_json{"4", "2"}));
+}
+
+const std::string kBv1 =
+    "tree bvh\n"
+    "  group [1, 0.8, 15, 9]\n"
+    "    group [1, 4.8, 11, 9]\n"
+    "      A\n"
+    "      group\n"
+    "        group\n"
+    "          B\n"
+    "          C\n"
+    "        D\n"
+    "    group\n"
+    "      group\n"
+    "        E\n"
+    "        F\n"
+    "      G\n";
+
+TEST(BV1Grade, MembersInAnyOrderAndBoxesLeftOutScoreFull) {
+  std::string text = kBv1;
+  text = replaced(text, "          B\n          C\n", "          C\n          B\n");
+  EXPECT_EQ(grade_text(load("BV1"), text).score, 10);
+}
+
+TEST(BV1Grade, ABoxThatDoesNotCoverItsMembers) {
+  std::string text = kBv1;
+  text = replaced(text, "[1, 4.8, 11, 9]", "[1, 5, 11, 9]");
+  const GradeResult r = grade_text(load("BV1"), text);
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_NE(r.first_mistake->why.en.find("does not cover its members"), std::string::npos);
+  EXPECT_EQ(r.first_mistake->where, "line 3, column 5");
+  EXPECT_NEAR(r.score, 8, 1e-9);  // the boxes' 20 % lost
+}
+
+TEST(BV1Grade, ALooseBoxIsNotTight) {
+  std::string text = kBv1;
+  text = replaced(text, "[1, 0.8, 15, 9]", "[0, 0, 16, 10]");
+  const GradeResult r = grade_text(load("BV1"), text);
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_NE(r.first_mistake->why.en.find("is not tight"), std::string::npos);
+}
+
+TEST(BV1Grade, ABodyInTwoLeavesOrInNone) {
+  std::string text = kBv1;
+  text = replaced(text, "      G\n", "      A\n");
+  GradeResult r = grade_text(load("BV1"), text);
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_NE(r.first_mistake->why.en.find("lies in two leaves"), std::string::npos);
+  EXPECT_LE(r.score, 6);  // references and the quality lost
+  text = kBv1;
+  text = replaced(text, "        E\n        F\n", "        E\n        E2\n");
+  r = grade_text(load("BV1"), text);
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_NE(r.first_mistake->why.en.find("not a body of the scene"), std::string::npos);
+}
+
+TEST(BV1Grade, AFlatGroupingCostsQualityButKeepsTheRules) {
+  // Right by the rules, but a query tests many more boxes: partial quality.
+  const GradeResult r = grade_text(load("BV1"),
+                                   "tree bvh\n  group\n    group\n      A\n      E\n    group\n"
+                                   "      B\n      C\n      D\n      F\n      G\n");
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_NE(r.first_mistake->why.en.find("surface area heuristic"), std::string::npos);
+  EXPECT_GT(r.score, 6);
+  EXPECT_LT(r.score, 8);
+}
+
+TEST(BV1Grade, AGroupOfOneAndALeafOfTwoBreakTheStopRule) {
+  std::string text = kBv1;
+  text = replaced(text, "      group\n        E\n        F\n", "      group\n        E F\n");
+  const GradeResult r = grade_text(load("BV1"), text);
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_NE(r.first_mistake->why.en.find("has one member"), std::string::npos);
+}
+
+TEST(PointQueryGrade, DescendingIntoABoxWithoutThePoint) {
+  const GradeResult r = grade_text(load("BP1"), "1:\n2:\nA: test A\n3:\n4:\nC: test C\nresult C\n");
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_EQ(r.first_mistake->step, 3);
+  EXPECT_NE(r.first_mistake->why.en.find("does not hold the point"), std::string::npos);
+  EXPECT_NEAR(r.score, 8 - 1.6 + 2, 1e-9);  // every step right, one too many
+}
+
+TEST(PointQueryGrade, AWrongResultAndAMissingNode) {
+  const GradeResult r = grade_text(load("QP1"), "1:\nC: test C\nresult C D\n");
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_EQ(r.first_mistake->step, 2);
+  EXPECT_NEAR(r.score, 8.0 * 2 / 3, 0.01);
+}
+
+TEST(Notation, PruneGroupsAndResultSetsRoundTrip) {
+  const std::string text =
+      "exercise X\nB: test B; stack C\nC: prune; stack -\nresult A B\ntree bvh\n"
+      "  group [0, 0, 2, 2]\n    A\n    B\n";
+  const Submission s = parse_submission(text, "s.txt");
+  ASSERT_EQ(s.steps.size(), 2u);
+  EXPECT_TRUE(s.steps[1].pruned);
+  EXPECT_EQ(s.result_set, (std::vector<std::string>{"A", "B"}));
+  ASSERT_EQ(s.trees.size(), 1u);
+  EXPECT_EQ(s.trees[0].structure, "bvh");
+  ASSERT_TRUE(s.trees[0].nodes[0].box);
+  EXPECT_EQ(s.trees[0].nodes[0].box->max.x, 2);
+  const Submission again = parse_submission(submission_to_text(s), "again.txt");
+  EXPECT_EQ(submission_to_json(again), submission_to_json(s));
+  const Submission from_json = submission_from_json(submission_to_json(s), "s.json");
+  EXPECT_EQ(submission_to_json(from_json), submission_to_json(s));
+}
+
+std::string read_error(const std::string& text) {
+  try {
+    parse_submission(text, "s.txt");
+  } catch (const InputError& e) {
+    return e.message();
+  }
+  return "";
+}
+
+TEST(Notation, BadGroupsAndPrunesSayWhere) {
+  EXPECT_NE(read_error("tree bvh\n  group [0, 0, 2]\n    A\n").find("line 2, column 3"),
+            std::string::npos);
+  EXPECT_NE(read_error("tree bvh\n  group [2, 0, 0, 2]\n    A\n").find("min <= max"),
+            std::string::npos);
+  EXPECT_NE(read_error("tree bvh\n  group\n").find("no members"), std::string::npos);
+  EXPECT_NE(read_error("C: prune x; stack -\n").find("after \"prune\""), std::string::npos);
+  EXPECT_NE(read_error("tree kdtree\n  group\n").find("only a BVH has groups"), std::string::npos);
+}
+
+// The continued traversal: for every inner node the structure's own
+// traversal opens, the step worked out from the tree cut down to the path
+// to it gives the same case and pushes.
+template <class Build>
+void check_inner_steps(const std::string& name, Build build, int scenes) {
+  int checked = 0;
+  for (int seed = 0; seed < scenes; ++seed) {
+    testing::SceneGenerator gen(static_cast<unsigned>(9000 + seed));
+    const Scene scene = gen.scene(3 + seed % 9);
+    const auto structure = build(scene);
+    for (int r = 0; r < 6; ++r) {
+      const Ray ray = gen.ray(scene, {});
+      const Trace full = record_trace(structure, name, scene, ray, {TraversalMode::exact, false});
+      Trace bare = full;
+      bare.steps.resize(1);  // no opened node to copy from
+      for (const TraceStep& s : full.steps) {
+        if (s.action != StepAction::inner) continue;
+        const detail::InnerStep got = detail::inner_step(bare, s.node);
+        EXPECT_EQ(got.pushed, s.pushed) << name << " seed " << seed << " node " << s.node;
+        if (name != "bvh") {
+          EXPECT_EQ(got.kd_case, s.kd_case) << name << " seed " << seed;
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, scenes);
+}
+
+TEST(Continuation, InnerStepsEqualTheStructuresOwnOnRandomTrees) {
+  check_inner_steps(
+      "kdtree", [](const Scene& s) { return KdTree::build(s, {.max_depth = 5}); }, 150);
+  check_inner_steps(
+      "quadtree", [](const Scene& s) { return QuadTree::build(s, {.max_depth = 4}); }, 150);
+  check_inner_steps(
+      "bsp", [](const Scene& s) { return BspTree::build(s, {}); }, 150);
+  check_inner_steps(
+      "bvh", [](const Scene& s) { return Bvh::build(s, {}); }, 150);
+}
+
+}  // namespace
+}  // namespace scenetree::grade
