@@ -5,7 +5,7 @@ source "$(dirname "$0")/lib.sh"
 
 expect_exit 0 "$ST" exercise list
 expect_stderr_empty
-for id in SD1 KD1 KD2 QT1 BV1 BV2 BSP1 BP1 QP1; do
+for id in SD1 SD2 KD1 KD2 QT1 BV1 BV2 BSP1 BP1 QP1; do
   expect_stdout_match "^$id	"
 done
 expect_stdout_match '^SD1	quadtree-build\+kdtree-build	'

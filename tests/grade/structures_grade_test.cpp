@@ -54,7 +54,20 @@ TEST_P(StructureExercise, ReferenceSolutionScoresFullInJsonAndText) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, StructureExercise,
-                         ::testing::Values("QT1", "BV1", "BV2", "BSP1", "BP1", "QP1"));
+                         ::testing::Values("SD2", "QT1", "BV1", "BV2", "BSP1", "BP1", "QP1"));
+
+TEST(Figures, AWrongNodePoppedIsDrawnBesideTheRightStep) {
+  // KD1: after leaf A comes node 2; the student pops 2 before A.
+  const GradeResult r = grade_text(load("KD1"), "1: both; stack 2 A\n2: far; stack 2\n");
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_EQ(r.first_mistake->step, 2);
+  ASSERT_EQ(r.figures.size(), 2u);
+  ASSERT_TRUE(r.figures[1].trace);
+  const TraceStep& theirs = r.figures[1].trace->steps[static_cast<std::size_t>(r.figures[1].step)];
+  EXPECT_EQ(theirs.label, "2");
+  EXPECT_EQ(theirs.action, StepAction::inner);
+  EXPECT_NE(theirs.caption.en.find("Your step:"), std::string::npos);
+}
 
 const std::string kBv2 =
     "1: push 2; stack 2\n"

@@ -901,6 +901,42 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       given.step = f.step;
       g.figures.push_back(std::move(f));
       g.figures.push_back(std::move(given));
+    } else if (k < steps.size() && !steps[k].start) {
+      // The student popped another node: draw that node as the current one,
+      // with their stack, beside the right step.
+      int popped = -1;
+      for (const TreeNode& node : trace.tree.nodes)
+        if (node.label == steps[k].node) popped = node.id;
+      if (popped >= 0) {
+        Trace theirs = trace;
+        TraceStep& st = theirs.steps[static_cast<std::size_t>(f.step)];
+        const TreeNode& node = trace.tree.nodes[static_cast<std::size_t>(popped)];
+        st.node = popped;
+        st.label = node.label;
+        st.action = node.is_leaf() ? StepAction::leaf : StepAction::inner;
+        st.kd_case.reset();
+        st.kd_reason.reset();
+        st.t_split.reset();
+        st.near_child = st.far_child = -1;
+        st.pushed.clear();
+        st.crossed.clear();
+        st.box_tests.clear();
+        st.tested.clear();
+        st.grid.reset();
+        st.interval = detail::node_interval(trace.tree, popped, trace.ray);
+        if (steps[k].stack) {
+          if (auto ids = resolve_stack(trace.tree, *steps[k].stack, st.stack)) st.stack = *ids;
+        }
+        st.caption = cat({"Your step:", "Váš krok:"}, m.why);
+        Figure given;
+        given.name = f.name + "-given";
+        given.trace = std::move(theirs);
+        given.step = f.step;
+        g.figures.push_back(std::move(f));
+        g.figures.push_back(std::move(given));
+      } else {
+        g.figures.push_back(std::move(f));
+      }
     } else {
       g.figures.push_back(std::move(f));
     }
@@ -1683,8 +1719,7 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
   const std::size_t matched = static_cast<std::size_t>(lcs[0][0]);
   const std::size_t extra = m > n ? m - n : 0;
   // Steps beyond the reference's count cost, as in a traversal.
-  double steps_score =
-      per * static_cast<double>(matched) - extra_cost * static_cast<double>(extra);
+  double steps_score = per * static_cast<double>(matched) - extra_cost * static_cast<double>(extra);
   steps_score = std::clamp(steps_score, 0.0, rubric.steps);
   g.tests.push_back({part.id + ": nodes visited",
                      round2(steps_score),
