@@ -119,6 +119,36 @@ TEST(BV2Grade, WrongPushOrderAndACaseAtABvhNode) {
   EXPECT_NE(r.first_mistake->why.en.find("A BVH node has no case"), std::string::npos);
 }
 
+TEST(QT1Grade, ChildrenPushedInTheWrongOrder) {
+  // The first child the ray enters is pushed last (on top): 3 2 5, not 5 2 3.
+  const GradeResult r = grade_text(load("QT1"), "1: push 5 2 3; stack 5 2 3\nresult C\n");
+  ASSERT_TRUE(r.first_mistake);
+  EXPECT_EQ(r.first_mistake->step, 1);
+  EXPECT_EQ(r.first_mistake->expected["pushed"], (nlohmann::ordered_json{"3", "2", "5"}));
+  EXPECT_NE(r.first_mistake->why.en.find("wrong order"), std::string::npos);
+}
+
+TEST(Hostile, AGroupOfMoreThan64AndAStartThatPrunes) {
+  std::string text = "tree bvh\n  group\n";
+  for (int i = 0; i < 65; ++i) text += "    A\n";
+  try {
+    parse_submission(text, "s.txt");
+    ADD_FAILURE() << "65 members were read";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("at most 64"), std::string::npos) << e.message();
+  }
+  try {
+    submission_from_json(nlohmann::ordered_json::parse(
+                             R"({"format": "scenetree/submission@1",
+                                 "steps": [{"action": "start", "pruned": true, "stack": []}],
+                                 "result": null})"),
+                         "s.json");
+    ADD_FAILURE() << "a pruning start was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("/steps/0"), std::string::npos) << e.message();
+  }
+}
+
 TEST(BSP1Grade, ContinuedFromTheStudentsStackThroughANodeTheReferenceNeverOpens) {
   // The far child 4 on top by mistake: the rest is checked against popping 4.
   const GradingExercise ex = load("BSP1");
