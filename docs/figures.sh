@@ -93,6 +93,8 @@ frame bv2/frames/step-04.png bv2-step-04.png
 frame bv2/frames/step-06.png bv2-step-06.png
 scenetree walkthrough exercises/scenes/bv1.json --structure bvh --method median --ray 0.5,1.8,1,0 --mode lecture -o bvm --png >/dev/null
 frame bvm/frames/step-04.png bv1-median-lecture-step-04.png
+scenetree locate exercises/scenes/bv1.json --structure bvh --point 9.5,7.5 --figure docs/images/bv1-locate.png
+made bv1-locate.png
 
 # grid.md
 scenetree build exercises/scenes/sd1.json --structure grid -o sd1-grid.json 2>/dev/null
@@ -169,6 +171,8 @@ frame bv2/frames/step-04.png cs/bv2-step-04.png
 frame bv2/frames/step-06.png cs/bv2-step-06.png
 scenetree walkthrough exercises/scenes/bv1.json --structure bvh --method median --ray 0.5,1.8,1,0 --mode lecture --lang cs -o bvm --png >/dev/null
 frame bvm/frames/step-04.png cs/bv1-median-lecture-step-04.png
+scenetree locate exercises/scenes/bv1.json --structure bvh --point 9.5,7.5 --lang cs --figure docs/images/cs/bv1-locate.png
+made cs/bv1-locate.png
 
 # cs/grid.md
 scenetree build exercises/scenes/sd1.json --structure grid -o sd1-grid.json 2>/dev/null

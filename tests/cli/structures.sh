@@ -95,6 +95,11 @@ expect_exit 0 "$ST" locate "$BV1" --structure bvh --point 2,7 -o "$TMP/near-a.js
 expect_json_value "objects" "$TMP/near-a.json" 'd["objects"]' '["A"]'
 expect_json_value "BCD tested, not entered" "$TMP/near-a.json" 'd["nodes_tested"]' '[0, 1, 2, 3, 8]'
 expect_json_value "entered" "$TMP/near-a.json" 'd["nodes_entered"]' '[0, 1, 2]'
+expect_exit 0 "$ST" locate "$BV1" --structure bvh --point 9.5,7.5 --figure "$TMP/near-c.png"
+expect_png "$TMP/near-c.png"
+expect_exit 0 "$ST" locate "$BV1" --structure bvh --point 9.5,7.5 --figure "$TMP/near-c.pdf" --lang cs
+expect_pdf_pages "$TMP/near-c.pdf" 1
+expect_error 2 "unknown output format" "$ST" locate "$BV1" --structure bvh --point 1,1 --figure "$TMP/x.gif"
 expect_exit 0 "$ST" locate "$SD1" --tree "$TMP/quad.json" --point 9,8 --text --lang cs
 expect_stdout_match '^bod leží v: D$'
 expect_exit 0 "$ST" locate "$SD1" --tree "$TMP/grid.json" --point 0.5,0.5 --text

@@ -1,11 +1,12 @@
 // scenetree locate SCENE (--tree TREE.json | --structure S [options]) --point x,y
-//                  [-o RESULT.json] [--text] [--lang en|cs]
+//                  [-o RESULT.json] [--text] [--lang en|cs] [--figure FIG.(svg|png|pdf)]
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include <scenetree/core/point_query.hpp>
 #include <scenetree/io/json_io.hpp>
+#include <scenetree/render/render.hpp>
 #include <scenetree/trace/captions.hpp>
 
 #include "commands.hpp"
@@ -19,6 +20,8 @@ struct LocateOptions {
   std::string tree_path;
   std::string point;
   std::string output;
+  std::string figure;
+  std::string theme_path;
   bool text = false;
   std::string lang = "en";
   StructureArgs structure;
@@ -62,7 +65,13 @@ int run_locate(const LocateOptions& options) {
   const Structure structure = make_structure(scene, options.tree_path, options.structure);
   const TreeModel tree = structure.to_model(scene);
   const TreePointQuery q = locate_point(tree, scene, p);
-  if (!options.output.empty() || !options.text) {
+  if (!options.figure.empty()) {
+    render::Theme theme =
+        options.theme_path.empty() ? render::Theme{} : render::load_theme(options.theme_path);
+    theme.language = options.lang;
+    render::render_point_query(scene, tree, p, q, theme, options.figure);
+  }
+  if (!options.output.empty() || (!options.text && options.figure.empty())) {
     io::json j = io::json::object();
     j["format"] = "scenetree/point-query@1";
     j["structure"] = tree.structure;
@@ -90,7 +99,12 @@ Run register_locate(CLI::App& app) {
   app.add_option("-o,--output", options->output, "The result file to write (stdout if none)")
       ->check(non_empty_path());
   app.add_flag("--text", options->text, "Print the result as readable lines");
-  app.add_option("--lang", options->lang, "Language of --text: en or cs")
+  app.add_option("--figure", options->figure,
+                 "Draw the query: the cells or boxes holding the point, the nodes entered "
+                 "(.svg, .png or .pdf)")
+      ->check(non_empty_path());
+  app.add_option("--theme", options->theme_path, "A theme file for --figure");
+  app.add_option("--lang", options->lang, "Language of --text and --figure: en or cs")
       ->check(CLI::IsMember({"en", "cs"}));
   options->structure.add_to(app);
   return [options] { return run_locate(*options); };

@@ -1810,6 +1810,7 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
     f.name = part.id + "-expected";
     f.tree = tree;
     f.scene = scene;
+    f.point = p;
     g.figures.push_back(std::move(f));
   }
 

@@ -98,7 +98,8 @@ struct Figure {
   std::optional<Trace> trace;
   int step = 0;
   std::optional<TreeModel> tree;
-  Scene scene;  ///< with `tree`: the scene it is drawn over
+  Scene scene;                ///< with `tree`: the scene it is drawn over
+  std::optional<Vec2> point;  ///< with `tree`: a point query's point, drawn with its query
 };
 
 struct GradeResult {

@@ -81,6 +81,9 @@ std::vector<std::string> write_student_files(const GradeResult& r, const std::st
       const std::string path = (folder / (file + ext)).string();
       if (f.trace)
         render::render_step(*f.trace, f.step, theme, path);
+      else if (f.tree && f.point)
+        render::render_point_query(f.scene, *f.tree, *f.point,
+                                   locate_point(*f.tree, f.scene, *f.point), theme, path);
       else if (f.tree)
         render::render_tree(f.scene, *f.tree, theme, path);
       if (std::string(ext) == ".png") pngs.push_back(path);

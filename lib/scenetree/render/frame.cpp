@@ -475,4 +475,70 @@ void render_tree(const Scene& scene, const TreeModel& tree, const Theme& theme,
   canvas.finish();
 }
 
+void render_point_query(const Scene& scene, const TreeModel& tree, Vec2 point,
+                        const TreePointQuery& query, const Theme& theme, const std::string& path) {
+  const Format format = format_for_path(path);
+  check_theme(theme);
+  Canvas canvas(format, path, theme.width, theme.height, theme.font);
+  draw_background(canvas, theme);
+  const bool cs = theme.language == "cs";
+  const double m = margin_of(theme);
+  const Box header{m, m, theme.width - 2 * m, canvas.measure("X", header_style(theme)).h + 4};
+  std::string bodies;
+  for (int o : query.objects) {
+    if (!bodies.empty()) bodies += ", ";
+    bodies += scene.objects[static_cast<std::size_t>(o)].id;
+  }
+  std::string where = "(";
+  where += format_number(point.x, cs);
+  where += cs ? "; " : ", ";
+  where += format_number(point.y, cs);
+  where += ")";
+  std::string summary = cs ? "bod " : "point ";
+  summary += where;
+  summary += ": ";
+  if (bodies.empty()) {
+    summary += cs ? "v žádném tělese" : "in no body";
+  } else {
+    summary += cs ? "v " : "in ";
+    summary += bodies;
+  }
+  const std::string entered = std::to_string(query.nodes_entered.size());
+  const std::string tests = std::to_string(query.object_tests);
+  if (cs) {
+    summary += "; navštíveno uzlů: ";
+    summary += entered;
+    summary += ", testů těles: ";
+    summary += tests;
+  } else {
+    summary += "; ";
+    summary += entered;
+    summary += " nodes entered, ";
+    summary += tests;
+    summary += query.object_tests == 1 ? " body test" : " body tests";
+  }
+  draw_header(canvas, theme, header,
+              escape_markup(scene.name.empty() ? tree.structure : scene.name),
+              escape_markup(summary), "");
+  draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
+
+  const Box region{m, header.bottom() + 8, theme.width - 2 * m,
+                   theme.height - m - header.bottom() - 8};
+  SceneMarks marks;
+  marks.tree = &tree;
+  marks.entered_nodes = query.nodes_entered;
+  marks.query_point = point;
+  const Box used = scene_panel_extent(canvas, theme, scene, marks,
+                                      {region.x, region.y, region.w * 0.64, region.h});
+  const Box scene_box{region.x, region.y + (region.h - used.h) / 2, used.w, used.h};
+  draw_scene_panel(canvas, theme, scene, marks, scene_box);
+  const Box tree_box{scene_box.right() + 14, region.y, region.right() - scene_box.right() - 14,
+                     region.h};
+  draw_rule(canvas, tree_box.x - 7, tree_box.y, tree_box.x - 7, tree_box.bottom());
+  TreeMarks tree_marks;
+  tree_marks.highlighted = query.nodes_entered;
+  draw_tree_panel(canvas, theme, tree, tree_marks, tree_box);
+  canvas.finish();
+}
+
 }  // namespace scenetree::render

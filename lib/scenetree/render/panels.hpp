@@ -43,6 +43,8 @@ struct SceneMarks {
   bool final_result = false;          ///< done step: emphasise the result
   std::vector<BvhBoxTest> box_tests;  ///< bvh inner step: children's boxes, hit or missed
   bool pruned = false;                ///< bvh prune step: the current box is dropped
+  std::vector<int> entered_nodes;     ///< point query: cells (boxes) that hold the point
+  std::optional<Vec2> query_point;    ///< point query: the point, marked and labelled
 };
 
 /// The part of `box` the scene panel uses (the fitted world and its tick
@@ -59,7 +61,8 @@ struct TreeMarks {
   std::vector<char> done_nodes;  ///< per node: leaves processed earlier (faded)
   int near_child = -1;           ///< inner step: tagged "near" / "far"
   int far_child = -1;
-  int result_leaf = -1;  ///< done step: the leaf whose hit ended the traversal
+  int result_leaf = -1;          ///< done step: the leaf whose hit ended the traversal
+  std::vector<int> highlighted;  ///< point query: the nodes entered, drawn as current
 };
 
 /// x centre of every node (unit: the page, given the nodes' widths): leaves

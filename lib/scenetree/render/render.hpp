@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <scenetree/core/point_query.hpp>
 #include <scenetree/core/scene.hpp>
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/trace/trace.hpp>
@@ -71,5 +72,10 @@ void render_scene(const Scene& scene, const Theme& theme, const std::string& pat
 /// A scene with its tree (cells, and the tree diagram beside it).
 void render_tree(const Scene& scene, const TreeModel& tree, const Theme& theme,
                  const std::string& path);
+/// The lecture's point query on a tree: the cells (boxes) that hold the
+/// point filled, the nodes entered marked in the diagram, the point labelled,
+/// the bodies that hold it named in the heading.
+void render_point_query(const Scene& scene, const TreeModel& tree, Vec2 point,
+                        const TreePointQuery& query, const Theme& theme, const std::string& path);
 
 }  // namespace scenetree::render

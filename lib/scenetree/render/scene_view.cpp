@@ -38,6 +38,7 @@ Rect view_world(const Scene& scene, const SceneMarks& marks) {
   if (marks.tree && !marks.tree->nodes.empty()) add(marks.tree->bounds);
   for (const SceneObject& object : scene.objects) add(bounds(object.shape));
   for (const Ray& ray : marks.rays) add(Rect{ray.origin, ray.origin});
+  if (marks.query_point) add(Rect{*marks.query_point, *marks.query_point});
   if (!have) world = {{0, 0}, {1, 1}};
   // A world without width or height still gets a square of room.
   const double size = std::max({world.width(), world.height(), 1e-9});
@@ -393,6 +394,10 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   }
   if (valid_node(marks.current_node))
     fill_cell(tree->nodes[marks.current_node], cell_current, 0.45);
+  // A point query: every cell (box) that holds the point, lightly; nested
+  // boxes add up, so the deeper the darker.
+  for (int id : marks.entered_nodes)
+    if (valid_node(id)) fill_cell(tree->nodes[id], cell_current, 0.3);
 
   // The cuts, each clipped to its node's cell; cells of other structures as outlines.
   auto cut_line = [&](const TreeNode& node) {
@@ -843,6 +848,34 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     for (const Placer::Spot& spot : around) spots.push_back(spot);
     const Box b = placer.place(w, h, spots);
     draw_tag(canvas, markup, style, b, color);
+  }
+
+  // A point query's point: a ringed dot with its coordinates.
+  if (marks.query_point) {
+    const double x = v.px(marks.query_point->x), y = v.py(marks.query_point->y);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, x, y, 6.5, 0, 2 * std::numbers::pi);
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+    cairo_fill_preserve(cr);
+    canvas.set_color(ray_color);
+    cairo_set_line_width(cr, 2.4);
+    cairo_stroke(cr);
+    draw_dot(canvas, x, y, 3, ray_color);
+    TextStyle style = tag_style;
+    style.size = theme.font_size * 0.9;
+    style.color = mix(ray_color, black, 0.35);
+    const bool cs = theme.language == "cs";
+    std::string markup = "(";
+    markup += format_number(marks.query_point->x, cs);
+    markup += cs ? "; " : ", ";
+    markup += format_number(marks.query_point->y, cs);
+    markup += ")";
+    const Box size = canvas.measure(markup, style);
+    const double w = size.w + 10, h = size.h + 4;
+    const Box b = placer.place(
+        w, h,
+        {{x + 9, y - 9, 0, 1}, {x - 9, y - 9, 1, 1}, {x + 9, y + 9, 0, 0}, {x - 9, y + 9, 1, 0}});
+    draw_tag(canvas, markup, style, b, ray_color);
   }
 
   cairo_restore(cr);

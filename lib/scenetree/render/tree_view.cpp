@@ -256,7 +256,9 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
     const Box b = node_box(id);
     const bool leaf = tree.nodes[id].is_leaf();
     const bool done = id < static_cast<int>(marks.done_nodes.size()) && marks.done_nodes[id];
-    const bool current = id == marks.current;
+    const bool current =
+        id == marks.current || std::find(marks.highlighted.begin(), marks.highlighted.end(), id) !=
+                                   marks.highlighted.end();
     node_path(canvas, leaf, b);
     if (current)
       canvas.set_color(parse_color(theme.cell_current));
