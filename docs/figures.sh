@@ -124,6 +124,11 @@ made volumes-bv-shapes.png
 scenetree volumes exercises/scenes/bv-shapes.json --object wedge -o docs/images/volumes-wedge.png
 made volumes-wedge.png
 
+# grading.md: the task sheet of KD1, page 1 (the task) and page 2 (the solution)
+scenetree exercise sheet KD1 -o docs/images/sheet-kd1.png >/dev/null
+made sheet-kd1.png
+made sheet-kd1-solution.png
+
 # ---------------------------------------------------------------- Czech
 workdir cs
 
@@ -188,6 +193,11 @@ scenetree volumes exercises/scenes/bv-shapes.json --lang cs -o docs/images/cs/vo
 made cs/volumes-bv-shapes.png
 scenetree volumes exercises/scenes/bv-shapes.json --object wedge --lang cs -o docs/images/cs/volumes-wedge.png
 made cs/volumes-wedge.png
+
+# cs/grading.md
+scenetree exercise sheet KD1 --lang cs -o docs/images/cs/sheet-kd1.png >/dev/null
+made cs/sheet-kd1.png
+made cs/sheet-kd1-solution.png
 
 # ---------------------------------------------------------------- the player
 # README.md, player.md: the demo's index.html at #step=6, taken by the

@@ -33,6 +33,89 @@ expect_json_value "KD2: cases 6.1-6.3" "$TMP/KD2.json" \
 expect_exit 0 "$ST" exercise solve "$SRC/exercises/KD1.json"
 expect_stdout_match '"format": "scenetree/submission@1"'
 
+# ------------------------------------------------------------ task sheets
+# A PDF: the task, then one page per graded part (SD1: quadtree and kD-tree).
+for id in KD1 QT1 SD1 BV1 BV2 BSP1; do
+  CASE=$id
+  expect_exit 0 "$ST" exercise sheet "$id" -o "$TMP/sheet-$id.pdf"
+  expect_stdout_match "sheet-$id\.pdf$"
+done
+CASE=""
+expect_pdf_pages "$TMP/sheet-KD1.pdf" 2
+expect_pdf_pages "$TMP/sheet-SD1.pdf" 3
+# PNG and SVG: the solution beside the task.
+expect_exit 0 "$ST" exercise sheet KD1 --lang cs -o "$TMP/kd1-cs.png"
+expect_png "$TMP/kd1-cs.png"
+expect_png "$TMP/kd1-cs-solution.png"
+expect_exit 0 "$ST" exercise sheet SD1 -o "$TMP/sd1.svg"
+expect_svg "$TMP/sd1.svg"
+expect_svg "$TMP/sd1-solution.svg"
+expect_svg "$TMP/sd1-solution-2.svg"
+# The task page holds the task text in the chosen language; the answer
+# only on the solution page.
+expect_exit 0 "$ST" exercise sheet KD2 --lang cs -o "$TMP/kd2.svg"
+expect_file "$TMP/kd2-solution.svg"
+expect_error 2 'task\.gif' "$ST" exercise sheet KD1 -o "$TMP/task.gif"
+expect_error 2 '' "$ST" exercise sheet KD1
+expect_error 2 'KD9: no built-in exercise' "$ST" exercise sheet KD9 -o "$TMP/x.pdf"
+expect_error 1 'cannot write' "$ST" exercise sheet KD1 -o "$TMP/no/such/dir/x.pdf"
+
+# --------------------------------------------------------------- variants
+for id in KD1 KD2 QT1 SD1; do
+  CASE=$id
+  expect_exit 0 "$ST" exercise variants "$id" --count 3 --seed 7 -o "$TMP/va-$id"
+  expect_exit 0 "$ST" exercise variants "$id" --count 3 --seed 7 -o "$TMP/vb-$id"
+  for n in 01 02 03; do
+    v=$id-v$n
+    for f in "$v.json" "$v-solution.json" "$v-solution.txt" "$v-sheet.pdf"; do
+      expect_file "$TMP/va-$id/$f"
+    done
+    # The same seed: byte-identical files.
+    for f in "$v.json" "$v-solution.json" "$v-solution.txt"; do
+      if cmp -s "$TMP/va-$id/$f" "$TMP/vb-$id/$f"; then pass; else fail "$f differs between two runs"; fi
+    done
+    expect_json_value "id and title" "$TMP/va-$id/$v.json" \
+      '[d["id"], "variant " + str(int("'$n'")) in d["title"]["en"], "varianta" in d["title"]["cs"]]' \
+      "[\"$v\", true, true]"
+    # Self-contained: the scene inline.
+    expect_json_value "scene inline" "$TMP/va-$id/$v.json" 'd["scene"]["format"]' "scenetree/scene@1"
+    # Solvable: solve + grade of the written file give full marks.
+    expect_exit 0 "$ST" exercise solve "$TMP/va-$id/$v.json" --text -o "$TMP/va-$id/$v-again.txt"
+    expect_exit 0 "$ST" grade "$TMP/va-$id/$v.json" "$TMP/va-$id/$v-solution.json" \
+      "$TMP/va-$id/$v-again.txt"
+    expect_stdout_match '^reference	([0-9.]+)/\1$'
+    expect_stdout_match '^reference-2	([0-9.]+)/\1$'
+    expect_pdf_pages "$TMP/va-$id/$v-sheet.pdf" "$(json_get "$TMP/va-$id/$v.json" '1 + 1 + len(d.get("parts", []))')"
+  done
+done
+CASE=""
+# The cases 6.1-6.3 the original needs are in every variant's reference.
+"$ST" exercise solve KD2 -o "$TMP/kd2-ref.json" 2>/dev/null
+for n in 01 02 03; do
+  expect_json_value "KD2-v$n: cases contained" "$TMP/va-KD2/KD2-v$n-solution.json" \
+    'set(s["case"] for s in __import__("json").load(open("'"$TMP/kd2-ref.json"'"))["steps"] if "case" in s) <= set(s["case"] for s in d["steps"] if "case" in s)' true
+done
+# A different seed gives different scenes.
+expect_exit 0 "$ST" exercise variants KD1 --count 3 --seed 8 -o "$TMP/vc-KD1"
+for n in 01 02 03; do
+  expect_json_value "seed 8 differs from seed 7" "$TMP/vc-KD1/KD1-v$n.json" \
+    'd["scene"]["objects"] != __import__("json").load(open("'"$TMP/va-KD1/KD1-v$n.json"'"))["scene"]["objects"]' true
+done
+# The variants of one run differ from each other.
+expect_json_value "three different scenes" "$TMP/va-KD1/KD1-v01.json" \
+  'len(set(__import__("json").dumps(__import__("json").load(open("'"$TMP/va-KD1"'/KD1-v0%d.json" % i))["scene"]["objects"]) for i in (1, 2, 3)))' 3
+for bad in 0 100 -1 x 1.5 ""; do
+  expect_error 2 '--count' "$ST" exercise variants KD1 --count "$bad" --seed 1 -o "$TMP/bad"
+done
+for bad in -1 4294967296 seven 1e3; do
+  expect_error 2 '--seed' "$ST" exercise variants KD1 --count 1 --seed "$bad" -o "$TMP/bad"
+done
+expect_no_file "$TMP/bad"
+expect_error 2 '' "$ST" exercise variants KD1 --count 2 -o "$TMP/bad"
+sed -e 's/"kdtree-traversal"/"grid-traversal"/' -e "s|scenes/kd2.json|$SRC/exercises/scenes/kd2.json|" \
+  "$SRC/exercises/KD2.json" >"$TMP/grid.json"
+expect_error 2 'cannot be graded yet' "$ST" exercise variants "$TMP/grid.json" --count 1 --seed 1 -o "$TMP/bad"
+
 expect_error 2 'KD9: no built-in exercise' "$ST" exercise solve KD9
 expect_error 2 'missing\.json: cannot read file' "$ST" exercise solve "$TMP/missing.json"
 expect_error 2 '' "$ST" exercise

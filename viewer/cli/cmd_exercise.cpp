@@ -1,6 +1,9 @@
 // scenetree exercise list
 // scenetree exercise solve EX [-o SOLUTION] [--text]
+// scenetree exercise sheet EX -o task.(pdf|svg|png) [--lang en|cs]
+// scenetree exercise variants EX --count N --seed S -o DIR [--lang en|cs]
 // EX is a built-in exercise (KD1, SD1, ...) or an exercise file.
+#include <charconv>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -8,7 +11,9 @@
 #include <scenetree/core/error.hpp>
 #include <scenetree/grade/grade.hpp>
 #include <scenetree/grade/submission.hpp>
+#include <scenetree/grade/variants.hpp>
 #include <scenetree/io/json_io.hpp>
+#include <scenetree/render/sheet.hpp>
 
 #include "builtin_files.hpp"
 #include "commands.hpp"
@@ -29,6 +34,9 @@ struct ExerciseOptions {
   std::string exercise;
   std::string output;
   bool text = false;
+  ThemeArgs theme;
+  std::string count;
+  std::string seed;
 };
 
 int run_list() {
@@ -67,6 +75,152 @@ int run_solve(const ExerciseOptions& options) {
   return 0;
 }
 
+// The reference of every part when the grader cannot prepare the exercise's
+// kind yet (a sheet needs no grading): built by the exercise's parameters,
+// as `build` and `trace` would.
+Structure build_by_params(const Scene& scene, const std::string& structure,
+                          const io::ExerciseParams& params) {
+  StructureArgs args;
+  args.structure = structure;
+  args.max_depth = params.max_depth;
+  args.max_objects = params.max_objects;
+  args.split = params.split;
+  args.method = params.method;
+  if (params.nx > 0 && params.ny > 0)
+    args.cells = std::to_string(params.nx) + "," + std::to_string(params.ny);
+  return args.build(scene);
+}
+
+render::SheetSolution solution_by_params(const io::Exercise& ex, const std::string& kind,
+                                         const io::ExerciseParams& params) {
+  const std::string structure = kind.substr(0, kind.find('-'));
+  render::SheetSolution out;
+  const bool traversal = kind.size() > 10 && kind.ends_with("-traversal");
+  if (!traversal && !kind.ends_with("-build"))
+    throw InputError(ex.file, "/kind", "exercises of kind \"" + kind + "\" have no sheet yet");
+  if (traversal) {
+    if (ex.scene.rays.empty())
+      throw InputError(ex.file, "/scene", "a traversal exercise needs a ray in its scene");
+    const Structure s =
+        ex.tree && ex.tree->structure == structure
+            ? structure_from_model(*ex.tree, ex.scene, ex.leaf_objects_given, ex.tree_file)
+            : build_by_params(ex.scene, structure, params);
+    out.trace = s.trace(ex.scene, ex.scene.rays.at(static_cast<std::size_t>(ex.ray)),
+                        {params.mode, params.mailbox});
+  } else {
+    out.tree = ex.tree && ex.tree->structure == structure
+                   ? *ex.tree
+                   : build_by_params(ex.scene, structure, params).to_model(ex.scene);
+  }
+  return out;
+}
+
+std::vector<render::SheetSolution> solutions_by_params(const io::Exercise& ex) {
+  std::vector<render::SheetSolution> out{solution_by_params(ex, ex.kind, ex.params)};
+  if (!ex.parts.is_array()) return out;
+  for (const auto& part : ex.parts) {
+    if (!part.is_object() || !part.contains("kind") || !part["kind"].is_string()) continue;
+    io::ExerciseParams params = ex.params;
+    if (part.contains("params") && part["params"].is_object()) {
+      const auto& p = part["params"];
+      if (p.contains("max_depth") && p["max_depth"].is_number_integer())
+        params.max_depth = p["max_depth"].get<int>();
+      if (p.contains("max_objects") && p["max_objects"].is_number_integer())
+        params.max_objects = p["max_objects"].get<int>();
+      if (p.contains("split") && p["split"].is_string()) params.split = p["split"];
+      if (p.contains("method") && p["method"].is_string()) params.method = p["method"];
+    }
+    out.push_back(solution_by_params(ex, part["kind"].get<std::string>(), params));
+  }
+  return out;
+}
+
+std::vector<render::SheetSolution> solutions_of(const grade::GradingExercise& gx) {
+  std::vector<render::SheetSolution> out;
+  for (const grade::Part& part : gx.parts) {
+    render::SheetSolution solution;
+    solution.trace = part.reference.trace;
+    solution.tree = part.reference.tree;
+    out.push_back(std::move(solution));
+  }
+  return out;
+}
+
+// The task page's figure: the scene, with the ray for a traversal. A tree's
+// cells appear only where the student cannot derive them by a stated rule:
+// the BSP tree's lines (any body edge may be chosen). kD-trees, quadtrees
+// and BVHs follow the rule the task states (KD1: "build the kD-tree"), so
+// their cells would give the answer away (docs/grading.md, "Task sheets").
+render::Sheet sheet_of(const io::Exercise& ex, std::vector<render::SheetSolution> solutions) {
+  render::Sheet sheet;
+  sheet.id = ex.id;
+  sheet.title = ex.title;
+  sheet.task = ex.task;
+  sheet.scene = ex.scene;
+  sheet.scene.rays.clear();
+  const bool traversal = ex.kind.ends_with("-traversal");
+  if (traversal && !ex.scene.rays.empty())
+    sheet.ray = ex.scene.rays.at(static_cast<std::size_t>(ex.ray));
+  if (traversal && io::structure_of(ex) == "bsp" && !solutions.empty() && solutions[0].trace)
+    sheet.tree = solutions[0].trace->tree;
+  sheet.solutions = std::move(solutions);
+  return sheet;
+}
+
+render::Sheet sheet_for(const io::Exercise& ex) {
+  std::vector<render::SheetSolution> solutions;
+  try {
+    solutions = solutions_of(grade::prepare(ex));
+  } catch (const InputError&) {
+    // Kinds the grader cannot prepare yet still get a sheet; anything really
+    // wrong with the exercise fails here again, with its own message.
+    solutions = solutions_by_params(ex);
+  }
+  return sheet_of(ex, std::move(solutions));
+}
+
+int run_sheet(const ExerciseOptions& options) {
+  const io::Exercise ex = load_exercise(options.exercise);
+  const render::Theme theme = options.theme.theme();
+  for (const std::string& path : render::render_sheet(sheet_for(ex), theme, options.output))
+    std::cout << path << "\n";
+  return 0;
+}
+
+// A whole number from `text` within [lo, hi]; errors name the option.
+long long parse_whole(const std::string& text, const std::string& option, long long lo,
+                      long long hi) {
+  long long value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || ptr != end || value < lo || value > hi)
+    throw InputError("", option,
+                     "must be a whole number from " + std::to_string(lo) + " to " +
+                         std::to_string(hi) + ", got \"" + text + "\"");
+  return value;
+}
+
+int run_variants(const ExerciseOptions& options) {
+  const int count = static_cast<int>(parse_whole(options.count, "--count", 1, 99));
+  const auto seed =
+      static_cast<std::uint32_t>(parse_whole(options.seed, "--seed", 0, 4294967295LL));
+  const io::Exercise original = load_exercise(options.exercise);
+  const render::Theme theme = options.theme.theme();
+  const std::vector<grade::Variant> variants = grade::make_variants(original, count, seed);
+  create_directories(options.output);
+  const std::filesystem::path dir(options.output);
+  for (const grade::Variant& v : variants) {
+    const std::string stem = (dir / v.exercise.id).string();
+    io::write_json_file(io::exercise_to_json(v.exercise), stem + ".json");
+    const grade::Submission solution = grade::solve(v.graded);
+    io::write_json_file(grade::submission_to_json(solution), stem + "-solution.json");
+    write_text_file(stem + "-solution.txt", grade::submission_to_text(solution));
+    render::render_sheet(sheet_of(v.exercise, solutions_of(v.graded)), theme, stem + "-sheet.pdf");
+    std::cout << stem << ".json\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 Run register_exercise(CLI::App& app) {
@@ -79,10 +233,33 @@ Run register_exercise(CLI::App& app) {
   solve->add_option("-o,--output", options->output, "The file to write (stdout if none)")
       ->check(non_empty_path());
   solve->add_flag("--text", options->text, "Write the text notation instead of JSON");
-  return [options, list, solve] {
+  CLI::App* sheet =
+      app.add_subcommand("sheet", "The task sheet: the task without the answer, then the solution");
+  sheet->add_option("EXERCISE", options->exercise, "A built-in exercise (KD1) or a file")
+      ->required();
+  sheet
+      ->add_option("-o,--output", options->output,
+                   "task.pdf (task and solution pages), or .svg/.png (the solution beside it)")
+      ->required()
+      ->check(non_empty_path());
+  options->theme.add_to(*sheet);
+  CLI::App* variants = app.add_subcommand(
+      "variants", "A different scene for each student, with its sheet and solution");
+  variants->add_option("EXERCISE", options->exercise, "A built-in exercise (KD1) or a file")
+      ->required();
+  variants->add_option("--count", options->count, "How many variants (1 to 99)")->required();
+  variants->add_option("--seed", options->seed, "The same seed gives the same variants")
+      ->required();
+  variants->add_option("-o,--output", options->output, "The folder to write them to")
+      ->required()
+      ->check(non_empty_path());
+  options->theme.add_to(*variants);
+  return [options, list, solve, sheet, variants] {
     if (list->parsed()) return run_list();
     if (solve->parsed()) return run_solve(*options);
-    throw InputError("exercise", "", "expected list or solve");
+    if (sheet->parsed()) return run_sheet(*options);
+    if (variants->parsed()) return run_variants(*options);
+    throw InputError("exercise", "", "expected list, solve, sheet or variants");
   };
 }
 

@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
       "Point location: the leaves whose cells hold a point and the bodies that contain it");
   add(cli::register_render, "render", "Draw a scene, tree or trace file as SVG, PDF or PNG");
   add(cli::register_walkthrough, "walkthrough", "Frames, PDF, trace and index.html of a traversal");
-  add(cli::register_exercise, "exercise", "The shipped exercises: list them, solve one");
+  add(cli::register_exercise, "exercise",
+      "The shipped exercises: list them, solve one, task sheets, variants");
   add(cli::register_grade, "grade", "Grade students' submissions of an exercise");
   add(cli::register_scenegraph, "scenegraph", "Check or evaluate a scene graph (check, eval)");
   add(cli::register_volumes, "volumes",

@@ -129,6 +129,32 @@ std::string structure_of(const Exercise& ex) {
   return ex.kind.substr(0, ex.kind.find('-'));
 }
 
+json exercise_to_json(const Exercise& ex) {
+  json out;
+  out["format"] = kExerciseFormat;
+  out["id"] = ex.id;
+  out["kind"] = ex.kind;
+  out["title"] = {{"en", ex.title.en}, {"cs", ex.title.cs}};
+  out["task"] = {{"en", ex.task.en}, {"cs", ex.task.cs}};
+  out["scene"] = scene_to_json(ex.scene);
+  if (ex.tree) out["tree"] = tree_to_json(*ex.tree, ex.scene);
+  if (!ex.scene.rays.empty()) out["ray"] = ex.ray;
+  json params;
+  params["max_depth"] = ex.params.max_depth;
+  params["max_objects"] = ex.params.max_objects;
+  params["split"] = ex.params.split;
+  params["mode"] = ex.params.mode == TraversalMode::lecture ? "lecture" : "exact";
+  params["mailbox"] = ex.params.mailbox;
+  params["method"] = ex.params.method;
+  if (ex.params.nx > 0 && ex.params.ny > 0) params["cells"] = {ex.params.nx, ex.params.ny};
+  params["after_mistake"] = ex.params.after_mistake;
+  out["params"] = params;
+  out["points"] = number_to_json(ex.points);
+  if (!ex.rubric.is_null()) out["rubric"] = ex.rubric;
+  if (!ex.parts.is_null()) out["parts"] = ex.parts;
+  return out;
+}
+
 Exercise read_exercise(const std::string& path) {
   const json document = read_json_file(path);
   const std::string base = std::filesystem::path(path).parent_path().string();

@@ -60,6 +60,10 @@ const std::vector<std::string>& exercise_kinds();
 Exercise exercise_from_json(const nlohmann::ordered_json& value, const std::string& file,
                             const std::string& base_dir);
 Exercise read_exercise(const std::string& path);
+/// The exercise as a self-contained document: the scene and the tree
+/// embedded, every parameter written out (exercise_from_json reads it back
+/// to an equal exercise; variants are written this way).
+nlohmann::ordered_json exercise_to_json(const Exercise& ex);
 /// The structure an exercise is about: its kind up to the first "-" ("kdtree", "bvh", ...).
 std::string structure_of(const Exercise& ex);
 

@@ -209,6 +209,11 @@ void Canvas::fail(const std::string& reason) {
   throw EnvironmentError("cannot write " + path_ + ": " + reason);
 }
 
+void Canvas::set_pdf_creation_date(const char* iso_date) {
+  if (format_ == Format::pdf)
+    cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATE_DATE, iso_date);
+}
+
 void Canvas::next_page() {
   // Each page starts from a clean state: no clip or transform left over.
   cairo_show_page(cr_);

@@ -45,6 +45,10 @@ class Canvas {
 
   /// PDF: ends the page, so that the next drawing goes on a new one.
   void next_page();
+  /// PDF: the document's creation date (ISO 8601, "2000-01-01T00:00:00Z")
+  /// instead of the time of writing, so that the same input gives the same
+  /// bytes. Nothing for other formats.
+  void set_pdf_creation_date(const char* iso_date);
   /// Writes everything out and closes the file; throws EnvironmentError
   /// ("cannot write PATH: reason") when anything went wrong.
   void finish();
