@@ -137,6 +137,12 @@ TEST_P(Gradable, VariantsKeepTheCharacterAndScoreFullMarks) {
       const Ray& ro = ex.scene.rays[static_cast<std::size_t>(ex.ray)];
       const Ray& rv = v.exercise.scene.rays[0];
       EXPECT_EQ(ex.scene.bounds.contains(ro.origin), ex.scene.bounds.contains(rv.origin));
+      // Never on the border.
+      const Rect& b = ex.scene.bounds;
+      EXPECT_NE(rv.origin.x, b.min.x);
+      EXPECT_NE(rv.origin.x, b.max.x);
+      EXPECT_NE(rv.origin.y, b.min.y);
+      EXPECT_NE(rv.origin.y, b.max.y);
       EXPECT_EQ(std::signbit(ro.direction.x), std::signbit(rv.direction.x));
       EXPECT_EQ(std::signbit(ro.direction.y), std::signbit(rv.direction.y));
       EXPECT_EQ(std::abs(ro.direction.x) >= std::abs(ro.direction.y),

@@ -90,13 +90,23 @@ Shape similar_shape(const Shape& shape, const Rect& room, Dice& dice) {
 // A ray of the same kind: the origin near the original's, inside the scene's
 // bounds when the original's is, outside when not, in no body's box; the
 // direction in the same quadrant with the same main axis.
+// How far a point lies inside the rectangle (negative: outside).
+double depth_inside(const Rect& r, Vec2 p) {
+  return std::min({p.x - r.min.x, r.max.x - p.x, p.y - r.min.y, r.max.y - p.y});
+}
+
 Ray similar_ray(const Ray& ray, const Scene& scene, Dice& dice) {
-  const bool was_inside = scene.bounds.contains(ray.origin);
+  // An origin inside stays as far from the border as the original's (up to
+  // 0.5), so that it never lands on the border; one outside stays outside.
+  const double original_depth = depth_inside(scene.bounds, ray.origin);
+  const bool was_inside = original_depth >= 0;
+  const double keep = std::min(0.5, std::abs(original_depth));
   Ray out = ray;
   for (int attempt = 0; attempt < 100; ++attempt) {
     const Vec2 origin{snap(ray.origin.x + dice.between(-1.5, 1.5), 0.5),
                       snap(ray.origin.y + dice.between(-1.5, 1.5), 0.5)};
-    if (scene.bounds.contains(origin) != was_inside) continue;
+    const double depth = depth_inside(scene.bounds, origin);
+    if (was_inside ? depth < keep || depth <= 0 : depth > -keep || depth >= 0) continue;
     bool in_body = false;
     for (const SceneObject& o : scene.objects)
       in_body = in_body || bounds(o.shape).contains(origin);
