@@ -114,6 +114,12 @@ expect_no_file "$TMP/bad"
 expect_error 2 '' "$ST" exercise variants KD1 --count 2 -o "$TMP/bad"
 sed -e 's/"kdtree-traversal"/"grid-traversal"/' -e "s|scenes/kd2.json|$SRC/exercises/scenes/kd2.json|" \
   "$SRC/exercises/KD2.json" >"$TMP/grid.json"
+# A kind the grader cannot prepare still gets a sheet (built by its params);
+# a kind without a traversal or a build gets one line.
+expect_exit 0 "$ST" exercise sheet "$TMP/grid.json" -o "$TMP/grid.pdf"
+expect_pdf_pages "$TMP/grid.pdf" 2
+sed -e 's/"grid-traversal"/"bvh-point-query"/' "$TMP/grid.json" >"$TMP/point.json"
+expect_error 2 'point\.json: /kind: .*no sheet' "$ST" exercise sheet "$TMP/point.json" -o "$TMP/point.pdf"
 expect_error 2 'cannot be graded yet' "$ST" exercise variants "$TMP/grid.json" --count 1 --seed 1 -o "$TMP/bad"
 
 expect_error 2 'KD9: no built-in exercise' "$ST" exercise solve KD9

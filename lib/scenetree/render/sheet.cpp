@@ -293,12 +293,14 @@ void draw_trace_solution(const Canvas& canvas, const Theme& theme, const Sheet& 
   if (trace.result.hit()) scene.best = trace.result;
   scene.final_result = true;
   const double left_w = region.w * 0.42;
-  const Box scene_box{region.x, region.y, left_w, region.h * 0.58};
+  // A grid has no tree diagram: its scene takes the whole column.
+  const bool diagram = trace.structure != "grid";
+  const Box scene_box{region.x, region.y, left_w, diagram ? region.h * 0.58 : region.h};
   draw_scene_centred(canvas, theme, trace.scene, scene, scene_box);
-  const Box tree_box{region.x, scene_box.bottom() + 8, left_w,
-                     region.bottom() - scene_box.bottom() - 8};
-  draw_rule(canvas, tree_box.x, tree_box.y - 4, tree_box.right(), tree_box.y - 4);
-  if (trace.structure != "grid") {
+  if (diagram) {
+    const Box tree_box{region.x, scene_box.bottom() + 8, left_w,
+                       region.bottom() - scene_box.bottom() - 8};
+    draw_rule(canvas, tree_box.x, tree_box.y - 4, tree_box.right(), tree_box.y - 4);
     TreeMarks tree;
     tree.done_nodes = done;
     tree.result_leaf = result_leaf;
