@@ -232,6 +232,11 @@ std::vector<Variant> make_variants(const io::Exercise& original, int count, std:
       candidate.id = variant_id(original.id, index);
       candidate.title.en += " (variant " + std::to_string(index) + ")";
       candidate.title.cs += " (varianta " + std::to_string(index) + ")";
+      // The task may name the original's scene ("for the quadtree of SD1").
+      candidate.task.en += " (Variant " + std::to_string(index) + " of " + original.id +
+                           ": use the pictured scene.)";
+      candidate.task.cs += " (Varianta " + std::to_string(index) + " úlohy " + original.id +
+                           ": použijte zobrazenou scénu.)";
       scene->name = candidate.id;
       candidate.scene = std::move(*scene);
       candidate.scene_file.clear();
