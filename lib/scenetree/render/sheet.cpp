@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string_view>
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/render/canvas.hpp>
@@ -87,13 +88,30 @@ void draw_scene_centred(const Canvas& canvas, const Theme& theme, const Scene& s
   draw_scene_panel(canvas, theme, scene, marks, box);
 }
 
+// Czech typesetting keeps a one-letter preposition or conjunction (v, s,
+// k, z, o, u, a, i) off the end of a line: a no-break space after it.
+std::string bind_short_words(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    out += text[i];
+    const bool word_start = i == 0 || text[i - 1] == ' ' || text[i - 1] == '(';
+    if (word_start && i + 1 < text.size() && text[i + 1] == ' ' &&
+        std::string_view("vskzouaiVSKZOUAI").find(text[i]) != std::string_view::npos) {
+      out += "\u00A0";
+      ++i;  // the space it replaces
+    }
+  }
+  return out;
+}
+
 void draw_task_page(const Canvas& canvas, const Theme& theme, const Sheet& sheet) {
   const double m = margin_of(theme);
   const double top = draw_heading(canvas, theme, escape_markup(sheet.id),
                                   escape_markup(text_of(theme, sheet.title)), "");
   TextStyle task = plain_style(theme, theme.font_size * 1.05);
   task.wrap_width = theme.width - 2 * m;
-  const std::string markup = caption_markup(text_of(theme, sheet.task));
+  const std::string& text = text_of(theme, sheet.task);
+  const std::string markup = caption_markup(theme.language == "cs" ? bind_short_words(text) : text);
   task = fitted(canvas, markup, task, theme.height * 0.3);
   const Box drawn = canvas.draw_text(markup, task, m, top);
   SceneMarks marks;
