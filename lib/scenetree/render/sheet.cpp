@@ -251,6 +251,12 @@ void draw_table(const Canvas& canvas, const Theme& theme,
   }
   measure(size, widths, row_h);
   const Rgb ink = parse_color(theme.text);
+  // A very long trace still fits at the smallest size no more: it is cut
+  // at the box rather than drawn over the page's edge.
+  cairo_t* cr = canvas.cr();
+  cairo_save(cr);
+  cairo_rectangle(cr, box.x, box.y, box.w, box.h);
+  cairo_clip(cr);
   double y = box.y;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     double total = 0;
@@ -269,6 +275,7 @@ void draw_table(const Canvas& canvas, const Theme& theme,
     }
     y += row_h;
   }
+  cairo_restore(cr);
 }
 
 std::string result_text(const Theme& theme, const Trace& trace) {
