@@ -70,8 +70,8 @@ for id in KD1 KD2 QT1 SD1; do
     for f in "$v.json" "$v-solution.json" "$v-solution.txt" "$v-sheet.pdf"; do
       expect_file "$TMP/va-$id/$f"
     done
-    # The same seed: byte-identical files.
-    for f in "$v.json" "$v-solution.json" "$v-solution.txt"; do
+    # The same seed: byte-identical files (the PDF's date is fixed).
+    for f in "$v.json" "$v-solution.json" "$v-solution.txt" "$v-sheet.pdf"; do
       if cmp -s "$TMP/va-$id/$f" "$TMP/vb-$id/$f"; then pass; else fail "$f differs between two runs"; fi
     done
     expect_json_value "id and title" "$TMP/va-$id/$v.json" \
