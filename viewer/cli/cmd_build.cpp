@@ -27,6 +27,9 @@ int run_build(const BuildOptions& options) {
               << describe_stats(compute_stats(model, static_cast<int>(scene.objects.size())),
                                 model.structure)
               << " -> " << options.output << "\n";
+  if (const auto* tree = std::get_if<VolumeTree>(&structure.value); tree && !options.output.empty())
+    std::cerr << options.structure.structure << ": " << describe_children(volume_tree_stats(*tree))
+              << "\n";
   return 0;
 }
 

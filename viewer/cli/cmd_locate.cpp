@@ -43,7 +43,8 @@ std::string describe(const TreeModel& tree, const Scene& scene, Vec2 p, const Tr
                      bool cs) {
   std::string ids;
   for (const int o : q.objects) ids += (ids.empty() ? "" : ", ") + scene.objects[o].id;
-  const bool bvh = tree.structure == "bvh";
+  const bool bvh =
+      tree.structure == "bvh" || tree.structure == "circletree" || tree.structure == "obbtree";
   std::ostringstream out;
   out << (cs ? "bod " : "point ") << captions::point(p, cs) << "\n"
       << (cs ? (bvh ? "testované obálky: " : "testované buňky: ")

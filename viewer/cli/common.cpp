@@ -41,13 +41,13 @@ bool parse_count(std::string_view text, long& value) {
 
 void StructureArgs::add_to(CLI::App& app) {
   app.add_option("--structure", structure,
-                 "The structure to build: kdtree, quadtree, bvh, grid or bsp")
-      ->check(CLI::IsMember({"kdtree", "quadtree", "bvh", "grid", "bsp"}))
+                 "The structure to build: kdtree, quadtree, bvh, grid, bsp, circletree or obbtree")
+      ->check(CLI::IsMember({"kdtree", "quadtree", "bvh", "grid", "bsp", "circletree", "obbtree"}))
       ->default_str("kdtree");
   max_depth_option =
       app.add_option("--max-depth", max_depth,
                      "A node at this depth is a leaf (root = 0); default: kdtree 8, quadtree 6, "
-                     "bvh 64, bsp 8")
+                     "bvh 64, bsp 8, circletree and obbtree 8")
           ->check(CLI::Range(0, 64));
   app.add_option("--max-objects", max_objects, "A cell with at most this many objects is a leaf")
       ->check(CLI::Range(0, 1000000))
@@ -63,6 +63,10 @@ void StructureArgs::add_to(CLI::App& app) {
                  "BSP: candidate lines weighed per node (more are sampled down to this)")
       ->check(CLI::Range(1, 100000))
       ->default_val(64);
+  app.add_option("--leaf-edges", leaf_edges,
+                 "circletree, obbtree: a node with fewer edges than this is a leaf")
+      ->check(CLI::Range(2, 1000000))
+      ->default_val(3);
   app.add_option("--density", density, "Grid: cells per object when --cells is not given")
       ->check(CLI::Range(1e-6, 1e6))
       ->default_val(2.0);
@@ -127,7 +131,18 @@ BspBuildOptions StructureArgs::bsp_options() const {
   return options;
 }
 
+VolumeTreeBuildOptions StructureArgs::volume_tree_options() const {
+  VolumeTreeBuildOptions options;
+  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
+  options.leaf_edges = leaf_edges;
+  return options;
+}
+
 Structure StructureArgs::build(const Scene& scene) const {
+  if (structure == "circletree")
+    return {structure, VolumeTree::build(scene, VolumeTreeKind::circle, volume_tree_options())};
+  if (structure == "obbtree")
+    return {structure, VolumeTree::build(scene, VolumeTreeKind::obb, volume_tree_options())};
   if (structure == "bsp") return {structure, BspTree::build(scene, bsp_options())};
   if (structure == "quadtree") return {structure, QuadTree::build(scene, quad_options())};
   if (structure == "bvh") return {structure, Bvh::build(scene, bvh_options())};
@@ -190,6 +205,8 @@ Structure structure_from_model(const TreeModel& model, const Scene& scene,
     if (model.structure == "quadtree")
       return {model.structure, QuadTree::from_model(model, scene, given)};
     if (model.structure == "bvh") return {model.structure, Bvh::from_model(model, scene)};
+    if (model.structure == "circletree" || model.structure == "obbtree")
+      return {model.structure, VolumeTree::from_model(model, scene)};
     if (model.structure == "grid") return {model.structure, Grid::from_model(model, scene, given)};
     if (model.structure == "bsp")
       return {model.structure, BspTree::from_model(model, scene, given)};
@@ -288,7 +305,10 @@ std::string describe_stats(const TreeStats& s, const std::string& structure) {
          " cut objects, depth " + std::to_string(s.depth) +
          (structure == "bvh" ? ", box area " + io::format_number(s.total_area) +
                                    ", sibling overlap " + io::format_number(s.sibling_overlap)
-                             : std::string());
+          : structure == "circletree" || structure == "obbtree"
+              ? std::string(structure == "circletree" ? ", circle area " : ", box area ") +
+                    io::format_number(s.total_area)
+              : std::string());
 }
 
 void create_directories(const std::string& dir) {

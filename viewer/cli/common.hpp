@@ -17,12 +17,13 @@
 #include <scenetree/structures/grid.hpp>
 #include <scenetree/structures/kdtree.hpp>
 #include <scenetree/structures/quadtree.hpp>
+#include <scenetree/structures/volume_tree.hpp>
 #include <scenetree/trace/trace.hpp>
 
 namespace scenetree::cli {
 
 /// Every structure the command builds and traverses.
-using AnyStructure = std::variant<KdTree, QuadTree, Bvh, Grid, BspTree>;
+using AnyStructure = std::variant<KdTree, QuadTree, Bvh, Grid, BspTree, VolumeTree>;
 
 /// A structure with its name ("kdtree", ...), as `build` and `trace` use it.
 struct Structure {
@@ -44,6 +45,7 @@ struct StructureArgs {
   std::string cells;  ///< grid: "NX,NY"; empty: chosen from the object count
   double density = 2.0;
   int candidates = 64;  ///< bsp: candidate lines weighed per node
+  int leaf_edges = 3;   ///< circletree, obbtree: fewer edges make a leaf
   CLI::Option* max_depth_option = nullptr;
 
   void add_to(CLI::App& app);
@@ -52,6 +54,7 @@ struct StructureArgs {
   BvhBuildOptions bvh_options() const;
   GridBuildOptions grid_options() const;
   BspBuildOptions bsp_options() const;
+  VolumeTreeBuildOptions volume_tree_options() const;
   /// Builds args.structure over the scene.
   Structure build(const Scene& scene) const;
 };

@@ -41,6 +41,9 @@ struct BvhNodeEvent {
   bool pruned = false;   ///< the box begins beyond best.t: skipped
   std::vector<BvhBoxTest> children;  ///< opened: every child's box test, in the node's child order
   std::vector<int> pushed;  ///< opened: in push order (the last pushed, the nearest, is on top)
+  /// Circle and OBB hierarchies: a body root whose volume holds the ray's
+  /// origin tests its body here, instead of its children's volumes.
+  std::vector<ObjectTest> tested;
 };
 
 /// A leaf was popped (not pruned) and its objects tested. The fields of the

@@ -5,6 +5,8 @@
 namespace scenetree {
 
 bool node_holds(const TreeNode& node, Vec2 p) {
+  if (node.circle) return volume_contains(*node.circle, p);
+  if (node.obb) return volume_contains(*node.obb, p);
   if (!node.cell.contains(p)) return false;
   if (node.region.size() < 3) return true;
   // A convex region, counter-clockwise: p is on the left of (or on) every edge.
@@ -31,6 +33,17 @@ TreePointQuery locate_point(const TreeModel& tree, const Scene& scene, Vec2 p) {
     result.nodes_tested.push_back(id);
     if (!node_holds(node, p)) continue;
     result.nodes_entered.push_back(id);
+    if (node.body >= 0 && node.body < static_cast<int>(scene.objects.size())) {
+      // A body root of a circle or OBB hierarchy: its hierarchy covers the
+      // body's edges, not its inside, so the body itself is tested here.
+      result.leaves.push_back(id);
+      if (!tested[node.body]) {
+        tested[node.body] = 1;
+        ++result.object_tests;
+        if (contains(scene.objects[node.body].shape, p)) result.objects.push_back(node.body);
+      }
+      continue;
+    }
     if (node.is_leaf()) {
       result.leaves.push_back(id);
       for (const int o : node.objects) {

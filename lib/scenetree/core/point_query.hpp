@@ -2,7 +2,9 @@
 // into each node whose cell (a BVH: its box; a BSP tree: its convex region)
 // holds the point, boundary included, and test the bodies of the leaves
 // reached. For a BVH this is the lecture's query: "if the point is near A,
-// test A and BCD, not B, C and D".
+// test A and BCD, not B, C and D". A circle or OBB hierarchy: a node's volume
+// is tested; a body root that holds the point tests its body and counts
+// among the `leaves` (its hierarchy covers the body's edges, not its inside).
 #pragma once
 
 #include <vector>

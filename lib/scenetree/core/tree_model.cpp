@@ -28,7 +28,10 @@ TreeStats compute_stats(const TreeModel& tree, int object_count) {
   for (const TreeNode& node : tree.nodes) {
     ++stats.nodes;
     stats.depth = std::max(stats.depth, node.depth);
-    stats.total_area += node.cell.area();
+    // A circle or oriented-box hierarchy counts the area of its volumes.
+    stats.total_area += node.circle ? volume_area(*node.circle)
+                        : node.obb  ? node.obb->area()
+                                    : node.cell.area();
     if (!node.is_leaf()) {
       ++stats.inner;
       if (boxes) stats.sibling_overlap += children_overlap(tree, node);
@@ -46,6 +49,17 @@ TreeStats compute_stats(const TreeModel& tree, int object_count) {
 }
 
 void assign_labels(TreeModel& tree, const Scene& scene) {
+  // A body of a circle or oriented-box hierarchy has many leaves: they are
+  // told apart by a number after the body's id (A1, A2, ...).
+  const bool numbered = tree.structure == "circletree" || tree.structure == "obbtree";
+  std::vector<int> leaves_of(scene.objects.size(), 0);
+  if (numbered) {
+    for (const TreeNode& node : tree.nodes)
+      if (node.is_leaf() && node.objects.size() == 1 && node.objects[0] >= 0 &&
+          node.objects[0] < static_cast<int>(scene.objects.size()))
+        ++leaves_of[static_cast<std::size_t>(node.objects[0])];
+  }
+  std::vector<int> next_leaf(scene.objects.size(), 1);
   int next_inner = 1;
   for (TreeNode& node : tree.nodes) {  // nodes are in preorder
     if (!node.is_leaf()) {
@@ -54,6 +68,13 @@ void assign_labels(TreeModel& tree, const Scene& scene) {
     }
     if (node.objects.empty()) {
       node.label = kEmptyLeafLabel;
+      continue;
+    }
+    if (numbered && node.objects.size() == 1 && node.objects[0] >= 0 &&
+        node.objects[0] < static_cast<int>(scene.objects.size()) &&
+        leaves_of[static_cast<std::size_t>(node.objects[0])] > 1) {
+      const auto o = static_cast<std::size_t>(node.objects[0]);
+      node.label = scene.objects[o].id + std::to_string(next_leaf[o]++);
       continue;
     }
     std::string label;

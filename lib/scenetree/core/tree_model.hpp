@@ -10,6 +10,7 @@
 
 #include <scenetree/core/geometry.hpp>
 #include <scenetree/core/scene.hpp>
+#include <scenetree/core/volumes.hpp>
 
 namespace scenetree {
 
@@ -41,6 +42,15 @@ struct TreeNode {
   /// bsp: the node's cell, a convex polygon counter-clockwise (`cell` is its
   /// bounding box); empty for the other structures.
   std::vector<Vec2> region;
+  /// circletree: the node's bounding circle (`cell` is the box of the part of
+  /// the body it stands for, which its children split into quadrants).
+  std::optional<Circle> circle;
+  /// obbtree: the node's oriented box (`cell` is the box's AABB).
+  std::optional<OrientedBox> obb;
+  /// circletree, obbtree: the body whose own hierarchy this node heads (its
+  /// root: the body is tested here when the point or the ray's origin lies in
+  /// the node's volume), or -1.
+  int body = -1;
   std::vector<int> children;  ///< node ids, in the structure's order
   std::vector<int> objects;   ///< leaves: indices into Scene::objects
 

@@ -721,12 +721,10 @@ json ray_to_json(const Ray& ray) {
 namespace {
 
 const std::string& read_structure(const Reader& at) {
-  static constexpr const char* kPlanned[] = {"circletree", "obbtree"};
   const std::string& s = at.string();
-  if (s == "kdtree" || s == "quadtree" || s == "bvh" || s == "grid" || s == "bsp") return s;
-  for (const char* p : kPlanned) {
-    if (s == p) at.fail("structure " + quote(s) + " is not supported yet");
-  }
+  if (s == "kdtree" || s == "quadtree" || s == "bvh" || s == "grid" || s == "bsp" ||
+      s == "circletree" || s == "obbtree")
+    return s;
   at.fail("unknown structure " + quote(s) +
           " (known: kdtree, quadtree, bvh, grid, bsp, circletree, obbtree)");
 }
@@ -773,6 +771,72 @@ void check_tree_depth(const Reader& at, int depth) {
     at.fail("the tree is deeper than " + std::to_string(kMaxTreeDepth) +
             " levels (the root has depth 0)");
   }
+}
+
+// A circle-hierarchy node: its "circle" (required), the "box" it splits
+// into quadrants (optional: recomputed), "body" on a body's root, and
+// "children" (1 to 4 in a body; the scene root one per body) or "objects".
+// An OBB-tree node: its "obb" instead of the circle.
+void read_volume_node(const Reader& at, int depth, int parent, TreeReading& reading) {
+  check_tree_depth(at, depth);
+  const bool circle = reading.tree.structure == "circletree";
+  const ObjectReader r(
+      at, {"id", "label", circle ? "circle" : "obb", "box", "body", "children", "objects"});
+  const int id = static_cast<int>(reading.tree.nodes.size());
+  check_node_id(r, id);
+  if (auto label = r.optional("label")) label->string();
+  TreeNode node;
+  node.id = id;
+  node.depth = depth;
+  node.parent = parent;
+  if (circle) {
+    const ObjectReader c(r.required("circle"), {"center", "radius"});
+    Circle value;
+    value.center = c.required("center").point();
+    value.radius = c.required("radius").number_at_least(0);
+    node.circle = value;
+    node.cell = {{value.center.x - value.radius, value.center.y - value.radius},
+                 {value.center.x + value.radius, value.center.y + value.radius}};
+  } else {
+    const ObjectReader b(r.required("obb"), {"center", "axes", "half"});
+    OrientedBox value;
+    value.center = b.required("center").point();
+    const Reader axes = b.required("axes");
+    axes.array(2, 2);
+    const Reader half = b.required("half");
+    half.array(2, 2);
+    for (std::size_t k = 0; k < 2; ++k) {
+      value.axes[k] = axes.element(k).point();
+      value.half[k] = half.element(k).number_at_least(0);
+    }
+    node.obb = value;
+    Rect box{value.center, value.center};
+    for (const Vec2 p : value.corners()) box = box.united({p, p});
+    node.cell = box;
+  }
+  if (auto box = r.optional("box")) {
+    const Rect given = box->rect();
+    if (circle) node.cell = given;
+  }
+  if (auto body = r.optional("body")) node.body = object_index(*body, reading.ids);
+  reading.tree.nodes.push_back(std::move(node));
+  reading.given.push_back(false);
+  reading.pointers.push_back(at.pointer());
+  if (auto children = r.optional("children")) {
+    if (auto objects = r.optional("objects"))
+      objects->fail("only leaves list objects; this node has children");
+    const std::size_t n = children->array(1, kMaxBvhChildren);
+    for (std::size_t k = 0; k < n; ++k) {
+      const int child = static_cast<int>(reading.tree.nodes.size());
+      reading.tree.nodes[static_cast<std::size_t>(id)].children.push_back(child);
+      read_volume_node(children->element(k), depth + 1, id, reading);
+    }
+    return;
+  }
+  const auto objects = r.optional("objects");
+  if (!objects) at.fail("a leaf lists its \"objects\" (or the node has \"children\")");
+  reading.tree.nodes[static_cast<std::size_t>(id)].objects = read_leaf_objects(*objects, reading);
+  reading.given[static_cast<std::size_t>(id)] = true;
 }
 
 // A BVH node: its "box" (required: it is the node's bounding volume) and
@@ -1036,8 +1100,21 @@ json node_to_json(const TreeModel& tree, const Scene& scene, int id) {
   json j = json::object();
   j["id"] = node.id;
   j["label"] = node.label;
-  // A BVH node's cell is its bounding volume, the contract's "box".
-  j[tree.structure == "bvh" ? "box" : "cell"] = rect_to_json(node.cell);
+  // A BVH node's cell is its bounding volume, the contract's "box"; a circle
+  // hierarchy's is the box it splits into quadrants.
+  const bool volume_tree = tree.structure == "circletree" || tree.structure == "obbtree";
+  if (node.circle)
+    j["circle"] = {{"center", point_to_json(node.circle->center)},
+                   {"radius", number_to_json(node.circle->radius)}};
+  if (node.obb)
+    j["obb"] = {
+        {"center", point_to_json(node.obb->center)},
+        {"axes", json::array({point_to_json(node.obb->axes[0]), point_to_json(node.obb->axes[1])})},
+        {"half",
+         json::array({number_to_json(node.obb->half[0]), number_to_json(node.obb->half[1])})}};
+  if (!node.obb)
+    j[tree.structure == "bvh" || volume_tree ? "box" : "cell"] = rect_to_json(node.cell);
+  if (node.body >= 0) j["body"] = object_id(scene, node.body);
   if (node.split)
     j["split"] = {{"axis", axis_name(node.split->axis)}, {"at", number_to_json(node.split->at)}};
   if (!node.region.empty()) {
@@ -1075,6 +1152,8 @@ json stats_to_json(const TreeStats& s, const std::string& structure) {
             {"cut_objects", s.cut_objects},
             {"depth", s.depth}};
   // The space redundancy of volumes that may overlap (a subdivision has none).
+  if (structure == "circletree" || structure == "obbtree")
+    j["total_area"] = number_to_json(s.total_area);
   if (structure == "bvh") {
     j["total_area"] = number_to_json(s.total_area);
     j["sibling_overlap"] = number_to_json(s.sibling_overlap);
@@ -1115,6 +1194,8 @@ TreeModel tree_from_json(const json& value, const Scene& scene, const std::strin
     read_grid_root(r.required("root"), size, reading);
   } else if (reading.tree.structure == "bvh") {
     read_bvh_node(r.required("root"), 0, -1, reading);
+  } else if (reading.tree.structure == "circletree" || reading.tree.structure == "obbtree") {
+    read_volume_node(r.required("root"), 0, -1, reading);
   } else if (reading.tree.structure == "bsp") {
     read_bsp_node(r.required("root"), 0, -1, rect_region(reading.tree.bounds), reading);
   } else {
@@ -1302,7 +1383,8 @@ json step_to_json(const TraceStep& step, const Trace& trace) {
     j["boxes"] = std::move(boxes);
   }
   if (step.grid) j["grid"] = grid_step_to_json(*step.grid);
-  if (inner && step.interval && trace.structure != "bvh") {
+  if (inner && step.interval && trace.structure != "bvh" && trace.structure != "circletree" &&
+      trace.structure != "obbtree") {
     // The lecture's points, so that readers need not compute them.
     json points = json::object();
     if (step.t_split) points["P"] = point_to_json(trace.ray.at(*step.t_split));

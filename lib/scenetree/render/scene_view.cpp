@@ -377,9 +377,32 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   const TreeModel* tree = marks.tree;
   const int node_count = tree ? static_cast<int>(tree->nodes.size()) : 0;
   auto valid_node = [&](int id) { return id >= 0 && id < node_count; };
+  // A circle or OBB hierarchy's node is its volume: the path of it.
+  auto volume_path = [&](const TreeNode& node) {
+    if (node.circle) {
+      const double r =
+          std::abs(v.px(node.circle->center.x + node.circle->radius) - v.px(node.circle->center.x));
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, v.px(node.circle->center.x), v.py(node.circle->center.y), r, 0,
+                2 * 3.14159265358979323846);
+      cairo_close_path(cr);
+    } else if (node.obb) {
+      const auto corners = node.obb->corners();
+      cairo_move_to(cr, v.px(corners[0].x), v.py(corners[0].y));
+      for (int k = 1; k < 4; ++k) cairo_line_to(cr, v.px(corners[k].x), v.py(corners[k].y));
+      cairo_close_path(cr);
+    } else {
+      const Box b = page_box_of(v, node.cell);
+      cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+    }
+  };
   // A cell is its rectangle, or a BSP node's convex region.
   auto fill_cell = [&](const TreeNode& node, Rgb color, double alpha) {
-    if (node.region.size() >= 3) {
+    if (node.circle || node.obb) {
+      volume_path(node);
+      canvas.set_color(color, alpha);
+      cairo_fill(cr);
+    } else if (node.region.size() >= 3) {
       region_path(cr, v, node.region);
       canvas.set_color(color, alpha);
       cairo_fill(cr);
@@ -416,10 +439,9 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     const TreeNode& node = tree->nodes[id];
     if ((node.split || node.line) && !node.is_leaf())
       cut_line(node);
-    else if ((id > 0 || tree->structure == "bvh") && !node.split && node.region.empty()) {
-      const Box b = page_box_of(v, node.cell);
-      cairo_rectangle(cr, b.x, b.y, b.w, b.h);
-    }
+    else if ((id > 0 || tree->structure == "bvh" || node.circle || node.obb) && !node.split &&
+             node.region.empty())
+      volume_path(node);
   }
   cairo_stroke(cr);
 
@@ -445,8 +467,11 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   // The current cell's outline and cut, over the objects.
   if (valid_node(marks.current_node)) {
     const TreeNode& node = tree->nodes[marks.current_node];
-    if (node.region.size() >= 3) {
-      region_path(cr, v, node.region);
+    if (node.region.size() >= 3 || node.circle || node.obb) {
+      if (node.circle || node.obb)
+        volume_path(node);
+      else
+        region_path(cr, v, node.region);
       canvas.set_color(mix(cell_current, black, 0.45));
       cairo_set_line_width(cr, 2.6);
       cairo_stroke(cr);
@@ -466,8 +491,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   const double box_dash[] = {6, 4};
   for (const BvhBoxTest& test : marks.box_tests) {
     if (!valid_node(test.node)) continue;
-    const Box b = page_box_of(v, tree->nodes[test.node].cell);
-    cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+    volume_path(tree->nodes[test.node]);
     canvas.set_color(test.hit ? hit : miss);
     cairo_set_line_width(cr, test.hit ? 2.6 : 2.2);
     if (!test.hit) cairo_set_dash(cr, box_dash, 2, 0);
@@ -475,9 +499,9 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     cairo_set_dash(cr, nullptr, 0, 0);
   }
   if (marks.pruned && valid_node(marks.current_node)) {
-    const Box b = page_box_of(v, tree->nodes[marks.current_node].cell);
-    canvas.fill_box(b, parse_color(theme.cell_done), 0.7);
-    cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+    volume_path(tree->nodes[marks.current_node]);
+    canvas.set_color(parse_color(theme.cell_done), 0.7);
+    cairo_fill_preserve(cr);
     canvas.set_color(mix(cell_line, black, 0.3));
     cairo_set_line_width(cr, 2.4);
     cairo_set_dash(cr, box_dash, 2, 0);
@@ -571,7 +595,9 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   cut_style.size = theme.font_size * 0.72;
   cut_style.bold = true;
   cut_style.color = mix(cell_line, black, 0.3);
-  const bool boxes = tree != nullptr && tree->structure == "bvh";
+  const bool boxes =
+      tree != nullptr &&
+      (tree->structure == "bvh" || tree->structure == "circletree" || tree->structure == "obbtree");
   for (int id = 0; id < node_count; ++id) {
     const TreeNode& node = tree->nodes[id];
     // A BVH's inner boxes are named at their top-left corner, inside.

@@ -47,6 +47,8 @@ std::string structure_title(const Theme& theme, const std::string& structure) {
   if (structure == "quadtree") return tr(theme, "Quadtree", "Kvadrantový strom");
   if (structure == "bsp") return tr(theme, "BSP tree", "BSP strom");
   if (structure == "bvh") return tr(theme, "BVH", "hierarchie obálek (BVH)");
+  if (structure == "circletree") return tr(theme, "Circle hierarchy", "hierarchie kružnic");
+  if (structure == "obbtree") return tr(theme, "OBB tree", "strom OBB");
   if (structure == "grid") return tr(theme, "Grid", "Mřížka");
   return structure.empty() ? std::string(tr(theme, "tree", "strom")) : structure;
 }

@@ -82,6 +82,18 @@ Caption grid_intro(const GridStepEvent& e) {
   return c;
 }
 
+// The bounding volume of a hierarchy's node, in English ("obálka" in Czech
+// fits them all).
+std::string volume_word(const std::string& structure, bool plural = false) {
+  if (structure == "circletree") return plural ? "circles" : "circle";
+  if (structure == "obbtree") return plural ? "oriented boxes" : "oriented box";
+  return plural ? "boxes" : "box";
+}
+
+bool is_hierarchy(const std::string& structure) {
+  return structure == "bvh" || structure == "circletree" || structure == "obbtree";
+}
+
 }  // namespace
 
 TraceRecorder::TraceRecorder(const Scene& scene, const TreeModel& tree, const Ray& ray,
@@ -109,7 +121,8 @@ void TraceRecorder::start(std::span<const StackEntry> stack) {
   step.index = static_cast<int>(steps_.size());
   step.action = StepAction::start;
   step.stack = stack_nodes(stack);
-  const bool bvh = tree_.structure == "bvh";
+  const bool bvh = is_hierarchy(tree_.structure);
+  const std::string box = volume_word(tree_.structure);
   const bool grid = tree_.structure == "grid";
   if (!stack.empty() && (bvh || grid)) {
     step.interval = stack.front().interval;
@@ -120,10 +133,10 @@ void TraceRecorder::start(std::span<const StackEntry> stack) {
     if (bvh) {
       const std::string root_en = node_name(label(0), tree_.nodes[0].is_leaf(), false);
       const std::string root_cs = node_name(label(0), tree_.nodes[0].is_leaf(), true);
-      step.caption.en =
-          "Start with the root's box, which holds every body: the ray meets it "
-          "between t = " +
-          t0_en + " and t = " + t1_en + ", so " + root_en + " goes on the stack.";
+      step.caption.en = std::string("Start with the root's ") + box +
+                        ", which holds every body: the ray meets it "
+                        "between t = " +
+                        t0_en + " and t = " + t1_en + ", so " + root_en + " goes on the stack.";
       step.caption.cs =
           "Začneme obálkou kořene, která obsahuje všechna tělesa: paprsek ji "
           "protíná mezi t = " +
@@ -150,7 +163,8 @@ void TraceRecorder::start(std::span<const StackEntry> stack) {
                       ") a P_F (t = " + number(step.interval->t_exit, true) +
                       "), na zásobník vložíme " + node_name(root, leaf, true) + ".";
   } else if (bvh) {
-    step.caption.en = "The ray misses the root's box: it can hit no body, the traversal ends.";
+    step.caption.en = std::string("The ray misses the root's ") + box +
+                      ": it can hit no body, the traversal ends.";
     step.caption.cs = "Paprsek míjí obálku kořene: nemůže protnout žádné těleso, procházení končí.";
   } else {
     step.caption.en =
@@ -541,6 +555,8 @@ void TraceRecorder::bvh_node(const BvhNodeEvent& event, std::span<const StackEnt
   step.stack = stack_nodes(stack);
   step.best = event.best;
   const bool leaf = tree_.nodes.at(event.node).is_leaf();
+  const std::string box = volume_word(tree_.structure);
+  const std::string boxes = volume_word(tree_.structure, true);
   const std::string name_en = node_name(step.label, leaf, false);
   const std::string name_cs = node_name(step.label, leaf, true);
   std::string en = "Pop " + name_en + ".";
@@ -548,17 +564,32 @@ void TraceRecorder::bvh_node(const BvhNodeEvent& event, std::span<const StackEnt
   if (event.pruned) {
     step.action = StepAction::prune;
     const std::string id = object_id(event.best.object);
-    en += " Its box begins at t = " + number(event.interval.t_enter, false) +
+    en += std::string(" Its ") + box + " begins at t = " + number(event.interval.t_enter, false) +
           ", beyond the nearest hit so far (" + id + " at t = " + number(event.best.t, false) +
           "): nothing inside it can be nearer, so it is dropped without a look (pruned).";
     cs += " Jeho obálka začíná v t = " + number(event.interval.t_enter, true) +
           ", až za zatím nejbližším průsečíkem (" + id + " v t = " + number(event.best.t, true) +
           "): nic uvnitř nemůže být blíž, proto ho zahodíme, aniž bychom do něj nahlédli.";
+  } else if (!event.tested.empty()) {
+    // A body root whose volume holds the ray's origin: the body itself.
+    step.action = StepAction::inner;
+    step.tested = event.tested;
+    const std::string id = object_id(event.tested.front().object);
+    en += std::string(" The ray starts inside its ") + box + ", so the " + box +
+          " cannot rule the body out, and the ray may start inside the body, where it crosses "
+          "no edge: we test the body " +
+          id + " itself instead of the parts below.";
+    cs +=
+        " Paprsek začíná uvnitř jeho obálky, ta tedy těleso nevyloučí, a paprsek může začínat "
+        "i uvnitř tělesa, kde neprotne žádnou hranu: místo částí pod ním testujeme přímo "
+        "těleso " +
+        id + ".";
+    append_tests(event.tested, en, cs);
   } else {
     step.action = StepAction::inner;
     step.box_tests = event.children;
     step.pushed = event.pushed;
-    en += " We test the boxes of its children:";
+    en += std::string(" We test the ") + boxes + " of its children:";
     cs += " Testujeme obálky jeho potomků:";
     bool first = true;
     for (const BvhBoxTest& test : event.children) {
@@ -566,7 +597,7 @@ void TraceRecorder::bvh_node(const BvhNodeEvent& event, std::span<const StackEnt
       en += first ? " " : "; ";
       cs += first ? " " : "; ";
       first = false;
-      en += "the box of " + node_name(label(test.node), child_leaf, false);
+      en += std::string("the ") + box + " of " + node_name(label(test.node), child_leaf, false);
       cs += (child_leaf ? "obálka listu " : "obálka uzlu ") + label(test.node);
       if (test.hit) {
         en += " is hit (t " + number(test.interval.t_enter, false) + "–" +
@@ -584,14 +615,13 @@ void TraceRecorder::bvh_node(const BvhNodeEvent& event, std::span<const StackEnt
       en += " We push the one that is hit.";
       cs += " Protnutou obálku vložíme na zásobník.";
     } else if (event.pushed.size() > 1) {
-      en +=
-          " We push those that are hit, the farther first, so that the box the ray enters first "
-          "is on top of the stack.";
+      en += std::string(" We push those that are hit, the farther first, so that the ") + box +
+            " the ray enters first is on top of the stack.";
       cs +=
           " Protnuté vložíme na zásobník, vzdálenější dříve, aby obálka, do které paprsek "
           "vstoupí nejdříve, byla na vrcholu zásobníku.";
     } else {
-      en += " No child's box is hit: nothing is pushed.";
+      en += std::string(" No child's ") + box + " is hit: nothing is pushed.";
       cs += " Žádná obálka potomka protnuta není: nic nevkládáme.";
     }
   }
@@ -601,6 +631,10 @@ void TraceRecorder::bvh_node(const BvhNodeEvent& event, std::span<const StackEnt
 
 void TraceRecorder::bvh_leaf(const BvhLeafEvent& event, std::span<const StackEntry> stack) {
   TraceStep step = leaf_step(event, stack);
+  const std::string box = volume_word(tree_.structure);
+  const std::string boxes = volume_word(tree_.structure, true);
+  std::string volumes_cap = boxes;
+  volumes_cap[0] = static_cast<char>(volumes_cap[0] - 'a' + 'A');
 
   std::string en = "Pop " + node_name(step.label, true, false) + ".";
   std::string cs = "Ze zásobníku vezmeme " + node_name(step.label, true, true) + ".";
@@ -636,18 +670,19 @@ void TraceRecorder::bvh_leaf(const BvhLeafEvent& event, std::span<const StackEnt
       cs += " Zásobník je prázdný: nejbližší průsečík, " + id + " v t = " + number(best.t, true) +
             ", je výsledkem.";
     } else if (event.stack_blocks) {
-      en += " The nearest hit so far is " + id + " at t = " + number(best.t, false) +
-            ". Boxes overlap: a box still on the stack begins before it and may hold a nearer "
-            "body, so the traversal goes on (boxes beginning beyond t = " +
-            number(best.t, false) + " will be pruned). Next: " + top_en + ".";
+      en += " The nearest hit so far is " + id + " at t = " + number(best.t, false) + ". " +
+            volumes_cap + " overlap: a " + box +
+            " still on the stack begins before it and may hold a nearer "
+            "body, so the traversal goes on (" +
+            boxes + " beginning beyond t = " + number(best.t, false) +
+            " will be pruned). Next: " + top_en + ".";
       cs += " Zatím nejbližší průsečík je " + id + " v t = " + number(best.t, true) +
             ". Obálky se překrývají: obálka na zásobníku začíná před ním a může obsahovat bližší "
             "těleso, proto pokračujeme (obálky začínající za t = " +
             number(best.t, true) + " zahodíme). Dále: " + top_cs + ".";
     } else {
-      en += " The nearest hit so far is " + id + " at t = " + number(best.t, false) +
-            "; every box left on the stack begins beyond it and will be pruned. Next: " + top_en +
-            ".";
+      en += " The nearest hit so far is " + id + " at t = " + number(best.t, false) + "; every " +
+            box + " left on the stack begins beyond it and will be pruned. Next: " + top_en + ".";
       cs += " Zatím nejbližší průsečík je " + id + " v t = " + number(best.t, true) +
             "; každá obálka na zásobníku začíná až za ním a bude zahozena. Dále: " + top_cs + ".";
     }
@@ -660,8 +695,8 @@ void TraceRecorder::bvh_leaf(const BvhLeafEvent& event, std::span<const StackEnt
     if (event.stack_blocks) {
       const bool wrong =
           exact_result_ && (exact_result_->object != best.object || exact_result_->t != best.t);
-      en += " But boxes overlap and a box still on the stack begins before t = " +
-            number(best.t, false);
+      en += std::string(" But ") + boxes + " overlap and a " + box +
+            " still on the stack begins before t = " + number(best.t, false);
       cs +=
           " Obálky se ale překrývají a obálka na zásobníku začíná před t = " + number(best.t, true);
       if (wrong && exact_result_->hit()) {
