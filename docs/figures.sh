@@ -124,6 +124,17 @@ made volumes-bv-shapes.png
 scenetree volumes exercises/scenes/bv-shapes.json --object wedge -o docs/images/volumes-wedge.png
 made volumes-wedge.png
 
+# volume-trees.md
+scenetree build docs/examples/circle-body.json --structure circletree -o circle-body-ct.json 2>/dev/null
+scenetree render circle-body-ct.json --scene docs/examples/circle-body.json -o docs/images/circle-body-circletree.png
+made circle-body-circletree.png
+scenetree build docs/examples/circle-body.json --structure obbtree -o circle-body-ot.json 2>/dev/null
+scenetree render circle-body-ot.json --scene docs/examples/circle-body.json -o docs/images/circle-body-obbtree.png
+made circle-body-obbtree.png
+scenetree walkthrough docs/examples/circle-body.json --structure circletree -o circle-body --png >/dev/null
+frame circle-body/frames/step-01.png circle-body-step-01.png
+frame circle-body/frames/step-04.png circle-body-step-04.png
+
 # ---------------------------------------------------------------- Czech
 workdir cs
 
@@ -188,6 +199,17 @@ scenetree volumes exercises/scenes/bv-shapes.json --lang cs -o docs/images/cs/vo
 made cs/volumes-bv-shapes.png
 scenetree volumes exercises/scenes/bv-shapes.json --object wedge --lang cs -o docs/images/cs/volumes-wedge.png
 made cs/volumes-wedge.png
+
+# cs/volume-trees.md
+scenetree build docs/examples/circle-body.json --structure circletree -o circle-body-ct.json 2>/dev/null
+scenetree render circle-body-ct.json --scene docs/examples/circle-body.json --lang cs -o docs/images/cs/circle-body-circletree.png
+made cs/circle-body-circletree.png
+scenetree build docs/examples/circle-body.json --structure obbtree -o circle-body-ot.json 2>/dev/null
+scenetree render circle-body-ot.json --scene docs/examples/circle-body.json --lang cs -o docs/images/cs/circle-body-obbtree.png
+made cs/circle-body-obbtree.png
+scenetree walkthrough docs/examples/circle-body.json --structure circletree --lang cs -o circle-body --png >/dev/null
+frame circle-body/frames/step-01.png cs/circle-body-step-01.png
+frame circle-body/frames/step-04.png cs/circle-body-step-04.png
 
 # ---------------------------------------------------------------- the player
 # README.md, player.md: the demo's index.html at #step=6, taken by the

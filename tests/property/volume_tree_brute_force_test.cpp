@@ -1,7 +1,7 @@
 // The circle hierarchy and the OBB tree: their exact traversal and point
 // query equal brute force on many random scenes, rays and points (the
 // degenerate ones included); the leaves' volumes cover every body's edges;
-// nodes have the children the lecture says; traced and untraced runs agree;
+// nodes have the children the lecture says (2 to 4, 2); traced and untraced runs agree;
 // a tree read back from its model answers the same.
 #include <gtest/gtest.h>
 
@@ -128,8 +128,8 @@ TEST(VolumeTreeProperty, PointQueryMatchesBruteForce) {
 }
 
 // The leaves of a body cover its edges (what makes the traversal exact), and
-// the nodes have the children the lecture says: 1 to 4 in the circle
-// hierarchy, 2 in the OBB tree.
+// the nodes have the children the lecture says: 2 to 4 in the circle
+// hierarchy (1 to 4 allowed), 2 in the OBB tree.
 TEST(VolumeTreeProperty, LeavesCoverEveryEdgeAndNodesHaveTheirChildren) {
   testing::SceneGenerator gen(99);
   std::array<int, 5> children_seen{};
@@ -179,8 +179,11 @@ TEST(VolumeTreeProperty, LeavesCoverEveryEdgeAndNodesHaveTheirChildren) {
       }
     }
   }
-  // Random bodies give every count the lecture allows.
-  for (int k = 1; k <= 4; ++k) EXPECT_GT(children_seen[static_cast<std::size_t>(k)], 0) << k;
+  // A node's box is the tight AABB of its part, so its part reaches both
+  // halves of the box on each axis that has length: 2 to 4 children, never
+  // 1 (the lecture's "2 to 8" in 3D). Random bodies give each of 2, 3, 4.
+  EXPECT_EQ(children_seen[1], 0);
+  for (int k = 2; k <= 4; ++k) EXPECT_GT(children_seen[static_cast<std::size_t>(k)], 0) << k;
 }
 
 }  // namespace
