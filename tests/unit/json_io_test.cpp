@@ -583,12 +583,17 @@ TEST(JsonIoTree, IdsMustBeThePreorderIndex) {
             "root = 0), got 4");
 }
 
-TEST(JsonIoTree, OtherStructuresAreNotSupportedYet) {
+TEST(JsonIoTree, NodesMustBeTheStructuresOwn) {
   const Scene scene = lecture_scene();
   json j = hand_tree_json();
-  j["structure"] = "circletree";
+  j["structure"] = "circletree";  // a circle-hierarchy node has a circle and no split
   EXPECT_EQ(tree_error(j, scene),
-            "tree.json: /structure: structure \"circletree\" is not supported yet");
+            "tree.json: /root/split: unknown member \"split\" (allowed here: id, label, circle, "
+            "box, body, children, objects)");
+  j["structure"] = "obbtree";
+  EXPECT_EQ(tree_error(j, scene),
+            "tree.json: /root/split: unknown member \"split\" (allowed here: id, label, obb, "
+            "box, body, children, objects)");
   j["structure"] = "bvh";  // a BVH node has a box and no split
   EXPECT_EQ(tree_error(j, scene),
             "tree.json: /root/split: unknown member \"split\" (allowed here: id, label, box, "
