@@ -57,7 +57,29 @@ expect_exit 0 "$ST" trace "$BODY" --structure circletree --ray 5,5,1,0 -o "$TMP/
 expect_json_value "hit at 0" "$TMP/inside.json" '[d["result"]["object"], d["result"]["t"]]' '["A", 0]'
 expect_json_value "tested at the root" "$TMP/inside.json" 'd["steps"][1]["tested"][0]["object"]' A
 
+# The rectangle BVH bounded by each volume: the same hierarchy, each
+# node's volume in the tree file, the per-ray costs on stderr, a tree file
+# that traces the same as the built tree.
+VOLS=$SRC/docs/examples/bvh-volumes.json
+for v in aabb circle obb kdop8; do
+  CASE="bvh --volume $v"
+  expect_exit 0 "$ST" build "$VOLS" --structure bvh --method median --volume $v -o "$TMP/bvh-$v.json"
+  expect_stderr_match "^bvh: volume $v, per ray \(400 rays\): [0-9.]+ volume tests, [0-9.]+ nodes visited, [0-9.]+ body tests$"
+  expect_exit 0 "$ST" trace "$VOLS" --structure bvh --method median --volume $v --ray 3 -o "$TMP/bvh-$v-trace.json"
+  expect_exit 0 "$ST" trace "$VOLS" --tree "$TMP/bvh-$v.json" --ray 3 -o "$TMP/bvh-$v-trace-file.json"
+  check "bvh $v: tree file gives the same trace" cmp -s "$TMP/bvh-$v-trace.json" "$TMP/bvh-$v-trace-file.json"
+  expect_exit 0 "$ST" render "$TMP/bvh-$v-trace.json" --step 1 -o "$TMP/bvh-$v-trace.png"
+  expect_file "$TMP/bvh-$v-trace.png" 1000
+done
+expect_json_value "bvh circle nodes" "$TMP/bvh-circle.json" '"circle" in d["root"] and "box" in d["root"]' true
+expect_json_value "bvh kdop8 nodes" "$TMP/bvh-kdop8.json" 'len(d["root"]["kdop"]["min"])' 4
+expect_json_value "bvh obb nodes" "$TMP/bvh-obb.json" '"obb" in d["root"]' true
+expect_json_value "bvh aabb nodes" "$TMP/bvh-aabb.json" '"circle" in d["root"] or "obb" in d["root"]' false
+expect_json_value "same hierarchy" "$TMP/bvh-circle.json" 'd["stats"]["nodes"]' \
+  "$(json_get "$TMP/bvh-aabb.json" 'd["stats"]["nodes"]')"
+
 CASE="bad options"
+expect_error 2 '--volume' "$ST" build "$BODY" --structure bvh --volume sphere
 expect_error 2 '--leaf-edges' "$ST" build "$BODY" --structure circletree --leaf-edges 1
 
 CASE="bad tree files"

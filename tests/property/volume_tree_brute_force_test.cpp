@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -143,12 +144,12 @@ TEST(VolumeTreeProperty, LeavesCoverEveryEdgeAndNodesHaveTheirChildren) {
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       const VolumeTree::Node& n = nodes[i];
       if (n.is_leaf()) {
-        ASSERT_GE(n.object, 0);
+        ASSERT_GE(n.objects.front(), 0);
         // The lecture's stop rule (or the depth limit, or nothing left to split).
         ASSERT_TRUE(n.edges < options.leaf_edges || n.depth >= options.max_depth || n.edges <= 1 ||
                     (n.box.width() == 0 && n.box.height() == 0))
             << "leaf " << i;
-        leaves_of[static_cast<std::size_t>(n.object)].push_back(static_cast<int>(i));
+        leaves_of[static_cast<std::size_t>(n.objects.front())].push_back(static_cast<int>(i));
         continue;
       }
       if (i == 0 && n.body < 0) {
@@ -184,6 +185,76 @@ TEST(VolumeTreeProperty, LeavesCoverEveryEdgeAndNodesHaveTheirChildren) {
   // 1 (the lecture's "2 to 8" in 3D). Random bodies give each of 2, 3, 4.
   EXPECT_EQ(children_seen[1], 0);
   for (int k = 2; k <= 4; ++k) EXPECT_GT(children_seen[static_cast<std::size_t>(k)], 0) << k;
+}
+
+// The rectangle BVH bounded by each volume (`--volume`): the same nodes,
+// every volume holds the bodies below it, and the traversal equals brute
+// force; a tree read back from its model answers the same.
+TEST(VolumeTreeProperty, BvhOfEveryVolumeMatchesBruteForce) {
+  testing::SceneGenerator gen(20260803);
+  int rays = 0;
+  int hits = 0;
+  const VolumeTreeKind kinds[] = {VolumeTreeKind::aabb, VolumeTreeKind::circle, VolumeTreeKind::obb,
+                                  VolumeTreeKind::kdop8};
+  for (int scene_index = 0; scene_index < 240; ++scene_index) {
+    const VolumeTreeKind kind = kinds[scene_index % 4];
+    const Scene scene = gen.scene(scene_index % 10 == 9 ? gen.integer(20, 60) : gen.integer(1, 12));
+    BvhBuildOptions options;
+    options.method = static_cast<BvhBuildMethod>(gen.integer(0, 2));
+    options.max_objects = gen.integer(1, 3);
+    const Bvh bvh = Bvh::build(scene, options);
+    const VolumeTree tree = VolumeTree::from_bvh(bvh, scene, kind);
+    ASSERT_EQ(tree.nodes().size(), bvh.nodes().size());
+    const TreeModel model = tree.to_model(scene);
+    const VolumeTree read =
+        kind == VolumeTreeKind::aabb ? tree : VolumeTree::from_model(model, scene);
+    // Every volume holds every body below it (points on its outline).
+    for (std::size_t i = 0; i < tree.nodes().size(); ++i) {
+      std::vector<int> pending{static_cast<int>(i)};
+      while (!pending.empty()) {
+        const VolumeTree::Node& n = tree.nodes()[static_cast<std::size_t>(pending.back())];
+        pending.pop_back();
+        pending.insert(pending.end(), n.children.begin(), n.children.end());
+        for (const int o : n.objects) {
+          const Shape& shape = scene.objects[static_cast<std::size_t>(o)].shape;
+          std::vector<Vec2> points = outline_points(shape);
+          if (const auto* c = std::get_if<Circle>(&shape)) {
+            points.clear();
+            for (int k = 0; k < 32; ++k)
+              points.push_back(c->center +
+                               Vec2{std::cos(k * 0.19635), std::sin(k * 0.19635)} * c->radius);
+          }
+          for (const Vec2 p : points)
+            ASSERT_TRUE(tree.holds(static_cast<int>(i), p))
+                << to_string(kind) << " scene " << scene_index << " node " << i;
+        }
+      }
+    }
+    std::vector<Vec2> specials;
+    for (const SceneObject& o : scene.objects)
+      for (const Vec2 p : outline_points(o.shape)) specials.push_back(p);
+    for (int k = 0; k < 44; ++k) {
+      const Ray ray = gen.ray(scene, specials);
+      const BruteForceHit truth = brute_force_closest_hit(scene, ray);
+      const TraversalResult r = tree.traverse(scene, ray, {});
+      ASSERT_EQ(r.hit.hit(), truth.object >= 0)
+          << to_string(kind) << " scene " << scene_index << " ray " << k;
+      if (truth.object >= 0) ASSERT_NEAR(r.hit.t, truth.t, 1e-9 * std::max(1.0, truth.t));
+      const TraversalResult again = read.traverse(scene, ray, {});
+      ASSERT_EQ(again.hit.object, r.hit.object);
+      ASSERT_EQ(again.hit.t, r.hit.t);
+      if (kind == VolumeTreeKind::aabb) {
+        // Bounded by its own boxes it is the BVH: the same steps.
+        const TraversalResult boxes = bvh.traverse(scene, ray, {});
+        ASSERT_EQ(boxes.stats.inner_visited, r.stats.inner_visited);
+        ASSERT_EQ(boxes.stats.object_tests, r.stats.object_tests);
+      }
+      ++rays;
+      hits += truth.object >= 0;
+    }
+  }
+  EXPECT_GE(rays, 10000);
+  EXPECT_GT(hits, rays / 4);
 }
 
 }  // namespace

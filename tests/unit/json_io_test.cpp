@@ -597,7 +597,7 @@ TEST(JsonIoTree, NodesMustBeTheStructuresOwn) {
   j["structure"] = "bvh";  // a BVH node has a box and no split
   EXPECT_EQ(tree_error(j, scene),
             "tree.json: /root/split: unknown member \"split\" (allowed here: id, label, box, "
-            "children, objects)");
+            "circle, obb, kdop, children, objects)");
   j["structure"] = "quadtree";  // a kD-tree's nodes are not a quadtree's
   EXPECT_EQ(tree_error(j, scene),
             "tree.json: /root/split: a quadtree node splits at its cell's centre: no \"split\"");

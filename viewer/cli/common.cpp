@@ -63,6 +63,11 @@ void StructureArgs::add_to(CLI::App& app) {
                  "BSP: candidate lines weighed per node (more are sampled down to this)")
       ->check(CLI::Range(1, 100000))
       ->default_val(64);
+  volume_option =
+      app.add_option("--volume", volume,
+                     "BVH: the volume of every node: aabb (its box), circle, obb or kdop8")
+          ->check(CLI::IsMember({"aabb", "circle", "obb", "kdop8"}))
+          ->default_str("aabb");
   app.add_option("--leaf-edges", leaf_edges,
                  "circletree, obbtree: a node with fewer edges than this is a leaf")
       ->check(CLI::Range(2, 1000000))
@@ -145,6 +150,11 @@ Structure StructureArgs::build(const Scene& scene) const {
     return {structure, VolumeTree::build(scene, VolumeTreeKind::obb, volume_tree_options())};
   if (structure == "bsp") return {structure, BspTree::build(scene, bsp_options())};
   if (structure == "quadtree") return {structure, QuadTree::build(scene, quad_options())};
+  if (structure == "bvh" && volume != "aabb") {
+    VolumeTreeKind kind = VolumeTreeKind::aabb;
+    parse_volume_kind(volume, kind);
+    return {structure, VolumeTree::from_bvh(Bvh::build(scene, bvh_options()), scene, kind)};
+  }
   if (structure == "bvh") return {structure, Bvh::build(scene, bvh_options())};
   if (structure == "grid") return {structure, Grid::build(scene, grid_options())};
   return {"kdtree", KdTree::build(scene, kd_options())};
@@ -204,6 +214,9 @@ Structure structure_from_model(const TreeModel& model, const Scene& scene,
   try {
     if (model.structure == "quadtree")
       return {model.structure, QuadTree::from_model(model, scene, given)};
+    if (model.structure == "bvh" && !model.nodes.empty() &&
+        (model.nodes[0].circle || model.nodes[0].obb || model.nodes[0].kdop))
+      return {model.structure, VolumeTree::from_model(model, scene)};
     if (model.structure == "bvh") return {model.structure, Bvh::from_model(model, scene)};
     if (model.structure == "circletree" || model.structure == "obbtree")
       return {model.structure, VolumeTree::from_model(model, scene)};

@@ -44,9 +44,11 @@ struct StructureArgs {
   std::string method = "bottom-up";
   std::string cells;  ///< grid: "NX,NY"; empty: chosen from the object count
   double density = 2.0;
-  int candidates = 64;  ///< bsp: candidate lines weighed per node
-  int leaf_edges = 3;   ///< circletree, obbtree: fewer edges make a leaf
+  int candidates = 64;          ///< bsp: candidate lines weighed per node
+  int leaf_edges = 3;           ///< circletree, obbtree: fewer edges make a leaf
+  std::string volume = "aabb";  ///< bvh: aabb, circle, obb or kdop8
   CLI::Option* max_depth_option = nullptr;
+  CLI::Option* volume_option = nullptr;
 
   void add_to(CLI::App& app);
   KdBuildOptions kd_options() const;

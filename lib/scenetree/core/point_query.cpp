@@ -7,6 +7,7 @@ namespace scenetree {
 bool node_holds(const TreeNode& node, Vec2 p) {
   if (node.circle) return volume_contains(*node.circle, p);
   if (node.obb) return volume_contains(*node.obb, p);
+  if (node.kdop) return volume_contains(*node.kdop, p);
   if (!node.cell.contains(p)) return false;
   if (node.region.size() < 3) return true;
   // A convex region, counter-clockwise: p is on the left of (or on) every edge.

@@ -31,6 +31,7 @@ TreeStats compute_stats(const TreeModel& tree, int object_count) {
     // A circle or oriented-box hierarchy counts the area of its volumes.
     stats.total_area += node.circle ? volume_area(*node.circle)
                         : node.obb  ? node.obb->area()
+                        : node.kdop ? node.kdop->area()
                                     : node.cell.area();
     if (!node.is_leaf()) {
       ++stats.inner;

@@ -47,6 +47,8 @@ struct TreeNode {
   std::optional<Circle> circle;
   /// obbtree: the node's oriented box (`cell` is the box's AABB).
   std::optional<OrientedBox> obb;
+  /// bvh bounded by 8-DOPs (`--volume kdop8`): the node's k-DOP.
+  std::optional<Kdop> kdop;
   /// circletree, obbtree: the body whose own hierarchy this node heads (its
   /// root: the body is tested here when the point or the ray's origin lies in
   /// the node's volume), or -1.

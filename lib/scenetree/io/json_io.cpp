@@ -839,17 +839,54 @@ void read_volume_node(const Reader& at, int depth, int parent, TreeReading& read
   reading.given[static_cast<std::size_t>(id)] = true;
 }
 
+// The volume of a node besides its box: a BVH bounded by circles, oriented
+// boxes or 8-DOPs (`--volume`) has one on every node.
+void read_node_volumes(const ObjectReader& r, TreeNode& node) {
+  if (auto c = r.optional("circle")) {
+    const ObjectReader cr(*c, {"center", "radius"});
+    node.circle = Circle{cr.required("center").point(), cr.required("radius").number_at_least(0)};
+  }
+  if (auto o = r.optional("obb")) {
+    const ObjectReader b(*o, {"center", "axes", "half"});
+    OrientedBox value;
+    value.center = b.required("center").point();
+    const Reader axes = b.required("axes");
+    axes.array(2, 2);
+    const Reader half = b.required("half");
+    half.array(2, 2);
+    for (std::size_t k = 0; k < 2; ++k) {
+      value.axes[k] = axes.element(k).point();
+      value.half[k] = half.element(k).number_at_least(0);
+    }
+    node.obb = value;
+  }
+  if (auto d = r.optional("kdop")) {
+    const ObjectReader k(*d, {"k", "min", "max"});
+    Kdop value;
+    value.k = k.required("k").integer(8, 8);
+    for (const char* side : {"min", "max"}) {
+      const Reader list = k.required(side);
+      const std::size_t n = list.array(4, 4);
+      for (std::size_t i = 0; i < n; ++i)
+        (std::string_view(side) == "min" ? value.min : value.max)
+            .push_back(list.element(i).number());
+    }
+    node.kdop = value;
+  }
+}
+
 // A BVH node: its "box" (required: it is the node's bounding volume) and
 // either "children" (any number, at least one) or the leaf's "objects".
 void read_bvh_node(const Reader& at, int depth, int parent, TreeReading& reading) {
   check_tree_depth(at, depth);
-  const ObjectReader r(at, {"id", "label", "box", "children", "objects"});
+  const ObjectReader r(at, {"id", "label", "box", "circle", "obb", "kdop", "children", "objects"});
   const int id = static_cast<int>(reading.tree.nodes.size());
   check_node_id(r, id);
   if (auto label = r.optional("label")) label->string();  // recomputed below
   TreeNode node;
   node.id = id;
   node.cell = r.required("box").rect();
+  read_node_volumes(r, node);
   node.depth = depth;
   node.parent = parent;
   reading.tree.nodes.push_back(std::move(node));
@@ -1112,7 +1149,14 @@ json node_to_json(const TreeModel& tree, const Scene& scene, int id) {
         {"axes", json::array({point_to_json(node.obb->axes[0]), point_to_json(node.obb->axes[1])})},
         {"half",
          json::array({number_to_json(node.obb->half[0]), number_to_json(node.obb->half[1])})}};
-  if (!node.obb)
+  if (node.kdop) {
+    json min = json::array();
+    json max = json::array();
+    for (const double v : node.kdop->min) min.push_back(number_to_json(v));
+    for (const double v : node.kdop->max) max.push_back(number_to_json(v));
+    j["kdop"] = {{"k", node.kdop->k}, {"min", std::move(min)}, {"max", std::move(max)}};
+  }
+  if (!node.obb || tree.structure == "bvh")
     j[tree.structure == "bvh" || volume_tree ? "box" : "cell"] = rect_to_json(node.cell);
   if (node.body >= 0) j["body"] = object_id(scene, node.body);
   if (node.split)

@@ -391,6 +391,8 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
       cairo_move_to(cr, v.px(corners[0].x), v.py(corners[0].y));
       for (int k = 1; k < 4; ++k) cairo_line_to(cr, v.px(corners[k].x), v.py(corners[k].y));
       cairo_close_path(cr);
+    } else if (node.kdop && node.kdop->polygon().size() >= 3) {
+      region_path(cr, v, node.kdop->polygon());
     } else {
       const Box b = page_box_of(v, node.cell);
       cairo_rectangle(cr, b.x, b.y, b.w, b.h);
@@ -398,7 +400,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   };
   // A cell is its rectangle, or a BSP node's convex region.
   auto fill_cell = [&](const TreeNode& node, Rgb color, double alpha) {
-    if (node.circle || node.obb) {
+    if (node.circle || node.obb || node.kdop) {
       volume_path(node);
       canvas.set_color(color, alpha);
       cairo_fill(cr);
@@ -439,8 +441,8 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     const TreeNode& node = tree->nodes[id];
     if ((node.split || node.line) && !node.is_leaf())
       cut_line(node);
-    else if ((id > 0 || tree->structure == "bvh" || node.circle || node.obb) && !node.split &&
-             node.region.empty())
+    else if ((id > 0 || tree->structure == "bvh" || node.circle || node.obb || node.kdop) &&
+             !node.split && node.region.empty())
       volume_path(node);
   }
   cairo_stroke(cr);
@@ -467,8 +469,8 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   // The current cell's outline and cut, over the objects.
   if (valid_node(marks.current_node)) {
     const TreeNode& node = tree->nodes[marks.current_node];
-    if (node.region.size() >= 3 || node.circle || node.obb) {
-      if (node.circle || node.obb)
+    if (node.region.size() >= 3 || node.circle || node.obb || node.kdop) {
+      if (node.circle || node.obb || node.kdop)
         volume_path(node);
       else
         region_path(cr, v, node.region);

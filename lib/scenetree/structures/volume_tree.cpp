@@ -103,7 +103,7 @@ class Builder {
                       (kind_ == VolumeTreeKind::obb && count <= 1) ||
                       (box.width() == 0 && box.height() == 0);
     if (leaf) {
-      nodes_[static_cast<std::size_t>(id)].object = object;
+      nodes_[static_cast<std::size_t>(id)].objects = {object};
       return;
     }
     if (kind_ == VolumeTreeKind::circle)
@@ -168,6 +168,20 @@ bool finite(Vec2 p) {
   return std::isfinite(p.x) && std::isfinite(p.y);
 }
 
+// Points a volume around the shape must hold: its corners, or for a circle
+// 64 points on it (a volume tight around a circle need not hold the 64-gon).
+std::vector<Vec2> enclosed_points(const Shape& shape) {
+  if (const auto* c = std::get_if<Circle>(&shape)) {
+    std::vector<Vec2> points;
+    for (int k = 0; k < kCircleSamples; ++k) {
+      const double a = 2 * 3.14159265358979323846 * k / kCircleSamples;
+      points.push_back(c->center + Vec2{std::cos(a), std::sin(a)} * c->radius);
+    }
+    return points;
+  }
+  return outline_points(shape);
+}
+
 }  // namespace
 
 std::optional<RayInterval> ray_interval(const Ray& ray, const Circle& circle) {
@@ -228,7 +242,9 @@ std::vector<Segment> outline_edges(const Shape& shape) {
 VolumeTree VolumeTree::build(const Scene& scene, VolumeTreeKind kind,
                              const VolumeTreeBuildOptions& options) {
   VolumeTree tree;
-  tree.kind_ = kind;
+  tree.kind_ = kind == VolumeTreeKind::obb ? kind : VolumeTreeKind::circle;
+  tree.name_ = tree.kind_ == VolumeTreeKind::obb ? "obbtree" : "circletree";
+  kind = tree.kind_;
   Builder builder(kind, options, tree.nodes_);
   const std::size_t n = scene.objects.size();
   if (n == 0) {
@@ -253,20 +269,155 @@ VolumeTree VolumeTree::build(const Scene& scene, VolumeTreeKind kind,
   return tree;
 }
 
-const std::string& VolumeTree::name() const {
-  static const std::string circle = "circletree";
-  static const std::string obb = "obbtree";
-  return kind_ == VolumeTreeKind::circle ? circle : obb;
+const char* to_string(VolumeTreeKind kind) {
+  switch (kind) {
+    case VolumeTreeKind::circle:
+      return "circle";
+    case VolumeTreeKind::obb:
+      return "obb";
+    case VolumeTreeKind::aabb:
+      return "aabb";
+    case VolumeTreeKind::kdop8:
+      return "kdop8";
+  }
+  return "?";
+}
+
+bool parse_volume_kind(const std::string& text, VolumeTreeKind& kind) {
+  for (const VolumeTreeKind k :
+       {VolumeTreeKind::circle, VolumeTreeKind::obb, VolumeTreeKind::aabb, VolumeTreeKind::kdop8}) {
+    if (text == to_string(k)) {
+      kind = k;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::optional<RayInterval> ray_interval(const Ray& ray, const Kdop& kdop) {
+  // The slabs one by one, as the AABB's two: the part of the ray between
+  // min[i] <= p . n_i <= max[i], each widened by rounding.
+  double t0 = 0;
+  double t1 = 1e300;
+  const int slabs = static_cast<int>(std::min(kdop.min.size(), kdop.max.size()));
+  for (int i = 0; i < slabs; ++i) {
+    const Vec2 n = Kdop::normal(kdop.k, i);
+    const double o = dot(ray.origin, n);
+    const double d = dot(ray.direction, n);
+    const double m =
+        kRelative * (std::abs(kdop.min[static_cast<std::size_t>(i)]) +
+                     std::abs(kdop.max[static_cast<std::size_t>(i)]) + magnitude(ray.origin) + 1);
+    const double lo = kdop.min[static_cast<std::size_t>(i)] - m;
+    const double hi = kdop.max[static_cast<std::size_t>(i)] + m;
+    if (d == 0) {
+      if (o < lo || o > hi) return std::nullopt;
+      continue;
+    }
+    double ta = (lo - o) / d;
+    double tb = (hi - o) / d;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return std::nullopt;
+  }
+  return RayInterval{t0, t1};
+}
+
+bool volume_holds(const Kdop& kdop, Vec2 p) {
+  const int slabs = static_cast<int>(std::min(kdop.min.size(), kdop.max.size()));
+  for (int i = 0; i < slabs; ++i) {
+    const double s = dot(p, Kdop::normal(kdop.k, i));
+    const double m =
+        kRelative * (std::abs(kdop.min[static_cast<std::size_t>(i)]) +
+                     std::abs(kdop.max[static_cast<std::size_t>(i)]) + magnitude(p) + 1);
+    if (s < kdop.min[static_cast<std::size_t>(i)] - m ||
+        s > kdop.max[static_cast<std::size_t>(i)] + m)
+      return false;
+  }
+  return true;
 }
 
 std::optional<RayInterval> VolumeTree::pretest(const Ray& ray, int node) const {
   const Node& n = nodes_[static_cast<std::size_t>(node)];
-  return kind_ == VolumeTreeKind::circle ? ray_interval(ray, n.circle) : ray_interval(ray, n.obb);
+  switch (kind_) {
+    case VolumeTreeKind::circle:
+      return ray_interval(ray, n.circle);
+    case VolumeTreeKind::obb:
+      return ray_interval(ray, n.obb);
+    case VolumeTreeKind::kdop8:
+      return ray_interval(ray, n.kdop);
+    case VolumeTreeKind::aabb:
+      break;
+  }
+  return RayBoxTest(ray)(n.box);
 }
 
 bool VolumeTree::holds(int node, Vec2 p) const {
-  const Node& n = nodes_[static_cast<std::size_t>(node)];
-  return kind_ == VolumeTreeKind::circle ? volume_holds(n.circle, p) : volume_holds(n.obb, p);
+  return holds_volume(nodes_[static_cast<std::size_t>(node)], p);
+}
+
+bool VolumeTree::holds_volume(const Node& n, Vec2 p) const {
+  switch (kind_) {
+    case VolumeTreeKind::circle:
+      return volume_holds(n.circle, p);
+    case VolumeTreeKind::obb:
+      return volume_holds(n.obb, p);
+    case VolumeTreeKind::kdop8:
+      return volume_holds(n.kdop, p);
+    case VolumeTreeKind::aabb:
+      break;
+  }
+  return RayBoxTest::holds(n.box, p);
+}
+
+VolumeTree VolumeTree::from_bvh(const Bvh& bvh, const Scene& scene, VolumeTreeKind kind) {
+  VolumeTree tree;
+  tree.kind_ = kind;
+  tree.name_ = "bvh";
+  const auto& source = bvh.nodes();
+  tree.nodes_.resize(source.size());
+  // Children come after their parents (preorder): the bodies below a node
+  // are gathered from the leaves upwards.
+  std::vector<std::vector<int>> below(source.size());
+  for (std::size_t i = source.size(); i-- > 0;) {
+    Node& node = tree.nodes_[i];
+    node.box = source[i].box;
+    if (source[i].is_leaf()) {
+      const auto objects = bvh.objects(static_cast<int>(i));
+      node.objects.assign(objects.begin(), objects.end());
+      below[i] = node.objects;
+    } else {
+      for (const std::int32_t c : bvh.children(static_cast<int>(i))) {
+        node.children.push_back(c);
+        tree.nodes_[static_cast<std::size_t>(c)].parent = static_cast<int>(i);
+        below[i].insert(below[i].end(), below[static_cast<std::size_t>(c)].begin(),
+                        below[static_cast<std::size_t>(c)].end());
+      }
+    }
+    std::vector<Shape> shapes;
+    for (const int o : below[i]) shapes.push_back(scene.objects[static_cast<std::size_t>(o)].shape);
+    if (shapes.empty()) {  // the empty leaf of an empty scene: its box
+      const Rect b = node.box;
+      shapes.push_back(Polygon{{b.min, {b.max.x, b.min.y}, b.max, {b.min.x, b.max.y}}});
+    }
+    switch (kind) {
+      case VolumeTreeKind::circle:
+        node.circle = enclosing_circle(shapes);
+        break;
+      case VolumeTreeKind::obb:
+        node.obb = min_area_box(shapes);
+        break;
+      case VolumeTreeKind::kdop8:
+        node.kdop = scenetree::kdop(shapes, 8);
+        break;
+      case VolumeTreeKind::aabb:
+        break;
+    }
+  }
+  for (std::size_t i = 0; i < tree.nodes_.size(); ++i)
+    for (const int c : tree.nodes_[i].children)
+      tree.nodes_[static_cast<std::size_t>(c)].depth = tree.nodes_[i].depth + 1;
+  return tree;
 }
 
 TreeModel VolumeTree::to_model(const Scene& scene) const {
@@ -283,16 +434,20 @@ TreeModel VolumeTree::to_model(const Scene& scene) const {
     m.parent = n.parent;
     m.children = n.children;
     m.body = n.body;
-    if (kind_ == VolumeTreeKind::circle)
-      m.circle = n.circle;
-    else
-      m.obb = n.obb;
-    if (n.is_leaf() && n.object >= 0) m.objects = {n.object};
+    if (kind_ == VolumeTreeKind::circle) m.circle = n.circle;
+    if (kind_ == VolumeTreeKind::obb) m.obb = n.obb;
+    if (kind_ == VolumeTreeKind::kdop8) m.kdop = n.kdop;
+    if (n.is_leaf()) m.objects = n.objects;
   }
   if (!nodes_.empty()) {
     const Node& root = nodes_.front();
-    model.bounds = model.bounds.united(root.box).united(
-        kind_ == VolumeTreeKind::circle ? box_of(root.circle) : box_of(root.obb));
+    model.bounds = model.bounds.united(root.box);
+    if (kind_ == VolumeTreeKind::circle) model.bounds = model.bounds.united(box_of(root.circle));
+    if (kind_ == VolumeTreeKind::obb) model.bounds = model.bounds.united(box_of(root.obb));
+    if (kind_ == VolumeTreeKind::kdop8) {
+      const std::vector<Vec2> corners = root.kdop.polygon();
+      if (!corners.empty()) model.bounds = model.bounds.united(points_box(corners));
+    }
   }
   assign_labels(model, scene);
   return model;
@@ -301,8 +456,17 @@ TreeModel VolumeTree::to_model(const Scene& scene) const {
 VolumeTree VolumeTree::from_model(const TreeModel& model, const Scene& scene) {
   if (model.nodes.empty()) throw InputError("", "/root", "the tree has no nodes");
   VolumeTree tree;
-  tree.kind_ = model.structure == "obbtree" ? VolumeTreeKind::obb : VolumeTreeKind::circle;
+  tree.name_ = model.structure;
+  // A BVH file bounded by other volumes: the root's volume names the kind.
+  const bool bvh = model.structure == "bvh";
+  const TreeNode& root = model.nodes.front();
+  tree.kind_ = model.structure == "obbtree" || (bvh && root.obb) ? VolumeTreeKind::obb
+               : bvh && root.kdop                                ? VolumeTreeKind::kdop8
+                                                                 : VolumeTreeKind::circle;
   const bool circle = tree.kind_ == VolumeTreeKind::circle;
+  const std::string kind_name = bvh      ? std::string("BVH of ") + to_string(tree.kind_) + "s"
+                                : circle ? std::string("circle hierarchy")
+                                         : std::string("OBB tree");
   const int n = static_cast<int>(model.nodes.size());
   const int object_count = static_cast<int>(scene.objects.size());
   std::vector<char> in_leaf(static_cast<std::size_t>(object_count), 0);
@@ -310,14 +474,28 @@ VolumeTree VolumeTree::from_model(const TreeModel& model, const Scene& scene) {
   for (int i = 0; i < n; ++i) {
     const TreeNode& m = model.nodes[static_cast<std::size_t>(i)];
     Node& node = tree.nodes_[static_cast<std::size_t>(i)];
-    const std::string where = "node " + std::to_string(i);
+    const std::string where = std::string("node ") + std::to_string(i);
     node.depth = m.depth;
     node.parent = m.parent;
     node.children = m.children;
     for (const int c : m.children)
       if (c <= i || c >= n) throw InputError("", where, "the nodes are not a tree in preorder");
-    if (circle) {
-      if (!m.circle) throw InputError("", where, "every node of a circle hierarchy needs a circle");
+    if (tree.kind_ == VolumeTreeKind::kdop8) {
+      if (!m.kdop)
+        throw InputError("", where, std::string("every node of a ") + kind_name + " needs a kdop");
+      node.kdop = *m.kdop;
+      const Kdop& d = node.kdop;
+      bool ok = d.k == 8 && d.min.size() == 4 && d.max.size() == 4;
+      for (std::size_t s = 0; ok && s < d.min.size(); ++s)
+        ok = std::isfinite(d.min[s]) && std::isfinite(d.max[s]) && d.min[s] <= d.max[s];
+      if (!ok)
+        throw InputError("", where,
+                         "the k-DOP needs k = 8 and 4 finite slabs with min <= max each");
+      node.box = m.cell;
+    } else if (circle) {
+      if (!m.circle)
+        throw InputError("", where,
+                         std::string("every node of a ") + kind_name + " needs a circle");
       node.circle = *m.circle;
       if (!finite(node.circle.center) || !std::isfinite(node.circle.radius) ||
           node.circle.radius < 0)
@@ -325,7 +503,9 @@ VolumeTree VolumeTree::from_model(const TreeModel& model, const Scene& scene) {
       // The box the node splits, when the file gave it; else the circle's.
       node.box = finite(m.cell.min) && finite(m.cell.max) ? m.cell : box_of(node.circle);
     } else {
-      if (!m.obb) throw InputError("", where, "every node of an OBB tree needs an oriented box");
+      if (!m.obb)
+        throw InputError("", where,
+                         std::string("every node of a ") + kind_name + " needs an oriented box");
       node.obb = *m.obb;
       const OrientedBox& b = node.obb;
       if (!finite(b.center) || !finite(b.axes[0]) || !finite(b.axes[1]) ||
@@ -335,10 +515,25 @@ VolumeTree VolumeTree::from_model(const TreeModel& model, const Scene& scene) {
       if (std::abs(length(b.axes[0]) - 1) > 1e-6 || std::abs(length(b.axes[1]) - 1) > 1e-6 ||
           std::abs(dot(b.axes[0], b.axes[1])) > 1e-6)
         throw InputError("", where, "the oriented box's axes must be unit and perpendicular");
-      node.box = box_of(node.obb);
+      node.box = bvh ? m.cell : box_of(node.obb);  // a BVH keeps its boxes
     }
     if (m.body >= object_count) throw InputError("", where, "the body is not in the scene");
     node.body = m.body;
+    if (m.is_leaf() && bvh) {
+      // A BVH's leaf holds whole bodies: its volume must hold each of them.
+      for (const int o : m.objects) {
+        if (o < 0 || o >= object_count)
+          throw InputError("", where, "leaf refers to an object that is not in the scene");
+        for (const Vec2 p : enclosed_points(scene.objects[static_cast<std::size_t>(o)].shape))
+          if (!tree.holds_volume(node, p))
+            throw InputError("", where,
+                             std::string("the volume does not hold object ") +
+                                 scene.objects[static_cast<std::size_t>(o)].id);
+        in_leaf[static_cast<std::size_t>(o)] = 1;
+      }
+      node.objects = m.objects;
+      continue;
+    }
     if (m.is_leaf()) {
       if (m.objects.size() > 1)
         throw InputError("", where, "a leaf holds a part of one body, not several");
@@ -349,15 +544,16 @@ VolumeTree VolumeTree::from_model(const TreeModel& model, const Scene& scene) {
       const int o = m.objects[0];
       if (o < 0 || o >= object_count)
         throw InputError("", where, "leaf refers to an object that is not in the scene");
-      node.object = o;
+      node.objects = {o};
       in_leaf[static_cast<std::size_t>(o)] = 1;
       int up = i;
       while (up >= 0 && model.nodes[static_cast<std::size_t>(up)].body != o)
         up = model.nodes[static_cast<std::size_t>(up)].parent;
       if (up < 0)
         throw InputError("", where,
-                         "the leaf's body " + scene.objects[static_cast<std::size_t>(o)].id +
-                             " has no body root above it (a node with \"body\": \"" +
+                         std::string("the leaf's body ") +
+                             scene.objects[static_cast<std::size_t>(o)].id +
+                             std::string(" has no body root above it (a node with \"body\": \"") +
                              scene.objects[static_cast<std::size_t>(o)].id + "\")");
     }
   }
@@ -367,16 +563,16 @@ VolumeTree VolumeTree::from_model(const TreeModel& model, const Scene& scene) {
     if (body < 0) continue;
     for (const Segment& e : outline_edges(scene.objects[static_cast<std::size_t>(body)].shape)) {
       if (!tree.holds(i, e.a) || !tree.holds(i, e.b))
-        throw InputError("", "node " + std::to_string(i),
-                         "the volume of the body root does not hold its body " +
+        throw InputError("", std::string("node ") + std::to_string(i),
+                         std::string("the volume of the body root does not hold its body ") +
                              scene.objects[static_cast<std::size_t>(body)].id);
     }
   }
   for (int o = 0; o < object_count; ++o)
     if (!in_leaf[static_cast<std::size_t>(o)])
-      throw InputError(
-          "", "/root",
-          "object " + scene.objects[static_cast<std::size_t>(o)].id + " is in no leaf");
+      throw InputError("", "/root",
+                       std::string("object ") + scene.objects[static_cast<std::size_t>(o)].id +
+                           " is in no leaf");
   return tree;
 }
 
@@ -405,9 +601,9 @@ VolumeTreeStats volume_tree_stats(const VolumeTree& tree) {
 std::string describe_children(const VolumeTreeStats& stats) {
   std::string out = "children per inner node:";
   for (int k = 1; k <= 4; ++k)
-    out += " " + std::to_string(k) + " x" +
+    out += std::string(" ") + std::to_string(k) + std::string(" x") +
            std::to_string(stats.children[static_cast<std::size_t>(k)]);
-  if (stats.children[0] > 0) out += ", more x" + std::to_string(stats.children[0]);
+  if (stats.children[0] > 0) out += std::string(", more x") + std::to_string(stats.children[0]);
   return out;
 }
 

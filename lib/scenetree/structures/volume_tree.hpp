@@ -49,7 +49,14 @@
 
 namespace scenetree {
 
-enum class VolumeTreeKind { circle, obb };
+/// The volume of every node: the two hierarchies' own, and those the
+/// rectangle BVH can be bounded by instead of its boxes (`--volume`).
+enum class VolumeTreeKind { circle, obb, aabb, kdop8 };
+
+/// "circle", "obb", "aabb", "kdop8" (the values of `--volume`).
+const char* to_string(VolumeTreeKind kind);
+/// Parses those four; false when unknown.
+bool parse_volume_kind(const std::string& text, VolumeTreeKind& kind);
 
 struct VolumeTreeBuildOptions {
   /// A node holding fewer edges than this is a leaf (the lecture's threshold).
@@ -77,9 +84,11 @@ struct VolumeTreeStats {
 /// position), so that a pre-test errs towards "maybe", never towards "miss".
 std::optional<RayInterval> ray_interval(const Ray& ray, const Circle& circle);
 std::optional<RayInterval> ray_interval(const Ray& ray, const OrientedBox& box);
+std::optional<RayInterval> ray_interval(const Ray& ray, const Kdop& kdop);
 /// Point in the volume, with the same rounding.
 bool volume_holds(const Circle& circle, Vec2 p);
 bool volume_holds(const OrientedBox& box, Vec2 p);
+bool volume_holds(const Kdop& kdop, Vec2 p);
 
 /// The outline edges of a shape, as the hierarchies split them.
 std::vector<Segment> outline_edges(const Shape& shape);
@@ -91,8 +100,9 @@ class VolumeTree {
                ///< box's AABB
     Circle circle;              ///< circle hierarchy: the volume
     OrientedBox obb;            ///< OBB tree: the volume
+    Kdop kdop;                  ///< a BVH bounded by 8-DOPs: the volume
     std::vector<int> children;  ///< node ids, in order (quadrants SW, SE, NW, NE)
-    int object = -1;            ///< leaf: its body (-1: the empty leaf of an empty scene)
+    std::vector<int> objects;   ///< leaf: its body (a BVH's leaf: its bodies); none: empty
     int body = -1;              ///< the body whose hierarchy this node heads, or -1
     int edges = 0;              ///< edge pieces in the node (0 when read from a file)
     int depth = 0;
@@ -111,16 +121,24 @@ class VolumeTree {
   /// its edges (the answers are exact when they do).
   static VolumeTree from_model(const TreeModel& model, const Scene& scene);
 
-  /// The hierarchy as the common node model ("circletree" or "obbtree").
+  /// The rectangle BVH with each node bounded by `kind` instead of its box:
+  /// the same nodes, each volume the tight one of the bodies below it (the
+  /// enclosing circle, the minimum-area box, the 8-DOP or the box itself).
+  /// Structure "bvh".
+  static VolumeTree from_bvh(const Bvh& bvh, const Scene& scene, VolumeTreeKind kind);
+
+  /// The hierarchy as the common node model ("circletree", "obbtree", or
+  /// "bvh" with a circle, oriented box or k-DOP on every node).
   TreeModel to_model(const Scene& scene) const;
 
   VolumeTreeKind kind() const { return kind_; }
-  const std::string& name() const;
+  const std::string& name() const { return name_; }
   const std::vector<Node>& nodes() const { return nodes_; }
 
   /// The ray's part in a node's volume (the pre-test), or nullopt.
   std::optional<RayInterval> pretest(const Ray& ray, int node) const;
   bool holds(int node, Vec2 p) const;
+  bool holds_volume(const Node& node, Vec2 p) const;
 
   /// Ray traversal with a stack, as the BVH's (core/bvh_events.hpp): a node
   /// opened pre-tests its children's volumes, pushes those the ray meets
@@ -140,12 +158,28 @@ class VolumeTree {
 
  private:
   VolumeTreeKind kind_ = VolumeTreeKind::circle;
+  std::string name_ = "circletree";
   std::vector<Node> nodes_;  ///< preorder, root = 0
 };
 
 VolumeTreeStats volume_tree_stats(const VolumeTree& tree);
 /// "1 to 4 children: 1 x3, 2 x5, 3 x0, 4 x2" as `build` prints it.
 std::string describe_children(const VolumeTreeStats& stats);
+
+/// A tracer that counts the volume pre-tests of a traversal (the root's and
+/// every child's of an opened node) and the nodes popped.
+struct VolumeTestCounter {
+  static constexpr bool enabled = true;
+  int volume_tests = 0;
+  int nodes_visited = 0;  ///< opened or leaves tested (pruned ones not)
+  void start(std::span<const StackEntry>) { ++volume_tests; }
+  void bvh_node(const BvhNodeEvent& event, std::span<const StackEntry>) {
+    volume_tests += static_cast<int>(event.children.size());
+    nodes_visited += event.pruned ? 0 : 1;
+  }
+  void bvh_leaf(const BvhLeafEvent&, std::span<const StackEntry>) { ++nodes_visited; }
+  void done(const RayHit&, const TraversalStats&) {}
+};
 
 // ---------------------------------------------------------------------------
 
@@ -201,8 +235,9 @@ TraversalResult VolumeTree::traverse(const Scene& scene, const Ray& ray,
     if (node.is_leaf()) {
       ++stats.leaves_visited;
       RayHit leaf_best;
-      if (node.object >= 0) {
-        if (auto t = test_body(node.object, tested)) leaf_best = {node.object, *t, {}};
+      for (const int object : node.objects) {
+        const std::optional<double> t = test_body(object, tested);
+        if (t && (!leaf_best.hit() || *t < leaf_best.t)) leaf_best = {object, *t, {}};
       }
       bool ends = false;
       if (exact) {
