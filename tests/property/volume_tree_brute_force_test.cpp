@@ -239,7 +239,9 @@ TEST(VolumeTreeProperty, BvhOfEveryVolumeMatchesBruteForce) {
       const TraversalResult r = tree.traverse(scene, ray, {});
       ASSERT_EQ(r.hit.hit(), truth.object >= 0)
           << to_string(kind) << " scene " << scene_index << " ray " << k;
-      if (truth.object >= 0) ASSERT_NEAR(r.hit.t, truth.t, 1e-9 * std::max(1.0, truth.t));
+      if (truth.object >= 0) {
+        ASSERT_NEAR(r.hit.t, truth.t, 1e-9 * std::max(1.0, truth.t));
+      }
       const TraversalResult again = read.traverse(scene, ray, {});
       ASSERT_EQ(again.hit.object, r.hit.object);
       ASSERT_EQ(again.hit.t, r.hit.t);
