@@ -131,6 +131,17 @@ scenetree exercise sheet KD1 -o docs/images/sheet-kd1.png >/dev/null
 made sheet-kd1.png
 made sheet-kd1-solution.png
 
+# volume-trees.md
+scenetree build docs/examples/circle-body.json --structure circletree -o circle-body-ct.json 2>/dev/null
+scenetree render circle-body-ct.json --scene docs/examples/circle-body.json -o docs/images/circle-body-circletree.png
+made circle-body-circletree.png
+scenetree build docs/examples/circle-body.json --structure obbtree -o circle-body-ot.json 2>/dev/null
+scenetree render circle-body-ot.json --scene docs/examples/circle-body.json -o docs/images/circle-body-obbtree.png
+made circle-body-obbtree.png
+scenetree walkthrough docs/examples/circle-body.json --structure circletree -o circle-body --png >/dev/null
+frame circle-body/frames/step-01.png circle-body-step-01.png
+frame circle-body/frames/step-04.png circle-body-step-04.png
+
 # ---------------------------------------------------------------- Czech
 workdir cs
 
@@ -202,6 +213,17 @@ made cs/volumes-wedge.png
 scenetree exercise sheet KD1 --lang cs -o docs/images/cs/sheet-kd1.png >/dev/null
 made cs/sheet-kd1.png
 made cs/sheet-kd1-solution.png
+
+# cs/volume-trees.md
+scenetree build docs/examples/circle-body.json --structure circletree -o circle-body-ct.json 2>/dev/null
+scenetree render circle-body-ct.json --scene docs/examples/circle-body.json --lang cs -o docs/images/cs/circle-body-circletree.png
+made cs/circle-body-circletree.png
+scenetree build docs/examples/circle-body.json --structure obbtree -o circle-body-ot.json 2>/dev/null
+scenetree render circle-body-ot.json --scene docs/examples/circle-body.json --lang cs -o docs/images/cs/circle-body-obbtree.png
+made cs/circle-body-obbtree.png
+scenetree walkthrough docs/examples/circle-body.json --structure circletree --lang cs -o circle-body --png >/dev/null
+frame circle-body/frames/step-01.png cs/circle-body-step-01.png
+frame circle-body/frames/step-04.png cs/circle-body-step-04.png
 
 # ---------------------------------------------------------------- the player
 # README.md, player.md: the demo's index.html at #step=6, taken by the
