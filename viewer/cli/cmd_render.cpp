@@ -57,6 +57,10 @@ int run_render(const RenderOptions& options) {
     render::render_tree(scene, structure.to_model(scene), theme, options.output);
     return 0;
   }
+  if (format == io::kTraceFormat && document.is_object() && document.contains("structure") &&
+      document["structure"] == "scenegraph")
+    return render_scenegraph_trace(document, options.input, options.output, options.step,
+                                   options.frames, options.frame_format, theme);
   if (format == io::kTraceFormat) {
     const Trace trace = io::trace_from_json(document, options.input);
     const int count = static_cast<int>(trace.steps.size());

@@ -1,16 +1,25 @@
 // scenetree scenegraph check GRAPH.json
 // scenetree scenegraph eval GRAPH.json [-o OUT.json] [--trace TRACE.json]
 //                           [--semantics scoped|sequential]
+// scenetree scenegraph render GRAPH.json -o OUT.(svg|png|pdf) [--step N | --frames]
+//                           [--view overview|scene|graph] [--lang cs] [--semantics ...]
+// scenetree scenegraph walkthrough GRAPH.json -o OUT.html [--lang cs] [--semantics ...]
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <system_error>
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
+#include <scenetree/render/scenegraph.hpp>
 #include <scenetree/scenegraph/evaluation.hpp>
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "player.hpp"
 
 namespace scenetree::cli {
 namespace {
@@ -20,6 +29,10 @@ struct SceneGraphOptions {
   std::string output;
   std::string trace;
   std::string semantics;
+  int step = -1;
+  bool frames = false;
+  std::string view = "overview";
+  ThemeArgs theme;
 };
 
 struct LoadedGraph {
@@ -94,7 +107,151 @@ int run_eval(const SceneGraphOptions& options) {
   return 0;
 }
 
+struct Evaluated {
+  LoadedGraph loaded;
+  Evaluation evaluation;
+  EvaluationTrace trace;
+};
+
+Evaluated evaluate_traced(const SceneGraphOptions& options) {
+  Evaluated out{load_graph(options.graph), {}, {}};
+  try {
+    out.evaluation = evaluate(out.loaded.graph, out.trace, evaluation_options(options));
+  } catch (const SceneGraphError& error) {
+    throw io::to_input_error(error, out.loaded.file, out.loaded.node_pointers);
+  }
+  return out;
+}
+
+// OUT-00.svg, OUT-01.svg, ...: the frames beside OUT (a PDF takes them as pages).
+std::string frame_path(const std::string& output, int index, int count) {
+  const std::filesystem::path out(output);
+  char number[16];
+  std::snprintf(number, sizeof number, count > 100 ? "-%03d" : "-%02d", index);
+  return (out.parent_path() / (out.stem().string() + number + out.extension().string())).string();
+}
+
+int run_render(const SceneGraphOptions& options) {
+  const render::Theme theme = options.theme.theme();
+  const render::Format format = render::format_for_path(options.output);
+  if (options.frames && options.step >= 0)
+    throw InputError("--frames", "", "give --step N or --frames, not both");
+  const Evaluated e = evaluate_traced(options);
+  const int count = static_cast<int>(e.trace.steps.size());
+  if (options.step >= count)
+    throw InputError("--step", "",
+                     "the evaluation has " + std::to_string(count) + " steps (0 to " +
+                         std::to_string(count - 1) + "), there is no step " +
+                         std::to_string(options.step));
+  const SceneGraph& graph = e.loaded.graph;
+  if (options.step >= 0) {
+    render::render_evaluation_step(graph, e.evaluation, e.trace, options.step, theme,
+                                   options.output);
+  } else if (options.frames && format == render::Format::pdf) {
+    render::render_evaluation_pdf(graph, e.evaluation, e.trace, theme, options.output);
+  } else if (options.frames) {
+    for (int i = 0; i < count; ++i)
+      render::render_evaluation_step(graph, e.evaluation, e.trace, i, theme,
+                                     frame_path(options.output, i, count));
+    std::cerr << "scenegraph render: " << count << " frames -> "
+              << frame_path(options.output, 0, count) << " ...\n";
+  } else {
+    const render::GraphView view = options.view == "scene"   ? render::GraphView::scene
+                                   : options.view == "graph" ? render::GraphView::graph
+                                                             : render::GraphView::overview;
+    render::render_scenegraph(graph, e.evaluation, view, theme, options.output);
+  }
+  return 0;
+}
+
+int run_walkthrough(const SceneGraphOptions& options) {
+  const render::Theme theme = options.theme.theme();
+  const Evaluated e = evaluate_traced(options);
+  const SceneGraph& graph = e.loaded.graph;
+  // Every frame in both languages, drawn into a scratch folder beside the page.
+  const std::filesystem::path out(options.output);
+  const std::filesystem::path scratch =
+      out.parent_path() / (".scenetree-" + out.filename().string() + "-frames");
+  struct Remove {  // the scratch folder goes, also when drawing fails
+    std::filesystem::path path;
+    ~Remove() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  } remove_scratch{scratch};
+  create_directories(scratch.string());
+  std::vector<PlayerFrame> frames;
+  std::vector<Caption> captions;
+  const int count = static_cast<int>(e.trace.steps.size());
+  for (int i = 0; i < count; ++i) {
+    PlayerFrame frame;
+    for (const char* lang : {"en", "cs"}) {
+      render::Theme t = theme;
+      t.language = lang;
+      const std::string path = (scratch / (std::string(lang) + ".svg")).string();
+      render::render_evaluation_step(graph, e.evaluation, e.trace, i, t, path);
+      (std::string(lang) == "en" ? frame.en : frame.cs) = io::read_text_file(path);
+    }
+    frames.push_back(std::move(frame));
+    const EvaluationCaption& c = e.trace.steps[static_cast<std::size_t>(i)].caption;
+    captions.push_back({c.en, c.cs});
+  }
+  const io::json trace_json = io::evaluation_trace_to_json(graph, e.evaluation, e.trace);
+  const std::string title = graph.name().empty() ? e.loaded.file : graph.name();
+  write_text_file(options.output, player_html(captions, trace_json, frames, title, theme.language));
+  std::cerr << "scenegraph walkthrough: " << count << " steps -> " << options.output << "\n";
+  return 0;
+}
+
 }  // namespace
+
+int render_scenegraph_trace(const io::json& document, const std::string& file,
+                            const std::string& output, int step, const std::string& frames_dir,
+                            const std::string& frame_format, const render::Theme& theme) {
+  if (!document.contains("graph"))
+    throw InputError(file, "", "a scene-graph trace embeds its graph: missing member \"graph\"");
+  std::vector<std::string> pointers;
+  const SceneGraph graph = io::scenegraph_from_json(document["graph"], file, "/graph", &pointers);
+  EvaluationOptions options;
+  options.max_drawables = kMaxDrawables;
+  Semantics semantics = graph.semantics();
+  if (document.contains("semantics")) {
+    const io::json& s = document["semantics"];
+    if (!s.is_string() || !parse_semantics(s.get<std::string>(), semantics))
+      throw InputError(file, "/semantics", "expected \"scoped\" or \"sequential\"");
+  }
+  options.semantics = semantics;
+  EvaluationTrace trace;
+  Evaluation evaluation;
+  try {
+    evaluation = evaluate(graph, trace, options);
+  } catch (const SceneGraphError& error) {
+    throw io::to_input_error(error, file, pointers);
+  }
+  const int count = static_cast<int>(trace.steps.size());
+  if (step >= count)
+    throw InputError("--step", "",
+                     "the trace has " + std::to_string(count) + " steps (0 to " +
+                         std::to_string(count - 1) + "), there is no step " + std::to_string(step));
+  if (!frames_dir.empty()) {
+    create_directories(frames_dir);
+    for (int i = 0; i < count; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, count > 100 ? "step-%03d." : "step-%02d.", i);
+      render::render_evaluation_step(
+          graph, evaluation, trace, i, theme,
+          (std::filesystem::path(frames_dir) / (name + frame_format)).string());
+    }
+  }
+  if (!output.empty()) {
+    if (render::format_for_path(output) == render::Format::pdf && step < 0)
+      render::render_evaluation_pdf(graph, evaluation, trace, theme, output);
+    else
+      render::render_evaluation_step(graph, evaluation, trace, step < 0 ? count - 1 : step, theme,
+                                     output);
+  }
+  return 0;
+}
 
 Run register_scenegraph(CLI::App& app) {
   auto options = std::make_shared<SceneGraphOptions>();
@@ -115,12 +272,43 @@ Run register_scenegraph(CLI::App& app) {
                    "Evaluate with these semantics instead of the file's: scoped or sequential")
       ->check(CLI::IsMember({"scoped", "sequential"}));
 
-  return [options, check, eval] {
+  CLI::App* draw = app.add_subcommand(
+      "render", "Draw the graph and its evaluated scene, one evaluation step, or all steps");
+  draw->add_option("GRAPH", options->graph, "The scene-graph file (- for stdin)")->required();
+  draw->add_option("-o,--output", options->output, "OUT.svg, OUT.png or OUT.pdf")
+      ->check(non_empty_path())
+      ->required();
+  draw->add_option("--step", options->step, "Draw this evaluation step (0 = start)")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  draw->add_flag("--frames", options->frames,
+                 "Every evaluation step: one page each of a PDF, else OUT-00.svg, OUT-01.svg, ...");
+  draw->add_option("--view", options->view,
+                   "Without --step or --frames: overview (diagram and scene), scene or graph")
+      ->check(CLI::IsMember({"overview", "scene", "graph"}));
+  draw->add_option("--semantics", options->semantics,
+                   "Evaluate with these semantics instead of the file's: scoped or sequential")
+      ->check(CLI::IsMember({"scoped", "sequential"}));
+  options->theme.add_to(*draw);
+
+  CLI::App* walk = app.add_subcommand(
+      "walkthrough", "Write a page that steps through the evaluation (frames in en and cs)");
+  walk->add_option("GRAPH", options->graph, "The scene-graph file (- for stdin)")->required();
+  walk->add_option("-o,--output", options->output, "The HTML page to write")
+      ->check(non_empty_path())
+      ->required();
+  walk->add_option("--semantics", options->semantics,
+                   "Evaluate with these semantics instead of the file's: scoped or sequential")
+      ->check(CLI::IsMember({"scoped", "sequential"}));
+  options->theme.add_to(*walk);
+
+  return [options, check, eval, draw, walk] {
     if (check->parsed()) return run_check(*options);
     if (eval->parsed()) return run_eval(*options);
+    if (draw->parsed()) return run_render(*options);
+    if (walk->parsed()) return run_walkthrough(*options);
     throw InputError("", "",
-                     "scenegraph: a command is required: check or eval (see scenetree "
-                     "scenegraph --help)");
+                     "scenegraph: a command is required: check, eval, render or walkthrough (see "
+                     "scenetree scenegraph --help)");
   };
 }
 

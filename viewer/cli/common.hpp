@@ -108,6 +108,13 @@ void write_text_file(const std::string& path, const std::string& text);
 void write_walkthrough(const Trace& trace, const render::Theme& theme, const std::string& dir,
                        const std::string& title, bool png_frames);
 
+/// `scenetree render` of a scene-graph trace (scenetree/trace@1 with
+/// "structure": "scenegraph"): the embedded graph evaluated again with the
+/// trace's semantics, drawn as the spatial traces are (cmd_scenegraph.cpp).
+int render_scenegraph_trace(const nlohmann::ordered_json& document, const std::string& file,
+                            const std::string& output, int step, const std::string& frames_dir,
+                            const std::string& frame_format, const render::Theme& theme);
+
 /// The exercise files shipped with scenetree, compiled in (`demo` uses KD1).
 io::Exercise builtin_exercise(const std::string& id);
 /// A built-in exercise by id (KD1), or an exercise file by path.

@@ -318,8 +318,17 @@ std::size_t share_repeated_elements(std::vector<std::string>& svgs, std::string&
 std::string player_html(const Trace& trace, const nlohmann::json& trace_json,
                         const std::vector<PlayerFrame>& frames, const std::string& title,
                         const std::string& language) {
+  std::vector<Caption> captions;
+  captions.reserve(trace.steps.size());
+  for (const TraceStep& step : trace.steps) captions.push_back(step.caption);
+  return player_html(captions, trace_json, frames, title, language);
+}
+
+std::string player_html(const std::vector<Caption>& captions, const nlohmann::json& trace_json,
+                        const std::vector<PlayerFrame>& frames, const std::string& title,
+                        const std::string& language) {
   const std::string lang = language == "cs" ? "cs" : "en";
-  const std::size_t total = trace.steps.size();
+  const std::size_t total = captions.size();
   // Every frame in both languages, inline; glyphs and repeated drawing shared.
   GlyphLibrary glyphs;
   std::vector<std::string> svgs;
@@ -341,7 +350,7 @@ std::string player_html(const Trace& trace, const nlohmann::json& trace_json,
   std::string figures;
   for (std::size_t i = 0; i < total; ++i) {
     const std::size_t n = i + 1;
-    const TraceStep& step = trace.steps[i];
+    const Caption& caption = captions[i];
     const std::string number = std::to_string(n);
     figures +=
         "<figure class=\"frame\" id=\"frame-" + number + "\" data-step=\"" + number + "\">\n";
@@ -351,9 +360,9 @@ std::string player_html(const Trace& trace, const nlohmann::json& trace_json,
                step_heading("en", n, total) + "</span><span data-lang=\"cs\" lang=\"cs\">" +
                step_heading("cs", n, total) +
                "</span></p>\n<p class=\"frame-caption\" data-lang=\"en\" lang=\"en\">" +
-               html_escape(step.caption.en) +
+               html_escape(caption.en) +
                "</p>\n<p class=\"frame-caption\" data-lang=\"cs\" lang=\"cs\">" +
-               html_escape(step.caption.cs.empty() ? step.caption.en : step.caption.cs) +
+               html_escape(caption.cs.empty() ? caption.en : caption.cs) +
                "</p>\n<div class=\"facts\"></div>\n</figcaption>\n</figure>\n";
   }
   const std::string library =

@@ -45,6 +45,10 @@ std::vector<PlayerFrame> player_frames(const Trace& trace, const render::Theme& 
 std::string player_html(const Trace& trace, const nlohmann::json& trace_json,
                         const std::vector<PlayerFrame>& frames, const std::string& title,
                         const std::string& language);
+/// The same for any trace: one caption per step (a scene graph's evaluation).
+std::string player_html(const std::vector<Caption>& captions, const nlohmann::json& trace_json,
+                        const std::vector<PlayerFrame>& frames, const std::string& title,
+                        const std::string& language);
 
 /// Glyph outlines shared by every frame of a page: Cairo draws text as
 /// <use> of glyph definitions, the same glyphs in every frame.

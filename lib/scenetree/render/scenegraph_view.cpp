@@ -1,0 +1,1252 @@
+// Scene-graph figures and evaluation frames. A frame: the header (step,
+// action, semantics), the graph diagram on the left with the current node
+// highlighted, the scene drawn so far with the state below it in the middle,
+// the transform stack as a column of matrices with their product on the
+// right, the caption across the bottom. The layout depends on the graph and
+// the trace only, so the panels stay put from page to page of a PDF.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <variant>
+
+#include <scenetree/core/error.hpp>
+#include <scenetree/render/canvas.hpp>
+#include <scenetree/render/panels.hpp>
+#include <scenetree/render/scenegraph.hpp>
+
+namespace scenetree::render {
+
+namespace {
+
+using namespace detail;
+
+template <class... Fs>
+struct Overloaded : Fs... {
+  using Fs::operator()...;
+};
+template <class... Fs>
+Overloaded(Fs...) -> Overloaded<Fs...>;
+
+// ---------------------------------------------------------------------------
+// Colours and numbers
+
+struct NamedColour {
+  const char* name;
+  const char* hex;
+};
+
+// The values of the CSS colours of the same names (colour_names()).
+constexpr NamedColour kNamedColours[] = {
+    {"black", "#000000"},     {"white", "#ffffff"},   {"grey", "#808080"},   {"gray", "#808080"},
+    {"red", "#ff0000"},       {"green", "#008000"},   {"blue", "#0000ff"},   {"yellow", "#ffff00"},
+    {"orange", "#ffa500"},    {"brown", "#a52a2a"},   {"purple", "#800080"}, {"pink", "#ffc0cb"},
+    {"cyan", "#00ffff"},      {"magenta", "#ff00ff"}, {"olive", "#808000"},  {"navy", "#000080"},
+    {"teal", "#008080"},      {"maroon", "#800000"},  {"lime", "#00ff00"},   {"silver", "#c0c0c0"},
+    {"gold", "#ffd700"},      {"beige", "#f5f5dc"},   {"tan", "#d2b48c"},    {"sienna", "#a0522d"},
+    {"chocolate", "#d2691e"}, {"wheat", "#f5deb3"},
+};
+
+bool is_hex_digit(char c) {
+  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+}
+
+Rgb colour_rgb(const std::optional<std::string>& colour, const std::string& fallback) {
+  return parse_color(colour ? colour_hex(*colour, fallback) : fallback);
+}
+
+// "2", "-0.5", "0.98": at most two decimals, no trailing zeros, no "-0".
+std::string short_number(double value, bool czech) {
+  if (!std::isfinite(value)) return value > 0 ? "∞" : value < 0 ? "-∞" : "NaN";
+  double rounded = std::round(value * 100) / 100;
+  if (rounded == 0) rounded = 0;
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(2);
+  out << rounded;
+  std::string text = out.str();
+  while (text.back() == '0') text.pop_back();
+  if (text.back() == '.') text.pop_back();
+  if (czech) std::replace(text.begin(), text.end(), '.', ',');
+  return text;
+}
+
+const std::string& caption_of(const Theme& theme, const EvaluationCaption& caption) {
+  if (theme.language == "cs") return caption.cs.empty() ? caption.en : caption.cs;
+  return caption.en.empty() ? caption.cs : caption.en;
+}
+
+double margin_of(const Theme& theme) {
+  return std::clamp(std::min(theme.width, theme.height) * 0.025, 6.0, 24.0);
+}
+
+void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
+  cairo_t* cr = canvas.cr();
+  cairo_move_to(cr, x0, y0);
+  cairo_line_to(cr, x1, y1);
+  cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+  cairo_set_line_width(cr, 0.8);
+  cairo_stroke(cr);
+}
+
+TextStyle text_style(const Theme& theme, double size, bool bold = false) {
+  TextStyle style;
+  style.size = size;
+  style.bold = bold;
+  style.color = parse_color(theme.text);
+  return style;
+}
+
+// ---------------------------------------------------------------------------
+// Node kinds: each with its own outline and colour, as the legend shows them
+
+struct KindLook {
+  Rgb fill;
+  Rgb line;
+};
+
+KindLook look_of(GraphNodeType type) {
+  switch (type) {
+    case GraphNodeType::group:
+      return {parse_color("#eeeeee"), parse_color("#666666")};
+    case GraphNodeType::separator:
+      return {parse_color("#d9d9d9"), parse_color("#333333")};
+    case GraphNodeType::transform:
+      return {parse_color("#d4eaf7"), parse_color("#0072b2")};
+    case GraphNodeType::property:
+      return {parse_color("#fbe6c0"), parse_color("#b57800")};
+    case GraphNodeType::shape:
+      return {parse_color("#c9eee1"), parse_color("#00785a")};
+    case GraphNodeType::light:
+      return {parse_color("#fbf5b0"), parse_color("#9a8c00")};
+    case GraphNodeType::camera:
+      return {parse_color("#f5d9ea"), parse_color("#a8447f")};
+    case GraphNodeType::use:
+      return {parse_color("#ffffff"), parse_color("#d55e00")};
+  }
+  return {};
+}
+
+const char* kind_name(const Theme& theme, GraphNodeType type) {
+  switch (type) {
+    case GraphNodeType::group:
+      return tr(theme, "group", "skupina");
+    case GraphNodeType::separator:
+      return tr(theme, "separator", "separátor");
+    case GraphNodeType::transform:
+      return tr(theme, "transform", "transformace");
+    case GraphNodeType::property:
+      return tr(theme, "property", "vlastnost");
+    case GraphNodeType::shape:
+      return tr(theme, "shape", "těleso");
+    case GraphNodeType::light:
+      return tr(theme, "light", "světlo");
+    case GraphNodeType::camera:
+      return tr(theme, "camera", "kamera");
+    case GraphNodeType::use:
+      return tr(theme, "pointer (use)", "ukazatel (use)");
+  }
+  return "";
+}
+
+// The outline of a node of this kind in `b`.
+void kind_path(cairo_t* cr, GraphNodeType type, const Box& b) {
+  const double r = std::min(b.w, b.h) / 2;
+  switch (type) {
+    case GraphNodeType::group:
+    case GraphNodeType::separator:
+    case GraphNodeType::use: {
+      const double k = std::min(r, b.h * 0.3);
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, b.right() - k, b.y + k, k, -std::numbers::pi / 2, 0);
+      cairo_arc(cr, b.right() - k, b.bottom() - k, k, 0, std::numbers::pi / 2);
+      cairo_arc(cr, b.x + k, b.bottom() - k, k, std::numbers::pi / 2, std::numbers::pi);
+      cairo_arc(cr, b.x + k, b.y + k, k, std::numbers::pi, 1.5 * std::numbers::pi);
+      cairo_close_path(cr);
+      break;
+    }
+    case GraphNodeType::transform:
+      cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+      break;
+    case GraphNodeType::property: {  // a hexagon
+      const double k = std::min(b.h * 0.4, b.w * 0.25);
+      cairo_move_to(cr, b.x + k, b.y);
+      cairo_line_to(cr, b.right() - k, b.y);
+      cairo_line_to(cr, b.right(), b.cy());
+      cairo_line_to(cr, b.right() - k, b.bottom());
+      cairo_line_to(cr, b.x + k, b.bottom());
+      cairo_line_to(cr, b.x, b.cy());
+      cairo_close_path(cr);
+      break;
+    }
+    case GraphNodeType::shape: {  // an ellipse: the leaves with geometry
+      cairo_save(cr);
+      cairo_translate(cr, b.cx(), b.cy());
+      cairo_scale(cr, b.w / 2, b.h / 2);
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, 0, 0, 1, 0, 2 * std::numbers::pi);
+      cairo_close_path(cr);
+      cairo_restore(cr);
+      break;
+    }
+    case GraphNodeType::light: {  // a diamond
+      cairo_move_to(cr, b.cx(), b.y);
+      cairo_line_to(cr, b.right(), b.cy());
+      cairo_line_to(cr, b.cx(), b.bottom());
+      cairo_line_to(cr, b.x, b.cy());
+      cairo_close_path(cr);
+      break;
+    }
+    case GraphNodeType::camera: {  // a trapezoid, wide side down like a view cone
+      const double k = std::min(b.h * 0.35, b.w * 0.2);
+      cairo_move_to(cr, b.x + k, b.y);
+      cairo_line_to(cr, b.right() - k, b.y);
+      cairo_line_to(cr, b.right(), b.bottom());
+      cairo_line_to(cr, b.x, b.bottom());
+      cairo_close_path(cr);
+      break;
+    }
+  }
+}
+
+// The label of a node in the diagram: its id, or a word for its kind.
+std::string diagram_label(const SceneGraph& graph, int index, std::size_t max_chars = 14) {
+  const GraphNode& n = graph.node(index);
+  std::string label = n.id;
+  if (label.empty()) {
+    switch (n.type) {
+      case GraphNodeType::group:
+        label = "G";
+        break;
+      case GraphNodeType::separator:
+        label = "Sep";
+        break;
+      case GraphNodeType::transform:
+        label = "T";
+        break;
+      case GraphNodeType::property:
+        label = "P";
+        break;
+      case GraphNodeType::shape:
+        label = std::visit(
+            Overloaded{[](const Rect&) { return "rect"; }, [](const Circle&) { return "circle"; },
+                       [](const Polygon&) { return "polygon"; },
+                       [](const Segment&) { return "segment"; }},
+            n.shape);
+        break;
+      case GraphNodeType::light:
+        label = "L";
+        break;
+      case GraphNodeType::camera:
+        label = "cam";
+        break;
+      case GraphNodeType::use:
+        label = "use";
+        break;
+    }
+  }
+  if (label.size() > max_chars) {  // long ids would widen the whole diagram
+    std::size_t cut = max_chars > 3 ? max_chars - 2 : 1;
+    while (cut > 0 && (static_cast<unsigned char>(label[cut]) & 0xC0) == 0x80) --cut;
+    label = label.substr(0, cut) + "…";
+  }
+  return valid_utf8(label);
+}
+
+// ---------------------------------------------------------------------------
+// The diagram: a tidy tree, every parent centred over its subtree
+
+struct DiagramLayout {
+  std::vector<Box> boxes;      ///< per node, on the page
+  double font = 10;            ///< label size
+  Box legend;                  ///< where the legend goes (h = 0: none)
+  bool fits = true;            ///< false: too many nodes to label legibly
+  std::size_t max_chars = 14;  ///< labels cut to this length (a crowded diagram)
+};
+
+struct DiagramMarks {
+  int current = -1;
+  int through = -1;             ///< the pointer the current node is reached by
+  std::vector<int> stack;       ///< nodes entered and not left
+  std::vector<char> done;       ///< per node: left earlier (faded)
+  std::vector<char> drawn_now;  ///< per node: a shape that drew in this step
+};
+
+double legend_height(const Theme& theme) {
+  return theme.font_size * 1.5;
+}
+
+DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                             const Box& area, bool with_legend) {
+  DiagramLayout out;
+  const int count = graph.size();
+  out.boxes.resize(static_cast<std::size_t>(count));
+  if (count == 0) return out;
+  Box box = area;
+  if (with_legend) {
+    const double lh = legend_height(theme) * 2;
+    out.legend = {box.x, box.bottom() - lh, box.w, lh};
+    box.h = std::max(10.0, box.h - lh - 4);
+  }
+
+  // Measured at the base size; scaled down as a whole when too big. A
+  // crowded diagram cuts its labels shorter before it shrinks them.
+  const double base = theme.font_size * 0.85;
+  TextStyle style = text_style(theme, base);
+  const double node_h = base * 1.9;
+  const double gap = base * 0.7;
+  const double row = node_h * 2.1;
+  // A huge graph is drawn as dots: measuring a million labels takes long.
+  const bool labelled = count <= 600;
+  std::vector<double> width(static_cast<std::size_t>(count));
+  std::vector<double> span(static_cast<std::size_t>(count));
+  std::vector<double> left(static_cast<std::size_t>(count), 0);
+  std::vector<double> centre(static_cast<std::size_t>(count), 0);
+  int levels = 1;
+  double scale = 1, total_w = 1, total_h = 1;
+  for (const std::size_t max_chars : {std::size_t{14}, std::size_t{9}, std::size_t{6}}) {
+    out.max_chars = max_chars;
+    for (int i = 0; i < count; ++i) {
+      const double text_w =
+          labelled ? canvas.measure(escape_markup(diagram_label(graph, i, max_chars)), style).w
+                   : base;
+      const GraphNodeType type = graph.node(i).type;
+      const double pad = type == GraphNodeType::light || type == GraphNodeType::shape ? 1.4 : 1.0;
+      width[static_cast<std::size_t>(i)] = std::max(node_h * 1.2, text_w * pad + base * 1.2);
+    }
+    // Subtree widths bottom-up: preorder reversed visits children first.
+    for (int i = count - 1; i >= 0; --i) {
+      const GraphNode& n = graph.node(i);
+      double children = 0;
+      for (int c : n.children) children += span[static_cast<std::size_t>(c)];
+      if (!n.children.empty()) children += gap * static_cast<double>(n.children.size() - 1);
+      span[static_cast<std::size_t>(i)] = std::max(width[static_cast<std::size_t>(i)], children);
+    }
+    // Left edges top-down, in preorder.
+    for (int i = 0; i < count; ++i) {
+      const GraphNode& n = graph.node(i);
+      double children = 0;
+      for (int c : n.children) children += span[static_cast<std::size_t>(c)];
+      if (!n.children.empty()) children += gap * static_cast<double>(n.children.size() - 1);
+      double x =
+          left[static_cast<std::size_t>(i)] + (span[static_cast<std::size_t>(i)] - children) / 2;
+      for (int c : n.children) {
+        left[static_cast<std::size_t>(c)] = x;
+        x += span[static_cast<std::size_t>(c)] + gap;
+      }
+      levels = std::max(levels, graph.depth(i) + 1);
+    }
+    // A parent over the middle of its first and last child (bottom-up).
+    for (int i = count - 1; i >= 0; --i) {
+      const GraphNode& n = graph.node(i);
+      const std::size_t k = static_cast<std::size_t>(i);
+      if (n.children.empty()) {
+        centre[k] = left[k] + span[k] / 2;
+      } else {
+        centre[k] = (centre[static_cast<std::size_t>(n.children.front())] +
+                     centre[static_cast<std::size_t>(n.children.back())]) /
+                    2;
+      }
+    }
+    // Room below the last row for the pointers' arcs.
+    total_w = span[0];
+    total_h = (levels - 1) * row + node_h + node_h * 0.9;
+    scale = std::min({1.0, box.w / total_w, box.h / total_h});
+    if (scale >= 0.8 || !labelled) break;
+  }
+  out.fits = base * scale >= 5;
+  out.font = base * scale;
+  const double x0 = box.x + (box.w - total_w * scale) / 2;
+  const double y0 = box.y + std::max(0.0, (box.h - total_h * scale) / 2) * 0.3;
+  for (int i = 0; i < count; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    const double w = width[k] * scale;
+    const double h = node_h * scale;
+    out.boxes[k] = {x0 + centre[k] * scale - w / 2, y0 + graph.depth(i) * row * scale, w, h};
+  }
+  return out;
+}
+
+void arrow_head(cairo_t* cr, double x, double y, double dx, double dy, double size) {
+  const double len = std::hypot(dx, dy);
+  if (len <= 0) return;
+  dx /= len;
+  dy /= len;
+  cairo_move_to(cr, x, y);
+  cairo_line_to(cr, x - dx * size - dy * size * 0.5, y - dy * size + dx * size * 0.5);
+  cairo_line_to(cr, x - dx * size + dy * size * 0.5, y - dy * size - dx * size * 0.5);
+  cairo_close_path(cr);
+  cairo_fill(cr);
+}
+
+void draw_legend(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                 const Box& box) {
+  if (box.h <= 0) return;
+  cairo_t* cr = canvas.cr();
+  std::vector<GraphNodeType> kinds;
+  for (GraphNodeType t : {GraphNodeType::group, GraphNodeType::separator, GraphNodeType::transform,
+                          GraphNodeType::property, GraphNodeType::shape, GraphNodeType::light,
+                          GraphNodeType::camera, GraphNodeType::use}) {
+    bool present = false;
+    for (const GraphNode& n : graph.nodes()) present = present || n.type == t;
+    if (present) kinds.push_back(t);
+  }
+  TextStyle style = text_style(theme, theme.font_size * 0.72);
+  const double icon_h = style.size * 1.3;
+  const double icon_w = icon_h * 1.6;
+  double x = box.x;
+  double y = box.y + (box.h / 2 - icon_h) / 2;
+  for (GraphNodeType t : kinds) {
+    const std::string name = kind_name(theme, t);
+    const double w = icon_w + 4 + canvas.measure(escape_markup(name), style).w + 12;
+    if (x + w > box.right() && x > box.x) {
+      x = box.x;
+      y += box.h / 2;
+    }
+    const Box icon{x, y, icon_w, icon_h};
+    const KindLook look = look_of(t);
+    kind_path(cr, t, icon);
+    canvas.set_color(look.fill);
+    cairo_fill_preserve(cr);
+    canvas.set_color(look.line);
+    cairo_set_line_width(cr, 1);
+    if (t == GraphNodeType::use) {
+      const double dash[] = {3, 2};
+      cairo_set_dash(cr, dash, 2, 0);
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    canvas.draw_text(escape_markup(name), style, x + icon_w + 4, y + icon_h / 2, 0, 0.5);
+    x += w;
+  }
+}
+
+void draw_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                  const DiagramLayout& layout, const DiagramMarks& marks) {
+  cairo_t* cr = canvas.cr();
+  const int count = graph.size();
+  if (count == 0) return;
+  const double line_w = std::max(0.5, layout.font / 9);
+  auto box = [&](int i) { return layout.boxes[static_cast<std::size_t>(i)]; };
+  auto faded = [&](int i) {
+    return i < static_cast<int>(marks.done.size()) && marks.done[static_cast<std::size_t>(i)];
+  };
+  auto on_stack = [&](int i) {
+    return std::find(marks.stack.begin(), marks.stack.end(), i) != marks.stack.end();
+  };
+
+  // Tree edges: solid, the edge into a node on the stack in the stack's colour.
+  for (int i = 0; i < count; ++i) {
+    const Box p = box(i);
+    for (int c : graph.node(i).children) {
+      const Box b = box(c);
+      const bool active = on_stack(i) && on_stack(c);
+      canvas.set_color(active ? parse_color(theme.stack_marker) : parse_color("#8a8a8a"));
+      cairo_set_line_width(cr, active ? line_w * 2.2 : line_w);
+      cairo_move_to(cr, p.cx(), p.bottom());
+      cairo_line_to(cr, b.cx(), b.y);
+      cairo_stroke(cr);
+    }
+  }
+
+  // Pointers: dashed arrows from the use to its target, arching below both.
+  for (int i = 0; i < count; ++i) {
+    const GraphNode& n = graph.node(i);
+    if (n.type != GraphNodeType::use || n.target < 0 || n.target >= count) continue;
+    const Box u = box(i);
+    const Box t = box(n.target);
+    const double drop = std::max(u.h, t.h) * 0.9 + std::abs(u.cx() - t.cx()) * 0.08;
+    const double low = std::max(u.bottom(), t.bottom()) + drop;
+    const bool active = marks.through == i;
+    const Rgb colour = look_of(GraphNodeType::use).line;
+    canvas.set_color(colour, faded(i) && !active ? 0.45 : 1);
+    cairo_set_line_width(cr, active ? line_w * 2.4 : line_w * 1.3);
+    const double dash[] = {line_w * 5, line_w * 3};
+    cairo_set_dash(cr, dash, 2, 0);
+    const double ex = t.cx() + (u.cx() < t.cx() ? -t.w * 0.2 : t.w * 0.2);
+    cairo_move_to(cr, u.cx(), u.bottom());
+    cairo_curve_to(cr, u.cx(), low, ex, low, ex, t.bottom() + line_w);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    arrow_head(cr, ex, t.bottom(), 0, -1, std::max(4.0, layout.font * 0.7));
+  }
+
+  // The nodes.
+  TextStyle style = text_style(theme, layout.font);
+  for (int i = 0; i < count; ++i) {
+    const GraphNode& n = graph.node(i);
+    const Box b = box(i);
+    const KindLook look = look_of(n.type);
+    const bool current = marks.current == i;
+    const bool stacked = on_stack(i);
+    const bool fade = faded(i) && !current && !stacked;
+    if (current) {  // a halo in the theme's "current" colour
+      const double grow = layout.font * 0.45;
+      kind_path(cr, n.type, {b.x - grow, b.y - grow, b.w + 2 * grow, b.h + 2 * grow});
+      canvas.set_color(parse_color(theme.cell_current));
+      cairo_fill(cr);
+    }
+    kind_path(cr, n.type, b);
+    canvas.set_color(fade ? mix(look.fill, {1, 1, 1}, 0.55) : look.fill);
+    cairo_fill_preserve(cr);
+    canvas.set_color(stacked ? parse_color(theme.stack_marker) : look.line, fade ? 0.5 : 1);
+    cairo_set_line_width(cr, stacked || current ? line_w * 2.2 : line_w * 1.1);
+    if (n.type == GraphNodeType::use) {
+      const double dash[] = {line_w * 3.5, line_w * 2};
+      cairo_set_dash(cr, dash, 2, 0);
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    if (n.type == GraphNodeType::separator) {  // a second outline inside
+      const double k = std::max(1.5, layout.font * 0.22);
+      kind_path(cr, n.type, {b.x + k, b.y + k, b.w - 2 * k, b.h - 2 * k});
+      canvas.set_color(look.line, fade ? 0.5 : 1);
+      cairo_set_line_width(cr, line_w * 0.8);
+      cairo_stroke(cr);
+    }
+    if (layout.fits && graph.size() <= 600) {
+      TextStyle s = style;
+      s.bold = current;
+      s.alpha = fade ? 0.55 : 1;
+      canvas.draw_text(escape_markup(diagram_label(graph, i, layout.max_chars)), s, b.cx(), b.cy(),
+                       0.5, 0.5);
+    }
+  }
+  draw_legend(canvas, theme, graph, layout.legend);
+}
+
+// ---------------------------------------------------------------------------
+// The scene through the camera
+
+// The inverse of an affine map (identity when it is singular).
+Affine2 inverse(const Affine2& m) {
+  const double det = m.a * m.d - m.b * m.c;
+  if (!std::isfinite(det) || std::abs(det) < 1e-300) return {};
+  const double a = m.d / det, b = -m.b / det, c = -m.c / det, d = m.a / det;
+  return {a, b, c, d, -(a * m.e + c * m.f), -(b * m.e + d * m.f)};
+}
+
+// What the scene panel shows: the camera's view (in the camera's frame) or,
+// without a camera, the bounds of everything drawn, with a margin.
+struct SceneWindow {
+  Rect view;
+  Affine2 view_from_world;
+  std::optional<Vec2> viewport;
+  bool camera = false;
+};
+
+bool finite_rect(const Rect& r) {
+  return std::isfinite(r.min.x) && std::isfinite(r.min.y) && std::isfinite(r.max.x) &&
+         std::isfinite(r.max.y);
+}
+
+SceneWindow scene_window(const SceneGraph& graph, const Evaluation& evaluation) {
+  SceneWindow w;
+  if (const CameraInstance* cam = evaluation.camera()) {
+    const GraphCamera& c = graph.node(cam->node).camera;
+    w.view = c.view;
+    w.view_from_world = inverse(cam->matrix);
+    w.viewport = c.viewport;
+    w.camera = true;
+    if (finite_rect(w.view) && w.view.width() > 0 && w.view.height() > 0) return w;
+  }
+  w = SceneWindow{};
+  bool any = false;
+  Rect all{{0, 0}, {1, 1}};
+  auto add = [&](Vec2 p) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+    if (!any) {
+      all = {p, p};
+      any = true;
+    }
+    all.min.x = std::min(all.min.x, p.x);
+    all.min.y = std::min(all.min.y, p.y);
+    all.max.x = std::max(all.max.x, p.x);
+    all.max.y = std::max(all.max.y, p.y);
+  };
+  for (const Drawable& d : evaluation.drawables) {
+    const Rect b = bounds(graph.node(d.node).shape);
+    for (Vec2 p : {b.min, b.max, Vec2{b.min.x, b.max.y}, Vec2{b.max.x, b.min.y}})
+      add(d.matrix.apply(p));
+  }
+  for (const LightInstance& l : evaluation.lights) {
+    const GraphLight& light = graph.node(l.node).light;
+    if (light.position) add(l.matrix.apply(*light.position));
+  }
+  const double size = std::max(all.width(), all.height());
+  const double pad = std::max(size * 0.08, 0.5);
+  w.view = {{all.min.x - pad, all.min.y - pad}, {all.max.x + pad, all.max.y + pad}};
+  return w;
+}
+
+// The page box of the view inside `box`: the viewport's aspect, else the view's.
+Box scene_box(const SceneWindow& w, const Box& box) {
+  const double aspect = w.viewport && w.viewport->y > 0
+                            ? w.viewport->x / w.viewport->y
+                            : w.view.width() / std::max(1e-12, w.view.height());
+  double bw = box.w, bh = box.w / aspect;
+  if (bh > box.h) {
+    bh = box.h;
+    bw = box.h * aspect;
+  }
+  return {box.x + (box.w - bw) / 2, box.y + (box.h - bh) / 2, bw, bh};
+}
+
+// Page from the camera's frame: the view stretched onto the box (a viewport
+// transformation), y up.
+Affine2 page_from_view(const Rect& view, const Box& b) {
+  const double sx = b.w / view.width();
+  const double sy = b.h / view.height();
+  return {sx, 0, 0, -sy, b.x - view.min.x * sx, b.bottom() + view.min.y * sy};
+}
+
+void set_matrix(cairo_t* cr, const Affine2& m) {
+  cairo_matrix_t cm;
+  cairo_matrix_init(&cm, m.a, m.b, m.c, m.d, m.e, m.f);
+  cairo_transform(cr, &cm);
+}
+
+bool invertible(const Affine2& m) {
+  const double det = m.a * m.d - m.b * m.c;
+  return std::isfinite(det) && std::abs(det) > 1e-12 && std::isfinite(m.e) && std::isfinite(m.f);
+}
+
+void local_shape_path(cairo_t* cr, const Shape& shape) {
+  std::visit(
+      Overloaded{
+          [&](const Rect& r) { cairo_rectangle(cr, r.min.x, r.min.y, r.width(), r.height()); },
+          [&](const Circle& c) {
+            cairo_new_sub_path(cr);
+            cairo_arc(cr, c.center.x, c.center.y, std::max(0.0, c.radius), 0, 2 * std::numbers::pi);
+            cairo_close_path(cr);
+          },
+          [&](const Polygon& p) {
+            for (std::size_t i = 0; i < p.points.size(); ++i) {
+              if (i == 0)
+                cairo_move_to(cr, p.points[i].x, p.points[i].y);
+              else
+                cairo_line_to(cr, p.points[i].x, p.points[i].y);
+            }
+            if (!p.points.empty()) cairo_close_path(cr);
+          },
+          [&](const Segment& s) {
+            cairo_move_to(cr, s.a.x, s.a.y);
+            cairo_line_to(cr, s.b.x, s.b.y);
+          },
+      },
+      shape);
+}
+
+struct SceneMarksSG {
+  int drawn = -1;    ///< drawables shown: the first `drawn` (-1: all)
+  int current = -1;  ///< a drawable made in this step: emphasised
+  std::vector<int>
+      lights;  ///< lights to show (indices into Evaluation::lights); all when `all_lights`
+  bool all_lights = true;
+};
+
+void draw_light(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                const LightInstance& light, const Affine2& page, const Box& box, int slot) {
+  cairo_t* cr = canvas.cr();
+  const GraphLight& l = graph.node(light.node).light;
+  const Rgb sun = parse_color("#e6b800");
+  const double r = std::max(3.0, theme.font_size * 0.35);
+  TextStyle style = text_style(theme, theme.font_size * 0.7);
+  style.halo = true;
+  const std::string name = escape_markup(diagram_label(graph, light.node));
+  if (l.position) {
+    const Vec2 p = page.apply(light.matrix.apply(*l.position));
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+    canvas.set_color(sun);
+    cairo_set_line_width(cr, 1.2);
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * std::numbers::pi / 4;
+      cairo_move_to(cr, p.x + std::cos(a) * r * 1.4, p.y + std::sin(a) * r * 1.4);
+      cairo_line_to(cr, p.x + std::cos(a) * r * 2.1, p.y + std::sin(a) * r * 2.1);
+    }
+    cairo_stroke(cr);
+    cairo_arc(cr, p.x, p.y, r, 0, 2 * std::numbers::pi);
+    cairo_fill_preserve(cr);
+    canvas.set_color(parse_color("#8a6d00"));
+    cairo_set_line_width(cr, 0.8);
+    cairo_stroke(cr);
+    canvas.draw_text(name, style, p.x + r * 2.3, p.y, 0, 0.5);
+    return;
+  }
+  if (!l.direction) return;
+  // A light from a direction: parallel arrows at the panel's top edge.
+  const Vec2 world = {light.matrix.a * l.direction->x + light.matrix.c * l.direction->y,
+                      light.matrix.b * l.direction->x + light.matrix.d * l.direction->y};
+  Vec2 d = {page.a * world.x + page.c * world.y, page.b * world.x + page.d * world.y};
+  const double len = std::hypot(d.x, d.y);
+  if (!(len > 0) || !std::isfinite(len)) return;
+  d = d * (1 / len);
+  const double arrow = theme.font_size * 1.8;
+  const double x = box.x + theme.font_size * 1.2 + slot * theme.font_size * 5;
+  const double y = box.y + theme.font_size * 1.2;
+  canvas.set_color(sun);
+  cairo_set_line_width(cr, 1.6);
+  for (int k = 0; k < 3; ++k) {
+    const double ox = x + k * r * 1.6 - d.y * 0;
+    const double oy = y;
+    cairo_move_to(cr, ox, oy);
+    cairo_line_to(cr, ox + d.x * arrow, oy + d.y * arrow);
+    cairo_stroke(cr);
+    arrow_head(cr, ox + d.x * arrow, oy + d.y * arrow, d.x, d.y, r * 1.3);
+  }
+  canvas.draw_text(name, style, x + r * 4 + std::max(0.0, d.x * arrow) + 2, y, 0, 0.5);
+}
+
+void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                const Evaluation& evaluation, const SceneWindow& window, const Box& area,
+                const SceneMarksSG& marks) {
+  cairo_t* cr = canvas.cr();
+  const Box b = scene_box(window, area);
+  const Affine2 page = page_from_view(window.view, b) * window.view_from_world;
+  canvas.fill_box(b, parse_color("#fbfbfb"));
+  cairo_save(cr);
+  cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+  cairo_clip(cr);
+
+  const int count = static_cast<int>(evaluation.drawables.size());
+  const int shown = marks.drawn < 0 ? count : std::min(marks.drawn, count);
+  const double line_w = std::max(0.8, theme.font_size * 0.09);
+  const std::string default_fill = theme.object_fill;
+  for (int i = 0; i < shown; ++i) {
+    const Drawable& d = evaluation.drawables[static_cast<std::size_t>(i)];
+    const GraphNode& node = graph.node(d.node);
+    const Affine2 m = page * d.matrix;
+    if (!invertible(m)) continue;  // a shape scaled flat draws nothing (and cairo would fail)
+    const bool segment = std::holds_alternative<Segment>(node.shape);
+    const Rgb fill = colour_rgb(d.appearance.fill, default_fill);
+    const Rgb stroke = d.appearance.stroke ? colour_rgb(d.appearance.stroke, theme.object_line)
+                                           : mix(fill, {0, 0, 0}, 0.45);
+    cairo_save(cr);
+    set_matrix(cr, m);
+    local_shape_path(cr, node.shape);
+    cairo_restore(cr);
+    if (!segment) {
+      canvas.set_color(fill, 0.9);
+      cairo_fill_preserve(cr);
+      if (d.appearance.texture) {
+        // The texture as grain in the shape's own frame: it turns with the shape.
+        cairo_save(cr);  // the clip
+        cairo_clip(cr);
+        cairo_save(cr);  // the shape's frame, for the path only
+        set_matrix(cr, m);
+        const Rect r = bounds(node.shape);
+        const double step = std::max(r.height(), 1e-9) / 7;
+        for (int k = 0; k < 7; ++k) {  // counted: y += step may not move a huge y
+          const double y = r.min.y + step * (k + 0.5);
+          cairo_move_to(cr, r.min.x, y);
+          cairo_curve_to(cr, r.min.x + r.width() / 3, y + step * 0.35, r.min.x + r.width() * 2 / 3,
+                         y - step * 0.35, r.max.x, y);
+        }
+        cairo_restore(cr);
+        canvas.set_color(mix(fill, {0, 0, 0}, 0.35), 0.7);
+        cairo_set_line_width(cr, line_w * 0.7);
+        cairo_stroke(cr);
+        cairo_restore(cr);
+        cairo_save(cr);
+        set_matrix(cr, m);
+        local_shape_path(cr, node.shape);
+        cairo_restore(cr);
+      }
+    }
+    const bool current = marks.current == i;
+    if (current) {
+      canvas.set_color(parse_color(theme.cell_current));
+      cairo_set_line_width(cr, line_w * 4.5);
+      cairo_stroke_preserve(cr);
+    }
+    canvas.set_color(stroke);
+    cairo_set_line_width(cr, segment ? line_w * 2 : line_w);
+    cairo_stroke(cr);
+  }
+
+  // Labels after all shapes, so that no shape covers one.
+  TextStyle style = text_style(theme, theme.font_size * 0.72);
+  style.halo = true;
+  for (int i = 0; i < shown; ++i) {
+    const Drawable& d = evaluation.drawables[static_cast<std::size_t>(i)];
+    const GraphNode& node = graph.node(d.node);
+    const Vec2 p = (page * d.matrix).apply(bounds(node.shape).center());
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    const std::string text =
+        node.text.empty() ? diagram_label(graph, d.node) : valid_utf8(node.text);
+    TextStyle s = style;
+    s.bold = marks.current == i;
+    canvas.draw_text(escape_markup(text), s, p.x, p.y, 0.5, 0.5);
+  }
+
+  int slot = 0;
+  for (int i = 0; i < static_cast<int>(evaluation.lights.size()); ++i) {
+    if (!marks.all_lights &&
+        std::find(marks.lights.begin(), marks.lights.end(), i) == marks.lights.end())
+      continue;
+    const LightInstance& l = evaluation.lights[static_cast<std::size_t>(i)];
+    draw_light(canvas, theme, graph, l, page, b, slot);
+    if (!graph.node(l.node).light.position) ++slot;
+  }
+  cairo_restore(cr);
+  canvas.stroke_box(b, parse_color(theme.cell_line), 0.8);
+  if (window.camera) {
+    TextStyle note = text_style(theme, theme.font_size * 0.68);
+    note.color = mix(parse_color(theme.text), {1, 1, 1}, 0.35);
+    const CameraInstance* cam = evaluation.camera();
+    canvas.draw_text(escape_markup(std::string(tr(theme, "through camera ", "pohled kamery ")) +
+                                   diagram_label(graph, cam->node)),
+                     note, b.right(), b.bottom() + 2, 1, 0);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The transform stack and the state
+
+std::string transform_name(const SceneGraph& graph, int node) {
+  return diagram_label(graph, node);
+}
+
+// A 2x3 matrix [a c e; b d f] with brackets, its label on the left; returns its height.
+double draw_matrix(const Canvas& canvas, const Theme& theme, const std::string& label,
+                   const Affine2& m, double x, double y, double size, bool emphasis,
+                   double label_w) {
+  cairo_t* cr = canvas.cr();
+  const bool cs = theme.language == "cs";
+  TextStyle style = text_style(theme, size, emphasis);
+  TextStyle name_style = style;
+  name_style.bold = true;
+  const std::string rows[2][3] = {
+      {short_number(m.a, cs), short_number(m.c, cs), short_number(m.e, cs)},
+      {short_number(m.b, cs), short_number(m.d, cs), short_number(m.f, cs)}};
+  double col_w[3] = {0, 0, 0};
+  for (const auto& row : rows)
+    for (int c = 0; c < 3; ++c) col_w[c] = std::max(col_w[c], canvas.measure(row[c], style).w);
+  const double line_h = canvas.measure("0", style).h;
+  const double h = line_h * 2;
+  canvas.draw_text(escape_markup(label) + " =", name_style, x + label_w, y + h / 2, 1, 0.5);
+  double cx = x + label_w + size * 0.8;
+  const double bracket = size * 0.35;
+  canvas.set_color(parse_color(theme.text));
+  cairo_set_line_width(cr, 1);
+  cairo_move_to(cr, cx + bracket, y);
+  cairo_line_to(cr, cx, y);
+  cairo_line_to(cr, cx, y + h);
+  cairo_line_to(cr, cx + bracket, y + h);
+  cairo_stroke(cr);
+  cx += size * 0.5;
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 2; ++r) {
+      canvas.draw_text(rows[r][c], style, cx + col_w[c], y + r * line_h, 1, 0);
+    }
+    cx += col_w[c] + size * 0.7;
+  }
+  cx -= size * 0.2;
+  canvas.set_color(parse_color(theme.text));
+  cairo_move_to(cr, cx - bracket, y);
+  cairo_line_to(cr, cx, y);
+  cairo_line_to(cr, cx, y + h);
+  cairo_line_to(cr, cx - bracket, y + h);
+  cairo_stroke(cr);
+  return h;
+}
+
+void draw_stack_column(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                       const EvaluationStep& step, int max_entries, const Box& box) {
+  const double title_h =
+      draw_panel_title(canvas, theme, tr(theme, "Transform stack", "Zásobník transformací"), box);
+  // Sized for the deepest stack of the trace, so the column does not jump.
+  const int rows = std::max(1, max_entries) + 1;
+  double size = theme.font_size * 0.85;
+  const double room = box.h - title_h - theme.font_size;
+  while (size > 5 && rows * size * 3.4 > room) size -= 0.5;
+  double label_w = canvas.measure("<b>T·T =</b>", text_style(theme, size, true)).w;
+  for (const TransformEntry& t : step.transforms)
+    label_w = std::max(label_w,
+                       canvas
+                           .measure("<b>" + escape_markup(transform_name(graph, t.node)) + " =</b>",
+                                    text_style(theme, size, true))
+                           .w);
+  label_w = std::min(label_w, box.w * 0.45);
+  double y = box.y + title_h + 4;
+  TextStyle note = text_style(theme, size * 0.85);
+  note.color = mix(parse_color(theme.text), {1, 1, 1}, 0.4);
+  if (step.transforms.empty()) {
+    canvas.draw_text(tr(theme, "empty: the identity I", "prázdný: identita I"), note, box.x, y);
+    y += size * 2.2;
+  }
+  for (std::size_t i = 0; i < step.transforms.size(); ++i) {
+    const TransformEntry& t = step.transforms[i];
+    const bool top = i + 1 == step.transforms.size();
+    if (top) {
+      canvas.fill_box({box.x - 3, y - 3, box.w + 3, size * 2.6 + 4},
+                      mix(parse_color(theme.stack_marker), {1, 1, 1}, 0.85));
+    }
+    y += draw_matrix(canvas, theme, transform_name(graph, t.node), t.matrix, box.x, y, size, false,
+                     label_w);
+    y += size * 1.2;
+  }
+  // The product, under a rule, named in the lecture's notation.
+  draw_rule(canvas, box.x, y - size * 0.5, box.right(), y - size * 0.5);
+  TextStyle caption = text_style(theme, size * 0.85);
+  caption.color = mix(parse_color(theme.text), {1, 1, 1}, 0.25);
+  caption.wrap_width = box.w;
+  const std::string product = product_name(graph, step.transforms);
+  const Box c = canvas.draw_text(
+      escape_markup(std::string(tr(theme, "product ", "složení ")) + product), caption, box.x, y);
+  y += c.h + 3;
+  draw_matrix(canvas, theme, tr(theme, "M", "M"), step.matrix, box.x, y, size, true, label_w);
+}
+
+std::string appearance_line(const Theme& theme, const Appearance& a) {
+  const bool cs = theme.language == "cs";
+  std::vector<std::string> parts;
+  if (a.fill) parts.push_back(std::string(tr(theme, "fill ", "výplň ")) + *a.fill);
+  if (a.stroke) parts.push_back(std::string(tr(theme, "stroke ", "obrys ")) + *a.stroke);
+  if (a.texture) parts.push_back(std::string(tr(theme, "texture ", "textura ")) + *a.texture);
+  if (a.kd) parts.push_back("kd " + short_number(*a.kd, cs));
+  if (a.ks) parts.push_back("ks " + short_number(*a.ks, cs));
+  if (parts.empty()) return tr(theme, "default appearance", "výchozí vzhled");
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
+  return out;
+}
+
+std::string light_list(const Theme& theme, const SceneGraph& graph, const Evaluation& evaluation,
+                       const std::vector<int>& lights) {
+  if (lights.empty()) return tr(theme, "none", "žádná");
+  std::string out;
+  for (int i : lights) {
+    if (i < 0 || i >= static_cast<int>(evaluation.lights.size())) continue;
+    out += (out.empty() ? "" : ", ") +
+           diagram_label(graph, evaluation.lights[static_cast<std::size_t>(i)].node);
+  }
+  return out;
+}
+
+void draw_state_panel(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                      const Evaluation& evaluation, const EvaluationStep& step, const Box& box) {
+  cairo_t* cr = canvas.cr();
+  const double title_h = draw_panel_title(canvas, theme, tr(theme, "State", "Stav"), box);
+  TextStyle style = text_style(theme, theme.font_size * 0.78);
+  style.wrap_width = box.w - theme.font_size * 1.4;
+  double y = box.y + title_h + 2;
+  const Appearance& a = step.state.appearance;
+  // A swatch of the current fill.
+  const double sw = theme.font_size * 0.9;
+  const Rgb fill = colour_rgb(a.fill, theme.object_fill);
+  canvas.fill_box({box.x, y + 1, sw, sw}, fill);
+  canvas.stroke_box({box.x, y + 1, sw, sw}, colour_rgb(a.stroke, "#333333"), 0.8);
+  (void)cr;
+  Box t = canvas.draw_text(escape_markup(appearance_line(theme, a)), style, box.x + sw + 6, y);
+  y += std::max(t.h, sw) + 3;
+  const std::string saved = std::string(tr(theme, "state stack: ", "zásobník stavů: ")) +
+                            std::to_string(step.saved.size()) + tr(theme, " saved", " uložených");
+  t = canvas.draw_text(escape_markup(saved), style, box.x + sw + 6, y);
+  y += t.h + 3;
+  const std::string lights = std::string(tr(theme, "lights in force: ", "působící světla: ")) +
+                             light_list(theme, graph, evaluation, step.lights);
+  t = canvas.draw_text(escape_markup(lights), style, box.x + sw + 6, y);
+}
+
+// ---------------------------------------------------------------------------
+// Frames
+
+struct FrameLayout {
+  Box header;
+  Box diagram;
+  Box scene;
+  Box state;
+  Box stack;
+  Box caption;
+  double caption_size = 14;
+  int max_entries = 0;
+  DiagramLayout graph;
+  SceneWindow window;
+};
+
+TextStyle header_style(const Theme& theme) {
+  return text_style(theme, theme.font_size * 1.1);
+}
+
+FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                         const Evaluation& evaluation, const EvaluationTrace& trace) {
+  FrameLayout f;
+  const double m = margin_of(theme);
+  const double W = theme.width, H = theme.height;
+  const double header_h = canvas.measure("Krok 1", header_style(theme)).h + 4;
+  f.header = {m, m, W - 2 * m, header_h};
+
+  TextStyle style;
+  style.wrap_width = W - 2 * m;
+  double size = std::max(14.0, theme.font_size * 1.1);
+  double caption_h = 0;
+  // Measuring every caption of a long trace would take long: the longest few.
+  std::vector<const EvaluationCaption*> longest;
+  for (const EvaluationStep& s : trace.steps) longest.push_back(&s.caption);
+  std::sort(longest.begin(), longest.end(), [&](const auto* x, const auto* y) {
+    return caption_of(theme, *x).size() > caption_of(theme, *y).size();
+  });
+  if (longest.size() > 8) longest.resize(8);
+  for (; size >= 9; size -= 1) {
+    style.size = size;
+    caption_h = canvas.measure("X", style).h;
+    for (const EvaluationCaption* c : longest)
+      caption_h =
+          std::max(caption_h, canvas.measure(caption_markup(caption_of(theme, *c)), style).h);
+    if (caption_h <= H * 0.2) break;
+  }
+  caption_h = std::min(caption_h, H * 0.25);
+  f.caption_size = std::max(9.0, size);
+  f.caption = {m, H - m - caption_h, W - 2 * m, caption_h};
+
+  const double top = f.header.bottom() + 8;
+  const double bottom = f.caption.y - 10;
+  const Box region{m, top, W - 2 * m, std::max(10.0, bottom - top)};
+  const double gap = 14;
+  for (const EvaluationStep& s : trace.steps)
+    f.max_entries = std::max(f.max_entries, static_cast<int>(s.transforms.size()));
+
+  const double diagram_w = region.w * 0.40;
+  const double stack_w = std::clamp(theme.font_size * 17, region.w * 0.22, region.w * 0.3);
+  f.diagram = {region.x, region.y, diagram_w, region.h};
+  f.stack = {region.right() - stack_w, region.y, stack_w, region.h};
+  const double mid_x = f.diagram.right() + gap;
+  const double mid_w = f.stack.x - gap - mid_x;
+  const double state_h = theme.font_size * 5.2;
+  f.window = scene_window(graph, evaluation);
+  // The scene as tall as its aspect needs, the state right under it.
+  const double title_h = theme.font_size * 1.4;
+  const Box room{mid_x, region.y + title_h, mid_w,
+                 region.h - state_h - 8 - title_h - theme.font_size * 0.9};
+  const Box used = scene_box(f.window, room);
+  const double scene_h = used.h + title_h + theme.font_size * 0.9;
+  const double top_y = region.y + std::max(0.0, (region.h - scene_h - state_h - 8) / 3);
+  f.scene = {mid_x, top_y, mid_w, scene_h};
+  f.state = {mid_x, f.scene.bottom() + 8, mid_w, state_h};
+  f.graph = layout_diagram(canvas, theme, graph,
+                           {f.diagram.x, f.diagram.y + theme.font_size * 1.4, f.diagram.w,
+                            f.diagram.h - theme.font_size * 1.4},
+                           true);
+  return f;
+}
+
+std::string action_markup(const Theme& theme, const SceneGraph& graph, const Evaluation& evaluation,
+                          const EvaluationStep& step) {
+  const std::string dot = "  \xC2\xB7  ";
+  switch (step.action) {
+    case EvaluationAction::start:
+      return tr(theme, "start at the root", "začátek v kořeni");
+    case EvaluationAction::done:
+      return std::string(tr(theme, "done", "konec")) + dot +
+             std::to_string(evaluation.drawables.size()) +
+             tr(theme, " shapes drawn", " vykreslených těles");
+    case EvaluationAction::enter:
+    case EvaluationAction::leave:
+      break;
+  }
+  if (step.node < 0 || step.node >= graph.size()) return "";
+  const GraphNode& n = graph.node(step.node);
+  std::string out = step.action == EvaluationAction::enter ? tr(theme, "enter ", "vstup: ")
+                                                           : tr(theme, "leave ", "odchod: ");
+  out += std::string(kind_name(theme, n.type)) + " <b>" +
+         escape_markup(diagram_label(graph, step.node)) + "</b>";
+  if (step.through >= 0 && step.through < graph.size())
+    out += dot + tr(theme, "through pointer ", "přes ukazatel ") +
+           escape_markup(diagram_label(graph, step.through));
+  return out;
+}
+
+std::string semantics_text(const Theme& theme, Semantics s) {
+  return s == Semantics::scoped ? tr(theme, "scoped semantics", "sémantika s rozsahem")
+                                : tr(theme, "sequential semantics", "sekvenční sémantika");
+}
+
+void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
+                 const std::string& rest, const std::string& right) {
+  TextStyle style = header_style(theme);
+  TextStyle right_style = style;
+  right_style.size = theme.font_size * 0.95;
+  right_style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.3);
+  const Box r = canvas.draw_text(escape_markup(right), right_style, box.right(), box.cy(), 1, 0.5);
+  const std::string markup = "<b>" + bold + "</b>" + (rest.empty() ? "" : "     " + rest);
+  const double room = box.w - r.w - 16;
+  const Box size = canvas.measure(markup, style);
+  if (size.w > room && size.w > 0) style.size *= std::max(0.6, room / size.w);
+  canvas.draw_text(markup, style, box.x, box.cy(), 0, 0.5);
+}
+
+void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                const Evaluation& evaluation, const EvaluationTrace& trace,
+                const FrameLayout& layout, int index) {
+  canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
+  const int count = static_cast<int>(trace.steps.size());
+  const EvaluationStep& step = trace.steps[static_cast<std::size_t>(index)];
+
+  DiagramMarks marks;
+  marks.current = step.node;
+  marks.through = step.through;
+  marks.stack = step.stack;
+  marks.done.assign(static_cast<std::size_t>(graph.size()), 0);
+  for (int j = 0; j < index; ++j) {
+    const EvaluationStep& s = trace.steps[static_cast<std::size_t>(j)];
+    if (s.action == EvaluationAction::leave && s.node >= 0 && s.node < graph.size())
+      marks.done[static_cast<std::size_t>(s.node)] = 1;
+  }
+  if (step.action == EvaluationAction::done) marks.done.assign(marks.done.size(), 0);
+
+  const std::string number = std::to_string(index + 1) + " / " + std::to_string(count);
+  draw_header(canvas, theme, layout.header, tr(theme, "Step ", "Krok ") + number,
+              action_markup(theme, graph, evaluation, step),
+              semantics_text(theme, evaluation.semantics));
+  draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
+            layout.header.bottom() + 3);
+
+  draw_panel_title(canvas, theme, tr(theme, "Scene graph", "Graf scény"), layout.diagram);
+  draw_diagram(canvas, theme, graph, layout.graph, marks);
+  draw_rule(canvas, layout.diagram.right() + 7, layout.diagram.y, layout.diagram.right() + 7,
+            layout.diagram.bottom());
+
+  const double title_h =
+      draw_panel_title(canvas, theme, tr(theme, "Drawn so far", "Dosud vykresleno"), layout.scene);
+  SceneMarksSG scene;
+  scene.drawn = step.drawn;
+  scene.current = step.drawable;
+  scene.all_lights = step.action == EvaluationAction::done;
+  scene.lights = step.lights;
+  draw_scene(canvas, theme, graph, evaluation, layout.window,
+             {layout.scene.x, layout.scene.y + title_h, layout.scene.w,
+              layout.scene.h - title_h - theme.font_size * 0.9},
+             scene);
+  draw_state_panel(canvas, theme, graph, evaluation, step, layout.state);
+  draw_rule(canvas, layout.stack.x - 7, layout.stack.y, layout.stack.x - 7, layout.stack.bottom());
+  draw_stack_column(canvas, theme, graph, step, layout.max_entries, layout.stack);
+
+  draw_rule(canvas, layout.caption.x, layout.caption.y - 5, layout.caption.right(),
+            layout.caption.y - 5);
+  TextStyle style = text_style(theme, layout.caption_size);
+  style.wrap_width = layout.caption.w;
+  cairo_t* cr = canvas.cr();
+  cairo_save(cr);
+  cairo_rectangle(cr, layout.caption.x, layout.caption.y - 2, layout.caption.w,
+                  layout.caption.h + 4);
+  cairo_clip(cr);
+  canvas.draw_text(caption_markup(caption_of(theme, step.caption)), style, layout.caption.x,
+                   layout.caption.y);
+  cairo_restore(cr);
+}
+
+void check_theme(const Theme& theme) {
+  const auto ok = [](double v) { return std::isfinite(v) && v > 0 && v <= 10000; };
+  if (!ok(theme.width) || !ok(theme.height))
+    throw InputError("", "/width", "the frame size must be greater than 0 and at most 10000");
+  if (!(std::isfinite(theme.font_size) && theme.font_size > 0 && theme.font_size <= 200))
+    throw InputError("", "/font_size", "the font size must be greater than 0 and at most 200");
+}
+
+void check_trace(const EvaluationTrace& trace) {
+  if (trace.steps.empty()) throw InputError("", "/steps", "the evaluation trace has no steps");
+}
+
+}  // namespace
+
+std::string colour_hex(const std::string& colour, const std::string& fallback) {
+  if (colour.size() == 7 && colour[0] == '#' &&
+      std::all_of(colour.begin() + 1, colour.end(), is_hex_digit))
+    return colour;
+  if (colour.size() == 4 && colour[0] == '#' &&
+      std::all_of(colour.begin() + 1, colour.end(), is_hex_digit))
+    return std::string("#") + colour[1] + colour[1] + colour[2] + colour[2] + colour[3] + colour[3];
+  for (const NamedColour& named : kNamedColours)
+    if (colour == named.name) return named.hex;
+  return fallback;
+}
+
+void render_scenegraph(const SceneGraph& graph, const Evaluation& evaluation, GraphView view,
+                       const Theme& theme, const std::string& path) {
+  const Format format = format_for_path(path);
+  check_theme(theme);
+  Canvas canvas(format, path, theme.width, theme.height, theme.font);
+  canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
+  const double m = margin_of(theme);
+  const Box header{m, m, theme.width - 2 * m, canvas.measure("X", header_style(theme)).h + 4};
+  std::size_t pointers = 0;
+  for (const GraphNode& n : graph.nodes()) pointers += n.type == GraphNodeType::use;
+  const std::string summary =
+      theme.language == "cs"
+          ? "uzly: " + std::to_string(graph.size()) + ", ukazatele: " + std::to_string(pointers) +
+                ", vykreslená tělesa: " + std::to_string(evaluation.drawables.size())
+          : std::to_string(graph.size()) + " nodes, " + std::to_string(pointers) +
+                (pointers == 1 ? " pointer, " : " pointers, ") +
+                std::to_string(evaluation.drawables.size()) + " shapes drawn";
+  draw_header(canvas, theme, header,
+              escape_markup(graph.name().empty() ? tr(theme, "Scene graph", "Graf scény")
+                                                 : valid_utf8(graph.name())),
+              escape_markup(summary), semantics_text(theme, evaluation.semantics));
+  draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
+  const Box region{m, header.bottom() + 10, theme.width - 2 * m,
+                   theme.height - m - header.bottom() - 10};
+  const SceneWindow window = scene_window(graph, evaluation);
+  auto draw_graph = [&](const Box& box) {
+    const double t = draw_panel_title(canvas, theme, tr(theme, "Scene graph", "Graf scény"), box);
+    const DiagramLayout layout =
+        layout_diagram(canvas, theme, graph, {box.x, box.y + t, box.w, box.h - t}, true);
+    draw_diagram(canvas, theme, graph, layout, {});
+  };
+  auto draw_picture = [&](const Box& box) {
+    const double t =
+        draw_panel_title(canvas, theme, tr(theme, "Evaluated scene", "Vyhodnocená scéna"), box);
+    draw_scene(canvas, theme, graph, evaluation, window,
+               {box.x, box.y + t, box.w, box.h - t - theme.font_size}, {});
+  };
+  switch (view) {
+    case GraphView::graph:
+      draw_graph(region);
+      break;
+    case GraphView::scene:
+      draw_picture(region);
+      break;
+    case GraphView::overview: {
+      const Box left{region.x, region.y, region.w * 0.52, region.h};
+      const Box right{left.right() + 16, region.y, region.right() - left.right() - 16, region.h};
+      draw_graph(left);
+      draw_rule(canvas, right.x - 8, right.y, right.x - 8, right.bottom());
+      draw_picture(right);
+      break;
+    }
+  }
+  canvas.finish();
+}
+
+void render_evaluation_step(const SceneGraph& graph, const Evaluation& evaluation,
+                            const EvaluationTrace& trace, int step, const Theme& theme,
+                            const std::string& path) {
+  const Format format = format_for_path(path);
+  check_theme(theme);
+  check_trace(trace);
+  if (step < 0 || step >= static_cast<int>(trace.steps.size()))
+    throw InputError("", "/steps",
+                     "step " + std::to_string(step) + " is out of range: the trace has " +
+                         std::to_string(trace.steps.size()) + " steps");
+  Canvas canvas(format, path, theme.width, theme.height, theme.font);
+  const FrameLayout layout = layout_frame(canvas, theme, graph, evaluation, trace);
+  draw_frame(canvas, theme, graph, evaluation, trace, layout, step);
+  canvas.finish();
+}
+
+void render_evaluation_pdf(const SceneGraph& graph, const Evaluation& evaluation,
+                           const EvaluationTrace& trace, const Theme& theme,
+                           const std::string& path) {
+  check_theme(theme);
+  check_trace(trace);
+  Canvas canvas(Format::pdf, path, theme.width, theme.height, theme.font);
+  const FrameLayout layout = layout_frame(canvas, theme, graph, evaluation, trace);
+  for (int i = 0; i < static_cast<int>(trace.steps.size()); ++i) {
+    if (i > 0) canvas.next_page();
+    draw_frame(canvas, theme, graph, evaluation, trace, layout, i);
+  }
+  canvas.finish();
+}
+
+}  // namespace scenetree::render
