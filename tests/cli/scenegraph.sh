@@ -186,7 +186,7 @@ expect_error 2 'overflow\.json: /root(/children/0)+: the world matrix at transfo
 CASE=""
 
 # --- the command line ---------------------------------------------------------------
-expect_error 2 'scenegraph: a command is required: check or eval' "$ST" scenegraph
+expect_error 2 'scenegraph: a command is required: check, eval, render or walkthrough' "$ST" scenegraph
 expect_error 2 'frob' "$ST" scenegraph frob "$D/contract.json"
 expect_error 2 'GRAPH' "$ST" scenegraph eval
 expect_error 2 'semantics' "$ST" scenegraph eval "$D/contract.json" --semantics inventor
