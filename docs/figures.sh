@@ -124,6 +124,16 @@ made volumes-bv-shapes.png
 scenetree volumes exercises/scenes/bv-shapes.json --object wedge -o docs/images/volumes-wedge.png
 made volumes-wedge.png
 
+# scenegraph.md
+scenetree scenegraph render exercises/scenegraphs/sg4.json -o docs/images/sg4-overview.png
+made sg4-overview.png
+scenetree scenegraph render exercises/scenegraphs/lecture-pointer.json -o docs/images/lecture-pointer.png
+made lecture-pointer.png
+scenetree scenegraph render exercises/scenegraphs/sg4.json --step 22 -o docs/images/sg4-step-22.png
+made sg4-step-22.png
+scenetree scenegraph render exercises/scenegraphs/lecture-wood.json --view scene -o docs/images/lecture-wood-scene.png
+made lecture-wood-scene.png
+
 # ---------------------------------------------------------------- Czech
 workdir cs
 
@@ -188,6 +198,12 @@ scenetree volumes exercises/scenes/bv-shapes.json --lang cs -o docs/images/cs/vo
 made cs/volumes-bv-shapes.png
 scenetree volumes exercises/scenes/bv-shapes.json --object wedge --lang cs -o docs/images/cs/volumes-wedge.png
 made cs/volumes-wedge.png
+
+# cs/scenegraph.md
+scenetree scenegraph render exercises/scenegraphs/sg4.json --lang cs -o docs/images/cs/sg4-overview.png
+made cs/sg4-overview.png
+scenetree scenegraph render exercises/scenegraphs/sg4.json --step 22 --lang cs -o docs/images/cs/sg4-step-22.png
+made cs/sg4-step-22.png
 
 # ---------------------------------------------------------------- the player
 # README.md, player.md: the demo's index.html at #step=6, taken by the
