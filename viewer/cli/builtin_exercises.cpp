@@ -22,7 +22,7 @@ io::Exercise builtin_exercise(const std::string& id) {
   const std::string name = "exercises/" + path;
   io::json document = io::parse_json(std::string(file->text), name);
   // Embed the scene and the tree that the exercise names by path.
-  for (const char* member : {"scene", "tree"}) {
+  for (const char* member : {"scene", "tree", "graph"}) {
     if (!document.contains(member) || !document[member].is_string()) continue;
     const std::string relative = document[member].get<std::string>();
     const BuiltinFile* part = find_file(relative);

@@ -1,4 +1,5 @@
 #include <scenetree/grade/grade.hpp>
+#include <scenetree/grade/scenegraph_grade.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -1346,6 +1347,8 @@ double GradingExercise::max_score() const {
 }
 
 GradingExercise prepare(const io::Exercise& exercise) {
+  // Scene graphs: scenegraph_grade.cpp.
+  if (io::is_scenegraph_kind(exercise.kind)) return prepare_scenegraph(exercise);
   GradingExercise gx;
   gx.exercise = exercise;
   Part main;
@@ -1402,6 +1405,7 @@ Reference solve_part(const GradingExercise& gx, const Part& part) {
 }
 
 Submission solve(const GradingExercise& gx) {
+  if (io::is_scenegraph_kind(gx.exercise.kind)) return solve_scenegraph(gx);
   Submission sub;
   sub.exercise = gx.exercise.id;
   sub.student = "reference";
@@ -1436,6 +1440,7 @@ json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
 }
 
 GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
+  if (io::is_scenegraph_kind(gx.exercise.kind)) return grade_scenegraph(gx, sub);
   GradeResult result;
   result.exercise = gx.exercise.id;
   result.student = sub.student;

@@ -9,6 +9,7 @@
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
+#include <scenetree/io/scenegraph_io.hpp>
 
 namespace scenetree::grade {
 namespace {
@@ -559,10 +560,21 @@ void node_text(const SubmittedTree& tree, int id, int indent, std::string& out) 
 
 Submission submission_from_json(const json& value, const std::string& file) {
   const Reader root(value, file, "");
-  const io::ObjectReader r(root,
-                           {"format", "exercise", "student", "steps", "result", "tree", "trees"});
+  // A scene graph handed in as it is: the submission of a scene-graph exercise.
+  if (value.is_object() && value.contains("format") && value["format"] == io::kSceneGraphFormat) {
+    Submission sub;
+    sub.file = file;
+    sub.graph = value;
+    return sub;
+  }
+  const io::ObjectReader r(root, {"format", "exercise", "student", "steps", "result", "tree",
+                                  "trees", "graph", "order", "drawn"});
   Submission sub;
   sub.file = file;
+  // Scene graphs: read (and checked) by the scene-graph grader.
+  if (auto v = r.optional("graph")) sub.graph = v->value();
+  if (auto v = r.optional("order")) sub.order = v->value();
+  if (auto v = r.optional("drawn")) sub.drawn = v->value();
   const Reader format = r.required("format");
   if (format.string() != kSubmissionFormat)
     format.fail("expected \"" + std::string(kSubmissionFormat) + "\", got " +
@@ -583,8 +595,11 @@ Submission submission_from_json(const json& value, const std::string& file) {
     const std::size_t n = v->array(1, 16);
     for (std::size_t i = 0; i < n; ++i) sub.trees.push_back(read_tree(v->element(i)));
   }
-  if (!sub.has_steps && !sub.has_result && sub.trees.empty())
-    root.fail("a submission needs \"steps\" and \"result\" (a traversal) or \"tree\" (a build)");
+  if (!sub.has_steps && !sub.has_result && sub.trees.empty() && sub.graph.is_null() &&
+      sub.order.is_null())
+    root.fail(
+        "a submission needs \"steps\" and \"result\" (a traversal), \"tree\" (a build), "
+        "\"graph\" or \"order\" (a scene graph)");
   return sub;
 }
 
@@ -610,6 +625,9 @@ json submission_to_json(const Submission& sub) {
     j["steps"] = std::move(steps);
   }
   if (sub.has_result) j["result"] = sub.result ? json(*sub.result) : json(nullptr);
+  if (!sub.graph.is_null()) j["graph"] = sub.graph;
+  if (!sub.order.is_null()) j["order"] = sub.order;
+  if (!sub.drawn.is_null()) j["drawn"] = sub.drawn;
   auto tree_json = [](const SubmittedTree& t) {
     json tj = json::object();
     tj["format"] = io::kTreeFormat;
@@ -632,6 +650,8 @@ Submission submission_from_text(const std::string& text, const std::string& file
 }
 
 std::string submission_to_text(const Submission& sub) {
+  if (!sub.graph.is_null() || !sub.order.is_null())
+    throw InputError("--text", "", "a scene-graph submission is written as JSON only");
   std::string out;
   if (!sub.exercise.empty()) out += "exercise " + sub.exercise + "\n";
   if (!sub.student.empty()) out += "student " + sub.student + "\n";

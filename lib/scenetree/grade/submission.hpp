@@ -62,6 +62,12 @@ struct Submission {
   bool has_result = false;
   std::optional<std::string> result;  ///< the body hit first; nullopt = no hit
   std::vector<SubmittedTree> trees;
+  /// Scene-graph exercises, read by scenegraph_grade.cpp: the submitted graph
+  /// (a scenegraph@1 document), the evaluation order and the drawn shapes as
+  /// written. Null when absent.
+  nlohmann::ordered_json graph = nullptr;
+  nlohmann::ordered_json order = nullptr;
+  nlohmann::ordered_json drawn = nullptr;
 };
 
 /// Reads a submission: JSON when the text starts with "{" (after blanks),

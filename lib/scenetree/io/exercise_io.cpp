@@ -6,6 +6,7 @@
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
+#include <scenetree/io/scenegraph_io.hpp>
 
 namespace scenetree::io {
 namespace {
@@ -41,17 +42,22 @@ Embedded resolve(const Reader& r, const std::string& base_dir) {
 
 const std::vector<std::string>& exercise_kinds() {
   static const std::vector<std::string> kinds = {
-      "kdtree-build",       "quadtree-build", "bvh-build",       "kdtree-traversal",
-      "quadtree-traversal", "bvh-traversal",  "bvh-point-query", "grid-traversal",
-      "bsp-build",          "bsp-traversal"};
+      "kdtree-build", "quadtree-build", "bvh-build", "kdtree-traversal", "quadtree-traversal",
+      "bvh-traversal", "bvh-point-query", "grid-traversal", "bsp-build", "bsp-traversal",
+      // Scene graphs (the grade layer's scenegraph_grade.cpp).
+      "scenegraph-build", "scenegraph-pointers", "scenegraph-order"};
   return kinds;
+}
+
+bool is_scenegraph_kind(const std::string& kind) {
+  return kind.rfind("scenegraph-", 0) == 0;
 }
 
 Exercise exercise_from_json(const json& value, const std::string& file,
                             const std::string& base_dir) {
   Reader root(value, file, "");
   ObjectReader o(root, {"format", "id", "kind", "title", "task", "scene", "tree", "ray", "params",
-                        "points", "rubric", "parts"});
+                        "points", "rubric", "parts", "graph"});
   Exercise ex;
   ex.file = file;
   const Reader format = o.required("format");
@@ -67,6 +73,21 @@ Exercise exercise_from_json(const json& value, const std::string& file,
   if (auto t = o.optional("title")) ex.title = read_caption(*t);
   if (auto t = o.optional("task")) ex.task = read_caption(*t);
 
+  if (is_scenegraph_kind(ex.kind)) {
+    // A scene-graph exercise has its graph instead of a scene.
+    const Embedded graph = resolve(o.required("graph"), base_dir);
+    ex.graph = scenegraph_from_json(graph.document, graph.file, graph.pointer);
+    ex.graph_file = graph.file;
+    for (const char* member : {"scene", "tree", "ray"})
+      if (auto m = o.optional(member))
+        m->fail("a scene-graph exercise has a \"graph\", no " + std::string(member));
+    if (auto v = o.optional("points")) ex.points = v->number_at_least(0);
+    if (auto v = o.optional("rubric")) ex.rubric = v->value();
+    if (auto v = o.optional("params")) v->fail("a scene-graph exercise has no params");
+    if (auto v = o.optional("parts")) v->fail("a scene-graph exercise has no further parts");
+    return ex;
+  }
+  if (auto g = o.optional("graph")) g->fail("only a scene-graph exercise has a graph");
   const Embedded scene = resolve(o.required("scene"), base_dir);
   ex.scene = scene_from_json(scene.document, scene.file, scene.pointer);
   ex.scene_file = scene.file;

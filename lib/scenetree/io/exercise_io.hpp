@@ -11,6 +11,7 @@
 #include <scenetree/core/query.hpp>
 #include <scenetree/core/scene.hpp>
 #include <scenetree/core/tree_model.hpp>
+#include <scenetree/scenegraph/scenegraph.hpp>
 #include <scenetree/trace/trace.hpp>
 
 namespace scenetree::io {
@@ -49,7 +50,14 @@ struct Exercise {
   /// score; "parts": further parts of a build exercise). Null when absent.
   nlohmann::ordered_json rubric;
   nlohmann::ordered_json parts;
+  /// Scene-graph exercises (kinds "scenegraph-..."): the reference graph,
+  /// given by "graph" instead of a scene (a path or embedded).
+  std::optional<SceneGraph> graph;
+  std::string graph_file;
 };
+
+/// True for the kinds graded on a scene graph ("scenegraph-build", ...).
+bool is_scenegraph_kind(const std::string& kind);
 
 /// The kinds this version knows.
 const std::vector<std::string>& exercise_kinds();
