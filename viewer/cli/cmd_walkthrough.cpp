@@ -56,6 +56,11 @@ int run_walkthrough(const WalkthroughOptions& options) {
   std::string title;
   if (io::format_of(document) == io::kExerciseFormat) {
     const io::Exercise ex = io::read_exercise(options.input);
+    if (io::is_scenegraph_kind(ex.kind))
+      throw InputError(options.input, "/kind",
+                       "a scene-graph exercise steps through its evaluation: scenetree scenegraph "
+                       "walkthrough " +
+                           ex.graph_file + " -o OUT.html");
     trace = exercise_trace(ex, options.traversal);
     title = ex.id + ": " + (theme.language == "cs" ? ex.title.cs : ex.title.en);
   } else {

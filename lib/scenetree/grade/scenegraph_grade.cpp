@@ -157,11 +157,7 @@ ReadGraph read_graph(const Submission& sub) {
                  "Odevzdání neobsahuje graf scény (\"graph\" nebo soubor scenetree/scenegraph@1)."};
     return out;
   }
-  // A bare scenegraph@1 file is the graph itself; else it sits at /graph.
-  const bool bare = sub.steps.empty() && sub.trees.empty() && sub.order.is_null() &&
-                    sub.exercise.empty() && sub.student.empty() && sub.graph.contains("root") &&
-                    sub.graph.contains("format");
-  const std::string where = bare ? "" : "/graph";
+  const std::string& where = sub.graph_pointer;
   std::vector<std::string> pointers;
   try {
     out.graph = io::scenegraph_from_json(sub.graph, sub.file, where, &pointers);
@@ -226,8 +222,9 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
   if (!got.graph) {
     result.feedback.push_back(got.error);
     add_test(result, "graph", 0, result.max_score, got.error);
-    result.first_mistake = Mistake{gx.exercise.id, 0,       sub.graph.is_null() ? "" : "/graph",
-                                   nullptr,        nullptr, got.error};
+    result.first_mistake =
+        Mistake{gx.exercise.id, 0,       sub.graph.is_null() ? "" : sub.graph_pointer,
+                nullptr,        nullptr, got.error};
     return;
   }
   const SceneGraph& g = *got.graph;

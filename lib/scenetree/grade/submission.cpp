@@ -565,6 +565,7 @@ Submission submission_from_json(const json& value, const std::string& file) {
     Submission sub;
     sub.file = file;
     sub.graph = value;
+    sub.graph_pointer = "";
     return sub;
   }
   const io::ObjectReader r(root, {"format", "exercise", "student", "steps", "result", "tree",

@@ -68,6 +68,7 @@ struct Submission {
   nlohmann::ordered_json graph = nullptr;
   nlohmann::ordered_json order = nullptr;
   nlohmann::ordered_json drawn = nullptr;
+  std::string graph_pointer = "/graph";  ///< where `graph` sits in the file ("" for a bare graph)
 };
 
 /// Reads a submission: JSON when the text starts with "{" (after blanks),
