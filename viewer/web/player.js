@@ -169,7 +169,57 @@
   };
 
   // ---- the state of a step, as text ---------------------------------------
+  // A scene graph's evaluation step: the node, the transform stack (top
+  // first) with its product, the state and the lights in force.
+  const SG = {
+    en: { node: 'Node', through: 'through pointer', transforms: 'Transform stack (top first)',
+      identity: 'empty: the identity I', product: 'product', state: 'State',
+      state_default: 'the default appearance', lights: 'Lights in force', none: 'none' },
+    cs: { node: 'Uzel', through: 'přes ukazatel', transforms: 'Zásobník transformací (vrchol první)',
+      identity: 'prázdný: identita I', product: 'složení', state: 'Stav',
+      state_default: 'výchozí vzhled', lights: 'Působící světla', none: 'žádná' },
+  };
+  function sceneGraphFacts(step) {
+    const t = SG[lang] || SG.en;
+    const list = el('dl', { class: 'fact-list' });
+    const add = (cls, term, ...content) => {
+      list.append(el('div', { class: `fact ${cls}` }, el('dt', { text: term }), el('dd', {}, ...content)));
+    };
+    const named = (entry) => (entry && entry.id) || (entry && Array.isArray(entry.path) ? entry.path.join('/') : '') ||
+      (entry && entry.node !== undefined ? `#${entry.node}` : '?');
+    if (step.node !== undefined && step.node !== null) {
+      const parts = [el('strong', { class: 'node-name', text: `${step.type || ''} ${named(step)}`.trim() })];
+      if (step.through !== undefined && step.through !== null)
+      {
+        // The pointer's own step names it.
+        const use = steps.find((other) => other && other.node === step.through && other.id);
+        parts.push(el('span', { class: 'numbers', text: `${t.through} ${use ? use.id : '#' + step.through}` }));
+      }
+      add('fact-node', t.node, ...parts);
+    }
+    const stack = Array.isArray(step.transforms) ? step.transforms.slice().reverse() : [];
+    const items = el('ol', { class: 'stack-list' });
+    stack.forEach((entry, k) => {
+      const matrix = Array.isArray(entry.matrix) ? ` [${entry.matrix.map((x) => num(x)).join(' ')}]` : '';
+      const item = el('li', { text: named(entry) + matrix });
+      if (k === 0) item.append(el('span', { class: 'badge', text: s().top }));
+      items.append(item);
+    });
+    add('fact-stack', t.transforms, stack.length ? items : el('span', { class: 'muted', text: t.identity }),
+      el('span', { class: 'pushed', text: `${t.product}: ${step.product || 'I'}` }));
+    const look = step.state && step.state.appearance ? step.state.appearance : {};
+    const keys = Object.keys(look);
+    add('fact-state', t.state, el('span', {
+      text: keys.length ? keys.map((k) => `${k} ${look[k]}`).join(', ') : t.state_default,
+    }));
+    const known = trace.result && Array.isArray(trace.result.lights) ? trace.result.lights : [];
+    const lights = Array.isArray(step.lights) ? step.lights.map((i) => (typeof i === 'string' ? i : (known[i] && known[i].name) || `#${i}`)) : [];
+    add('fact-lights', t.lights, el('span', { text: lights.length ? lights.join(', ') : t.none }));
+    return list;
+  }
+
   function facts(step) {
+    if (trace.structure === 'scenegraph') return sceneGraphFacts(step);
     const list = el('dl', { class: 'fact-list' });
     const add = (cls, term, ...content) => {
       list.append(el('div', { class: `fact ${cls}` }, el('dt', { text: term }), el('dd', {}, ...content)));
