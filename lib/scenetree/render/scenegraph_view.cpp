@@ -771,13 +771,59 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   for (int i = 0; i < shown; ++i) {
     const Drawable& d = evaluation.drawables[static_cast<std::size_t>(i)];
     const GraphNode& node = graph.node(d.node);
-    const Vec2 p = (page * d.matrix).apply(bounds(node.shape).center());
+    const Affine2 m = page * d.matrix;
+    const Rect local = bounds(node.shape);
+    const Vec2 p = m.apply(local.center());
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-    const std::string text =
-        node.text.empty() ? diagram_label(graph, d.node) : valid_utf8(node.text);
+    std::string text = node.text.empty() ? diagram_label(graph, d.node) : valid_utf8(node.text);
+    if (text.size() > 64) {  // a label, not a paragraph: and the cutting below stays quick
+      std::size_t end = 64;
+      while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+      text = text.substr(0, end) + "…";
+    }
     TextStyle s = style;
     s.bold = marks.current == i;
-    canvas.draw_text(escape_markup(text), s, p.x, p.y, 0.5, 0.5);
+    // The label across the shape if it fits, along a tall thin one (a leg),
+    // else cut to the shape's width so that neighbours' labels do not run together.
+    Box on_page{p.x, p.y, 0, 0};
+    {
+      double x0 = p.x, x1 = p.x, y0 = p.y, y1 = p.y;
+      for (Vec2 c :
+           {local.min, local.max, Vec2{local.min.x, local.max.y}, Vec2{local.max.x, local.min.y}}) {
+        const Vec2 q = m.apply(c);
+        x0 = std::min(x0, q.x);
+        x1 = std::max(x1, q.x);
+        y0 = std::min(y0, q.y);
+        y1 = std::max(y1, q.y);
+      }
+      on_page = {x0, y0, x1 - x0, y1 - y0};
+    }
+    std::string markup = escape_markup(text);
+    const double w = canvas.measure(markup, s).w;
+    const bool along = w > on_page.w * 1.15 && on_page.h > on_page.w * 1.5;
+    const double room = std::max((along ? on_page.h : on_page.w) * 1.1, s.size);
+    if (w > room && marks.current != i) {
+      // Cut at a character boundary until it fits (at least one character).
+      std::string cut = text;
+      while (cut.size() > 1) {
+        do {
+          cut.pop_back();
+        } while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80);
+        if (!cut.empty() && static_cast<unsigned char>(cut.back()) >= 0xC0) cut.pop_back();
+        if (cut.empty()) break;
+        markup = escape_markup(cut) + "…";
+        if (canvas.measure(markup, s).w <= room) break;
+      }
+    }
+    if (along) {
+      cairo_save(cr);
+      cairo_translate(cr, p.x, p.y);
+      cairo_rotate(cr, -std::numbers::pi / 2);
+      canvas.draw_text(markup, s, 0, 0, 0.5, 0.5);
+      cairo_restore(cr);
+    } else {
+      canvas.draw_text(markup, s, p.x, p.y, 0.5, 0.5);
+    }
   }
 
   int slot = 0;
