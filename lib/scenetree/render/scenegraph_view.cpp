@@ -1105,7 +1105,7 @@ std::string action_markup(const Theme& theme, const SceneGraph& graph, const Eva
 }
 
 std::string semantics_text(const Theme& theme, Semantics s) {
-  return s == Semantics::scoped ? tr(theme, "scoped semantics", "sémantika s rozsahem")
+  return s == Semantics::scoped ? tr(theme, "scoped semantics", "vymezená sémantika")
                                 : tr(theme, "sequential semantics", "sekvenční sémantika");
 }
 
