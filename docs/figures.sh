@@ -142,6 +142,16 @@ scenetree walkthrough docs/examples/circle-body.json --structure circletree -o c
 frame circle-body/frames/step-01.png circle-body-step-01.png
 frame circle-body/frames/step-04.png circle-body-step-04.png
 
+# scenegraph.md
+scenetree scenegraph render exercises/scenegraphs/sg4.json -o docs/images/sg4-overview.png
+made sg4-overview.png
+scenetree scenegraph render exercises/scenegraphs/lecture-pointer.json -o docs/images/lecture-pointer.png
+made lecture-pointer.png
+scenetree scenegraph render exercises/scenegraphs/sg4.json --step 22 -o docs/images/sg4-step-22.png
+made sg4-step-22.png
+scenetree scenegraph render exercises/scenegraphs/lecture-wood.json --view scene -o docs/images/lecture-wood-scene.png
+made lecture-wood-scene.png
+
 # ---------------------------------------------------------------- Czech
 workdir cs
 
@@ -224,6 +234,12 @@ made cs/circle-body-obbtree.png
 scenetree walkthrough docs/examples/circle-body.json --structure circletree --lang cs -o circle-body --png >/dev/null
 frame circle-body/frames/step-01.png cs/circle-body-step-01.png
 frame circle-body/frames/step-04.png cs/circle-body-step-04.png
+
+# cs/scenegraph.md
+scenetree scenegraph render exercises/scenegraphs/sg4.json --lang cs -o docs/images/cs/sg4-overview.png
+made cs/sg4-overview.png
+scenetree scenegraph render exercises/scenegraphs/sg4.json --step 22 --lang cs -o docs/images/cs/sg4-step-22.png
+made cs/sg4-step-22.png
 
 # ---------------------------------------------------------------- the player
 # README.md, player.md: the demo's index.html at #step=6, taken by the

@@ -1,4 +1,5 @@
 #include <scenetree/grade/grade.hpp>
+#include <scenetree/grade/scenegraph_grade.hpp>
 #include <scenetree/grade/structures.hpp>
 
 #include <algorithm>
@@ -1849,6 +1850,8 @@ double GradingExercise::max_score() const {
 }
 
 GradingExercise prepare(const io::Exercise& exercise) {
+  // Scene graphs: scenegraph_grade.cpp.
+  if (io::is_scenegraph_kind(exercise.kind)) return prepare_scenegraph(exercise);
   GradingExercise gx;
   gx.exercise = exercise;
   Part main;
@@ -1907,6 +1910,7 @@ Reference solve_part(const GradingExercise& gx, const Part& part) {
 }
 
 Submission solve(const GradingExercise& gx) {
+  if (io::is_scenegraph_kind(gx.exercise.kind)) return solve_scenegraph(gx);
   Submission sub;
   sub.exercise = gx.exercise.id;
   sub.student = "reference";
@@ -1961,6 +1965,7 @@ json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
 }
 
 GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
+  if (io::is_scenegraph_kind(gx.exercise.kind)) return grade_scenegraph(gx, sub);
   GradeResult result;
   result.exercise = gx.exercise.id;
   result.student = sub.student;

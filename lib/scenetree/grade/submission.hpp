@@ -68,6 +68,13 @@ struct Submission {
   /// A point query's result: the bodies holding the point (several may).
   std::vector<std::string> result_set;
   std::vector<SubmittedTree> trees;
+  /// Scene-graph exercises, read by scenegraph_grade.cpp: the submitted graph
+  /// (a scenegraph@1 document), the evaluation order and the drawn shapes as
+  /// written. Null when absent.
+  nlohmann::ordered_json graph = nullptr;
+  nlohmann::ordered_json order = nullptr;
+  nlohmann::ordered_json drawn = nullptr;
+  std::string graph_pointer = "/graph";  ///< where `graph` sits in the file ("" for a bare graph)
 };
 
 /// Reads a submission: JSON when the text starts with "{" (after blanks),

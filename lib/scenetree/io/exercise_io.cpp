@@ -6,6 +6,7 @@
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
+#include <scenetree/io/scenegraph_io.hpp>
 
 namespace scenetree::io {
 namespace {
@@ -44,15 +45,21 @@ const std::vector<std::string>& exercise_kinds() {
       "kdtree-build",       "quadtree-build", "bvh-build",       "kdtree-traversal",
       "quadtree-traversal", "bvh-traversal",  "bvh-point-query", "grid-traversal",
       "bsp-build",          "bsp-traversal",  "quadtree-point-query", "kdtree-point-query",
-      "bsp-point-query"};
+      "bsp-point-query",
+      // Scene graphs (the grade layer's scenegraph_grade.cpp).
+      "scenegraph-build", "scenegraph-pointers", "scenegraph-order"};
   return kinds;
+}
+
+bool is_scenegraph_kind(const std::string& kind) {
+  return kind.rfind("scenegraph-", 0) == 0;
 }
 
 Exercise exercise_from_json(const json& value, const std::string& file,
                             const std::string& base_dir) {
   Reader root(value, file, "");
   ObjectReader o(root, {"format", "id", "kind", "title", "task", "scene", "tree", "ray", "point",
-                        "params", "points", "rubric", "parts"});
+                        "params", "points", "rubric", "parts", "graph"});
   Exercise ex;
   ex.file = file;
   const Reader format = o.required("format");
@@ -68,6 +75,21 @@ Exercise exercise_from_json(const json& value, const std::string& file,
   if (auto t = o.optional("title")) ex.title = read_caption(*t);
   if (auto t = o.optional("task")) ex.task = read_caption(*t);
 
+  if (is_scenegraph_kind(ex.kind)) {
+    // A scene-graph exercise has its graph instead of a scene.
+    const Embedded graph = resolve(o.required("graph"), base_dir);
+    ex.graph = scenegraph_from_json(graph.document, graph.file, graph.pointer);
+    ex.graph_file = graph.file;
+    for (const char* member : {"scene", "tree", "ray"})
+      if (auto m = o.optional(member))
+        m->fail("a scene-graph exercise has a \"graph\", no " + std::string(member));
+    if (auto v = o.optional("points")) ex.points = v->number_at_least(0);
+    if (auto v = o.optional("rubric")) ex.rubric = v->value();
+    if (auto v = o.optional("params")) v->fail("a scene-graph exercise has no params");
+    if (auto v = o.optional("parts")) v->fail("a scene-graph exercise has no further parts");
+    return ex;
+  }
+  if (auto g = o.optional("graph")) g->fail("only a scene-graph exercise has a graph");
   const Embedded scene = resolve(o.required("scene"), base_dir);
   ex.scene = scene_from_json(scene.document, scene.file, scene.pointer);
   ex.scene_file = scene.file;
@@ -143,6 +165,7 @@ json exercise_to_json(const Exercise& ex) {
   out["scene"] = scene_to_json(ex.scene);
   if (ex.tree) out["tree"] = tree_to_json(*ex.tree, ex.scene);
   if (!ex.scene.rays.empty()) out["ray"] = ex.ray;
+  if (ex.point) out["point"] = point_to_json(*ex.point);
   json params;
   params["max_depth"] = ex.params.max_depth;
   params["max_objects"] = ex.params.max_objects;
