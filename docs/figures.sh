@@ -87,10 +87,10 @@ made bv1-tree.png
 scenetree build exercises/scenes/bv1.json --structure bvh --method median -o bv1-median.json 2>/dev/null
 scenetree render bv1-median.json --scene exercises/scenes/bv1.json -o docs/images/bv1-median-tree.png
 made bv1-median-tree.png
-scenetree walkthrough exercises/BV2.json -o bv2 --png >/dev/null
-frame bv2/frames/step-01.png bv2-step-01.png
-frame bv2/frames/step-04.png bv2-step-04.png
-frame bv2/frames/step-06.png bv2-step-06.png
+scenetree walkthrough exercises/BT1.json -o bt1 --png >/dev/null
+frame bt1/frames/step-01.png bt1-step-01.png
+frame bt1/frames/step-04.png bt1-step-04.png
+frame bt1/frames/step-06.png bt1-step-06.png
 scenetree walkthrough exercises/scenes/bv1.json --structure bvh --method median --ray 0.5,1.8,1,0 --mode lecture -o bvm --png >/dev/null
 frame bvm/frames/step-04.png bv1-median-lecture-step-04.png
 scenetree locate exercises/scenes/bv1.json --structure bvh --point 9.5,7.5 --figure docs/images/bv1-locate.png
@@ -191,10 +191,10 @@ made cs/bv1-tree.png
 scenetree build exercises/scenes/bv1.json --structure bvh --method median -o bv1-median.json 2>/dev/null
 scenetree render bv1-median.json --scene exercises/scenes/bv1.json --lang cs -o docs/images/cs/bv1-median-tree.png
 made cs/bv1-median-tree.png
-scenetree walkthrough exercises/BV2.json --lang cs -o bv2 --png >/dev/null
-frame bv2/frames/step-01.png cs/bv2-step-01.png
-frame bv2/frames/step-04.png cs/bv2-step-04.png
-frame bv2/frames/step-06.png cs/bv2-step-06.png
+scenetree walkthrough exercises/BT1.json --lang cs -o bt1 --png >/dev/null
+frame bt1/frames/step-01.png cs/bt1-step-01.png
+frame bt1/frames/step-04.png cs/bt1-step-04.png
+frame bt1/frames/step-06.png cs/bt1-step-06.png
 scenetree walkthrough exercises/scenes/bv1.json --structure bvh --method median --ray 0.5,1.8,1,0 --mode lecture --lang cs -o bvm --png >/dev/null
 frame bvm/frames/step-04.png cs/bv1-median-lecture-step-04.png
 scenetree locate exercises/scenes/bv1.json --structure bvh --point 9.5,7.5 --lang cs --figure docs/images/cs/bv1-locate.png

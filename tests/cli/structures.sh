@@ -1,6 +1,6 @@
 # The quadtree, the BVH and the grid through the command: build (stats,
 # structure-specific options), trace from a built tree and from a tree file,
-# lecture and exact mode, walkthroughs of the exercises BV1, BV2 and QT1,
+# lecture and exact mode, walkthroughs of the exercises BV1, BT1 and QT1,
 # rendering of their trees and traces, and wrong options and tree files.
 # bash structures.sh /path/to/scenetree /path/to/source-dir
 source "$(dirname "$0")/lib.sh"
@@ -60,7 +60,7 @@ expect_json_value "grid walk" "$TMP/grid-trace.json" 'd["steps"][2]["grid"]["ent
 expect_json_value "grid next" "$TMP/grid-trace.json" 'd["steps"][1]["grid"]["next"]' '[1, 1]'
 
 # walkthroughs of the exercises.
-for ex in BV1 BV2 QT1; do
+for ex in BV1 BT1 QT1; do
   CASE="walkthrough $ex"
   expect_exit 0 "$ST" walkthrough "$SRC/exercises/$ex.json" -o "$TMP/wt-$ex"
   expect_player "$TMP/wt-$ex" en

@@ -1,4 +1,4 @@
-// The exercises of the other structures as data: BV1 and BV2 (the rectangle
+// The exercises of the other structures as data: BV1 and BT1 (the rectangle
 // BVH built bottom-up and a ray through it), QT1 (SD1's quadtree and the
 // KD1 ray), and a grid over SD1. Each tells its story step by step, checked
 // by hand, and has a golden trace.
@@ -68,8 +68,8 @@ TEST(BV1, BottomUpMergesTheLecturesGroups) {
   EXPECT_EQ(stats.depth, 4);
 }
 
-TEST(BV2, TheRayMissesBoxesAndPrunesTheLastOne) {
-  const io::Exercise ex = exercise("BV2");
+TEST(BT1, TheRayMissesBoxesAndPrunesTheLastOne) {
+  const io::Exercise ex = exercise("BT1");
   const Trace trace = record_trace(bv1_bvh(ex), "bvh", ex.scene, ex.scene.rays.at(ex.ray),
                                    {ex.params.mode, ex.params.mailbox});
   ASSERT_EQ(trace.steps.size(), 8u);
@@ -100,11 +100,11 @@ TEST(BV2, TheRayMissesBoxesAndPrunesTheLastOne) {
   EXPECT_EQ(trace.stats.object_tests, 1);
 }
 
-TEST(BV2, GoldenTrace) {
-  const io::Exercise ex = exercise("BV2");
+TEST(BT1, GoldenTrace) {
+  const io::Exercise ex = exercise("BT1");
   check_golden(record_trace(bv1_bvh(ex), "bvh", ex.scene, ex.scene.rays.at(ex.ray),
                             {ex.params.mode, ex.params.mailbox}),
-               "bv2-exact.trace.json");
+               "bt1-exact.trace.json");
 }
 
 QuadTree qt1_tree(const io::Exercise& ex) {

@@ -54,7 +54,7 @@ TEST_P(StructureExercise, ReferenceSolutionScoresFullInJsonAndText) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, StructureExercise,
-                         ::testing::Values("SD2", "QT1", "BV1", "BV2", "BSP1", "BP1", "QP1"));
+                         ::testing::Values("SD2", "QT1", "BV1", "BV2", "BT1", "BSP1", "BP1", "QP1"));
 
 TEST(Figures, AWrongNodePoppedIsDrawnBesideTheRightStep) {
   // KD1: after leaf A comes node 2; the student pops 2 before A.
@@ -78,15 +78,15 @@ const std::string kBv2 =
     "C: prune; stack -\n"
     "result B\n";
 
-TEST(BV2Grade, HandWrittenSolutionScoresFull) {
-  EXPECT_EQ(grade_text(load("BV2"), kBv2).score, 10);
+TEST(BT1Grade, HandWrittenSolutionScoresFull) {
+  EXPECT_EQ(grade_text(load("BT1"), kBv2).score, 10);
 }
 
-TEST(BV2Grade, OpeningAPrunedBoxIsTheFirstMistake) {
+TEST(BT1Grade, OpeningAPrunedBoxIsTheFirstMistake) {
   // C's box begins beyond B's hit: it is dropped, not opened.
   std::string text = kBv2;
   text = replaced(text, "C: prune; stack -", "C: test C; stack -");
-  const GradeResult r = grade_text(load("BV2"), text);
+  const GradeResult r = grade_text(load("BT1"), text);
   ASSERT_TRUE(r.first_mistake);
   EXPECT_EQ(r.first_mistake->step, 6);
   EXPECT_EQ(r.first_mistake->expected["pruned"], true);
@@ -95,25 +95,25 @@ TEST(BV2Grade, OpeningAPrunedBoxIsTheFirstMistake) {
   EXPECT_NEAR(r.score, 8.0 * 5 / 6 + 2, 0.01);
 }
 
-TEST(BV2Grade, PruningTooEarlyIsExplained) {
+TEST(BT1Grade, PruningTooEarlyIsExplained) {
   std::string text = kBv2;
   text = replaced(text, "B: test B; stack C", "B: prune; stack C");
-  const GradeResult r = grade_text(load("BV2"), text);
+  const GradeResult r = grade_text(load("BT1"), text);
   ASSERT_TRUE(r.first_mistake);
   EXPECT_EQ(r.first_mistake->step, 5);
   EXPECT_EQ(r.first_mistake->got["pruned"], true);
   EXPECT_NE(r.first_mistake->why.en.find("no hit is known yet"), std::string::npos);
 }
 
-TEST(BV2Grade, WrongPushOrderAndACaseAtABvhNode) {
+TEST(BT1Grade, WrongPushOrderAndACaseAtABvhNode) {
   std::string text = kBv2;
   text = replaced(text, "4: push C B; stack C B", "4: push B C; stack B C");
-  GradeResult r = grade_text(load("BV2"), text);
+  GradeResult r = grade_text(load("BT1"), text);
   ASSERT_TRUE(r.first_mistake);
   EXPECT_EQ(r.first_mistake->step, 4);
   text = kBv2;
   text = replaced(text, "2: push 3", "2: both; push 3");
-  r = grade_text(load("BV2"), text);
+  r = grade_text(load("BT1"), text);
   ASSERT_TRUE(r.first_mistake);
   EXPECT_EQ(r.first_mistake->step, 2);
   EXPECT_NE(r.first_mistake->why.en.find("A BVH node has no case"), std::string::npos);

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/core/point_query.hpp>
 #include <scenetree/grade/grade.hpp>
 #include <scenetree/grade/variants.hpp>
 #include <scenetree/io/exercise_io.hpp>
@@ -28,7 +29,8 @@ std::string dump(const io::Exercise& ex) {
   return io::exercise_to_json(ex).dump();
 }
 
-const char* kAllExercises[] = {"SD1", "KD1", "KD2", "QT1", "BV1", "BV2", "BSP1"};
+const char* kAllExercises[] = {"SD1", "SD2", "KD1",  "KD2", "QT1",
+                               "BV1", "BV2", "BT1", "BSP1", "BP1", "QP1"};
 
 TEST(ExerciseWriter, EveryShippedExerciseReadsBackTheSame) {
   for (const char* id : kAllExercises) {
@@ -192,7 +194,39 @@ TEST_P(Gradable, VariantsKeepTheCharacterAndScoreFullMarks) {
   EXPECT_EQ(scenes.size(), variants.size()) << "every student gets another scene";
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, Gradable, ::testing::Values("SD1", "KD1", "KD2", "QT1"));
+INSTANTIATE_TEST_SUITE_P(Shipped, Gradable,
+                         ::testing::Values("SD1", "SD2", "KD1", "KD2", "QT1", "BV1", "BV2", "BT1", "BSP1",
+                                           "BP1", "QP1"));
+
+TEST(Variants, APointQueryGetsAPointOfTheSameKindClearOfEveryEdge) {
+  for (const char* id : {"BP1", "QP1"}) {
+    SCOPED_TRACE(id);
+    const io::Exercise ex = original(id);
+    const GradingExercise reference = prepare(ex);
+    const bool inside =
+        !locate_point(*reference.parts[0].reference.tree, ex.scene, *ex.point).objects.empty();
+    for (const Variant& v : make_variants(ex, 8, 77)) {
+      ASSERT_TRUE(v.exercise.point);
+      const Vec2 p = *v.exercise.point;
+      EXPECT_TRUE(v.exercise.scene.bounds.contains(p));
+      const TreeModel& tree = *v.graded.parts[0].reference.tree;
+      const TreePointQuery q = locate_point(tree, v.exercise.scene, p);
+      EXPECT_EQ(!q.objects.empty(), inside);
+      // Never on an edge of a cell (box): inside or outside is clear.
+      for (const TreeNode& n : tree.nodes) {
+        const Rect& c = n.cell;
+        if (p.y >= c.min.y && p.y <= c.max.y) {
+          EXPECT_GT(std::fabs(p.x - c.min.x), 0.01);
+          EXPECT_GT(std::fabs(p.x - c.max.x), 0.01);
+        }
+        if (p.x >= c.min.x && p.x <= c.max.x) {
+          EXPECT_GT(std::fabs(p.y - c.min.y), 0.01);
+          EXPECT_GT(std::fabs(p.y - c.max.y), 0.01);
+        }
+      }
+    }
+  }
+}
 
 TEST(Variants, TheSameSeedGivesTheSameVariantsWhateverTheCount) {
   const io::Exercise ex = original("KD2");

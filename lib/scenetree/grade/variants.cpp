@@ -5,6 +5,7 @@
 #include <random>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/core/point_query.hpp>
 #include <scenetree/core/tree_model.hpp>
 
 namespace scenetree::grade {
@@ -162,6 +163,29 @@ std::optional<Scene> similar_scene(const Scene& scene, int ray, Dice& dice) {
   return out;
 }
 
+// A point query's point must stand clear of every cell's (box's) edge and
+// every circle's rim, so that "does it hold the point" has a clear answer.
+bool point_clear(const TreeModel& tree, const Scene& scene, Vec2 p) {
+  constexpr double kClearance = 0.05;
+  auto near_edge = [&](const Rect& r) {
+    const bool in_x = p.x > r.min.x - kClearance && p.x < r.max.x + kClearance;
+    const bool in_y = p.y > r.min.y - kClearance && p.y < r.max.y + kClearance;
+    return (in_y && (std::fabs(p.x - r.min.x) < kClearance ||
+                     std::fabs(p.x - r.max.x) < kClearance)) ||
+           (in_x &&
+            (std::fabs(p.y - r.min.y) < kClearance || std::fabs(p.y - r.max.y) < kClearance));
+  };
+  for (const TreeNode& n : tree.nodes)
+    if (near_edge(n.cell)) return false;
+  for (const SceneObject& o : scene.objects) {
+    if (near_edge(bounds(o.shape))) return false;
+    if (const Circle* c = std::get_if<Circle>(&o.shape))
+      if (std::fabs(std::hypot(p.x - c->center.x, p.y - c->center.y) - c->radius) < kClearance)
+        return false;
+  }
+  return true;
+}
+
 bool within_band(int value, int original, double band) {
   const double lo = std::floor(original * (1 - band)), hi = std::ceil(original * (1 + band));
   return value >= lo && value <= hi;
@@ -186,6 +210,14 @@ std::vector<PartCharacter> character_of(const GradingExercise& exercise) {
         if (step.action == StepAction::inner && step.kd_case) c.cases.insert(*step.kd_case);
       c.hit = trace.result.hit();
       c.steps = static_cast<int>(trace.steps.size());
+      for (const TraceStep& step : trace.steps) c.prunes |= step.action == StepAction::prune;
+    }
+    if (part.kind.ends_with("-point-query") && part.reference.tree && exercise.exercise.point) {
+      // A point query: the point in a body or not, and about as deep a descent.
+      const TreePointQuery q =
+          locate_point(*part.reference.tree, exercise.exercise.scene, *exercise.exercise.point);
+      c.hit = !q.objects.empty();
+      c.steps = static_cast<int>(q.nodes_entered.size());
     }
     if (part.reference.tree) {
       const TreeStats stats = compute_stats(
@@ -208,6 +240,7 @@ bool keeps_character(const std::vector<PartCharacter>& original,
     if (!std::includes(v.cases.begin(), v.cases.end(), o.cases.begin(), o.cases.end()))
       return false;
     if (o.hit && !v.hit) return false;
+    if (o.prunes && !v.prunes) return false;
     if (!within_band(v.steps, o.steps, kStepBand)) return false;
     if (!within_band(v.leaves, o.leaves, kLeafBand)) return false;
     if (std::abs(v.depth - o.depth) > kDepthBand) return false;
@@ -246,11 +279,25 @@ std::vector<Variant> make_variants(const io::Exercise& original, int count, std:
       candidate.leaf_objects_given.clear();
       candidate.tree_file.clear();
       candidate.ray = 0;
+      if (original.point) {
+        // A point near the original's, inside the scene, 0.2 off the half-unit
+        // grid that the bodies' corners (and so the boxes' edges) lie on, so
+        // that it never sits on an edge the student would have to argue about.
+        const Rect& b = candidate.scene.bounds;
+        const Vec2 p{snap(original.point->x + dice.between(-1.5, 1.5), 0.5) + 0.2,
+                     snap(original.point->y + dice.between(-1.5, 1.5), 0.5) + 0.2};
+        if (!(p.x > b.min.x && p.x < b.max.x && p.y > b.min.y && p.y < b.max.y)) continue;
+        candidate.point = p;
+      }
       // Judge what will be written: the exercise as read back from its file.
       candidate = io::exercise_from_json(io::exercise_to_json(candidate), "", ".");
       try {
         GradingExercise prepared = prepare(candidate);
         if (!keeps_character(wanted, character_of(prepared))) continue;
+        if (candidate.point && prepared.parts.front().reference.tree &&
+            !point_clear(*prepared.parts.front().reference.tree, candidate.scene,
+                         *candidate.point))
+          continue;
         out.push_back({std::move(candidate), std::move(prepared), attempt});
         found = true;
       } catch (const InputError&) {

@@ -25,7 +25,8 @@ struct PartCharacter {
   // Traversals.
   std::set<KdCase> cases;  ///< the cases 6.1, 6.2, 6.3 the reference needs
   bool hit = false;        ///< the reference ray hits a body
-  int steps = 0;           ///< the reference trace's steps
+  int steps = 0;           ///< the reference trace's steps (a point query: the nodes entered)
+  bool prunes = false;     ///< a BVH traversal drops a box beyond the nearest hit
   // Builds.
   int leaves = 0;
   int depth = 0;
