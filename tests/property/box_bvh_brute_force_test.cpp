@@ -1,0 +1,142 @@
+// BoxBvh's closest hit equals brute force's to the bit (the same t, and a
+// box that clip_ray hits at that t) on the slab test's edge cases and on
+// random scenes, for several leaf sizes and bin counts, with and without a
+// t_max; every node's float box holds its boxes; the recording tracer sees
+// the same answer and counts as the untraced query.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <scenetree/core/geometry.hpp>
+#include <scenetree/structures/box_bvh.hpp>
+
+#include "support/box_edge_cases.hpp"
+
+namespace scenetree {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+BoxHit brute_force(const std::vector<Rect>& boxes, const Ray& ray, double t_max) {
+  BoxHit best;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const auto in = clip_ray(ray, boxes[i]);
+    if (in && in->t_enter <= t_max && (!best.hit() || in->t_enter < best.t))
+      best = {static_cast<int>(i), in->t_enter};
+  }
+  return best;
+}
+
+// Every node holds what is below it: its children's boxes or its leaf boxes.
+void expect_nodes_hold_boxes(const BoxBvh& bvh) {
+  const auto holds = [](const BoxBvh::Node& n, double lx, double ly, double hx, double hy) {
+    return n.lo[0] <= lx && n.lo[1] <= ly && n.hi[0] >= hx && n.hi[1] >= hy;
+  };
+  std::size_t leaf_boxes = 0;
+  for (const BoxBvh::Node& n : bvh.nodes()) {
+    if (n.count > 0) {
+      leaf_boxes += static_cast<std::size_t>(n.count);
+      for (std::int32_t k = n.first; k < n.first + n.count; ++k) {
+        const Rect& b = bvh.leaf_boxes()[k];
+        ASSERT_TRUE(holds(n, b.min.x, b.min.y, b.max.x, b.max.y));
+      }
+    } else {
+      for (int c = 0; c < 2; ++c) {
+        const BoxBvh::Node& kid = bvh.nodes()[n.first + c];
+        ASSERT_TRUE(holds(n, kid.lo[0], kid.lo[1], kid.hi[0], kid.hi[1]));
+      }
+    }
+  }
+  EXPECT_EQ(leaf_boxes, bvh.leaf_boxes().size());
+}
+
+void expect_matches(const std::vector<Rect>& boxes, const std::vector<Ray>& rays,
+                    const BoxBvhBuildOptions& options, double t_max, int& hits) {
+  const BoxBvh bvh = BoxBvh::build(boxes, options);
+  expect_nodes_hold_boxes(bvh);
+  for (const Ray& ray : rays) {
+    const BoxHit truth = brute_force(boxes, ray, t_max);
+    BoxQueryStats stats;
+    const BoxHit hit = bvh.closest_hit(ray, t_max, stats);
+    ASSERT_EQ(hit.hit(), truth.hit()) << "ray (" << ray.origin.x << ", " << ray.origin.y << ") ("
+                                      << ray.direction.x << ", " << ray.direction.y << ")";
+    if (!hit.hit()) continue;
+    ++hits;
+    ASSERT_EQ(hit.t, truth.t);
+    const auto in = clip_ray(ray, boxes[hit.box]);
+    ASSERT_TRUE(in.has_value());
+    ASSERT_EQ(in->t_enter, truth.t);
+
+    BoxBvhRecorder recorder;
+    BoxQueryStats traced_stats;
+    const BoxHit traced = bvh.closest_hit(ray, t_max, traced_stats, recorder);
+    ASSERT_EQ(traced.box, hit.box);
+    ASSERT_EQ(traced_stats.nodes_visited, stats.nodes_visited);
+    ASSERT_EQ(traced_stats.boxes_tested, stats.boxes_tested);
+    ASSERT_EQ(recorder.steps.size(),
+              static_cast<std::size_t>(stats.nodes_visited + stats.boxes_tested));
+  }
+}
+
+TEST(BoxBvhBruteForce, EdgeCasesMatchToTheBit) {
+  int hits = 0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    const testing::BoxCase c =
+        testing::make_box_edge_cases(seed, 1 + static_cast<int>(seed % 40), 300);
+    for (const int leaf : {1, 2, 4, 8}) {
+      const BoxBvhBuildOptions options{.max_leaf_boxes = leaf,
+                                       .bins = 2 + static_cast<int>(seed % 15)};
+      expect_matches(c.boxes, c.rays, options, kInfinity, hits);
+      expect_matches(c.boxes, c.rays, options, 2.5, hits);
+      expect_matches(c.boxes, c.rays, options, 0, hits);
+    }
+  }
+  EXPECT_GT(hits, 10000);  // the set is not vacuous
+}
+
+TEST(BoxBvhBruteForce, RandomScenesMatchToTheBit) {
+  std::mt19937 engine(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int hits = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    const int n = 1 + scene * 25;
+    std::vector<Rect> boxes;
+    for (int i = 0; i < n; ++i) {
+      const double x = unit(engine) * 100;
+      const double y = unit(engine) * 100;
+      const double w = scene % 3 == 0 ? unit(engine) * 40 : unit(engine) * 4;
+      const double h = scene % 5 == 0 ? w / 100 : unit(engine) * 4;
+      boxes.push_back(Rect{{x, y}, {x + w, y + h}});
+    }
+    std::vector<Ray> rays;
+    for (int i = 0; i < 400; ++i) {
+      const double angle = unit(engine) * 6.283185307179586;
+      Vec2 origin{unit(engine) * 120 - 10, unit(engine) * 120 - 10};
+      if (i % 4 == 0) origin = boxes[i % n].center();  // inside a box
+      Vec2 direction{std::cos(angle), std::sin(angle)};
+      if (i % 10 == 0) direction = i % 20 == 0 ? Vec2{-0.0, 1} : Vec2{1, 0};
+      rays.push_back({origin, direction});
+    }
+    expect_matches(boxes, rays, {.max_leaf_boxes = 1 + scene % 6}, kInfinity, hits);
+    expect_matches(boxes, rays, {}, 5, hits);
+  }
+  EXPECT_GT(hits, 5000);
+}
+
+TEST(BoxBvhBruteForce, EmptyAndSingle) {
+  const BoxBvh empty = BoxBvh::build({});
+  EXPECT_FALSE(empty.closest_hit({{0, 0}, {1, 0}}).hit());
+  const std::vector<Rect> one{Rect{{1, -1}, {1, 1}}};  // zero width
+  const BoxBvh bvh = BoxBvh::build(one);
+  const BoxHit hit = bvh.closest_hit({{0, 0}, {1, -0.0}});
+  ASSERT_TRUE(hit.hit());
+  EXPECT_EQ(hit.t, 1.0);
+  EXPECT_FALSE(bvh.closest_hit({{0, 0}, {1, 0}}, 0.5).hit());
+  EXPECT_FALSE(bvh.closest_hit({{0, 2}, {1, 0}}).hit());
+}
+
+}  // namespace
+}  // namespace scenetree
