@@ -52,6 +52,28 @@ if(SCENETREE_BUILD_BENCH)
     if(SCENETREE_BENCH_SOURCES)
       add_executable(scenetree-bench ${SCENETREE_BENCH_SOURCES})
       target_link_libraries(scenetree-bench PRIVATE scenetree_core benchmark::benchmark scenetree_warnings)
+      target_include_directories(scenetree-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      # The peer of the 2D ray benchmark (bench/ray2d_bench.cpp): Boost.Geometry's R-tree.
+      find_package(Boost 1.74 QUIET)
+      if(Boost_FOUND)
+        target_link_libraries(scenetree-bench PRIVATE Boost::headers)
+        target_compile_definitions(scenetree-bench PRIVATE SCENETREE_BENCH_HAS_BOOST=1)
+      else()
+        message(STATUS "scenetree-bench: Boost (libboost-dev) not found, the Boost benchmarks are left out")
+      endif()
+      # A smoke run: the gates and every benchmark at N = 1000, briefly (no timing is checked).
+      add_test(NAME bench.smoke COMMAND scenetree-bench "--benchmark_filter=^(Build|Query)/[a-z_]+/[a-z]+(/short|/long)?/1000$"
+        --benchmark_min_time=0.001)
+      set_tests_properties(bench.smoke PROPERTIES TIMEOUT 600)
+      # The scaling figure of docs/performance.md, from the benchmark's JSON.
+      if(SCENETREE_BUILD_VIEWER)
+        find_package(PkgConfig REQUIRED)
+        pkg_check_modules(CAIRO_PLOT REQUIRED IMPORTED_TARGET cairo)
+        find_package(nlohmann_json 3 REQUIRED)
+        add_executable(scenetree-bench-plot bench/plot/plot_scaling.cpp)
+        target_link_libraries(scenetree-bench-plot PRIVATE nlohmann_json::nlohmann_json
+          PkgConfig::CAIRO_PLOT scenetree_warnings)
+      endif()
     endif()
   endif()
 endif()
