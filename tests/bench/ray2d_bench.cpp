@@ -289,13 +289,13 @@ Answer cast_grid(const Workload& w, const Ray& ray, double t_max) {
 }
 Answer cast_bvh(const Workload& w, const Ray& ray, double t_max) {
   BoxQueryStats stats;
-  const BoxHit hit = w.bvh.closest_hit(ray, t_max, stats);
+  const BoxHit hit = w.bvh.closest_hit(w.boxes, ray, t_max, stats);
   return {hit.box, hit.t, stats.nodes_visited, stats.boxes_tested};
 }
 Answer cast_bvh_recording(const Workload& w, const Ray& ray, double t_max) {
   BoxBvhRecorder recorder;
   BoxQueryStats stats;
-  const BoxHit hit = w.bvh.closest_hit(ray, t_max, stats, recorder);
+  const BoxHit hit = w.bvh.closest_hit(w.boxes, ray, t_max, stats, recorder);
   benchmark::DoNotOptimize(recorder.steps.data());
   return {hit.box, hit.t, stats.nodes_visited, stats.boxes_tested};
 }
@@ -305,7 +305,7 @@ Answer cast_bvh_recording(const Workload& w, const Ray& ray, double t_max) {
 Answer cast_bvh_hookfree(const Workload& w, const Ray& ray, double t_max) {
   Answer best;
   const std::vector<BoxBvh::Node>& nodes = w.bvh.nodes();
-  const std::vector<Rect>& boxes = w.bvh.leaf_boxes();
+  const std::vector<BoxBvh::LeafBox>& leaf_boxes = w.bvh.leaf_boxes();
   const std::vector<std::int32_t>& ids = w.bvh.leaf_ids();
   if (nodes.empty() || !(t_max >= 0)) return best;
   const BoxBvh::NodeTest test(ray);
@@ -325,9 +325,11 @@ Answer cast_bvh_hookfree(const Workload& w, const Ray& ray, double t_max) {
     if (node.count > 0) {
       for (std::int32_t k = node.first; k < node.first + node.count; ++k) {
         ++best.tests;
-        const std::optional<RayInterval> in = clip_ray(ray, boxes[k]);
+        if (test.enter(leaf_boxes[k], bound * kPad) < 0) continue;
+        const std::int32_t id = ids[k];
+        const std::optional<RayInterval> in = clip_ray(ray, w.boxes[static_cast<std::size_t>(id)]);
         if (in && in->t_enter <= bound && (best.box < 0 || in->t_enter < best.t)) {
-          best.box = ids[k];
+          best.box = id;
           best.t = in->t_enter;
           bound = in->t_enter;
         }

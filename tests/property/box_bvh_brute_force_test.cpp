@@ -31,7 +31,7 @@ BoxHit brute_force(const std::vector<Rect>& boxes, const Ray& ray, double t_max)
 }
 
 // Every node holds what is below it: its children's boxes or its leaf boxes.
-void expect_nodes_hold_boxes(const BoxBvh& bvh) {
+void expect_nodes_hold_boxes(const BoxBvh& bvh, const std::vector<Rect>& boxes) {
   const auto holds = [](const BoxBvh::Node& n, double lx, double ly, double hx, double hy) {
     return n.lo[0] <= lx && n.lo[1] <= ly && n.hi[0] >= hx && n.hi[1] >= hy;
   };
@@ -40,8 +40,12 @@ void expect_nodes_hold_boxes(const BoxBvh& bvh) {
     if (n.count > 0) {
       leaf_boxes += static_cast<std::size_t>(n.count);
       for (std::int32_t k = n.first; k < n.first + n.count; ++k) {
-        const Rect& b = bvh.leaf_boxes()[k];
-        ASSERT_TRUE(holds(n, b.min.x, b.min.y, b.max.x, b.max.y));
+        const BoxBvh::LeafBox& b = bvh.leaf_boxes()[k];
+        ASSERT_TRUE(holds(n, b.lo[0], b.lo[1], b.hi[0], b.hi[1]));
+        // The float box holds the box itself.
+        const Rect& exact = boxes[bvh.leaf_ids()[k]];
+        ASSERT_TRUE(b.lo[0] <= exact.min.x && b.lo[1] <= exact.min.y && b.hi[0] >= exact.max.x &&
+                    b.hi[1] >= exact.max.y);
       }
     } else {
       for (int c = 0; c < 2; ++c) {
@@ -56,11 +60,11 @@ void expect_nodes_hold_boxes(const BoxBvh& bvh) {
 void expect_matches(const std::vector<Rect>& boxes, const std::vector<Ray>& rays,
                     const BoxBvhBuildOptions& options, double t_max, int& hits) {
   const BoxBvh bvh = BoxBvh::build(boxes, options);
-  expect_nodes_hold_boxes(bvh);
+  expect_nodes_hold_boxes(bvh, boxes);
   for (const Ray& ray : rays) {
     const BoxHit truth = brute_force(boxes, ray, t_max);
     BoxQueryStats stats;
-    const BoxHit hit = bvh.closest_hit(ray, t_max, stats);
+    const BoxHit hit = bvh.closest_hit(boxes, ray, t_max, stats);
     ASSERT_EQ(hit.hit(), truth.hit()) << "ray (" << ray.origin.x << ", " << ray.origin.y << ") ("
                                       << ray.direction.x << ", " << ray.direction.y << ")";
     if (!hit.hit()) continue;
@@ -72,7 +76,7 @@ void expect_matches(const std::vector<Rect>& boxes, const std::vector<Ray>& rays
 
     BoxBvhRecorder recorder;
     BoxQueryStats traced_stats;
-    const BoxHit traced = bvh.closest_hit(ray, t_max, traced_stats, recorder);
+    const BoxHit traced = bvh.closest_hit(boxes, ray, t_max, traced_stats, recorder);
     ASSERT_EQ(traced.box, hit.box);
     ASSERT_EQ(traced_stats.nodes_visited, stats.nodes_visited);
     ASSERT_EQ(traced_stats.boxes_tested, stats.boxes_tested);
@@ -128,14 +132,14 @@ TEST(BoxBvhBruteForce, RandomScenesMatchToTheBit) {
 
 TEST(BoxBvhBruteForce, EmptyAndSingle) {
   const BoxBvh empty = BoxBvh::build({});
-  EXPECT_FALSE(empty.closest_hit({{0, 0}, {1, 0}}).hit());
+  EXPECT_FALSE(empty.closest_hit({}, {{0, 0}, {1, 0}}).hit());
   const std::vector<Rect> one{Rect{{1, -1}, {1, 1}}};  // zero width
   const BoxBvh bvh = BoxBvh::build(one);
-  const BoxHit hit = bvh.closest_hit({{0, 0}, {1, -0.0}});
+  const BoxHit hit = bvh.closest_hit(one, {{0, 0}, {1, -0.0}});
   ASSERT_TRUE(hit.hit());
   EXPECT_EQ(hit.t, 1.0);
-  EXPECT_FALSE(bvh.closest_hit({{0, 0}, {1, 0}}, 0.5).hit());
-  EXPECT_FALSE(bvh.closest_hit({{0, 2}, {1, 0}}).hit());
+  EXPECT_FALSE(bvh.closest_hit(one, {{0, 0}, {1, 0}}, 0.5).hit());
+  EXPECT_FALSE(bvh.closest_hit(one, {{0, 2}, {1, 0}}).hit());
 }
 
 }  // namespace

@@ -20,32 +20,27 @@ float float_above(double v) {
   return f;
 }
 
+// Bounds in float, rounded outwards: the union of boxes rounded outwards is
+// the union rounded outwards, so the nodes' boxes come out the same as from
+// doubles, and the build moves half the bytes.
 struct Bounds {
-  double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  double hi[2] = {-std::numeric_limits<double>::infinity(),
-                  -std::numeric_limits<double>::infinity()};
+  float lo[2] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()};
+  float hi[2] = {-std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
 
-  void add(const Rect& r) {
+  void add(const float box_lo[2], const float box_hi[2]) {
     for (int a = 0; a < 2; ++a) {
-      lo[a] = std::min(lo[a], r.lo(a));
-      hi[a] = std::max(hi[a], r.hi(a));
+      lo[a] = std::min(lo[a], box_lo[a]);
+      hi[a] = std::max(hi[a], box_hi[a]);
     }
   }
-  void add(const Bounds& b) {
-    for (int a = 0; a < 2; ++a) {
-      lo[a] = std::min(lo[a], b.lo[a]);
-      hi[a] = std::max(hi[a], b.hi[a]);
-    }
-  }
-  void add_point(double x, double y) {
-    lo[0] = std::min(lo[0], x);
-    hi[0] = std::max(hi[0], x);
-    lo[1] = std::min(lo[1], y);
-    hi[1] = std::max(hi[1], y);
-  }
+  void add(const Bounds& b) { add(b.lo, b.hi); }
+  void add_point(const float p[2]) { add(p, p); }
   bool empty() const { return lo[0] > hi[0]; }
   // The 2D surface area: half the perimeter (the factor 2 cancels in the SAH).
-  double half_perimeter() const { return empty() ? 0 : (hi[0] - lo[0]) + (hi[1] - lo[1]); }
+  double half_perimeter() const {
+    return empty() ? 0
+                   : (static_cast<double>(hi[0]) - lo[0]) + (static_cast<double>(hi[1]) - lo[1]);
+  }
 };
 
 struct Range {
@@ -78,36 +73,51 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
   const int bins = std::clamp(options.bins, 2, kMaxBins);
   const int max_leaf = std::max(1, options.max_leaf_boxes);
 
-  // Twice the centres (the sum of min and max: no division needed to bin).
-  std::vector<std::array<double, 2>> centre(boxes.size());
-  for (std::size_t i = 0; i < boxes.size(); ++i)
-    centre[i] = {boxes[i].min.x + boxes[i].max.x, boxes[i].min.y + boxes[i].max.y};
-  std::vector<std::int32_t> order(boxes.size());
-  std::iota(order.begin(), order.end(), 0);
+  // The boxes (in float, rounded outwards) with their centres, moved by the
+  // partitions, so that every pass reads one run of memory.
+  struct Item {
+    float lo[2];
+    float hi[2];
+    float centre[2];
+    std::int32_t id;
+  };
+  std::vector<Item> items(boxes.size());
+  Bounds all;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const Rect& b = boxes[i];
+    Item& item = items[i];
+    item.lo[0] = float_below(b.min.x);
+    item.lo[1] = float_below(b.min.y);
+    item.hi[0] = float_above(b.max.x);
+    item.hi[1] = float_above(b.max.y);
+    for (int a = 0; a < 2; ++a) item.centre[a] = 0.5f * (item.lo[a] + item.hi[a]);
+    item.id = static_cast<std::int32_t>(i);
+    all.add(item.lo, item.hi);
+  }
 
-  bvh.nodes_.reserve(2 * static_cast<std::size_t>((count + max_leaf - 1) / max_leaf * 2));
+  bvh.nodes_.reserve(2 * boxes.size() / static_cast<std::size_t>(max_leaf) + 1);
   bvh.nodes_.push_back({});
-  std::vector<Range> work{{0, 0, count, 0}};
+  struct Work {
+    Range range;
+    Bounds box;
+  };
+  std::vector<Work> work{{{0, 0, count, 0}, all}};
   struct Bin {
     Bounds bounds;
     std::int32_t count = 0;
   };
-  std::array<Bin, kMaxBins> bin;
-  std::array<double, kMaxBins> right_cost;
+  std::array<std::array<Bin, kMaxBins>, 2> bin;
+  std::array<Bounds, kMaxBins> right_bounds;
+  std::array<std::int32_t, kMaxBins> right_count;
   while (!work.empty()) {
-    const Range range = work.back();
+    const Range range = work.back().range;
+    const Bounds box = work.back().box;
     work.pop_back();
     bvh.depth_ = std::max(bvh.depth_, range.depth);
-    Bounds box;
-    Bounds centres;
-    for (std::int32_t i = range.begin; i < range.end; ++i) {
-      box.add(boxes[order[i]]);
-      centres.add_point(centre[order[i]][0], centre[order[i]][1]);
-    }
     Node& node = bvh.nodes_[range.node];
     for (int a = 0; a < 2; ++a) {
-      node.lo[a] = float_below(box.lo[a]);
-      node.hi[a] = float_above(box.hi[a]);
+      node.lo[a] = box.lo[a];
+      node.hi[a] = box.hi[a];
     }
     const std::int32_t n = range.end - range.begin;
     const auto make_leaf = [&] {
@@ -115,44 +125,63 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
       leaf.first = range.begin;
       leaf.count = n;
     };
-    if (n <= max_leaf && n <= 1) {
+    if (n <= 1) {
       make_leaf();
       continue;
     }
+    Bounds centres;
+    for (std::int32_t i = range.begin; i < range.end; ++i) centres.add_point(items[i].centre);
 
-    // The best binned split over both axes, by C_trav + C_box * (P_l n_l + P_r n_r) / P.
+    // Binned along the longer extent of the centres only: half the work of
+    // binning both, for trees whose SAH cost is within a few per cent.
+    double scale[2] = {0, 0};
+    {
+      const double extent[2] = {static_cast<double>(centres.hi[0]) - centres.lo[0],
+                                static_cast<double>(centres.hi[1]) - centres.lo[1]};
+      const int a = extent[1] > extent[0] ? 1 : 0;
+      if (extent[a] > 0) scale[a] = bins / extent[a];
+      for (int b = 0; b < bins; ++b) bin[a][b] = {};
+      if (scale[a] > 0) {
+        for (std::int32_t i = range.begin; i < range.end; ++i) {
+          const Item& item = items[i];
+          const int b = std::min(
+              bins - 1,
+              static_cast<int>((static_cast<double>(item.centre[a]) - centres.lo[a]) * scale[a]));
+          bin[a][b].bounds.add(item.lo, item.hi);
+          ++bin[a][b].count;
+        }
+      }
+    }
+    // The best split by C_trav + C_box * (P_l n_l + P_r n_r) / P.
     double best_cost = std::numeric_limits<double>::infinity();
     int best_axis = -1;
     int best_bin = 0;
+    Bounds best_left;
+    Bounds best_right;
     for (int axis = 0; axis < 2; ++axis) {
-      const double extent = centres.hi[axis] - centres.lo[axis];
-      if (!(extent > 0)) continue;
-      const double scale = bins / extent;
-      for (int b = 0; b < bins; ++b) bin[b] = {};
-      for (std::int32_t i = range.begin; i < range.end; ++i) {
-        const int b = std::min(
-            bins - 1, static_cast<int>((centre[order[i]][axis] - centres.lo[axis]) * scale));
-        bin[b].bounds.add(boxes[order[i]]);
-        ++bin[b].count;
-      }
+      if (scale[axis] == 0) continue;
       Bounds right;
-      std::int32_t right_count = 0;
+      std::int32_t right_n = 0;
       for (int b = bins - 1; b > 0; --b) {
-        right.add(bin[b].bounds);
-        right_count += bin[b].count;
-        right_cost[b] = right.half_perimeter() * right_count;
+        right.add(bin[axis][b].bounds);
+        right_n += bin[axis][b].count;
+        right_bounds[b] = right;
+        right_count[b] = right_n;
       }
       Bounds left;
-      std::int32_t left_count = 0;
+      std::int32_t left_n = 0;
       for (int b = 0; b < bins - 1; ++b) {
-        left.add(bin[b].bounds);
-        left_count += bin[b].count;
-        if (left_count == 0 || left_count == n) continue;
-        const double cost = left.half_perimeter() * left_count + right_cost[b + 1];
+        left.add(bin[axis][b].bounds);
+        left_n += bin[axis][b].count;
+        if (left_n == 0 || left_n == n) continue;
+        const double cost = left.half_perimeter() * left_n +
+                            right_bounds[b + 1].half_perimeter() * right_count[b + 1];
         if (cost < best_cost) {
           best_cost = cost;
           best_axis = axis;
           best_bin = b;
+          best_left = left;
+          best_right = right_bounds[b + 1];
         }
       }
     }
@@ -166,22 +195,26 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
       continue;
     }
 
-    std::int32_t middle;
-    if (best_axis < 0) {
-      // Every centre in one point: halves by count (the order is arbitrary).
-      middle = range.begin + n / 2;
-    } else {
-      const double extent = centres.hi[best_axis] - centres.lo[best_axis];
-      const double scale = bins / extent;
+    std::int32_t middle = range.begin + n / 2;
+    if (best_axis >= 0) {
+      const double s = scale[best_axis];
       const double lo = centres.lo[best_axis];
-      const auto goes_left = [&](std::int32_t i) {
-        return std::min(bins - 1, static_cast<int>((centre[i][best_axis] - lo) * scale)) <=
+      const auto goes_left = [&](const Item& item) {
+        return std::min(bins - 1,
+                        static_cast<int>((static_cast<double>(item.centre[best_axis]) - lo) * s)) <=
                best_bin;
       };
       middle = static_cast<std::int32_t>(
-          std::partition(order.begin() + range.begin, order.begin() + range.end, goes_left) -
-          order.begin());
-      if (middle == range.begin || middle == range.end) middle = range.begin + n / 2;
+          std::partition(items.begin() + range.begin, items.begin() + range.end, goes_left) -
+          items.begin());
+    }
+    if (best_axis < 0 || middle == range.begin || middle == range.end) {
+      // Every centre in one point: halves by count, in any order.
+      middle = range.begin + n / 2;
+      best_left = {};
+      best_right = {};
+      for (std::int32_t i = range.begin; i < middle; ++i) best_left.add(items[i].lo, items[i].hi);
+      for (std::int32_t i = middle; i < range.end; ++i) best_right.add(items[i].lo, items[i].hi);
     }
     const auto left_child = static_cast<std::int32_t>(bvh.nodes_.size());
     bvh.nodes_[range.node].first = left_child;
@@ -189,15 +222,16 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
     bvh.nodes_.push_back({});
     bvh.nodes_.push_back({});
     // Right first on the work stack, so the left subtree is laid out next.
-    work.push_back({left_child + 1, middle, range.end, range.depth + 1});
-    work.push_back({left_child, range.begin, middle, range.depth + 1});
+    work.push_back({{left_child + 1, middle, range.end, range.depth + 1}, best_right});
+    work.push_back({{left_child, range.begin, middle, range.depth + 1}, best_left});
   }
 
   bvh.boxes_.resize(boxes.size());
   bvh.ids_.resize(boxes.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) {
-    bvh.boxes_[k] = boxes[order[k]];
-    bvh.ids_[k] = order[k];
+    const Item& item = items[k];
+    bvh.boxes_[k] = {{item.lo[0], item.lo[1]}, {item.hi[0], item.hi[1]}};
+    bvh.ids_[k] = items[k].id;
   }
   bvh.nodes_.shrink_to_fit();
   return bvh;

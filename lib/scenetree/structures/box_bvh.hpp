@@ -6,11 +6,15 @@
 // - a node is 24 bytes: its box in float, rounded outwards so that it holds
 //   every box below it exactly, and two 32-bit fields; the two children of
 //   a node are neighbours in the array, so opening a node reads one run;
-// - the boxes are kept in leaf order (doubles, as given), so a leaf's boxes
-//   are one run too.
+// - a leaf's boxes are one run of float boxes, rounded outwards too, with
+//   the index of each: a ray tests those first and reads the box itself,
+//   in doubles from the caller's array, only when its float box is met.
+// The caller keeps the boxes (as a Scene for the other structures) and
+// passes them to every query; the BVH holds 20 bytes per box and its nodes.
 // The node test is a slab test with a padded far distance (Ize, "Robust BVH
 // Ray Traversal", 2013): it may let a ray into a node it misses by a few
-// ulps, never keep it out of one it hits. The boxes themselves are tested by
+// ulps, never keep it out of one it hits. The same test on a leaf's float
+// boxes picks the boxes to test exactly; those are tested by
 // `clip_ray`, the test that `brute_force_closest_hit` uses, so the answer is
 // brute force's to the bit (docs/performance.md, "Robustness").
 //
@@ -47,10 +51,12 @@ struct BoxHit {
 };
 
 /// What a query did: nodes whose box the ray entered and that were opened
-/// (inner) or searched (leaf), and exact ray-box tests in leaves.
+/// (inner) or searched (leaf), leaf boxes tested (their float box), and
+/// of those the exact ray-box tests.
 struct BoxQueryStats {
   int nodes_visited = 0;
   int boxes_tested = 0;
+  int exact_tests = 0;
 };
 
 /// A tracer that records every step of a query (for a check or a picture;
@@ -80,36 +86,42 @@ class BoxBvh {
   };
   static_assert(sizeof(Node) == 24);
 
-  /// Builds over the boxes (copied; any number, also 0; min <= max assumed,
-  /// zero-width boxes allowed).
+  /// A box in leaf order, rounded outwards to float.
+  struct LeafBox {
+    float lo[2];
+    float hi[2];
+  };
+
+  /// Builds over the boxes (any number, also 0; min <= max assumed,
+  /// zero-width boxes allowed). Queries take the same boxes again.
   static BoxBvh build(std::span<const Rect> boxes, const BoxBvhBuildOptions& options = {});
 
-  /// The nearest box hit at t in [0, t_max] (ties: any one of them).
+  /// The nearest of `boxes` (those given to build) hit at t in [0, t_max]
+  /// (ties: any one of them).
   template <class Tracer = NullTracer>
-  BoxHit closest_hit(const Ray& ray, double t_max, BoxQueryStats& stats, Tracer& tracer) const;
-  BoxHit closest_hit(const Ray& ray, double t_max, BoxQueryStats& stats) const {
+  BoxHit closest_hit(std::span<const Rect> boxes, const Ray& ray, double t_max,
+                     BoxQueryStats& stats, Tracer& tracer) const;
+  BoxHit closest_hit(std::span<const Rect> boxes, const Ray& ray, double t_max,
+                     BoxQueryStats& stats) const {
     NullTracer tracer;
-    return closest_hit(ray, t_max, stats, tracer);
+    return closest_hit(boxes, ray, t_max, stats, tracer);
   }
-  BoxHit closest_hit(const Ray& ray, double t_max = std::numeric_limits<double>::infinity()) const {
+  BoxHit closest_hit(std::span<const Rect> boxes, const Ray& ray,
+                     double t_max = std::numeric_limits<double>::infinity()) const {
     BoxQueryStats stats;
-    return closest_hit(ray, t_max, stats);
+    return closest_hit(boxes, ray, t_max, stats);
   }
 
   const std::vector<Node>& nodes() const { return nodes_; }
-  /// The boxes in leaf order, and the index each had in `build`'s input.
-  const std::vector<Rect>& leaf_boxes() const { return boxes_; }
+  /// The float boxes in leaf order, and the index each has in `build`'s input.
+  const std::vector<LeafBox>& leaf_boxes() const { return boxes_; }
   const std::vector<std::int32_t>& leaf_ids() const { return ids_; }
   int depth() const { return depth_; }
 
-  /// Bytes held: the nodes, the boxes' copy and their ids.
+  /// Bytes held: the nodes, the leaf boxes and their ids (not the caller's boxes).
   std::size_t memory_bytes() const {
-    return nodes_.size() * sizeof(Node) + boxes_.size() * sizeof(Rect) +
+    return nodes_.size() * sizeof(Node) + boxes_.size() * sizeof(LeafBox) +
            ids_.size() * sizeof(std::int32_t);
-  }
-  /// The tree's share alone: the nodes and the ids, without the boxes.
-  std::size_t tree_bytes() const {
-    return nodes_.size() * sizeof(Node) + ids_.size() * sizeof(std::int32_t);
   }
 
   /// The query's slab test, per ray: exposed for the tests.
@@ -118,7 +130,8 @@ class BoxBvh {
     explicit NodeTest(const Ray& ray);
     /// The padded entry t of the node's box if the ray may meet it before
     /// `bound_padded` (a bound already multiplied by kPad), or a negative value.
-    double enter(const Node& node, double bound_padded) const {
+    template <class FloatBox>
+    double enter(const FloatBox& node, double bound_padded) const {
       double t_near = 0;
       double t_far = std::numeric_limits<double>::infinity();
       for (int axis = 0; axis < 2; ++axis) {
@@ -152,15 +165,15 @@ class BoxBvh {
  private:
   static constexpr std::size_t kStackCapacity = 128;
 
-  std::vector<Node> nodes_;  ///< root = 0; children side by side
-  std::vector<Rect> boxes_;  ///< leaf order
+  std::vector<Node> nodes_;     ///< root = 0; children side by side
+  std::vector<LeafBox> boxes_;  ///< leaf order
   std::vector<std::int32_t> ids_;
   int depth_ = 0;
 };
 
 template <class Tracer>
-BoxHit BoxBvh::closest_hit(const Ray& ray, double t_max, BoxQueryStats& stats,
-                           Tracer& tracer) const {
+BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t_max,
+                           BoxQueryStats& stats, Tracer& tracer) const {
   BoxHit best;
   if (nodes_.empty() || !(t_max >= 0)) return best;
   const NodeTest test(ray);
@@ -181,11 +194,16 @@ BoxHit BoxBvh::closest_hit(const Ray& ray, double t_max, BoxQueryStats& stats,
       const std::int32_t end = node.first + node.count;
       for (std::int32_t k = node.first; k < end; ++k) {
         ++stats.boxes_tested;
-        const std::optional<RayInterval> in = clip_ray(ray, boxes_[k]);
+        const std::int32_t id = ids_[k];
+        std::optional<RayInterval> in;
+        if (test.enter(boxes_[k], bound * NodeTest::kPad) >= 0) {
+          ++stats.exact_tests;
+          in = clip_ray(ray, boxes[static_cast<std::size_t>(id)]);
+        }
         if constexpr (Tracer::enabled)
-          tracer.box(ids_[k], in ? in->t_enter : std::numeric_limits<double>::infinity());
+          tracer.box(id, in ? in->t_enter : std::numeric_limits<double>::infinity());
         if (in && in->t_enter <= bound && (!best.hit() || in->t_enter < best.t)) {
-          best = {ids_[k], in->t_enter};
+          best = {id, in->t_enter};
           bound = in->t_enter;
         }
       }
