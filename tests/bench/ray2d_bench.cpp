@@ -332,6 +332,7 @@ Answer cast_bvh_hookfree(const Workload& w, const Ray& ray, double t_max) {
           best.box = id;
           best.t = in->t_enter;
           bound = in->t_enter;
+          if (bound == 0) return best;
         }
       }
       continue;

@@ -36,10 +36,10 @@
 namespace scenetree {
 
 struct BoxBvhBuildOptions {
-  int max_leaf_boxes = 4;     ///< a node with at most this many boxes may stay a leaf
+  int max_leaf_boxes = 8;     ///< a node with at most this many boxes may stay a leaf
   int bins = 16;              ///< bins of the centres per axis
-  double traversal_cost = 1;  ///< C_trav: opening a node (two child-box tests)
-  double box_cost = 1;        ///< C_box: one exact ray-box test in a leaf
+  double traversal_cost = 2;  ///< C_trav: opening a node (two child-box tests)
+  double box_cost = 1;        ///< C_box: one leaf box (the test of its float box)
 };
 
 /// The nearest box a ray hits within [0, t_max]: its index in the boxes
@@ -205,6 +205,7 @@ BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t
         if (in && in->t_enter <= bound && (!best.hit() || in->t_enter < best.t)) {
           best = {id, in->t_enter};
           bound = in->t_enter;
+          if (bound == 0) return best;  // the origin is in this box: nothing is nearer
         }
       }
       continue;
