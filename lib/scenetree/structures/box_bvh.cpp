@@ -51,6 +51,7 @@ struct Range {
 };
 
 constexpr int kMaxBins = 64;
+constexpr std::int32_t kSample = 128;  // boxes binned per node at most, about
 
 }  // namespace
 
@@ -83,6 +84,7 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
   };
   std::vector<Item> items(boxes.size());
   Bounds all;
+  Bounds all_centres;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const Rect& b = boxes[i];
     Item& item = items[i];
@@ -93,6 +95,7 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
     for (int a = 0; a < 2; ++a) item.centre[a] = 0.5f * (item.lo[a] + item.hi[a]);
     item.id = static_cast<std::int32_t>(i);
     all.add(item.lo, item.hi);
+    all_centres.add_point(item.centre);
   }
 
   bvh.nodes_.reserve(2 * boxes.size() / static_cast<std::size_t>(max_leaf) + 1);
@@ -100,8 +103,9 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
   struct Work {
     Range range;
     Bounds box;
+    Bounds centres;
   };
-  std::vector<Work> work{{{0, 0, count, 0}, all}};
+  std::vector<Work> work{{{0, 0, count, 0}, all, all_centres}};
   struct Bin {
     Bounds bounds;
     std::int32_t count = 0;
@@ -112,6 +116,7 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
   while (!work.empty()) {
     const Range range = work.back().range;
     const Bounds box = work.back().box;
+    const Bounds centres = work.back().centres;
     work.pop_back();
     bvh.depth_ = std::max(bvh.depth_, range.depth);
     Node& node = bvh.nodes_[range.node];
@@ -129,11 +134,13 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
       make_leaf();
       continue;
     }
-    Bounds centres;
-    for (std::int32_t i = range.begin; i < range.end; ++i) centres.add_point(items[i].centre);
-
     // Binned along the longer extent of the centres only: half the work of
     // binning both, for trees whose SAH cost is within a few per cent.
+    // A large node bins a sample of its boxes (every stride-th): the split
+    // it picks is as good within the bins' resolution, at a fraction of the
+    // cost; the partition below then reads every box once.
+    const std::int32_t stride = n > 2 * kSample ? n / kSample : 1;
+    std::int32_t sampled = 0;
     double scale[2] = {0, 0};
     {
       const double extent[2] = {static_cast<double>(centres.hi[0]) - centres.lo[0],
@@ -142,7 +149,8 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
       if (extent[a] > 0) scale[a] = bins / extent[a];
       for (int b = 0; b < bins; ++b) bin[a][b] = {};
       if (scale[a] > 0) {
-        for (std::int32_t i = range.begin; i < range.end; ++i) {
+        for (std::int32_t i = range.begin; i < range.end; i += stride) {
+          ++sampled;
           const Item& item = items[i];
           const int b = std::min(
               bins - 1,
@@ -156,8 +164,6 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
     double best_cost = std::numeric_limits<double>::infinity();
     int best_axis = -1;
     int best_bin = 0;
-    Bounds best_left;
-    Bounds best_right;
     for (int axis = 0; axis < 2; ++axis) {
       if (scale[axis] == 0) continue;
       Bounds right;
@@ -173,22 +179,20 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
       for (int b = 0; b < bins - 1; ++b) {
         left.add(bin[axis][b].bounds);
         left_n += bin[axis][b].count;
-        if (left_n == 0 || left_n == n) continue;
+        if (left_n == 0 || left_n == sampled) continue;
         const double cost = left.half_perimeter() * left_n +
                             right_bounds[b + 1].half_perimeter() * right_count[b + 1];
         if (cost < best_cost) {
           best_cost = cost;
           best_axis = axis;
           best_bin = b;
-          best_left = left;
-          best_right = right_bounds[b + 1];
         }
       }
     }
     const double parent = box.half_perimeter();
     const double split_cost =
         options.traversal_cost +
-        options.box_cost * (parent > 0 ? best_cost / parent : static_cast<double>(n));
+        options.box_cost * (parent > 0 ? best_cost * stride / parent : static_cast<double>(n));
     const double leaf_cost = options.box_cost * n;
     if (n <= max_leaf && leaf_cost <= split_cost) {
       make_leaf();
@@ -196,6 +200,7 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
     }
 
     std::int32_t middle = range.begin + n / 2;
+    Bounds left_box, right_box, left_centres, right_centres;
     if (best_axis >= 0) {
       const double s = scale[best_axis];
       const double lo = centres.lo[best_axis];
@@ -204,17 +209,31 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
                         static_cast<int>((static_cast<double>(item.centre[best_axis]) - lo) * s)) <=
                best_bin;
       };
-      middle = static_cast<std::int32_t>(
-          std::partition(items.begin() + range.begin, items.begin() + range.end, goes_left) -
-          items.begin());
+      // One pass: the partition and both sides' bounds.
+      std::int32_t i = range.begin;
+      std::int32_t j = range.end - 1;
+      while (i <= j) {
+        if (goes_left(items[i])) {
+          left_box.add(items[i].lo, items[i].hi);
+          left_centres.add_point(items[i].centre);
+          ++i;
+        } else {
+          std::swap(items[i], items[j]);
+          right_box.add(items[j].lo, items[j].hi);
+          right_centres.add_point(items[j].centre);
+          --j;
+        }
+      }
+      middle = i;
     }
     if (best_axis < 0 || middle == range.begin || middle == range.end) {
       // Every centre in one point: halves by count, in any order.
       middle = range.begin + n / 2;
-      best_left = {};
-      best_right = {};
-      for (std::int32_t i = range.begin; i < middle; ++i) best_left.add(items[i].lo, items[i].hi);
-      for (std::int32_t i = middle; i < range.end; ++i) best_right.add(items[i].lo, items[i].hi);
+      left_box = right_box = left_centres = right_centres = {};
+      for (std::int32_t i = range.begin; i < range.end; ++i) {
+        (i < middle ? left_box : right_box).add(items[i].lo, items[i].hi);
+        (i < middle ? left_centres : right_centres).add_point(items[i].centre);
+      }
     }
     const auto left_child = static_cast<std::int32_t>(bvh.nodes_.size());
     bvh.nodes_[range.node].first = left_child;
@@ -222,8 +241,9 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
     bvh.nodes_.push_back({});
     bvh.nodes_.push_back({});
     // Right first on the work stack, so the left subtree is laid out next.
-    work.push_back({{left_child + 1, middle, range.end, range.depth + 1}, best_right});
-    work.push_back({{left_child, range.begin, middle, range.depth + 1}, best_left});
+    work.push_back(
+        {{left_child + 1, middle, range.end, range.depth + 1}, right_box, right_centres});
+    work.push_back({{left_child, range.begin, middle, range.depth + 1}, left_box, left_centres});
   }
 
   bvh.boxes_.resize(boxes.size());
