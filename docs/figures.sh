@@ -189,6 +189,20 @@ made cs/volumes-bv-shapes.png
 scenetree volumes exercises/scenes/bv-shapes.json --object wedge --lang cs -o docs/images/cs/volumes-wedge.png
 made cs/volumes-wedge.png
 
+# ---------------------------------------------------------------- performance.md
+# The scaling plot, drawn from the 2D ray benchmark's results kept in
+# docs/examples/bench/ray2d.json (that file is remade by the command in
+# performance.md, "The 2D ray benchmark"; scenetree-bench-plot is built
+# beside scenetree-bench).
+cd "$repo"
+plot="$(dirname "$binary")/scenetree-bench-plot"
+if [ -x "$plot" ]; then
+  "$plot" docs/examples/bench/ray2d.json docs/images/ray2d-scaling.png
+  made ray2d-scaling.png
+else
+  echo "figures: docs/images/ray2d-scaling.png left as it is ($plot not built)"
+fi
+
 # ---------------------------------------------------------------- the player
 # README.md, player.md: the demo's index.html at #step=6, taken by the
 # browser tests.

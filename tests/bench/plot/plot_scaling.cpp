@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -67,9 +68,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::ifstream in(argv[1]);
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Google Benchmark writes NaN (the spread of a counter that is always 0),
+  // which JSON does not have: read it as null.
+  for (std::size_t at = content.find(": NaN"); at != std::string::npos;
+       at = content.find(": NaN", at))
+    content.replace(at, 5, ": null");
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(in);
+    doc = nlohmann::json::parse(content);
   } catch (const nlohmann::json::exception& e) {
     std::fprintf(stderr, "%s: not JSON: %s\n", argv[1], e.what());
     return 2;
@@ -99,7 +106,7 @@ int main(int argc, char** argv) {
   constexpr int kPanelH = 250;
   constexpr int kMarginL = 60;
   constexpr int kMarginT = 60;
-  constexpr int kGap = 30;
+  constexpr int kGap = 45;
   constexpr int kLegendH = 40;
   const int width = kMarginL + 4 * (kPanelW + kGap);
   const int height = kMarginT + 2 * (kPanelH + kGap + 20) + kLegendH;
@@ -118,9 +125,12 @@ int main(int argc, char** argv) {
     for (int col = 0; col < 4; ++col) {
       const double x0 = kMarginL + col * (kPanelW + kGap);
       const double y0 = kMarginT + row * (kPanelH + kGap + 20);
-      // The panel's scale: the largest time of the structures drawn.
+      // The panel's scale: the largest time of the structures drawn, but for
+      // boost_intersects, whose long rays take up to 100 times as long (its
+      // line is cut at the top, the tables give its figures).
       double top = 0;
       for (const Style& s : kStyles) {
+        if (std::string(s.structure) == "boost_intersects") continue;
         const auto it =
             data.find(std::string(kDistributions[col]) + "/" + kKinds[row] + "/" + s.structure);
         if (it == data.end()) continue;
