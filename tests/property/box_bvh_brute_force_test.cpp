@@ -130,6 +130,37 @@ TEST(BoxBvhBruteForce, RandomScenesMatchToTheBit) {
   EXPECT_GT(hits, 5000);
 }
 
+// Rays aimed exactly at box corners from random origins: where the ray only
+// grazes the corner, t_near and t_far are equal in exact arithmetic and the
+// node test's products differ from clip_ray's quotients by an ulp either
+// way; without the padded far distance such a box is lost.
+TEST(BoxBvhBruteForce, RaysThroughCornersMatchToTheBit) {
+  std::mt19937 engine(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int hits = 0;
+  for (int scene = 0; scene < 30; ++scene) {
+    // Corners exact in float, so that the float boxes add no slack.
+    const auto exact = [&](double scale) { return std::round(unit(engine) * scale * 1024) / 1024; };
+    std::vector<Rect> boxes;
+    for (int i = 0; i < 64; ++i) {
+      const double x = exact(50);
+      const double y = exact(50);
+      boxes.push_back(Rect{{x, y}, {x + 0.125 + exact(1), y + 0.125 + exact(1)}});
+    }
+    std::vector<Ray> rays;
+    for (int i = 0; i < 2000; ++i) {
+      const Rect& b = boxes[engine() % boxes.size()];
+      const Vec2 corner{engine() % 2 ? b.min.x : b.max.x, engine() % 2 ? b.min.y : b.max.y};
+      const Vec2 origin{unit(engine) * 70 - 10, unit(engine) * 70 - 10};  // any double
+      rays.push_back({origin, corner - origin});  // not normalised: t = 1 at the corner
+    }
+    // One box per leaf, so that the leaf's node box is the box itself (in float).
+    expect_matches(boxes, rays, {.max_leaf_boxes = 1}, kInfinity, hits);
+    expect_matches(boxes, rays, {}, 1.0, hits);
+  }
+  EXPECT_GT(hits, 30000);
+}
+
 TEST(BoxBvhBruteForce, EmptyAndSingle) {
   const BoxBvh empty = BoxBvh::build({});
   EXPECT_FALSE(empty.closest_hit({}, {{0, 0}, {1, 0}}).hit());
