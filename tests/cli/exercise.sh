@@ -119,7 +119,10 @@ sed -e 's/"kdtree-traversal"/"grid-traversal"/' -e "s|scenes/kd2.json|$SRC/exerc
 expect_exit 0 "$ST" exercise sheet "$TMP/grid.json" -o "$TMP/grid.pdf"
 expect_pdf_pages "$TMP/grid.pdf" 2
 sed -e 's/"grid-traversal"/"bvh-point-query"/' "$TMP/grid.json" >"$TMP/point.json"
-expect_error 2 'point\.json: /kind: .*no sheet' "$ST" exercise sheet "$TMP/point.json" -o "$TMP/point.pdf"
+expect_error 2 'point\.json: a point-query exercise needs its "point"' "$ST" exercise sheet "$TMP/point.json" -o "$TMP/point.pdf"
+# A point query's sheet: the point on the task page, the query on the solution page.
+expect_exit 0 "$ST" exercise sheet BP1 -o "$TMP/bp1.pdf"
+expect_pdf_pages "$TMP/bp1.pdf" 2
 expect_error 2 'cannot be graded yet' "$ST" exercise variants "$TMP/grid.json" --count 1 --seed 1 -o "$TMP/bad"
 
 expect_error 2 'KD9: no built-in exercise' "$ST" exercise solve KD9

@@ -141,6 +141,7 @@ std::vector<render::SheetSolution> solutions_of(const grade::GradingExercise& gx
     render::SheetSolution solution;
     solution.trace = part.reference.trace;
     solution.tree = part.reference.tree;
+    if (part.kind.ends_with("-point-query")) solution.point = gx.exercise.point;
     out.push_back(std::move(solution));
   }
   return out;
@@ -161,6 +162,7 @@ render::Sheet sheet_of(const io::Exercise& ex, std::vector<render::SheetSolution
   const bool traversal = ex.kind.ends_with("-traversal");
   if (traversal && !ex.scene.rays.empty())
     sheet.ray = ex.scene.rays.at(static_cast<std::size_t>(ex.ray));
+  sheet.point = ex.point;
   if (traversal && io::structure_of(ex) == "bsp" && !solutions.empty() && solutions[0].trace)
     sheet.tree = solutions[0].trace->tree;
   sheet.solutions = std::move(solutions);

@@ -117,6 +117,7 @@ void draw_task_page(const Canvas& canvas, const Theme& theme, const Sheet& sheet
   SceneMarks marks;
   if (sheet.tree) marks.tree = &*sheet.tree;
   if (sheet.ray) marks.rays = {*sheet.ray};
+  marks.query_point = sheet.point;
   const double figure_top = drawn.bottom() + 10;
   draw_scene_centred(canvas, theme, sheet.scene, marks,
                      {m, figure_top, theme.width - 2 * m, theme.height - m - figure_top});
@@ -341,15 +342,28 @@ void draw_tree_solution(const Canvas& canvas, const Theme& theme, const Sheet& s
   const TreeModel& tree = *solution.tree;
   const double m = margin_of(theme);
   const TreeStats stats = compute_stats(tree, static_cast<int>(sheet.scene.objects.size()));
-  const std::string summary = theme.language == "cs"
-                                  ? "listy: " + std::to_string(stats.leaves) +
-                                        " (prázdné: " + std::to_string(stats.empty_leaves) +
-                                        "), hloubka: " + std::to_string(stats.depth) +
-                                        ", rozdělená tělesa: " + std::to_string(stats.cut_objects)
-                                  : std::to_string(stats.leaves) + " leaves (" +
-                                        std::to_string(stats.empty_leaves) + " empty), depth " +
-                                        std::to_string(stats.depth) +
-                                        ", bodies cut: " + std::to_string(stats.cut_objects);
+  std::optional<TreePointQuery> query;
+  if (solution.point) query = locate_point(tree, sheet.scene, *solution.point);
+  std::string bodies;
+  if (query)
+    for (int o : query->objects) {
+      if (!bodies.empty()) bodies += ", ";
+      bodies += sheet.scene.objects[static_cast<std::size_t>(o)].id;
+    }
+  const bool cs = theme.language == "cs";
+  const std::string summary =
+      query ? (cs ? std::string("navštíveno uzlů: ") : std::string("nodes entered: ")) +
+                  node_list(tree, query->nodes_entered) +
+                  (cs ? "; bod leží v: " : "; the point lies in: ") +
+                  (bodies.empty() ? std::string(cs ? "žádném tělese" : "no body") : bodies)
+      : theme.language == "cs"
+          ? "listy: " + std::to_string(stats.leaves) +
+                " (prázdné: " + std::to_string(stats.empty_leaves) +
+                "), hloubka: " + std::to_string(stats.depth) +
+                ", rozdělená tělesa: " + std::to_string(stats.cut_objects)
+          : std::to_string(stats.leaves) + " leaves (" + std::to_string(stats.empty_leaves) +
+                " empty), depth " + std::to_string(stats.depth) +
+                ", bodies cut: " + std::to_string(stats.cut_objects);
   const std::string heading = text_of(theme, solution.heading).empty()
                                   ? structure_name(theme, tree.structure)
                                   : text_of(theme, solution.heading);
@@ -359,6 +373,12 @@ void draw_tree_solution(const Canvas& canvas, const Theme& theme, const Sheet& s
   const Box region{m, top, theme.width - 2 * m, theme.height - m - top};
   SceneMarks marks;
   marks.tree = &tree;
+  TreeMarks tree_marks;
+  if (query) {
+    marks.entered_nodes = query->nodes_entered;
+    marks.query_point = solution.point;
+    tree_marks.highlighted = query->nodes_entered;
+  }
   const Box room{region.x, region.y, region.w * 0.6, region.h};
   const Box used = scene_panel_extent(canvas, theme, sheet.scene, marks, room);
   const Box scene_box{region.x, region.y + (region.h - used.h) / 2, used.w, used.h};
@@ -366,7 +386,7 @@ void draw_tree_solution(const Canvas& canvas, const Theme& theme, const Sheet& s
   const Box tree_box{scene_box.right() + 16, region.y, region.right() - scene_box.right() - 16,
                      region.h};
   draw_rule(canvas, tree_box.x - 8, tree_box.y, tree_box.x - 8, tree_box.bottom());
-  draw_tree_panel(canvas, theme, tree, TreeMarks{}, tree_box);
+  draw_tree_panel(canvas, theme, tree, tree_marks, tree_box);
 }
 
 void draw_solution(const Canvas& canvas, const Theme& theme, const Sheet& sheet,

@@ -17,6 +17,9 @@ struct SheetSolution {
   Caption heading;  ///< "kD-tree", ...: names the part when there are several
   std::optional<Trace> trace;
   std::optional<TreeModel> tree;  ///< a build: the reference tree over Sheet::scene
+  /// A point query: its point; the tree is drawn with the query (the cells
+  /// holding the point filled, the nodes entered marked).
+  std::optional<Vec2> point;
 };
 
 struct Sheet {
@@ -25,6 +28,7 @@ struct Sheet {
   Caption task;
   Scene scene;  ///< drawn with the bodies only; `ray` and `tree` add to it
   std::optional<Ray> ray;
+  std::optional<Vec2> point;  ///< a point query's point
   /// Cells the student must use, drawn on the task page (not the answer).
   std::optional<TreeModel> tree;
   std::vector<SheetSolution> solutions;
