@@ -128,6 +128,12 @@ TEST(SceneGraphGrade, AMovedShapeIsFoundAndNamed) {
     EXPECT_NE(r.first_mistake->why.en.find(name), std::string::npos)
         << id << ": " << r.first_mistake->why.en;
     EXPECT_NE(r.first_mistake->why.cs.find(name), std::string::npos) << id;
+    // The figures: the reference's graph and scene, and the student's.
+    ASSERT_EQ(r.figures.size(), 2u) << id;
+    EXPECT_EQ(r.figures[0].name, id + "-expected");
+    EXPECT_EQ(r.figures[1].name, id + "-given");
+    ASSERT_TRUE(r.figures[1].graph && r.figures[1].evaluation);
+    EXPECT_EQ(r.figures[1].evaluation->drawables.size(), e.drawables.size());
   }
 }
 

@@ -18,6 +18,8 @@
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/grade/submission.hpp>
 #include <scenetree/io/exercise_io.hpp>
+#include <scenetree/scenegraph/evaluation.hpp>
+#include <scenetree/scenegraph/scenegraph.hpp>
 #include <scenetree/trace/trace.hpp>
 
 namespace scenetree::grade {
@@ -100,6 +102,9 @@ struct Figure {
   std::optional<TreeModel> tree;
   Scene scene;                ///< with `tree`: the scene it is drawn over
   std::optional<Vec2> point;  ///< with `tree`: a point query's point, drawn with its query
+  /// A scene graph and its evaluation: drawn as the diagram beside the scene.
+  std::optional<SceneGraph> graph;
+  std::optional<Evaluation> evaluation;
 };
 
 struct GradeResult {

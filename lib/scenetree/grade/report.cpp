@@ -9,6 +9,7 @@
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
+#include <scenetree/render/scenegraph.hpp>
 
 namespace scenetree::grade {
 namespace {
@@ -79,7 +80,10 @@ std::vector<std::string> write_student_files(const GradeResult& r, const std::st
     const std::string file = safe_file_name(f.name);
     for (const char* ext : {".png", ".pdf"}) {
       const std::string path = (folder / (file + ext)).string();
-      if (f.trace)
+      if (f.graph && f.evaluation)
+        render::render_scenegraph(*f.graph, *f.evaluation, render::GraphView::overview, theme,
+                                  path);
+      else if (f.trace)
         render::render_step(*f.trace, f.step, theme, path);
       else if (f.tree && f.point)
         render::render_point_query(f.scene, *f.tree, *f.point,

@@ -372,6 +372,17 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
   if (first) {
     result.feedback.push_back(first->why);
     result.first_mistake = first;
+    // The reference's graph and scene, and the student's beside them.
+    Figure expected;
+    expected.name = gx.exercise.id + "-expected";
+    expected.graph = ref;
+    expected.evaluation = want;
+    Figure given;
+    given.name = gx.exercise.id + "-given";
+    given.graph = g;
+    given.evaluation = have;
+    result.figures.push_back(std::move(expected));
+    result.figures.push_back(std::move(given));
   } else {
     result.feedback.push_back(
         {"Right: the graph evaluates to the reference's drawn shapes, each with its appearance.",

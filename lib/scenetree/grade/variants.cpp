@@ -170,8 +170,8 @@ bool point_clear(const TreeModel& tree, const Scene& scene, Vec2 p) {
   auto near_edge = [&](const Rect& r) {
     const bool in_x = p.x > r.min.x - kClearance && p.x < r.max.x + kClearance;
     const bool in_y = p.y > r.min.y - kClearance && p.y < r.max.y + kClearance;
-    return (in_y && (std::fabs(p.x - r.min.x) < kClearance ||
-                     std::fabs(p.x - r.max.x) < kClearance)) ||
+    return (in_y &&
+            (std::fabs(p.x - r.min.x) < kClearance || std::fabs(p.x - r.max.x) < kClearance)) ||
            (in_x &&
             (std::fabs(p.y - r.min.y) < kClearance || std::fabs(p.y - r.max.y) < kClearance));
   };
@@ -295,8 +295,7 @@ std::vector<Variant> make_variants(const io::Exercise& original, int count, std:
         GradingExercise prepared = prepare(candidate);
         if (!keeps_character(wanted, character_of(prepared))) continue;
         if (candidate.point && prepared.parts.front().reference.tree &&
-            !point_clear(*prepared.parts.front().reference.tree, candidate.scene,
-                         *candidate.point))
+            !point_clear(*prepared.parts.front().reference.tree, candidate.scene, *candidate.point))
           continue;
         out.push_back({std::move(candidate), std::move(prepared), attempt});
         found = true;
