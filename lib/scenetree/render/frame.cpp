@@ -437,14 +437,41 @@ void render_scene(const Scene& scene, const Theme& theme, const std::string& pat
   canvas.finish();
 }
 
-void render_tree(const Scene& scene, const TreeModel& tree, const Theme& theme,
-                 const std::string& path) {
+namespace {
+
+// A figure of a scene with its tree: the heading, the scene panel with the
+// cells and the diagram beside it (render_tree, render_point_query).
+void draw_tree_figure(const Scene& scene, const TreeModel& tree, const std::string& summary,
+                      const SceneMarks& marks, const TreeMarks& tree_marks, const Theme& theme,
+                      const std::string& path) {
   const Format format = format_for_path(path);
   check_theme(theme);
   Canvas canvas(format, path, theme.width, theme.height, theme.font);
   draw_background(canvas, theme);
   const double m = margin_of(theme);
   const Box header{m, m, theme.width - 2 * m, canvas.measure("X", header_style(theme)).h + 4};
+  draw_header(canvas, theme, header,
+              escape_markup(scene.name.empty() ? tree.structure : scene.name),
+              escape_markup(summary), "");
+  draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
+
+  const Box region{m, header.bottom() + 8, theme.width - 2 * m,
+                   theme.height - m - header.bottom() - 8};
+  const Box used = scene_panel_extent(canvas, theme, scene, marks,
+                                      {region.x, region.y, region.w * 0.64, region.h});
+  const Box scene_box{region.x, region.y + (region.h - used.h) / 2, used.w, used.h};
+  draw_scene_panel(canvas, theme, scene, marks, scene_box);
+  const Box tree_box{scene_box.right() + 14, region.y, region.right() - scene_box.right() - 14,
+                     region.h};
+  draw_rule(canvas, tree_box.x - 7, tree_box.y, tree_box.x - 7, tree_box.bottom());
+  draw_tree_panel(canvas, theme, tree, tree_marks, tree_box);
+  canvas.finish();
+}
+
+}  // namespace
+
+void render_tree(const Scene& scene, const TreeModel& tree, const Theme& theme,
+                 const std::string& path) {
   const TreeStats stats = compute_stats(tree, static_cast<int>(scene.objects.size()));
   const std::string summary =
       theme.language == "cs"
@@ -454,36 +481,15 @@ void render_tree(const Scene& scene, const TreeModel& tree, const Theme& theme,
           : std::to_string(stats.nodes) + " nodes, " + std::to_string(stats.leaves) + " leaves (" +
                 std::to_string(stats.empty_leaves) + " empty), depth " +
                 std::to_string(stats.depth);
-  draw_header(canvas, theme, header,
-              escape_markup(scene.name.empty() ? tree.structure : scene.name),
-              escape_markup(summary), "");
-  draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
-
-  const Box region{m, header.bottom() + 8, theme.width - 2 * m,
-                   theme.height - m - header.bottom() - 8};
   SceneMarks marks;
   marks.tree = &tree;
   marks.rays = scene.rays;
-  const Box used = scene_panel_extent(canvas, theme, scene, marks,
-                                      {region.x, region.y, region.w * 0.64, region.h});
-  const Box scene_box{region.x, region.y + (region.h - used.h) / 2, used.w, used.h};
-  draw_scene_panel(canvas, theme, scene, marks, scene_box);
-  const Box tree_box{scene_box.right() + 14, region.y, region.right() - scene_box.right() - 14,
-                     region.h};
-  draw_rule(canvas, tree_box.x - 7, tree_box.y, tree_box.x - 7, tree_box.bottom());
-  draw_tree_panel(canvas, theme, tree, TreeMarks{}, tree_box);
-  canvas.finish();
+  draw_tree_figure(scene, tree, summary, marks, TreeMarks{}, theme, path);
 }
 
 void render_point_query(const Scene& scene, const TreeModel& tree, Vec2 point,
                         const TreePointQuery& query, const Theme& theme, const std::string& path) {
-  const Format format = format_for_path(path);
-  check_theme(theme);
-  Canvas canvas(format, path, theme.width, theme.height, theme.font);
-  draw_background(canvas, theme);
   const bool cs = theme.language == "cs";
-  const double m = margin_of(theme);
-  const Box header{m, m, theme.width - 2 * m, canvas.measure("X", header_style(theme)).h + 4};
   std::string bodies;
   for (int o : query.objects) {
     if (!bodies.empty()) bodies += ", ";
@@ -517,28 +523,13 @@ void render_point_query(const Scene& scene, const TreeModel& tree, Vec2 point,
     summary += tests;
     summary += query.object_tests == 1 ? " body test" : " body tests";
   }
-  draw_header(canvas, theme, header,
-              escape_markup(scene.name.empty() ? tree.structure : scene.name),
-              escape_markup(summary), "");
-  draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
-
-  const Box region{m, header.bottom() + 8, theme.width - 2 * m,
-                   theme.height - m - header.bottom() - 8};
   SceneMarks marks;
   marks.tree = &tree;
   marks.entered_nodes = query.nodes_entered;
   marks.query_point = point;
-  const Box used = scene_panel_extent(canvas, theme, scene, marks,
-                                      {region.x, region.y, region.w * 0.64, region.h});
-  const Box scene_box{region.x, region.y + (region.h - used.h) / 2, used.w, used.h};
-  draw_scene_panel(canvas, theme, scene, marks, scene_box);
-  const Box tree_box{scene_box.right() + 14, region.y, region.right() - scene_box.right() - 14,
-                     region.h};
-  draw_rule(canvas, tree_box.x - 7, tree_box.y, tree_box.x - 7, tree_box.bottom());
   TreeMarks tree_marks;
   tree_marks.highlighted = query.nodes_entered;
-  draw_tree_panel(canvas, theme, tree, tree_marks, tree_box);
-  canvas.finish();
+  draw_tree_figure(scene, tree, summary, marks, tree_marks, theme, path);
 }
 
 }  // namespace scenetree::render
