@@ -54,7 +54,8 @@ TEST_P(StructureExercise, ReferenceSolutionScoresFullInJsonAndText) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, StructureExercise,
-                         ::testing::Values("SD2", "QT1", "BV1", "BV2", "BT1", "BSP1", "BP1", "QP1"));
+                         ::testing::Values("SD2", "QT1", "BV1", "BV2", "BT1", "BSP1", "BP1",
+                                           "QP1"));
 
 TEST(Figures, AWrongNodePoppedIsDrawnBesideTheRightStep) {
   // KD1: after leaf A comes node 2; the student pops 2 before A.
@@ -280,7 +281,14 @@ TEST(Notation, BadGroupsAndPrunesSayWhere) {
             std::string::npos);
   EXPECT_NE(read_error("tree bvh\n  group\n").find("no members"), std::string::npos);
   EXPECT_NE(read_error("C: prune x; stack -\n").find("after \"prune\""), std::string::npos);
-  EXPECT_NE(read_error("tree kdtree\n  group\n").find("only a BVH has groups"), std::string::npos);
+  // Outside a BVH, and before anything but a box, "group" is a body's name.
+  EXPECT_EQ(read_error("tree kdtree\n  group\n"), "");
+  const Submission named = parse_submission("tree bvh\n  group\n    group b\n    c\n", "s.txt");
+  ASSERT_EQ(named.trees.size(), 1u);
+  EXPECT_EQ(named.trees[0].nodes[1].objects, (std::vector<std::string>{"group", "b"}));
+  // A result may list bodies with commas.
+  EXPECT_EQ(parse_submission("1:\nresult A,B\n", "s.txt").result_set,
+            (std::vector<std::string>{"A", "B"}));
 }
 
 // The continued traversal: for every inner node the structure's own

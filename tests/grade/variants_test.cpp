@@ -29,8 +29,8 @@ std::string dump(const io::Exercise& ex) {
   return io::exercise_to_json(ex).dump();
 }
 
-const char* kAllExercises[] = {"SD1", "SD2", "KD1",  "KD2", "QT1",
-                               "BV1", "BV2", "BT1", "BSP1", "BP1", "QP1"};
+const char* kAllExercises[] = {"SD1", "SD2", "KD1",  "KD2", "QT1", "BV1",
+                               "BV2", "BT1", "BSP1", "BP1", "QP1"};
 
 TEST(ExerciseWriter, EveryShippedExerciseReadsBackTheSame) {
   for (const char* id : kAllExercises) {
@@ -195,8 +195,8 @@ TEST_P(Gradable, VariantsKeepTheCharacterAndScoreFullMarks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Gradable,
-                         ::testing::Values("SD1", "SD2", "KD1", "KD2", "QT1", "BV1", "BV2", "BT1", "BSP1",
-                                           "BP1", "QP1"));
+                         ::testing::Values("SD1", "SD2", "KD1", "KD2", "QT1", "BV1", "BV2", "BT1",
+                                           "BSP1", "BP1", "QP1"));
 
 TEST(Variants, APointQueryGetsAPointOfTheSameKindClearOfEveryEdge) {
   for (const char* id : {"BP1", "QP1"}) {

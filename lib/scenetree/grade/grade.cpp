@@ -345,10 +345,15 @@ class Continuation {
           blocked |= i->t_enter < state.best.t;
       state.ended = state.best.t <= interval->t_exit && !blocked;
     }
+    const bool bvh_end = trace_.structure == "bvh" && part_.params.mode == TraversalMode::exact;
     e.caption = {"Pop " + name_en + " and test its bodies (step 2)" +
-                     (state.ended ? "; a hit ends the traversal." : "."),
+                     (!state.ended ? "."
+                      : bvh_end    ? "; the stack is empty: the traversal ends."
+                                   : "; a hit ends the traversal."),
                  "Ze zásobníku vezmeme " + name_cs + " a otestujeme jeho tělesa (krok 2)" +
-                     (state.ended ? "; zásah procházení ukončí." : ".")};
+                     (!state.ended ? "."
+                      : bvh_end    ? "; zásobník je prázdný: procházení končí."
+                                   : "; zásah procházení ukončí.")};
   }
 
   const Trace& trace_;
@@ -429,6 +434,24 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
                           e.caption)};
   }
   if (e.action == StepAction::prune || s.pruned) {
+    if (e.action != StepAction::prune && trace.structure != "bvh")
+      return Difference{"pruned", false, true,
+                        cat({"Only a BVH drops a node unopened (its box beginning beyond the "
+                             "nearest hit); here the node taken from the stack is processed.",
+                             "Jen BVH zahazuje uzel bez otevření (jeho obálka začíná za nejbližším "
+                             "průsečíkem); tady se uzel vzatý ze zásobníku zpracuje."},
+                            e.caption)};
+    if (e.action != StepAction::prune && !e.interval)
+      return Difference{"pruned", false, true,
+                        cat({"Node " + e.label +
+                                 " is not dropped: the ray misses its box, so "
+                                 "nothing is pushed or tested, but the node is "
+                                 "processed, not pruned.",
+                             "Uzel " + e.label +
+                                 " se nezahazuje: paprsek jeho obálku mine, nic "
+                                 "se nevkládá ani netestuje, ale uzel se "
+                                 "zpracuje, nezahodí."},
+                            e.caption)};
     if (e.action != StepAction::prune) {
       const auto& step_interval = e.interval;
       return Difference{
@@ -448,9 +471,9 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
     }
     if (!s.pruned) return Difference{"pruned", true, false, e.caption};
     if ((s.pushed && !s.pushed->empty()) || (s.tested && !s.tested->empty()))
-      return Difference{"pushed",
+      return Difference{s.pushed && !s.pushed->empty() ? "pushed" : "tested",
                         json::array(),
-                        names_json(s.pushed ? *s.pushed : *s.tested),
+                        names_json(s.pushed && !s.pushed->empty() ? *s.pushed : *s.tested),
                         {"A dropped node is not opened: nothing is pushed or tested.",
                          "Zahozený uzel se neotevírá: nic se nevkládá ani netestuje."}};
   } else if (e.action == StepAction::inner) {
@@ -799,7 +822,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
   const std::string want_result = result_label(trace.scene, trace.result);
   const std::string got_result =
       sub.has_result ? (sub.result ? *sub.result : std::string("none")) : std::string("");
-  const bool result_ok = sub.has_result && got_result == want_result;
+  const bool result_ok = sub.has_result && sub.result_set.size() <= 1 && got_result == want_result;
   {
     TestResult t;
     t.name = part.id + ": result";
@@ -924,6 +947,12 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
         st.box_tests.clear();
         st.tested.clear();
         st.grid.reset();
+        // Not the reference's outcome: what was known before this step.
+        st.has_accepted = false;
+        st.accepted = -1;
+        st.best_outside_cell = false;
+        st.stack_blocks = false;
+        st.best = f.step > 0 ? trace.steps[static_cast<std::size_t>(f.step - 1)].best : RayHit{};
         st.interval = detail::node_interval(trace.tree, popped, trace.ray);
         if (steps[k].stack) {
           if (auto ids = resolve_stack(trace.tree, *steps[k].stack, st.stack)) st.stack = *ids;
@@ -1783,6 +1812,9 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
             "Next comes node " + want +
                 ": the query goes depth first, the children of a node in their order.",
             "Další je uzel " + want + ": dotaz jde do hloubky, potomky uzlu v jejich pořadí."};
+      } else if (!tree.nodes[static_cast<std::size_t>(ref[k].node)].is_leaf()) {
+        mistake.why = {"Node " + s.node + " is an inner node: no bodies are tested there.",
+                       "Uzel " + s.node + " je vnitřní: tělesa se v něm netestují."};
       } else {
         mistake.why = {"In leaf " + s.node + " the bodies " +
                            listing(object_ids(scene, ref[k].tested)) +
@@ -1820,6 +1852,7 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
   std::vector<std::string> got = sub.result_set;
   std::sort(want.begin(), want.end());
   std::sort(got.begin(), got.end());
+  got.erase(std::unique(got.begin(), got.end()), got.end());
   const bool result_ok = sub.has_result && want == got;
   const std::string want_text = want.empty() ? std::string("none") : join(want, " ");
   const std::string got_text = got.empty() ? std::string("none") : join(got, " ");
@@ -1872,7 +1905,9 @@ GradingExercise prepare(const io::Exercise& exercise) {
       const Reader kind = r.required("kind");
       part.kind = kind.string();
       if (!is_build(part.kind))
-        kind.fail("a further part is a build: \"kdtree-build\" or \"quadtree-build\"");
+        kind.fail(
+            "a further part is a build: \"kdtree-build\", \"quadtree-build\" or "
+            "\"bvh-build\"");
       part.id = structure_of(part.kind);
       check_kind(part, exercise.file, kind.pointer());
       for (const Part& p : gx.parts)

@@ -402,11 +402,12 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
         std::fabs(node.at) > io::kMaxCoordinate)
       fail(at_offset, "expected a number after \"" + compact.substr(0, 2) +
                           "\" (like x=5 or y=2.5, at most 1e15), got " + quote(number));
-  } else if (tokens[0].text == "group" || tokens[0].text.starts_with("group[")) {
+  } else if ((tree.structure.empty() || tree.structure == "bvh") &&
+             ((tokens[0].text == "group" &&
+               (tokens.size() == 1 || tokens[1].text.starts_with("["))) ||
+              tokens[0].text.starts_with("group["))) {
     // A BVH group, optionally with its box: "group", "group [0, 0, 5, 4]".
     if (tree.structure.empty()) tree.structure = "bvh";
-    if (tree.structure != "bvh")
-      fail(at_offset, "only a BVH has groups; this tree is a " + tree.structure);
     node.inner = true;
     std::string numbers = body.substr(5);
     for (char& c : numbers)
@@ -533,7 +534,9 @@ Submission TextParser::parse() {
           }
           if (sub_.trees.size() > 16) fail(i, "more than 16 trees");
           in_tree_ = true;
-        } else if (key == "result" && rest.size() > 1) {
+        } else if (key == "result" &&
+                   (rest.size() > 1 ||
+                    (rest.size() == 1 && rest[0].text.find(',') != std::string::npos))) {
           // A point query's result: every body holding the point.
           if (sub_.has_result) fail(i, "a second result");
           sub_.has_result = true;

@@ -177,8 +177,23 @@ bool point_clear(const TreeModel& tree, const Scene& scene, Vec2 p) {
   };
   for (const TreeNode& n : tree.nodes)
     if (near_edge(n.cell)) return false;
+  // Distance from p to the segment a-b.
+  auto off_segment = [&](Vec2 a, Vec2 b) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len2 = dx * dx + dy * dy;
+    double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0;
+    t = std::clamp(t, 0.0, 1.0);
+    return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+  };
   for (const SceneObject& o : scene.objects) {
     if (near_edge(bounds(o.shape))) return false;
+    if (const Polygon* poly = std::get_if<Polygon>(&o.shape)) {
+      const std::size_t n = poly->points.size();
+      for (std::size_t i = 0; i < n; ++i)
+        if (off_segment(poly->points[i], poly->points[(i + 1) % n]) < kClearance) return false;
+    }
+    if (const Segment* seg = std::get_if<Segment>(&o.shape))
+      if (off_segment(seg->a, seg->b) < kClearance) return false;
     if (const Circle* c = std::get_if<Circle>(&o.shape))
       if (std::fabs(std::hypot(p.x - c->center.x, p.y - c->center.y) - c->radius) < kClearance)
         return false;
@@ -281,8 +296,9 @@ std::vector<Variant> make_variants(const io::Exercise& original, int count, std:
       candidate.ray = 0;
       if (original.point) {
         // A point near the original's, inside the scene, 0.2 off the half-unit
-        // grid that the bodies' corners (and so the boxes' edges) lie on, so
-        // that it never sits on an edge the student would have to argue about.
+        // grid that rectangles' corners lie on; point_clear() then rejects it
+        // near any cell edge, body edge or circle rim, so that the student
+        // never has to argue whether it lies inside.
         const Rect& b = candidate.scene.bounds;
         const Vec2 p{snap(original.point->x + dice.between(-1.5, 1.5), 0.5) + 0.2,
                      snap(original.point->y + dice.between(-1.5, 1.5), 0.5) + 0.2};
