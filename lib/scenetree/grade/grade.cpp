@@ -76,6 +76,7 @@ std::string where_cs(std::string where) {
 std::string part_name(const std::string& id, bool czech) {
   if (id == "kdtree") return czech ? "kD-strom" : "kD-tree";
   if (id == "quadtree") return czech ? "kvadrantový strom" : "quadtree";
+  if (id == "bvh") return "BVH";
   return id;
 }
 
@@ -1079,6 +1080,22 @@ struct Violation {
   json got;
 };
 
+// A build part the submission has no tree for: the feedback, the first
+// mistake (the reference's tree expected) and the reference's figure.
+void tree_missing(PartGrade& g, const Part& part, const TreeModel& ref, const Scene& scene,
+                  Figure expected) {
+  g.feedback.push_back({"The " + part_name(part.id, false) + " is missing.",
+                        "Chybí " + part_name(part.id, true) + "."});
+  g.first_mistake = Mistake{part.id,
+                            0,
+                            "",
+                            tree_to_json_light(ref, scene),
+                            nullptr,
+                            {"The submission has no tree of this structure.",
+                             "Odevzdání neobsahuje strom této struktury."}};
+  g.figures.push_back(std::move(expected));
+}
+
 // ---------------------------------------------------------------------------
 // BVH builds: many groupings are right, so the rules first (every body in
 // one leaf, groups of two or more, boxes tight and covering) and then the
@@ -1176,22 +1193,11 @@ PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const Sub
   expected_figure.scene = scene;
   if (!given) {
     const Caption missing{"no bvh in the submission", "odevzdání neobsahuje BVH"};
-    for (const char* name : {"boxes", "stop rule", "references", "match"})
-      test(name,
-           std::string(name) == "boxes"        ? rubric.cuts
-           : std::string(name) == "stop rule"  ? rubric.stop
-           : std::string(name) == "references" ? rubric.references
-                                               : rubric.match,
-           0, missing);
-    g.feedback.push_back({"The BVH is missing.", "Chybí BVH."});
-    g.first_mistake = Mistake{part.id,
-                              0,
-                              "",
-                              tree_to_json_light(ref, scene),
-                              nullptr,
-                              {"The submission has no tree of this structure.",
-                               "Odevzdání neobsahuje strom této struktury."}};
-    g.figures.push_back(std::move(expected_figure));
+    test("boxes", rubric.cuts, 0, missing);
+    test("stop rule", rubric.stop, 0, missing);
+    test("references", rubric.references, 0, missing);
+    test("match", rubric.match, 0, missing);
+    tree_missing(g, part, ref, scene, std::move(expected_figure));
     return g;
   }
   const SubmittedTree& t = *given;
@@ -1414,16 +1420,7 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
     test("stop rule", rubric.stop, false, missing);
     test("references", rubric.references, false, missing);
     test("match", rubric.match, false, missing);
-    g.feedback.push_back({"The " + part_name(part.id, false) + " is missing.",
-                          "Chybí " + part_name(part.id, true) + "."});
-    g.first_mistake = Mistake{part.id,
-                              0,
-                              "",
-                              tree_to_json_light(ref, scene),
-                              nullptr,
-                              {"The submission has no tree of this structure.",
-                               "Odevzdání neobsahuje strom této struktury."}};
-    g.figures.push_back(std::move(expected_figure));
+    tree_missing(g, part, ref, scene, std::move(expected_figure));
     return g;
   }
   const SubmittedTree& t = *given;
