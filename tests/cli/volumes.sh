@@ -78,6 +78,20 @@ expect_exit 0 "$ST" volumes "$SHAPES" --object wheel --lang cs -o "$TMP/wheel-cs
 pdftotext "$TMP/wheel-cs.pdf" "$TMP/wheel-cs.txt" 2>/dev/null
 check "--lang cs: těsnost" grep -q 'těsnost' "$TMP/wheel-cs.txt"
 
+# --- a huge polygon: the measures' rays are capped (a second, not minutes) ---------------
+"$PY" - "$TMP/huge.json" <<'PYEOF'
+import json, math, sys
+n = 200000
+pts = [[50 + (40 if i % 2 else 36) * math.cos(2 * math.pi * i / n),
+        50 + (30 if i % 2 else 27) * math.sin(2 * math.pi * i / n)] for i in range(n)]
+json.dump({"format": "scenetree/scene@1", "objects": [{"id": "huge", "polygon": pts}]},
+          open(sys.argv[1], "w"))
+PYEOF
+expect_exit 0 "$ST" volumes "$TMP/huge.json" -o "$TMP/huge-volumes.json"
+expect_stderr_line '^scenetree: note: huge: [0-9]+ rays instead of 1000'
+expect_json_value "capped rays" "$TMP/huge-volumes.json" "100 <= d['objects'][0]['measures']['rays'] < 1000" true
+expect_json_value "the hull of the huge polygon" "$TMP/huge-volumes.json" "len(d['objects'][0]['hull']) > 1000" true
+
 # --- wrong input --------------------------------------------------------------------------
 expect_error 2 '--object: no object "Z" in .*small.json \(its objects are R, T, O, S\)' \
   "$ST" volumes "$TMP/small.json" --object Z -o "$TMP/no.json"

@@ -250,5 +250,36 @@ TEST(VolumesProperty, MeasuresKeepTheirOrder) {
   }
 }
 
+// A huge polygon gets fewer rays, never fewer than kMinMeasureRays: the same
+// first rays as an uncapped measure with that many, so the rates agree.
+TEST(VolumesProperty, HugePolygonsGetCappedRays) {
+  Polygon star;
+  const int corners = 20000;
+  for (int i = 0; i < corners; ++i) {
+    const double a = 2 * std::numbers::pi * i / corners;
+    const double r = i % 2 == 0 ? 10.0 : 6.0;
+    star.points.push_back(Vec2{50 + r * std::cos(a), 50 + r * std::sin(a)});
+  }
+  const Shape shape = star;
+  const BoundingVolumes v = bounding_volumes(shape, 8);
+  const std::int64_t edges = corners + static_cast<std::int64_t>(v.hull.points.size()) + 16;
+  const int affordable = 300;
+  const VolumeMeasures capped =
+      measure_volumes(shape, v, {.rays = 1000, .seed = 5, .work_budget = affordable * edges});
+  EXPECT_EQ(capped.rays, affordable);
+  EXPECT_EQ(capped.rays_requested, 1000);
+  const VolumeMeasures same = measure_volumes(shape, v, {.rays = affordable, .seed = 5});
+  EXPECT_EQ(same.rays, affordable);
+  EXPECT_EQ(same.rays_requested, affordable);
+  EXPECT_EQ(capped.misses, same.misses);
+  ASSERT_GT(capped.misses, 0);
+  for (const VolumeKind kind : kVolumeKinds)
+    EXPECT_EQ(capped.false_maybe[static_cast<std::size_t>(kind)],
+              same.false_maybe[static_cast<std::size_t>(kind)]);
+  // The floor: a budget of nothing still casts kMinMeasureRays.
+  const VolumeMeasures floor = measure_volumes(shape, v, {.rays = 1000, .work_budget = 0});
+  EXPECT_EQ(floor.rays, kMinMeasureRays);
+}
+
 }  // namespace
 }  // namespace scenetree

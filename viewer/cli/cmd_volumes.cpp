@@ -4,6 +4,7 @@
 // or as a figure with the volumes drawn over the shapes and a table.
 #include <algorithm>
 #include <cctype>
+#include <iostream>
 #include <memory>
 
 #include <scenetree/core/error.hpp>
@@ -67,8 +68,13 @@ int run_volumes(const VolumesOptions& options) {
 
   const MeasureOptions measure{.rays = options.rays};
   std::vector<ObjectVolumes> volumes;
-  for (const SceneObject& object : objects)
+  for (const SceneObject& object : objects) {
     volumes.push_back(object_volumes(object, options.k, measure));
+    const VolumeMeasures& m = volumes.back().measures;
+    if (m.rays < m.rays_requested)
+      std::cerr << "scenetree: note: " << object.id << ": " << m.rays << " rays instead of "
+                << m.rays_requested << " (the shape has too many edges for more)\n";
+  }
 
   if (to_json) {
     io::write_json_file(io::volumes_to_json(volumes),

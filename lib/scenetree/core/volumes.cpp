@@ -622,14 +622,15 @@ std::optional<double> pretest(const Ray& ray, const Kdop& volume) {
   return t0;
 }
 
-std::optional<double> pretest(const Ray& ray, const ConvexHull& volume) {
-  if (volume.points.empty()) return std::nullopt;
-  if (volume.points.size() <= 2) return pretest_box(ray, thin_box(volume.points));
+namespace {
+
+// The hull's pre-test on edges made once: the measures cast many rays at one
+// hull, and a polygon of a million points has a hull of as many edges.
+std::optional<double> pretest_hull(const Ray& ray, const std::vector<HullEdge>& edges, double m) {
   // Cyrus-Beck: the ray clipped by the half-plane of every edge.
-  const double m = hull_margin(volume.points);
   double t0 = 0;
   double t1 = kInfinity;
-  for (const HullEdge& edge : hull_edges(volume.points)) {
+  for (const HullEdge& edge : edges) {
     const double o = dot(ray.origin - edge.a, edge.outward);
     const double d = dot(ray.direction, edge.outward);
     if (d == 0) {
@@ -644,6 +645,14 @@ std::optional<double> pretest(const Ray& ray, const ConvexHull& volume) {
     if (t0 > t1) return std::nullopt;
   }
   return t0;
+}
+
+}  // namespace
+
+std::optional<double> pretest(const Ray& ray, const ConvexHull& volume) {
+  if (volume.points.empty()) return std::nullopt;
+  if (volume.points.size() <= 2) return pretest_box(ray, thin_box(volume.points));
+  return pretest_hull(ray, hull_edges(volume.points), hull_margin(volume.points));
 }
 
 double volume_area(const Circle& volume) {
@@ -712,6 +721,17 @@ double volume_area(const BoundingVolumes& v, VolumeKind kind) {
 
 // --- measures ----------------------------------------------------------------------------
 
+namespace {
+
+// How many edges an exact ray test against the shape looks at.
+std::size_t outline_edge_count(const Shape& shape) {
+  if (const auto* polygon = std::get_if<Polygon>(&shape)) return polygon->points.size();
+  if (std::holds_alternative<Rect>(shape)) return 4;
+  return 1;
+}
+
+}  // namespace
+
 VolumeMeasures measure_volumes(const Shape& shape, const BoundingVolumes& volumes,
                                const MeasureOptions& options) {
   VolumeMeasures m;
@@ -722,7 +742,26 @@ VolumeMeasures measure_volumes(const Shape& shape, const BoundingVolumes& volume
     m.area[i] = volume_area(volumes, kind);
     if (!no_area) m.tightness[i] = m.area[i] / m.shape_area;
   }
+  m.rays_requested = std::max(0, options.rays);
   if (options.rays <= 0) return m;
+
+  // Each ray tests every edge of the shape and of the hull: cap the rays so
+  // that a polygon of a million points takes a second, not minutes.
+  const std::int64_t edges = static_cast<std::int64_t>(outline_edge_count(shape)) +
+                             static_cast<std::int64_t>(volumes.hull.points.size()) + 16;
+  const std::int64_t affordable = std::max<std::int64_t>(options.work_budget, 0) / edges;
+  const int rays = static_cast<int>(
+      std::min<std::int64_t>(options.rays, std::max<std::int64_t>(affordable, kMinMeasureRays)));
+
+  // The hull's edges once for all rays (pretest() makes them per call).
+  const bool flat_hull = volumes.hull.points.size() <= 2;
+  const std::vector<HullEdge> hull =
+      flat_hull ? std::vector<HullEdge>{} : hull_edges(volumes.hull.points);
+  const double hull_m = flat_hull ? 0.0 : hull_margin(volumes.hull.points);
+  const auto volume_pretest = [&](const Ray& ray, VolumeKind kind) {
+    if (kind == VolumeKind::hull && !flat_hull) return pretest_hull(ray, hull, hull_m);
+    return pretest(ray, volumes, kind);
+  };
 
   // Rays from the circle of radius 2R around the enclosing circle, aimed at a
   // point uniform in the disc of radius 2R: every origin lies outside every
@@ -731,7 +770,7 @@ VolumeMeasures measure_volumes(const Shape& shape, const BoundingVolumes& volume
   const double reach = 2 * (volumes.circle.radius > 0 ? volumes.circle.radius : 1.0);
   Random random(options.seed);
   std::array<int, 5> maybe{};
-  for (int r = 0; r < options.rays; ++r) {
+  for (int r = 0; r < rays; ++r) {
     const double phi = 2 * std::numbers::pi * random.unit();
     const Vec2 origin = c + Vec2{std::cos(phi), std::sin(phi)} * reach;
     const double rho = reach * std::sqrt(random.unit());
@@ -743,7 +782,7 @@ VolumeMeasures measure_volumes(const Shape& shape, const BoundingVolumes& volume
     if (intersect(ray, shape)) continue;
     ++m.misses;
     for (const VolumeKind kind : kVolumeKinds)
-      if (pretest(ray, volumes, kind)) ++maybe[static_cast<std::size_t>(kind)];
+      if (volume_pretest(ray, kind)) ++maybe[static_cast<std::size_t>(kind)];
   }
   if (m.misses > 0)
     for (std::size_t i = 0; i < maybe.size(); ++i)

@@ -163,7 +163,14 @@ double volume_area(const BoundingVolumes& volumes, VolumeKind kind);
 struct MeasureOptions {
   int rays = 1000;         ///< random rays for the false-"maybe" rate; 0 skips it
   std::uint64_t seed = 1;  ///< the same rays on every run and every platform
+  /// A cap on the rays' work: each ray tests every edge of the shape and of
+  /// the hull, so a huge polygon gets fewer rays (at least kMinMeasureRays),
+  /// such that rays * (edges + hull corners) stays within this budget.
+  std::int64_t work_budget = 100'000'000;
 };
+
+/// The fewest rays a capped measure still casts.
+inline constexpr int kMinMeasureRays = 100;
 
 /// How well each volume fits, indexed by VolumeKind.
 struct VolumeMeasures {
@@ -176,6 +183,8 @@ struct VolumeMeasures {
   /// radius 2R around c. `misses` of them miss the shape.
   int rays = 0;
   int misses = 0;
+  /// The rays asked for; more than `rays` when the work budget capped them.
+  int rays_requested = 0;
   /// Of the rays that miss the shape, the part the volume's pre-test still
   /// calls "maybe" (wasted exact tests); nullopt when no ray missed.
   std::array<std::optional<double>, 5> false_maybe{};
