@@ -44,6 +44,19 @@ trap 'rm -rf "$work"' EXIT
 "$binary" demo -o "$work/demo" >/dev/null
 "$binary" walkthrough "$source_dir/exercises/KD1.json" -o "$work/exact" --mode exact --mailbox --lang cs 2>/dev/null
 
+# Scene-graph walkthroughs: the lecture's lights (sequential, lights and
+# appearances) in Czech, SG4's graph (the evaluation order) in English, each
+# beside its evaluation trace from `scenegraph eval --trace`.
+for graph in lecture-lights:cs sg4:en; do
+  name=${graph%%:*}
+  lang=${graph##*:}
+  "$binary" scenegraph walkthrough "$source_dir/exercises/scenegraphs/$name.json" -o "$work/sg-$name.html" \
+    --lang "$lang" 2>/dev/null
+  "$binary" scenegraph eval "$source_dir/exercises/scenegraphs/$name.json" -o "$work/sg-$name.eval.json" \
+    --trace "$work/sg-$name.trace.json"
+done
+export SCENETREE_SG_PAGES="[{\"name\": \"lecture-lights, Czech\", \"lang\": \"cs\", \"page\": \"$work/sg-lecture-lights.html\", \"trace\": \"$work/sg-lecture-lights.trace.json\"}, {\"name\": \"SG4, English\", \"lang\": \"en\", \"page\": \"$work/sg-sg4.html\", \"trace\": \"$work/sg-sg4.trace.json\"}]"
+
 screenshot="$work/player.png"
 if [ "${SCENETREE_UPDATE_SCREENSHOT:-0}" = 1 ]; then
   screenshot="$source_dir/docs/images/player.png"
