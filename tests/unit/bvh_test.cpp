@@ -15,22 +15,13 @@
 
 #include <scenetree/core/error.hpp>
 
+#include "support/unit_scene.hpp"
+
 namespace scenetree {
 namespace {
 
-struct Named {
-  std::string id;
-  Shape shape;
-};
-
-Scene make_scene(Rect bounds, const std::vector<Named>& objects) {
-  Scene scene;
-  scene.name = "unit";
-  scene.bounds = bounds;
-  scene.bounds_given = true;
-  for (const Named& o : objects) scene.objects.push_back({o.id, o.shape});
-  return scene;
-}
+using testing::make_scene;
+using testing::Named;
 
 Rect box(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y1}};

@@ -15,22 +15,13 @@
 
 #include <scenetree/core/error.hpp>
 
+#include "support/unit_scene.hpp"
+
 namespace scenetree {
 namespace {
 
-struct Named {
-  std::string id;
-  Shape shape;
-};
-
-Scene make_scene(Rect bounds, const std::vector<Named>& objects) {
-  Scene scene;
-  scene.name = "unit";
-  scene.bounds = bounds;
-  scene.bounds_given = true;
-  for (const Named& o : objects) scene.objects.push_back({o.id, o.shape});
-  return scene;
-}
+using testing::make_scene;
+using testing::Named;
 
 using Ids = std::vector<std::int32_t>;
 
@@ -76,7 +67,7 @@ void expect_walk(const Grid& grid, const Ray& ray, const std::vector<Expected>& 
   ASSERT_EQ(log.steps.size(), expected.size());
   for (std::size_t s = 0; s < expected.size(); ++s) {
     const GridStepEvent& e = log.steps[s];
-    SCOPED_TRACE(testing::Message() << "step " << s);
+    SCOPED_TRACE(::testing::Message() << "step " << s);
     EXPECT_EQ(e.cell, (GridCell{expected[s].ix, expected[s].iy}));
     EXPECT_EQ(e.entry, expected[s].entry) << to_string(e.entry);
     EXPECT_DOUBLE_EQ(e.interval.t_enter, expected[s].t_enter);

@@ -773,6 +773,51 @@ void check_tree_depth(const Reader& at, int depth) {
   }
 }
 
+// An oriented box: {"center": [x, y], "axes": [[ux, uy], [vx, vy]], "half": [a, b]}.
+OrientedBox read_obb(const Reader& at) {
+  const ObjectReader b(at, {"center", "axes", "half"});
+  OrientedBox value;
+  value.center = b.required("center").point();
+  const Reader axes = b.required("axes");
+  axes.array(2, 2);
+  const Reader half = b.required("half");
+  half.array(2, 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    value.axes[k] = axes.element(k).point();
+    value.half[k] = half.element(k).number_at_least(0);
+  }
+  return value;
+}
+
+// Adds a read node of a tree whose nodes have any number of children (BVH,
+// circle hierarchy, OBB tree), then its "children" (read by read_child, one
+// level deeper) or, for a leaf, its "objects". `leaf` names the node in the
+// message of a node with neither.
+void add_node_with_children(const Reader& at, const ObjectReader& r, TreeNode node,
+                            const char* leaf, TreeReading& reading,
+                            void (*read_child)(const Reader&, int, int, TreeReading&)) {
+  const int id = node.id;
+  const int depth = node.depth;
+  reading.tree.nodes.push_back(std::move(node));
+  reading.given.push_back(false);
+  reading.pointers.push_back(at.pointer());
+  if (auto children = r.optional("children")) {
+    if (auto objects = r.optional("objects"))
+      objects->fail("only leaves list objects; this node has children");
+    const std::size_t n = children->array(1, kMaxBvhChildren);
+    for (std::size_t k = 0; k < n; ++k) {
+      const int child = static_cast<int>(reading.tree.nodes.size());
+      reading.tree.nodes[static_cast<std::size_t>(id)].children.push_back(child);
+      read_child(children->element(k), depth + 1, id, reading);
+    }
+    return;
+  }
+  const auto objects = r.optional("objects");
+  if (!objects) at.fail(std::string(leaf) + " lists its \"objects\" (or the node has \"children\")");
+  reading.tree.nodes[static_cast<std::size_t>(id)].objects = read_leaf_objects(*objects, reading);
+  reading.given[static_cast<std::size_t>(id)] = true;
+}
+
 // A circle-hierarchy node: its "circle" (required), the "box" it splits
 // into quadrants (optional: recomputed), "body" on a body's root, and
 // "children" (1 to 4 in a body; the scene root one per body) or "objects".
@@ -798,17 +843,7 @@ void read_volume_node(const Reader& at, int depth, int parent, TreeReading& read
     node.cell = {{value.center.x - value.radius, value.center.y - value.radius},
                  {value.center.x + value.radius, value.center.y + value.radius}};
   } else {
-    const ObjectReader b(r.required("obb"), {"center", "axes", "half"});
-    OrientedBox value;
-    value.center = b.required("center").point();
-    const Reader axes = b.required("axes");
-    axes.array(2, 2);
-    const Reader half = b.required("half");
-    half.array(2, 2);
-    for (std::size_t k = 0; k < 2; ++k) {
-      value.axes[k] = axes.element(k).point();
-      value.half[k] = half.element(k).number_at_least(0);
-    }
+    const OrientedBox value = read_obb(r.required("obb"));
     node.obb = value;
     Rect box{value.center, value.center};
     for (const Vec2 p : value.corners()) box = box.united({p, p});
@@ -819,24 +854,7 @@ void read_volume_node(const Reader& at, int depth, int parent, TreeReading& read
     if (circle) node.cell = given;
   }
   if (auto body = r.optional("body")) node.body = object_index(*body, reading.ids);
-  reading.tree.nodes.push_back(std::move(node));
-  reading.given.push_back(false);
-  reading.pointers.push_back(at.pointer());
-  if (auto children = r.optional("children")) {
-    if (auto objects = r.optional("objects"))
-      objects->fail("only leaves list objects; this node has children");
-    const std::size_t n = children->array(1, kMaxBvhChildren);
-    for (std::size_t k = 0; k < n; ++k) {
-      const int child = static_cast<int>(reading.tree.nodes.size());
-      reading.tree.nodes[static_cast<std::size_t>(id)].children.push_back(child);
-      read_volume_node(children->element(k), depth + 1, id, reading);
-    }
-    return;
-  }
-  const auto objects = r.optional("objects");
-  if (!objects) at.fail("a leaf lists its \"objects\" (or the node has \"children\")");
-  reading.tree.nodes[static_cast<std::size_t>(id)].objects = read_leaf_objects(*objects, reading);
-  reading.given[static_cast<std::size_t>(id)] = true;
+  add_node_with_children(at, r, std::move(node), "a leaf", reading, read_volume_node);
 }
 
 // The volume of a node besides its box: a BVH bounded by circles, oriented
@@ -846,20 +864,7 @@ void read_node_volumes(const ObjectReader& r, TreeNode& node) {
     const ObjectReader cr(*c, {"center", "radius"});
     node.circle = Circle{cr.required("center").point(), cr.required("radius").number_at_least(0)};
   }
-  if (auto o = r.optional("obb")) {
-    const ObjectReader b(*o, {"center", "axes", "half"});
-    OrientedBox value;
-    value.center = b.required("center").point();
-    const Reader axes = b.required("axes");
-    axes.array(2, 2);
-    const Reader half = b.required("half");
-    half.array(2, 2);
-    for (std::size_t k = 0; k < 2; ++k) {
-      value.axes[k] = axes.element(k).point();
-      value.half[k] = half.element(k).number_at_least(0);
-    }
-    node.obb = value;
-  }
+  if (auto o = r.optional("obb")) node.obb = read_obb(*o);
   if (auto d = r.optional("kdop")) {
     const ObjectReader k(*d, {"k", "min", "max"});
     Kdop value;
@@ -889,24 +894,7 @@ void read_bvh_node(const Reader& at, int depth, int parent, TreeReading& reading
   read_node_volumes(r, node);
   node.depth = depth;
   node.parent = parent;
-  reading.tree.nodes.push_back(std::move(node));
-  reading.given.push_back(false);
-  reading.pointers.push_back(at.pointer());
-  if (auto children = r.optional("children")) {
-    if (auto objects = r.optional("objects"))
-      objects->fail("only leaves list objects; this node has children");
-    const std::size_t n = children->array(1, kMaxBvhChildren);
-    for (std::size_t k = 0; k < n; ++k) {
-      const int child = static_cast<int>(reading.tree.nodes.size());
-      reading.tree.nodes[static_cast<std::size_t>(id)].children.push_back(child);
-      read_bvh_node(children->element(k), depth + 1, id, reading);
-    }
-    return;
-  }
-  const auto objects = r.optional("objects");
-  if (!objects) at.fail("a BVH leaf lists its \"objects\" (or the node has \"children\")");
-  reading.tree.nodes[static_cast<std::size_t>(id)].objects = read_leaf_objects(*objects, reading);
-  reading.given[static_cast<std::size_t>(id)] = true;
+  add_node_with_children(at, r, std::move(node), "a BVH leaf", reading, read_bvh_node);
 }
 
 // A BSP node: its cell is a convex region cut from its parent's by the

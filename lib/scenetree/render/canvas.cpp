@@ -345,4 +345,32 @@ Box Canvas::draw_text(const std::string& markup, const TextStyle& style, double 
   return {left, top, w, h};
 }
 
+double frame_margin(const Theme& theme) {
+  return std::clamp(std::min(theme.width, theme.height) * 0.025, 6.0, 24.0);
+}
+
+TextStyle frame_header_style(const Theme& theme) {
+  TextStyle style;
+  style.size = theme.font_size * 1.1;
+  style.color = parse_color(theme.text);
+  return style;
+}
+
+CaptionFit fit_captions(const Canvas& canvas, const std::vector<std::string>& markups,
+                        double start_size, double width, double frame_height, double share,
+                        double max_share) {
+  TextStyle style;
+  style.wrap_width = width;
+  double size = start_size;
+  double height = 0;
+  for (; size >= 9; size -= 1) {
+    style.size = size;
+    height = canvas.measure("X", style).h;
+    for (const std::string& markup : markups)
+      height = std::max(height, canvas.measure(markup, style).h);
+    if (height <= frame_height * share) break;
+  }
+  return {std::max(9.0, size), std::min(height, frame_height * max_share)};
+}
+
 }  // namespace scenetree::render::detail

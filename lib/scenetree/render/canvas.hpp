@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <cairo.h>
 #include <pango/pangocairo.h>
@@ -83,5 +84,23 @@ class Canvas {
   PangoContext* pango_ = nullptr;
   bool finished_ = false;
 };
+
+// --- what the step frames share (the spatial walkthrough, the scene graph's) ----
+
+/// The margin around a frame's panels.
+double frame_margin(const Theme& theme);
+/// The header line of a frame ("Step 3 of 9 ...").
+TextStyle frame_header_style(const Theme& theme);
+
+/// The caption band of a frame: the largest type size from `start_size` down
+/// to 9 at which the tallest of `markups`, wrapped at `width`, takes at most
+/// `share` of the frame's height; the height is then capped at `max_share`.
+struct CaptionFit {
+  double size = 9;
+  double height = 0;
+};
+CaptionFit fit_captions(const Canvas& canvas, const std::vector<std::string>& markups,
+                        double start_size, double width, double frame_height, double share,
+                        double max_share);
 
 }  // namespace scenetree::render::detail

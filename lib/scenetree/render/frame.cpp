@@ -28,20 +28,9 @@ struct FrameLayout {
   int max_stack = 0;
 };
 
-double margin_of(const Theme& theme) {
-  return std::clamp(std::min(theme.width, theme.height) * 0.025, 6.0, 24.0);
-}
-
 const std::string& caption_text(const Theme& theme, const Caption& caption) {
   if (theme.language == "cs") return caption.cs.empty() ? caption.en : caption.cs;
   return caption.en.empty() ? caption.cs : caption.en;
-}
-
-TextStyle header_style(const Theme& theme) {
-  TextStyle style;
-  style.size = theme.font_size * 1.1;
-  style.color = parse_color(theme.text);
-  return style;
 }
 
 SceneMarks base_marks(const Trace& trace) {
@@ -53,29 +42,21 @@ SceneMarks base_marks(const Trace& trace) {
 
 FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const Trace& trace) {
   FrameLayout f;
-  const double m = margin_of(theme);
+  const double m = frame_margin(theme);
   const double W = theme.width, H = theme.height;
 
-  const double header_h = canvas.measure("Krok 1", header_style(theme)).h + 4;
+  const double header_h = canvas.measure("Krok 1", frame_header_style(theme)).h + 4;
   f.header = {m, m, W - 2 * m, header_h};
 
   // The caption: as tall as the longest one of the trace; smaller type when
   // that would take more than a quarter of the frame.
-  TextStyle style;
-  style.wrap_width = W - 2 * m;
-  double size = std::max(15.0, theme.font_size * 1.15);
-  double caption_h = 0;
-  for (; size >= 9; size -= 1) {
-    style.size = size;
-    caption_h = canvas.measure("X", style).h;
-    for (const TraceStep& step : trace.steps) {
-      caption_h = std::max(
-          caption_h, canvas.measure(caption_markup(caption_text(theme, step.caption)), style).h);
-    }
-    if (caption_h <= H * 0.25) break;
-  }
-  caption_h = std::min(caption_h, H * 0.3);
-  f.caption_size = std::max(9.0, size);
+  std::vector<std::string> captions;
+  for (const TraceStep& step : trace.steps)
+    captions.push_back(caption_markup(caption_text(theme, step.caption)));
+  const CaptionFit fit = fit_captions(canvas, captions, std::max(15.0, theme.font_size * 1.15),
+                                      W - 2 * m, H, 0.25, 0.3);
+  const double caption_h = fit.height;
+  f.caption_size = fit.size;
   f.caption = {m, H - m - caption_h, W - 2 * m, caption_h};
 
   const double top = f.header.bottom() + 8;
@@ -223,7 +204,7 @@ void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1)
 // the right end; the left part shrinks when the line is too long.
 void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
                  const std::string& rest, const std::string& right) {
-  TextStyle style = header_style(theme);
+  TextStyle style = frame_header_style(theme);
   TextStyle right_style = style;
   right_style.size = theme.font_size * 0.95;
   right_style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.3);
@@ -417,10 +398,10 @@ void render_scene(const Scene& scene, const Theme& theme, const std::string& pat
   check_theme(theme);
   Canvas canvas(format, path, theme.width, theme.height, theme.font);
   draw_background(canvas, theme);
-  const double m = margin_of(theme);
+  const double m = frame_margin(theme);
   Box body{m, m, theme.width - 2 * m, theme.height - 2 * m};
   if (!scene.name.empty()) {
-    const Box header{m, m, theme.width - 2 * m, canvas.measure("X", header_style(theme)).h + 4};
+    const Box header{m, m, theme.width - 2 * m, canvas.measure("X", frame_header_style(theme)).h + 4};
     draw_header(canvas, theme, header, escape_markup(scene.name), "",
                 theme.language == "cs" ? "tělesa: " + std::to_string(scene.objects.size())
                                        : std::to_string(scene.objects.size()) + " objects");
@@ -448,8 +429,8 @@ void draw_tree_figure(const Scene& scene, const TreeModel& tree, const std::stri
   check_theme(theme);
   Canvas canvas(format, path, theme.width, theme.height, theme.font);
   draw_background(canvas, theme);
-  const double m = margin_of(theme);
-  const Box header{m, m, theme.width - 2 * m, canvas.measure("X", header_style(theme)).h + 4};
+  const double m = frame_margin(theme);
+  const Box header{m, m, theme.width - 2 * m, canvas.measure("X", frame_header_style(theme)).h + 4};
   draw_header(canvas, theme, header,
               escape_markup(scene.name.empty() ? tree.structure : scene.name),
               escape_markup(summary), "");

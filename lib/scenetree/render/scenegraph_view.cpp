@@ -77,10 +77,6 @@ const std::string& caption_of(const Theme& theme, const EvaluationCaption& capti
   return caption.en.empty() ? caption.cs : caption.en;
 }
 
-double margin_of(const Theme& theme) {
-  return std::clamp(std::min(theme.width, theme.height) * 0.025, 6.0, 24.0);
-}
-
 void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
   cairo_t* cr = canvas.cr();
   cairo_move_to(cr, x0, y0);
@@ -1012,22 +1008,14 @@ struct FrameLayout {
   SceneWindow window;
 };
 
-TextStyle header_style(const Theme& theme) {
-  return text_style(theme, theme.font_size * 1.1);
-}
-
 FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                          const Evaluation& evaluation, const EvaluationTrace& trace) {
   FrameLayout f;
-  const double m = margin_of(theme);
+  const double m = frame_margin(theme);
   const double W = theme.width, H = theme.height;
-  const double header_h = canvas.measure("Krok 1", header_style(theme)).h + 4;
+  const double header_h = canvas.measure("Krok 1", frame_header_style(theme)).h + 4;
   f.header = {m, m, W - 2 * m, header_h};
 
-  TextStyle style;
-  style.wrap_width = W - 2 * m;
-  double size = std::max(14.0, theme.font_size * 1.1);
-  double caption_h = 0;
   // Measuring every caption of a long trace would take long: the longest few.
   std::vector<const EvaluationCaption*> longest;
   for (const EvaluationStep& s : trace.steps) longest.push_back(&s.caption);
@@ -1035,16 +1023,12 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
     return caption_of(theme, *x).size() > caption_of(theme, *y).size();
   });
   if (longest.size() > 8) longest.resize(8);
-  for (; size >= 9; size -= 1) {
-    style.size = size;
-    caption_h = canvas.measure("X", style).h;
-    for (const EvaluationCaption* c : longest)
-      caption_h =
-          std::max(caption_h, canvas.measure(caption_markup(caption_of(theme, *c)), style).h);
-    if (caption_h <= H * 0.2) break;
-  }
-  caption_h = std::min(caption_h, H * 0.25);
-  f.caption_size = std::max(9.0, size);
+  std::vector<std::string> captions;
+  for (const EvaluationCaption* c : longest) captions.push_back(caption_markup(caption_of(theme, *c)));
+  const CaptionFit fit = fit_captions(canvas, captions, std::max(14.0, theme.font_size * 1.1),
+                                      W - 2 * m, H, 0.2, 0.25);
+  const double caption_h = fit.height;
+  f.caption_size = fit.size;
   f.caption = {m, H - m - caption_h, W - 2 * m, caption_h};
 
   const double top = f.header.bottom() + 8;
@@ -1111,7 +1095,7 @@ std::string semantics_text(const Theme& theme, Semantics s) {
 
 void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
                  const std::string& rest, const std::string& right) {
-  TextStyle style = header_style(theme);
+  TextStyle style = frame_header_style(theme);
   TextStyle right_style = style;
   right_style.size = theme.font_size * 0.95;
   right_style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.3);
@@ -1215,8 +1199,8 @@ void render_scenegraph(const SceneGraph& graph, const Evaluation& evaluation, Gr
   check_theme(theme);
   Canvas canvas(format, path, theme.width, theme.height, theme.font);
   canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
-  const double m = margin_of(theme);
-  const Box header{m, m, theme.width - 2 * m, canvas.measure("X", header_style(theme)).h + 4};
+  const double m = frame_margin(theme);
+  const Box header{m, m, theme.width - 2 * m, canvas.measure("X", frame_header_style(theme)).h + 4};
   std::size_t pointers = 0;
   for (const GraphNode& n : graph.nodes()) pointers += n.type == GraphNodeType::use;
   const std::string summary =
