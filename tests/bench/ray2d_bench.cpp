@@ -249,6 +249,7 @@ struct Answer {
   double t = kInfinity;
   int nodes = 0;
   int tests = 0;
+  int exact = 0;  // the BVH's exact tests
 };
 
 struct Workload {
@@ -290,7 +291,7 @@ Answer cast_grid(const Workload& w, const Ray& ray, double t_max) {
 Answer cast_bvh(const Workload& w, const Ray& ray, double t_max) {
   BoxQueryStats stats;
   const BoxHit hit = w.bvh.closest_hit(w.boxes, ray, t_max, stats);
-  return {hit.box, hit.t, stats.nodes_visited, stats.boxes_tested};
+  return {hit.box, hit.t, stats.nodes_visited, stats.boxes_tested, stats.exact_tests};
 }
 Answer cast_bvh_recording(const Workload& w, const Ray& ray, double t_max) {
   BoxBvhRecorder recorder;
@@ -303,58 +304,87 @@ Answer cast_bvh_recording(const Workload& w, const Ray& ray, double t_max) {
 // BoxBvh::closest_hit written again without the tracer's hooks: the
 // yardstick for the null tracer's cost.
 Answer cast_bvh_hookfree(const Workload& w, const Ray& ray, double t_max) {
+  using Node = BoxBvh::Node;
   Answer best;
-  const std::vector<BoxBvh::Node>& nodes = w.bvh.nodes();
+  const std::vector<Node>& nodes = w.bvh.nodes();
   const std::vector<BoxBvh::LeafBox>& leaf_boxes = w.bvh.leaf_boxes();
-  const std::vector<std::int32_t>& ids = w.bvh.leaf_ids();
   if (nodes.empty() || !(t_max >= 0)) return best;
-  const BoxBvh::NodeTest test(ray);
-  constexpr double kPad = BoxBvh::NodeTest::kPad;
+  const BoxBvh::RayTest test(ray, nodes[0]);
   double bound = t_max;
   struct Entry {
-    std::int32_t node;
     double t_enter;
+    std::int32_t link;
   };
-  BoundedStack<Entry, 128> stack(static_cast<std::size_t>(w.bvh.depth()) + 2);
-  if (const double t = test.enter(nodes[0], bound * kPad); t >= 0) stack.push({0, t});
-  while (!stack.empty()) {
-    const Entry entry = stack.pop();
-    if (entry.t_enter > bound * kPad) continue;
-    const BoxBvh::Node& node = nodes[entry.node];
+  BoundedStack<Entry, 128> stack(w.bvh.stack_bound());
+  std::int32_t link = 0;
+  for (;;) {
     ++best.nodes;
-    if (node.count > 0) {
-      for (std::int32_t k = node.first; k < node.first + node.count; ++k) {
-        ++best.tests;
-        if (test.enter(leaf_boxes[k], bound * kPad) < 0) continue;
-        const std::int32_t id = ids[k];
-        const std::optional<RayInterval> in = clip_ray(ray, w.boxes[static_cast<std::size_t>(id)]);
-        if (in && in->t_enter <= bound && (best.box < 0 || in->t_enter < best.t)) {
+    if (!BoxBvh::is_leaf(link)) {
+      const Node& node = nodes[static_cast<std::size_t>(link)];
+      double t[BoxBvh::kWidth];
+      const unsigned mask = test.enter4(node, bound, t);
+      if (mask != 0) {
+        Entry met[BoxBvh::kWidth];
+        int count = 0;
+        for (int k = 0; k < BoxBvh::kWidth; ++k) {
+          if (!(mask >> k & 1)) continue;
+          int at = count++;
+          for (; at > 0 && met[at - 1].t_enter < t[k]; --at) met[at] = met[at - 1];
+          met[at] = {t[k], node.link[k]};
+        }
+        for (int k = 0; k < count; ++k) {
+          const std::int32_t next = met[k].link;
+          if (BoxBvh::is_leaf(next))
+            __builtin_prefetch(leaf_boxes.data() + BoxBvh::leaf_first(next));
+          else
+            __builtin_prefetch(nodes.data() + next);
+        }
+        for (int k = 0; k + 1 < count; ++k) stack.push(met[k]);
+        link = met[count - 1].link;
+        continue;
+      }
+    } else {
+      const std::int32_t first = BoxBvh::leaf_first(link);
+      const std::int32_t count = BoxBvh::leaf_count(link);
+      best.tests += count;
+      struct Candidate {
+        double t_float;
+        std::int32_t k;
+      };
+      Candidate candidates[BoxBvh::kMaxLeafBoxes];
+      int met = 0;
+      for (std::int32_t k = first; k < first + count; ++k) {
+        const double t = test.enter(leaf_boxes[static_cast<std::size_t>(k)], bound);
+        if (t < 0) continue;
+        __builtin_prefetch(
+            &w.boxes[static_cast<std::size_t>(leaf_boxes[static_cast<std::size_t>(k)].id)]);
+        int at = met++;
+        for (; at > 0 && candidates[at - 1].t_float > t; --at) candidates[at] = candidates[at - 1];
+        candidates[at] = {t, k};
+      }
+      for (int c = 0; c < met; ++c) {
+        if (candidates[c].t_float > bound * BoxBvh::RayTest::kPad) continue;
+        const std::int32_t id = leaf_boxes[static_cast<std::size_t>(candidates[c].k)].id;
+        ++best.exact;
+        const double t = BoxBvh::exact_enter(ray, w.boxes[static_cast<std::size_t>(id)]);
+        if (t >= 0 && t <= bound && (best.box < 0 || t < best.t)) {
           best.box = id;
-          best.t = in->t_enter;
-          bound = in->t_enter;
+          best.t = t;
+          bound = t;
           if (bound == 0) return best;
         }
       }
-      continue;
     }
-    const double padded = bound * kPad;
-    const double t_left = test.enter(nodes[node.first], padded);
-    const double t_right = test.enter(nodes[node.first + 1], padded);
-    if (t_left >= 0 && t_right >= 0) {
-      if (t_left <= t_right) {
-        stack.push({node.first + 1, t_right});
-        stack.push({node.first, t_left});
-      } else {
-        stack.push({node.first, t_left});
-        stack.push({node.first + 1, t_right});
+    const double padded = bound * BoxBvh::RayTest::kPad;
+    for (;;) {
+      if (stack.empty()) return best;
+      const Entry entry = stack.pop();
+      if (entry.t_enter <= padded) {
+        link = entry.link;
+        break;
       }
-    } else if (t_left >= 0) {
-      stack.push({node.first, t_left});
-    } else if (t_right >= 0) {
-      stack.push({node.first + 1, t_right});
     }
   }
-  return best;
 }
 
 Answer cast_brute(const std::vector<Rect>& boxes, const Ray& ray, double t_max) {
@@ -581,6 +611,7 @@ void register_query(const char* structure, Cast cast, int distribution, int n, i
         const double t_max = t_max_of(kind, n);
         long nodes = 0;
         long tests = 0;
+        long exact = 0;
         long hits = 0;
         long cast_count = 0;
         for (auto _ : state) {
@@ -588,6 +619,7 @@ void register_query(const char* structure, Cast cast, int distribution, int n, i
             const Answer a = cast(w, ray, t_max);
             nodes += a.nodes;
             tests += a.tests;
+            exact += a.exact;
             hits += a.box >= 0;
             benchmark::DoNotOptimize(a.t);
           }
@@ -599,6 +631,7 @@ void register_query(const char* structure, Cast cast, int distribution, int n, i
         };
         state.counters["nodes_per_ray"] = per(nodes);
         state.counters["tests_per_ray"] = per(tests);
+        if (exact > 0) state.counters["exact_per_ray"] = per(exact);
         state.counters["hit_share"] = per(hits);
       })
       ->Unit(benchmark::kMicrosecond);

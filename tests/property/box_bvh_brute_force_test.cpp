@@ -1,6 +1,6 @@
 // BoxBvh's closest hit equals brute force's to the bit (the same t, and a
 // box that clip_ray hits at that t) on the slab test's edge cases and on
-// random scenes, for several leaf sizes and bin counts, with and without a
+// random scenes, for several leaf sizes, with and without a
 // t_max; every node's float box holds its boxes; the recording tracer sees
 // the same answer and counts as the untraced query.
 #include <gtest/gtest.h>
@@ -30,31 +30,48 @@ BoxHit brute_force(const std::vector<Rect>& boxes, const Ray& ray, double t_max)
   return best;
 }
 
-// Every node holds what is below it: its children's boxes or its leaf boxes.
+// Every child box holds what is below it: its node's children's boxes or
+// its leaf boxes, each float leaf box holds its box, and every box is in
+// exactly one leaf.
 void expect_nodes_hold_boxes(const BoxBvh& bvh, const std::vector<Rect>& boxes) {
-  const auto holds = [](const BoxBvh::Node& n, double lx, double ly, double hx, double hy) {
-    return n.lo[0] <= lx && n.lo[1] <= ly && n.hi[0] >= hx && n.hi[1] >= hy;
+  const auto holds = [](const BoxBvh::Node& n, int k, double lx, double ly, double hx, double hy) {
+    return n.bound[BoxBvh::kLoX][k] <= lx && n.bound[BoxBvh::kLoY][k] <= ly &&
+           n.bound[BoxBvh::kHiX][k] >= hx && n.bound[BoxBvh::kHiY][k] >= hy;
   };
-  std::size_t leaf_boxes = 0;
-  for (const BoxBvh::Node& n : bvh.nodes()) {
-    if (n.count > 0) {
-      leaf_boxes += static_cast<std::size_t>(n.count);
-      for (std::int32_t k = n.first; k < n.first + n.count; ++k) {
-        const BoxBvh::LeafBox& b = bvh.leaf_boxes()[k];
-        ASSERT_TRUE(holds(n, b.lo[0], b.lo[1], b.hi[0], b.hi[1]));
-        // The float box holds the box itself.
-        const Rect& exact = boxes[bvh.leaf_ids()[k]];
-        ASSERT_TRUE(b.lo[0] <= exact.min.x && b.lo[1] <= exact.min.y && b.hi[0] >= exact.max.x &&
-                    b.hi[1] >= exact.max.y);
+  std::vector<int> seen(boxes.size(), 0);
+  std::vector<int> parents(bvh.nodes().size(), 0);
+  for (std::size_t i = 0; i < bvh.nodes().size(); ++i) {
+    const BoxBvh::Node& n = bvh.nodes()[i];
+    for (int k = 0; k < BoxBvh::kWidth; ++k) {
+      const std::int32_t link = n.link[k];
+      if (BoxBvh::is_leaf(link)) {
+        const std::int32_t first = BoxBvh::leaf_first(link);
+        for (std::int32_t j = first; j < first + BoxBvh::leaf_count(link); ++j) {
+          const BoxBvh::LeafBox& b = bvh.leaf_boxes()[static_cast<std::size_t>(j)];
+          ASSERT_TRUE(holds(n, k, b.lo[0], b.lo[1], b.hi[0], b.hi[1]));
+          const Rect& exact = boxes[static_cast<std::size_t>(b.id)];
+          ASSERT_TRUE(b.lo[0] <= exact.min.x && b.lo[1] <= exact.min.y && b.hi[0] >= exact.max.x &&
+                      b.hi[1] >= exact.max.y);
+          ++seen[static_cast<std::size_t>(b.id)];
+        }
+        continue;
       }
-    } else {
-      for (int c = 0; c < 2; ++c) {
-        const BoxBvh::Node& kid = bvh.nodes()[n.first + c];
-        ASSERT_TRUE(holds(n, kid.lo[0], kid.lo[1], kid.hi[0], kid.hi[1]));
+      // Depth first: a child comes after its parent.
+      ASSERT_GT(static_cast<std::size_t>(link), i);
+      ASSERT_LT(static_cast<std::size_t>(link), bvh.nodes().size());
+      ++parents[static_cast<std::size_t>(link)];
+      const BoxBvh::Node& kid = bvh.nodes()[static_cast<std::size_t>(link)];
+      for (int c = 0; c < BoxBvh::kWidth; ++c) {
+        if (!(kid.bound[BoxBvh::kLoX][c] <= kid.bound[BoxBvh::kHiX][c])) continue;  // unused
+        ASSERT_TRUE(holds(n, k, kid.bound[BoxBvh::kLoX][c], kid.bound[BoxBvh::kLoY][c],
+                          kid.bound[BoxBvh::kHiX][c], kid.bound[BoxBvh::kHiY][c]));
       }
     }
   }
-  EXPECT_EQ(leaf_boxes, bvh.leaf_boxes().size());
+  for (std::size_t i = 1; i < parents.size(); ++i) ASSERT_EQ(parents[i], 1) << "node " << i;
+  for (std::size_t i = 0; i < boxes.size(); ++i) ASSERT_EQ(seen[i], 1) << "box " << i;
+  EXPECT_EQ(bvh.leaf_boxes().size(), boxes.size());
+  ASSERT_LE(bvh.stack_bound(), 3 * static_cast<std::size_t>(bvh.depth()) + 1);
 }
 
 void expect_matches(const std::vector<Rect>& boxes, const std::vector<Ray>& rays,
@@ -80,8 +97,9 @@ void expect_matches(const std::vector<Rect>& boxes, const std::vector<Ray>& rays
     ASSERT_EQ(traced.box, hit.box);
     ASSERT_EQ(traced_stats.nodes_visited, stats.nodes_visited);
     ASSERT_EQ(traced_stats.boxes_tested, stats.boxes_tested);
-    ASSERT_EQ(recorder.steps.size(),
-              static_cast<std::size_t>(stats.nodes_visited + stats.boxes_tested));
+    ASSERT_EQ(
+        recorder.steps.size(),
+        static_cast<std::size_t>(stats.nodes_visited - stats.leaves_visited + stats.boxes_tested));
   }
 }
 
@@ -90,9 +108,8 @@ TEST(BoxBvhBruteForce, EdgeCasesMatchToTheBit) {
   for (unsigned seed = 1; seed <= 60; ++seed) {
     const testing::BoxCase c =
         testing::make_box_edge_cases(seed, 1 + static_cast<int>(seed % 40), 300);
-    for (const int leaf : {1, 2, 4, 8}) {
-      const BoxBvhBuildOptions options{.max_leaf_boxes = leaf,
-                                       .bins = 2 + static_cast<int>(seed % 15)};
+    for (const int leaf : {1, 2, 4, 8, 15}) {
+      const BoxBvhBuildOptions options{.max_leaf_boxes = leaf};
       expect_matches(c.boxes, c.rays, options, kInfinity, hits);
       expect_matches(c.boxes, c.rays, options, 2.5, hits);
       expect_matches(c.boxes, c.rays, options, 0, hits);

@@ -2,31 +2,44 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
-#include <numeric>
+#include <cstring>
 
 namespace scenetree {
 namespace {
 
+constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
+
+// The next float towards -inf / +inf, by its bits (std::nextafter is a
+// library call, and the build rounds four bounds per box).
+float float_down(float f) {
+  if (f == 0) return -std::numeric_limits<float>::denorm_min();
+  auto bits = std::bit_cast<std::uint32_t>(f);
+  bits = f > 0 ? bits - 1 : bits + 1;
+  return std::bit_cast<float>(bits);
+}
+float float_up(float f) {
+  if (f == 0) return std::numeric_limits<float>::denorm_min();
+  auto bits = std::bit_cast<std::uint32_t>(f);
+  bits = f > 0 ? bits + 1 : bits - 1;
+  return std::bit_cast<float>(bits);
+}
 // Rounded outwards: the float bounds hold the double ones exactly.
 float float_below(double v) {
-  float f = static_cast<float>(v);
-  if (static_cast<double>(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
+  const auto f = static_cast<float>(v);
+  return static_cast<double>(f) > v ? float_down(f) : f;
 }
 float float_above(double v) {
-  float f = static_cast<float>(v);
-  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-  return f;
+  const auto f = static_cast<float>(v);
+  return static_cast<double>(f) < v ? float_up(f) : f;
 }
 
 // Bounds in float, rounded outwards: the union of boxes rounded outwards is
-// the union rounded outwards, so the nodes' boxes come out the same as from
-// doubles, and the build moves half the bytes.
+// the union rounded outwards.
 struct Bounds {
-  float lo[2] = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()};
-  float hi[2] = {-std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
-
+  float lo[2] = {kFloatInfinity, kFloatInfinity};
+  float hi[2] = {-kFloatInfinity, -kFloatInfinity};
   void add(const float box_lo[2], const float box_hi[2]) {
     for (int a = 0; a < 2; ++a) {
       lo[a] = std::min(lo[a], box_lo[a]);
@@ -34,225 +47,248 @@ struct Bounds {
     }
   }
   void add(const Bounds& b) { add(b.lo, b.hi); }
-  void add_point(const float p[2]) { add(p, p); }
-  bool empty() const { return lo[0] > hi[0]; }
-  // The 2D surface area: half the perimeter (the factor 2 cancels in the SAH).
-  double half_perimeter() const {
-    return empty() ? 0
-                   : (static_cast<double>(hi[0]) - lo[0]) + (static_cast<double>(hi[1]) - lo[1]);
-  }
 };
 
-struct Range {
-  std::int32_t node;
+// 16 bits per axis, interleaved: x in the even bits, y in the odd ones.
+std::uint32_t spread_bits(std::uint32_t v) {
+  v &= 0xffff;
+  v = (v | (v << 8)) & 0x00ff00ff;
+  v = (v | (v << 4)) & 0x0f0f0f0f;
+  v = (v | (v << 2)) & 0x33333333;
+  v = (v | (v << 1)) & 0x55555555;
+  return v;
+}
+
+// Sorts (code << 32 | index) by the code: least significant byte first,
+// four passes of 8 bits, a pass left out when every key has the same byte.
+void radix_sort_by_code(std::vector<std::uint64_t>& keys, std::vector<std::uint64_t>& scratch) {
+  std::array<std::array<std::uint32_t, 256>, 4> histogram{};
+  for (const std::uint64_t key : keys)
+    for (int pass = 0; pass < 4; ++pass) ++histogram[pass][(key >> (32 + 8 * pass)) & 0xff];
+  scratch.resize(keys.size());
+  for (int pass = 0; pass < 4; ++pass) {
+    std::array<std::uint32_t, 256>& h = histogram[pass];
+    const std::uint64_t first_byte = (keys[0] >> (32 + 8 * pass)) & 0xff;
+    if (h[first_byte] == keys.size()) continue;
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : h) {
+      const std::uint32_t here = c;
+      c = sum;
+      sum += here;
+    }
+    for (const std::uint64_t key : keys) scratch[h[(key >> (32 + 8 * pass)) & 0xff]++] = key;
+    keys.swap(scratch);
+  }
+}
+
+struct Run {
   std::int32_t begin;
   std::int32_t end;
-  int depth;
+  std::int32_t size() const { return end - begin; }
 };
 
-constexpr int kMaxBins = 64;
-constexpr std::int32_t kSample = 128;  // boxes binned per node at most, about
+class Builder {
+ public:
+  Builder(const std::vector<std::uint32_t>& codes, std::vector<BoxBvh::LeafBox>& boxes,
+          std::vector<BoxBvh::Node>& nodes, int max_leaf)
+      : codes_(codes), boxes_(boxes), nodes_(nodes), max_leaf_(max_leaf) {}
+
+  int depth() const { return depth_; }
+
+  // A node over runs (the root's children); returns its bounds.
+  Bounds node(std::array<Run, BoxBvh::kWidth> children, int count, int level) {
+    depth_ = std::max(depth_, level);
+    const auto index = static_cast<std::size_t>(nodes_.size());
+    nodes_.push_back({});
+    std::array<Bounds, BoxBvh::kWidth> bounds{};
+    std::array<std::int32_t, BoxBvh::kWidth> links{};
+    for (int k = 0; k < BoxBvh::kWidth; ++k)
+      links[static_cast<std::size_t>(k)] = BoxBvh::leaf_link(0, 0);
+    Bounds all;
+    for (int k = 0; k < count; ++k) {
+      const Run run = children[static_cast<std::size_t>(k)];
+      if (run.size() <= max_leaf_) {
+        links[static_cast<std::size_t>(k)] = BoxBvh::leaf_link(run.begin, run.size());
+        for (std::int32_t i = run.begin; i < run.end; ++i)
+          bounds[static_cast<std::size_t>(k)].add(boxes_[static_cast<std::size_t>(i)].lo,
+                                                  boxes_[static_cast<std::size_t>(i)].hi);
+      } else {
+        std::array<Run, BoxBvh::kWidth> grand{};
+        const int grand_count = split_full(run, grand);
+        links[static_cast<std::size_t>(k)] = static_cast<std::int32_t>(nodes_.size());
+        bounds[static_cast<std::size_t>(k)] = node(grand, grand_count, level + 1);
+      }
+      all.add(bounds[static_cast<std::size_t>(k)]);
+    }
+    BoxBvh::Node& n = nodes_[index];
+    for (int k = 0; k < BoxBvh::kWidth; ++k) {
+      const Bounds& b = bounds[static_cast<std::size_t>(k)];
+      n.bound[BoxBvh::kLoX][k] = b.lo[0];
+      n.bound[BoxBvh::kHiX][k] = b.hi[0];
+      n.bound[BoxBvh::kLoY][k] = b.lo[1];
+      n.bound[BoxBvh::kHiY][k] = b.hi[1];
+      n.link[k] = links[static_cast<std::size_t>(k)];
+    }
+    return all;
+  }
+
+  // The run split into up to four: where its codes first differ, two bits
+  // (one quadtree level) at a time; then, while there is room, the largest
+  // part that is no leaf is split again in its place.
+  int split_full(Run run, std::array<Run, BoxBvh::kWidth>& parts) const {
+    int count = split(run, parts.data());
+    for (;;) {
+      int largest = -1;
+      for (int k = 0; k < count; ++k)
+        if (parts[static_cast<std::size_t>(k)].size() > max_leaf_ &&
+            (largest < 0 || parts[static_cast<std::size_t>(k)].size() >
+                                parts[static_cast<std::size_t>(largest)].size()))
+          largest = k;
+      if (largest < 0) return count;
+      std::array<Run, BoxBvh::kWidth> sub{};
+      const int sub_count = split(parts[static_cast<std::size_t>(largest)], sub.data());
+      if (count - 1 + sub_count > BoxBvh::kWidth) return count;
+      // The sub-parts replace the largest in place, in curve order.
+      std::array<Run, BoxBvh::kWidth> merged{};
+      int m = 0;
+      for (int k = 0; k < count; ++k) {
+        if (k != largest) {
+          merged[static_cast<std::size_t>(m++)] = parts[static_cast<std::size_t>(k)];
+          continue;
+        }
+        for (int s = 0; s < sub_count; ++s)
+          merged[static_cast<std::size_t>(m++)] = sub[static_cast<std::size_t>(s)];
+      }
+      parts = merged;
+      count = m;
+    }
+  }
+
+ private:
+  // At least two parts of a run of more than one box.
+  int split(Run run, Run* parts) const {
+    const std::uint32_t first = codes_[static_cast<std::size_t>(run.begin)];
+    const std::uint32_t last = codes_[static_cast<std::size_t>(run.end - 1)];
+    if (first == last) {  // the same cell: quarters by count
+      const std::int32_t n = run.size();
+      int count = 0;
+      std::int32_t begin = run.begin;
+      for (int k = 0; k < BoxBvh::kWidth; ++k) {
+        const std::int32_t end =
+            run.begin + static_cast<std::int32_t>((static_cast<std::int64_t>(n) * (k + 1)) / 4);
+        if (end > begin) parts[count++] = {begin, end};
+        begin = end;
+      }
+      return count;
+    }
+    const int high = 31 - std::countl_zero(first ^ last);
+    const int shift = high & ~1;  // the level's two bits
+    int count = 0;
+    std::int32_t begin = run.begin;
+    for (std::uint32_t digit = 0; digit < 4 && begin < run.end; ++digit) {
+      // The end of this digit's run: codes sorted, same bits above the level.
+      std::int32_t lo = begin;
+      std::int32_t hi = run.end;
+      while (lo < hi) {
+        const std::int32_t mid = lo + (hi - lo) / 2;
+        if (((codes_[static_cast<std::size_t>(mid)] >> shift) & 3) <= digit)
+          lo = mid + 1;
+        else
+          hi = mid;
+      }
+      if (lo > begin) parts[count++] = {begin, lo};
+      begin = lo;
+    }
+    return count;
+  }
+
+  const std::vector<std::uint32_t>& codes_;
+  std::vector<BoxBvh::LeafBox>& boxes_;
+  std::vector<BoxBvh::Node>& nodes_;
+  int max_leaf_;
+  int depth_ = 0;
+};
 
 }  // namespace
 
-BoxBvh::NodeTest::NodeTest(const Ray& ray) {
+BoxBvh::RayTest::RayTest(const Ray& ray, const Node& root) {
   for (int axis = 0; axis < 2; ++axis) {
     const double d = ray.direction[axis];
     origin_[axis] = ray.origin[axis];
-    negative_[axis] = std::signbit(d);
-    inverse_[axis] = d == 0 ? 0 : 1 / d;
-    blocked_[axis] = d == 0;
-    free_[axis] = d == 0 || !std::isfinite(inverse_[axis]);
-    if (free_[axis]) inverse_[axis] = 0;
+    near_[axis] = 2 * axis + (std::signbit(d) ? 1 : 0);
+    inverse_[axis] = 1 / d;  // +-inf for +-0: the slab holds the origin or not
+    if (d == 0) continue;
+    // An axis on which a product (bound - origin) / d could overflow, or
+    // 1 / d does, limits nothing (conservative): no product is then inf.
+    double reach = 0;
+    for (int k = 0; k < kWidth; ++k) {
+      const double lo = root.bound[2 * axis][k];
+      const double hi = root.bound[2 * axis + 1][k];
+      if (!(lo <= hi)) continue;  // an empty slot
+      reach = std::max({reach, std::abs(lo - origin_[axis]), std::abs(hi - origin_[axis])});
+    }
+    if (!std::isfinite(inverse_[axis]) || !(reach * std::abs(inverse_[axis]) < 1e300))
+      inverse_[axis] = std::numeric_limits<double>::quiet_NaN();
   }
 }
 
 BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& options) {
   BoxBvh bvh;
-  const auto count = static_cast<std::int32_t>(boxes.size());
+  const std::size_t count = boxes.size();
   if (count == 0) return bvh;
-  const int bins = std::clamp(options.bins, 2, kMaxBins);
-  const int max_leaf = std::max(1, options.max_leaf_boxes);
+  const int max_leaf = std::clamp(options.max_leaf_boxes, 1, kMaxLeafBoxes);
 
-  // The boxes (in float, rounded outwards) with their centres, moved by the
-  // partitions, so that every pass reads one run of memory.
-  struct Item {
-    float lo[2];
-    float hi[2];
-    float centre[2];
-    std::int32_t id;
-  };
-  std::vector<Item> items(boxes.size());
-  Bounds all;
-  Bounds all_centres;
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const Rect& b = boxes[i];
-    Item& item = items[i];
-    item.lo[0] = float_below(b.min.x);
-    item.lo[1] = float_below(b.min.y);
-    item.hi[0] = float_above(b.max.x);
-    item.hi[1] = float_above(b.max.y);
-    for (int a = 0; a < 2; ++a) item.centre[a] = 0.5f * (item.lo[a] + item.hi[a]);
-    item.id = static_cast<std::int32_t>(i);
-    all.add(item.lo, item.hi);
-    all_centres.add_point(item.centre);
-  }
-
-  bvh.nodes_.reserve(2 * boxes.size() / static_cast<std::size_t>(max_leaf) + 1);
-  bvh.nodes_.push_back({});
-  struct Work {
-    Range range;
-    Bounds box;
-    Bounds centres;
-  };
-  std::vector<Work> work{{{0, 0, count, 0}, all, all_centres}};
-  struct Bin {
-    Bounds bounds;
-    std::int32_t count = 0;
-  };
-  std::array<std::array<Bin, kMaxBins>, 2> bin;
-  std::array<Bounds, kMaxBins> right_bounds;
-  std::array<std::int32_t, kMaxBins> right_count;
-  while (!work.empty()) {
-    const Range range = work.back().range;
-    const Bounds box = work.back().box;
-    const Bounds centres = work.back().centres;
-    work.pop_back();
-    bvh.depth_ = std::max(bvh.depth_, range.depth);
-    Node& node = bvh.nodes_[range.node];
+  // The centres' bounds, for the quantisation.
+  double lo[2] = {boxes[0].min.x + boxes[0].max.x, boxes[0].min.y + boxes[0].max.y};
+  double hi[2] = {lo[0], lo[1]};
+  for (const Rect& b : boxes) {
+    const double c[2] = {b.min.x + b.max.x, b.min.y + b.max.y};  // twice the centre
     for (int a = 0; a < 2; ++a) {
-      node.lo[a] = box.lo[a];
-      node.hi[a] = box.hi[a];
+      lo[a] = std::min(lo[a], c[a]);
+      hi[a] = std::max(hi[a], c[a]);
     }
-    const std::int32_t n = range.end - range.begin;
-    const auto make_leaf = [&] {
-      Node& leaf = bvh.nodes_[range.node];
-      leaf.first = range.begin;
-      leaf.count = n;
-    };
-    if (n <= 1) {
-      make_leaf();
-      continue;
-    }
-    // Binned along the longer extent of the centres only: half the work of
-    // binning both, for trees whose SAH cost is within a few per cent.
-    // A large node bins a sample of its boxes (every stride-th): the split
-    // it picks is as good within the bins' resolution, at a fraction of the
-    // cost; the partition below then reads every box once.
-    const std::int32_t stride = n > 2 * kSample ? n / kSample : 1;
-    std::int32_t sampled = 0;
-    double scale[2] = {0, 0};
-    {
-      const double extent[2] = {static_cast<double>(centres.hi[0]) - centres.lo[0],
-                                static_cast<double>(centres.hi[1]) - centres.lo[1]};
-      const int a = extent[1] > extent[0] ? 1 : 0;
-      if (extent[a] > 0) scale[a] = bins / extent[a];
-      for (int b = 0; b < bins; ++b) bin[a][b] = {};
-      if (scale[a] > 0) {
-        for (std::int32_t i = range.begin; i < range.end; i += stride) {
-          ++sampled;
-          const Item& item = items[i];
-          const int b = std::min(
-              bins - 1,
-              static_cast<int>((static_cast<double>(item.centre[a]) - centres.lo[a]) * scale[a]));
-          bin[a][b].bounds.add(item.lo, item.hi);
-          ++bin[a][b].count;
-        }
-      }
-    }
-    // The best split by C_trav + C_box * (P_l n_l + P_r n_r) / P.
-    double best_cost = std::numeric_limits<double>::infinity();
-    int best_axis = -1;
-    int best_bin = 0;
-    for (int axis = 0; axis < 2; ++axis) {
-      if (scale[axis] == 0) continue;
-      Bounds right;
-      std::int32_t right_n = 0;
-      for (int b = bins - 1; b > 0; --b) {
-        right.add(bin[axis][b].bounds);
-        right_n += bin[axis][b].count;
-        right_bounds[b] = right;
-        right_count[b] = right_n;
-      }
-      Bounds left;
-      std::int32_t left_n = 0;
-      for (int b = 0; b < bins - 1; ++b) {
-        left.add(bin[axis][b].bounds);
-        left_n += bin[axis][b].count;
-        if (left_n == 0 || left_n == sampled) continue;
-        const double cost = left.half_perimeter() * left_n +
-                            right_bounds[b + 1].half_perimeter() * right_count[b + 1];
-        if (cost < best_cost) {
-          best_cost = cost;
-          best_axis = axis;
-          best_bin = b;
-        }
-      }
-    }
-    const double parent = box.half_perimeter();
-    const double split_cost =
-        options.traversal_cost +
-        options.box_cost * (parent > 0 ? best_cost * stride / parent : static_cast<double>(n));
-    const double leaf_cost = options.box_cost * n;
-    if (n <= max_leaf && leaf_cost <= split_cost) {
-      make_leaf();
-      continue;
-    }
-
-    std::int32_t middle = range.begin + n / 2;
-    Bounds left_box, right_box, left_centres, right_centres;
-    if (best_axis >= 0) {
-      const double s = scale[best_axis];
-      const double lo = centres.lo[best_axis];
-      const auto goes_left = [&](const Item& item) {
-        return std::min(bins - 1,
-                        static_cast<int>((static_cast<double>(item.centre[best_axis]) - lo) * s)) <=
-               best_bin;
-      };
-      // One pass: the partition and both sides' bounds.
-      std::int32_t i = range.begin;
-      std::int32_t j = range.end - 1;
-      while (i <= j) {
-        if (goes_left(items[i])) {
-          left_box.add(items[i].lo, items[i].hi);
-          left_centres.add_point(items[i].centre);
-          ++i;
-        } else {
-          std::swap(items[i], items[j]);
-          right_box.add(items[j].lo, items[j].hi);
-          right_centres.add_point(items[j].centre);
-          --j;
-        }
-      }
-      middle = i;
-    }
-    if (best_axis < 0 || middle == range.begin || middle == range.end) {
-      // Every centre in one point: halves by count, in any order.
-      middle = range.begin + n / 2;
-      left_box = right_box = left_centres = right_centres = {};
-      for (std::int32_t i = range.begin; i < range.end; ++i) {
-        (i < middle ? left_box : right_box).add(items[i].lo, items[i].hi);
-        (i < middle ? left_centres : right_centres).add_point(items[i].centre);
-      }
-    }
-    const auto left_child = static_cast<std::int32_t>(bvh.nodes_.size());
-    bvh.nodes_[range.node].first = left_child;
-    bvh.nodes_[range.node].count = 0;
-    bvh.nodes_.push_back({});
-    bvh.nodes_.push_back({});
-    // Right first on the work stack, so the left subtree is laid out next.
-    work.push_back(
-        {{left_child + 1, middle, range.end, range.depth + 1}, right_box, right_centres});
-    work.push_back({{left_child, range.begin, middle, range.depth + 1}, left_box, left_centres});
   }
-
-  bvh.boxes_.resize(boxes.size());
-  bvh.ids_.resize(boxes.size());
-  for (std::size_t k = 0; k < boxes.size(); ++k) {
-    const Item& item = items[k];
-    bvh.boxes_[k] = {{item.lo[0], item.lo[1]}, {item.hi[0], item.hi[1]}};
-    bvh.ids_[k] = items[k].id;
+  double scale[2];
+  for (int a = 0; a < 2; ++a) {
+    const double extent = hi[a] - lo[a];
+    scale[a] = extent > 0 && std::isfinite(extent) ? 65535.0 / extent : 0;
   }
+  std::vector<std::uint64_t> keys(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Rect& b = boxes[i];
+    const double c[2] = {b.min.x + b.max.x, b.min.y + b.max.y};
+    std::uint32_t q[2];
+    for (int a = 0; a < 2; ++a) {
+      const double v = (c[a] - lo[a]) * scale[a];
+      q[a] = v > 0 ? static_cast<std::uint32_t>(std::min(v, 65535.0)) : 0;
+    }
+    const std::uint32_t code = spread_bits(q[0]) | spread_bits(q[1]) << 1;
+    keys[i] = static_cast<std::uint64_t>(code) << 32 | static_cast<std::uint32_t>(i);
+  }
+  {
+    std::vector<std::uint64_t> scratch;
+    radix_sort_by_code(keys, scratch);
+  }
+  std::vector<std::uint32_t> codes(count);
+  bvh.boxes_.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    codes[k] = static_cast<std::uint32_t>(keys[k] >> 32);
+    const auto id = static_cast<std::uint32_t>(keys[k]);
+    const Rect& b = boxes[id];
+    bvh.boxes_[k] = {{float_below(b.min.x), float_below(b.min.y)},
+                     {float_above(b.max.x), float_above(b.max.y)},
+                     static_cast<std::int32_t>(id)};
+  }
+  keys = {};
+
+  bvh.nodes_.reserve(count / static_cast<std::size_t>(std::max(2, max_leaf)) + 1);
+  Builder builder(codes, bvh.boxes_, bvh.nodes_, max_leaf);
+  std::array<Run, kWidth> top{};
+  int top_count = 1;
+  top[0] = {0, static_cast<std::int32_t>(count)};
+  if (top[0].size() > max_leaf) top_count = builder.split_full(top[0], top);
+  builder.node(top, top_count, 1);
+  bvh.depth_ = builder.depth();
   bvh.nodes_.shrink_to_fit();
   return bvh;
 }

@@ -1,32 +1,41 @@
 // The fast path for one question: which of many axis-aligned boxes does a
-// ray hit first? A binary bounding-volume hierarchy over boxes only, built
-// top-down by the binned surface-area heuristic (in 2D the perimeter: a
-// random line meets a convex cell with probability proportional to its
-// perimeter), laid out for the query:
-// - a node is 24 bytes: its box in float, rounded outwards so that it holds
-//   every box below it exactly, and two 32-bit fields; the two children of
-//   a node are neighbours in the array, so opening a node reads one run;
-// - a leaf's boxes are one run of float boxes, rounded outwards too, with
-//   the index of each: a ray tests those first and reads the box itself,
-//   in doubles from the caller's array, only when its float box is met.
+// ray hit first? A 4-wide bounding-volume hierarchy over boxes only, laid
+// out for the query:
+// - it is built from the boxes' centres on a Morton curve (a linear BVH):
+//   the centres are quantised to 16 bits per axis, their interleaved bits
+//   sorted by radix sort, and a run of the sorted boxes is split where its
+//   codes first differ, two bits at a time: one quadtree level, up to four
+//   children. A node with fewer than four children takes the children of
+//   its largest child instead, so that nodes stay full. No heap allocation
+//   per node; the cost is a sort and one pass down the tree;
+// - a node (80 bytes) holds its up to four children's boxes side by side
+//   per coordinate, in float rounded outwards (they hold every box below
+//   them exactly), and what each child is: a node or a run of leaf boxes;
+//   one visit tests the four boxes in one loop the compiler vectorises;
+// - a leaf's boxes are one run of float boxes, rounded outwards too, each
+//   with its index: a ray tests those first and reads the box itself, in
+//   doubles from the caller's array, only when its float box is met.
 // The caller keeps the boxes (as a Scene for the other structures) and
 // passes them to every query; the BVH holds 20 bytes per box and its nodes.
-// The node test is a slab test with a padded far distance (Ize, "Robust BVH
-// Ray Traversal", 2013): it may let a ray into a node it misses by a few
-// ulps, never keep it out of one it hits. The same test on a leaf's float
-// boxes picks the boxes to test exactly; those are tested by
-// `clip_ray`, the test that `brute_force_closest_hit` uses, so the answer is
-// brute force's to the bit (docs/performance.md, "Robustness").
+// The box test is a branch-free slab test with a padded far distance (Ize,
+// "Robust BVH Ray Traversal", 2013): it may let a ray into a box it misses
+// by a few ulps, never keep it out of one it hits. The boxes that pass in a
+// leaf are tested again exactly by the arithmetic of `clip_ray`, the test
+// that `brute_force_closest_hit` uses, so the answer is brute force's to
+// the bit (docs/performance.md, "Robustness").
 //
 // Unlike `Bvh` (n-ary, any shape, traced step by step for the lecture), this
 // structure answers the closest hit and nothing else; its tracer hooks are
 // minimal (a node opened, a box tested) and compile away with NullTracer.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <scenetree/core/geometry.hpp>
@@ -36,10 +45,7 @@
 namespace scenetree {
 
 struct BoxBvhBuildOptions {
-  int max_leaf_boxes = 8;     ///< a node with at most this many boxes may stay a leaf
-  int bins = 16;              ///< bins of the centres per axis
-  double traversal_cost = 2;  ///< C_trav: opening a node (two child-box tests)
-  double box_cost = 1;        ///< C_box: one leaf box (the test of its float box)
+  int max_leaf_boxes = 8;  ///< a run of at most this many boxes is a leaf (1 to 15)
 };
 
 /// The nearest box a ray hits within [0, t_max]: its index in the boxes
@@ -50,17 +56,19 @@ struct BoxHit {
   bool hit() const { return box >= 0; }
 };
 
-/// What a query did: nodes whose box the ray entered and that were opened
-/// (inner) or searched (leaf), leaf boxes tested (their float box), and
-/// of those the exact ray-box tests.
+/// What a query did: nodes opened and leaves searched (those whose box the
+/// ray entered; of those the leaves), leaf boxes tested (their float box),
+/// and of those the exact ray-box tests.
 struct BoxQueryStats {
   int nodes_visited = 0;
+  int leaves_visited = 0;
   int boxes_tested = 0;
   int exact_tests = 0;
 };
 
 /// A tracer that records every step of a query (for a check or a picture;
-/// the benchmark measures what recording costs).
+/// the benchmark measures what recording costs): the nodes opened and the
+/// leaf boxes tested (a leaf shows as its boxes).
 struct BoxBvhRecorder {
   static constexpr bool enabled = true;
   struct Step {
@@ -75,25 +83,40 @@ struct BoxBvhRecorder {
 
 class BoxBvh {
  public:
-  /// A node: its box rounded outwards to float; `count` > 0 in a leaf (its
-  /// boxes are `first` .. `first + count - 1` in leaf order), 0 in an inner
-  /// node (its children are `first` and `first + 1`).
-  struct Node {
-    float lo[2];
-    float hi[2];
-    std::int32_t first = 0;
-    std::int32_t count = 0;
-  };
-  static_assert(sizeof(Node) == 24);
+  static constexpr int kWidth = 4;
+  static constexpr int kMaxLeafBoxes = 15;
 
-  /// A box in leaf order, rounded outwards to float.
+  /// A node: its children's boxes, rounded outwards to float, one array per
+  /// bound (kLoX, kHiX, kLoY, kHiY) so that the four are tested together,
+  /// and each child's `Link`. An unused slot has an empty box (lo = +inf,
+  /// hi = -inf) and an empty leaf.
+  enum Bound { kLoX = 0, kHiX = 1, kLoY = 2, kHiY = 3 };
+  struct alignas(16) Node {
+    float bound[4][kWidth];
+    std::int32_t link[kWidth];
+  };
+  static_assert(sizeof(Node) == 80);
+
+  /// A child: a node (its index, >= 0) or a leaf (< 0): `~(first << 4 | count)`,
+  /// the leaf boxes first .. first + count - 1.
+  static bool is_leaf(std::int32_t link) { return link < 0; }
+  static std::int32_t leaf_first(std::int32_t link) { return ~link >> 4; }
+  static std::int32_t leaf_count(std::int32_t link) { return ~link & 15; }
+  static std::int32_t leaf_link(std::int32_t first, std::int32_t count) {
+    return ~(first << 4 | count);
+  }
+
+  /// A box in leaf order, rounded outwards to float, and its index in the
+  /// boxes given to `build`.
   struct LeafBox {
     float lo[2];
     float hi[2];
+    std::int32_t id;
   };
+  static_assert(sizeof(LeafBox) == 20);
 
-  /// Builds over the boxes (any number, also 0; min <= max assumed,
-  /// zero-width boxes allowed). Queries take the same boxes again.
+  /// Builds over the boxes (any number, also 0, up to 2^27; min <= max
+  /// assumed, zero-width boxes allowed). Queries take the same boxes again.
   static BoxBvh build(std::span<const Rect> boxes, const BoxBvhBuildOptions& options = {});
 
   /// The nearest of `boxes` (those given to build) hit at t in [0, t_max]
@@ -112,62 +135,137 @@ class BoxBvh {
     return closest_hit(boxes, ray, t_max, stats);
   }
 
+  /// Node 0 is the root (also for one leaf: then its only child); a node's
+  /// children come after it (depth first, the first child next to it).
   const std::vector<Node>& nodes() const { return nodes_; }
-  /// The float boxes in leaf order, and the index each has in `build`'s input.
+  /// The float boxes in leaf order, with the index each has in `build`'s input.
   const std::vector<LeafBox>& leaf_boxes() const { return boxes_; }
-  const std::vector<std::int32_t>& leaf_ids() const { return ids_; }
+  /// Levels of nodes (1: the root only), and the most stack entries a query needs.
   int depth() const { return depth_; }
+  std::size_t stack_bound() const { return 3 * static_cast<std::size_t>(depth_) + 1; }
 
-  /// Bytes held: the nodes, the leaf boxes and their ids (not the caller's boxes).
+  /// Bytes held: the nodes and the leaf boxes with their ids (not the caller's boxes).
   std::size_t memory_bytes() const {
-    return nodes_.size() * sizeof(Node) + boxes_.size() * sizeof(LeafBox) +
-           ids_.size() * sizeof(std::int32_t);
+    return nodes_.size() * sizeof(Node) + boxes_.size() * sizeof(LeafBox);
   }
 
-  /// The query's slab test, per ray: exposed for the tests.
-  class NodeTest {
+  /// The query's slab test, set up once per ray: exposed for the tests and
+  /// for the benchmark's hook-free copy of the query.
+  class RayTest {
    public:
-    explicit NodeTest(const Ray& ray);
-    /// The padded entry t of the node's box if the ray may meet it before
-    /// `bound_padded` (a bound already multiplied by kPad), or a negative value.
-    template <class FloatBox>
-    double enter(const FloatBox& node, double bound_padded) const {
-      double t_near = 0;
-      double t_far = std::numeric_limits<double>::infinity();
-      for (int axis = 0; axis < 2; ++axis) {
-        const double lo = node.lo[axis];
-        const double hi = node.hi[axis];
-        if (free_[axis]) {
-          // d == 0 (also -0.0): inside the slab or never, as in clip_ray;
-          // 1/d overflowing: no limit (conservative).
-          if (blocked_[axis] && (origin_[axis] < lo || origin_[axis] > hi)) return -1;
-          continue;
-        }
-        const double near = (negative_[axis] ? hi : lo) - origin_[axis];
-        const double far = (negative_[axis] ? lo : hi) - origin_[axis];
-        t_near = std::max(t_near, near * inverse_[axis]);
-        t_far = std::min(t_far, far * inverse_[axis]);
+    RayTest(const Ray& ray, const Node& root);
+    /// The four children's padded entry t; bit k of the result is set when
+    /// the ray may meet child k before `bound` (unpadded).
+    unsigned enter4(const Node& node, double bound, double t_enter[kWidth]) const {
+      const float* near_x = node.bound[near_[0]];
+      const float* far_x = node.bound[near_[0] ^ 1];
+      const float* near_y = node.bound[near_[1]];
+      const float* far_y = node.bound[near_[1] ^ 1];
+      const double far_bound = bound * kPad;
+      // Straight-line code over the four lanes, for the vectoriser.
+      double t_near[kWidth];
+      double t_far[kWidth];
+      for (int k = 0; k < kWidth; ++k) {
+        const double nx = (static_cast<double>(near_x[k]) - origin_[0]) * inverse_[0];
+        const double ny = (static_cast<double>(near_y[k]) - origin_[1]) * inverse_[1];
+        const double fx = (static_cast<double>(far_x[k]) - origin_[0]) * inverse_[0] * kPad;
+        const double fy = (static_cast<double>(far_y[k]) - origin_[1]) * inverse_[1] * kPad;
+        double tn = 0;
+        tn = nx > tn ? nx : tn;
+        tn = ny > tn ? ny : tn;
+        double tf = far_bound;
+        tf = fx < tf ? fx : tf;
+        tf = fy < tf ? fy : tf;
+        t_near[k] = tn;
+        t_far[k] = tf;
       }
-      return t_near <= t_far * kPad && t_near <= bound_padded ? t_near : -1;
+      unsigned mask = 0;
+      for (int k = 0; k < kWidth; ++k) {
+        t_enter[k] = t_near[k];
+        mask |= static_cast<unsigned>(t_near[k] <= t_far[k] && t_near[k] < kInfinity) << k;
+      }
+      return mask;
+    }
+    /// The padded entry t of a leaf box, or a negative value.
+    double enter(const LeafBox& box, double bound) const {
+      const float* lo = box.lo;
+      const float* hi = box.hi;
+      return slab(near_[0] ? hi[0] : lo[0], near_[0] ? lo[0] : hi[0], near_[1] == 3 ? hi[1] : lo[1],
+                  near_[1] == 3 ? lo[1] : hi[1], bound * kPad);
     }
     /// Far and bound paddings: 1 + 1e-14 is far above the relative error of
     /// the computed t here (3 roundings) and in clip_ray (2), ~1e-15.
     static constexpr double kPad = 1 + 1e-14;
 
    private:
+    // A NaN from 0 * inf (an origin on the face of a slab the ray runs
+    // along) or from a NaN inverse (an axis left free) fails every compare,
+    // so `>`/`<` in this order drop it: the slab then limits nothing.
+    double slab(float near_x, float far_x, float near_y, float far_y, double far_bound) const {
+      double t_near = 0;
+      double t_far = far_bound;
+      const double nx = (static_cast<double>(near_x) - origin_[0]) * inverse_[0];
+      const double fx = (static_cast<double>(far_x) - origin_[0]) * inverse_[0];
+      const double ny = (static_cast<double>(near_y) - origin_[1]) * inverse_[1];
+      const double fy = (static_cast<double>(far_y) - origin_[1]) * inverse_[1];
+      t_near = nx > t_near ? nx : t_near;
+      t_near = ny > t_near ? ny : t_near;
+      t_far = fx * kPad < t_far ? fx * kPad : t_far;
+      t_far = fy * kPad < t_far ? fy * kPad : t_far;
+      // (enter4 below does the same in four lanes.)
+      // t_near = +inf: outside a slab the ray runs along (or an empty slot).
+      return t_near <= t_far && t_near < kInfinity ? t_near : -1;
+    }
+    static constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
     double origin_[2];
     double inverse_[2];
-    bool negative_[2];
-    bool free_[2];
-    bool blocked_[2];
+    int near_[2];  // the bound met first per axis: kLoX/kHiX, kLoY/kHiY
   };
+
+  /// clip_ray's entry t, by clip_ray's own arithmetic (so to the bit), or
+  /// a negative value for a miss.
+  static double exact_enter(const Ray& ray, const Rect& box) {
+    double t0 = 0;
+    double t1 = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 2; ++axis) {
+      const double o = ray.origin[axis];
+      const double d = ray.direction[axis];
+      const double lo = box.lo(axis);
+      const double hi = box.hi(axis);
+      if (d == 0) {
+        if (o < lo || o > hi) return -1;
+        continue;
+      }
+      double ta = (lo - o) / d;
+      double tb = (hi - o) / d;
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+      if (t0 > t1) return -1;
+    }
+    return t0;
+  }
 
  private:
   static constexpr std::size_t kStackCapacity = 128;
 
-  std::vector<Node> nodes_;     ///< root = 0; children side by side
+  // A hint to the cache (a no-op where the compiler has none): the nodes
+  // and leaves a ray will read next, asked for together.
+  static void prefetch([[maybe_unused]] const void* address) {
+#if defined(__GNUC__) || defined(__clang__)
+    __builtin_prefetch(address);
+#endif
+  }
+  void prefetch_link(std::int32_t link) const {
+    if (is_leaf(link))
+      prefetch(boxes_.data() + leaf_first(link));
+    else
+      prefetch(nodes_.data() + link);
+  }
+
+  std::vector<Node> nodes_;
   std::vector<LeafBox> boxes_;  ///< leaf order
-  std::vector<std::int32_t> ids_;
   int depth_ = 0;
 };
 
@@ -176,59 +274,101 @@ BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t
                            BoxQueryStats& stats, Tracer& tracer) const {
   BoxHit best;
   if (nodes_.empty() || !(t_max >= 0)) return best;
-  const NodeTest test(ray);
+  const RayTest test(ray, nodes_[0]);
   double bound = t_max;  // the nearest hit so far, or t_max
   struct Entry {
-    std::int32_t node;
     double t_enter;
+    std::int32_t link;
   };
-  BoundedStack<Entry, kStackCapacity> stack(static_cast<std::size_t>(depth_) + 2);
-  if (const double t = test.enter(nodes_[0], bound * NodeTest::kPad); t >= 0) stack.push({0, t});
-  while (!stack.empty()) {
-    const Entry entry = stack.pop();
-    if (entry.t_enter > bound * NodeTest::kPad) continue;  // a nearer hit came since the push
-    const Node& node = nodes_[entry.node];
+  BoundedStack<Entry, kStackCapacity> stack(stack_bound());
+  std::int32_t link = 0;  // the root
+  double t_link = 0;
+  for (;;) {
     ++stats.nodes_visited;
-    if constexpr (Tracer::enabled) tracer.node(entry.node, entry.t_enter);
-    if (node.count > 0) {
-      const std::int32_t end = node.first + node.count;
-      for (std::int32_t k = node.first; k < end; ++k) {
-        ++stats.boxes_tested;
-        const std::int32_t id = ids_[k];
-        std::optional<RayInterval> in;
-        if (test.enter(boxes_[k], bound * NodeTest::kPad) >= 0) {
-          ++stats.exact_tests;
-          in = clip_ray(ray, boxes[static_cast<std::size_t>(id)]);
+    if (!is_leaf(link)) {
+      if constexpr (Tracer::enabled) tracer.node(link, t_link);
+      const Node& node = nodes_[static_cast<std::size_t>(link)];
+      double t[kWidth];
+      unsigned mask = test.enter4(node, bound, t);
+      if (mask != 0) {
+        // The children met, nearest first; the nearest is taken now, the
+        // others wait on the stack, farthest at the bottom.
+        Entry met[kWidth];
+        int count = 0;
+        for (int k = 0; k < kWidth; ++k) {
+          if (!(mask >> k & 1)) continue;
+          int at = count++;
+          for (; at > 0 && met[at - 1].t_enter < t[k]; --at) met[at] = met[at - 1];
+          met[at] = {t[k], node.link[k]};
         }
+        for (int k = 0; k < count; ++k) prefetch_link(met[k].link);
+        for (int k = 0; k + 1 < count; ++k) stack.push(met[k]);
+        link = met[count - 1].link;
+        t_link = met[count - 1].t_enter;
+        continue;
+      }
+    } else {
+      ++stats.leaves_visited;
+      const std::int32_t first = leaf_first(link);
+      const std::int32_t count = leaf_count(link);
+      stats.boxes_tested += count;
+      // The float boxes first; the boxes they let through are tested
+      // exactly nearest first (by the float box's entry t, a lower bound),
+      // until one is nearer than the next one's bound.
+      struct Candidate {
+        double t_float;
+        std::int32_t k;
+      };
+      Candidate candidates[kMaxLeafBoxes];
+      int met = 0;
+      for (std::int32_t k = first; k < first + count; ++k) {
+        const double t = test.enter(boxes_[static_cast<std::size_t>(k)], bound);
+        if (t < 0) {
+          if constexpr (Tracer::enabled)
+            tracer.box(boxes_[static_cast<std::size_t>(k)].id,
+                       std::numeric_limits<double>::infinity());
+          continue;
+        }
+        prefetch(&boxes[static_cast<std::size_t>(boxes_[static_cast<std::size_t>(k)].id)]);
+        int at = met++;
+        for (; at > 0 && candidates[at - 1].t_float > t; --at) candidates[at] = candidates[at - 1];
+        candidates[at] = {t, k};
+      }
+      for (int c = 0; c < met; ++c) {
+        const std::int32_t id = boxes_[static_cast<std::size_t>(candidates[c].k)].id;
+        if (candidates[c].t_float > bound * RayTest::kPad) {
+          if constexpr (Tracer::enabled) tracer.box(id, std::numeric_limits<double>::infinity());
+          continue;  // farther than the hit found in this leaf
+        }
+        ++stats.exact_tests;
+        const double t = exact_enter(ray, boxes[static_cast<std::size_t>(id)]);
         if constexpr (Tracer::enabled)
-          tracer.box(id, in ? in->t_enter : std::numeric_limits<double>::infinity());
-        if (in && in->t_enter <= bound && (!best.hit() || in->t_enter < best.t)) {
-          best = {id, in->t_enter};
-          bound = in->t_enter;
-          if (bound == 0) return best;  // the origin is in this box: nothing is nearer
+          tracer.box(id, t >= 0 ? t : std::numeric_limits<double>::infinity());
+        if (t >= 0 && t <= bound && (!best.hit() || t < best.t)) {
+          best = {id, t};
+          bound = t;
+          if (bound == 0) {  // the origin is in this box: nothing is nearer
+            if constexpr (Tracer::enabled)
+              for (int rest = c + 1; rest < met; ++rest)
+                tracer.box(boxes_[static_cast<std::size_t>(candidates[rest].k)].id,
+                           std::numeric_limits<double>::infinity());
+            return best;
+          }
         }
       }
-      continue;
     }
-    const double padded = bound * NodeTest::kPad;
-    const double t_left = test.enter(nodes_[node.first], padded);
-    const double t_right = test.enter(nodes_[node.first + 1], padded);
-    // The nearer child goes on top, so it is searched first.
-    if (t_left >= 0 && t_right >= 0) {
-      if (t_left <= t_right) {
-        stack.push({node.first + 1, t_right});
-        stack.push({node.first, t_left});
-      } else {
-        stack.push({node.first, t_left});
-        stack.push({node.first + 1, t_right});
+    // The next waiting child that a nearer hit has not ruled out since.
+    const double padded = bound * RayTest::kPad;
+    for (;;) {
+      if (stack.empty()) return best;
+      const Entry entry = stack.pop();
+      if (entry.t_enter <= padded) {
+        link = entry.link;
+        t_link = entry.t_enter;
+        break;
       }
-    } else if (t_left >= 0) {
-      stack.push({node.first, t_left});
-    } else if (t_right >= 0) {
-      stack.push({node.first + 1, t_right});
     }
   }
-  return best;
 }
 
 }  // namespace scenetree
