@@ -309,7 +309,7 @@ Answer cast_bvh_hookfree(const Workload& w, const Ray& ray, double t_max) {
   const std::vector<Node>& nodes = w.bvh.nodes();
   const std::vector<BoxBvh::LeafBox>& leaf_boxes = w.bvh.leaf_boxes();
   if (nodes.empty() || !(t_max >= 0)) return best;
-  const BoxBvh::RayTest test(ray, nodes[0]);
+  const BoxBvh::RayTest test(ray, w.bvh.reach());
   double bound = t_max;
   struct Entry {
     double t_enter;

@@ -211,24 +211,19 @@ class Builder {
 
 }  // namespace
 
-BoxBvh::RayTest::RayTest(const Ray& ray, const Node& root) {
+BoxBvh::RayTest::RayTest(const Ray& ray, const Rect& reach) {
   for (int axis = 0; axis < 2; ++axis) {
     const double d = ray.direction[axis];
-    origin_[axis] = ray.origin[axis];
+    const double o = ray.origin[axis];
+    origin_[axis] = o;
     near_[axis] = 2 * axis + (std::signbit(d) ? 1 : 0);
     inverse_[axis] = 1 / d;  // +-inf for +-0: the slab holds the origin or not
-    if (d == 0) continue;
     // An axis on which a product (bound - origin) / d could overflow, or
     // 1 / d does, limits nothing (conservative): no product is then inf.
-    double reach = 0;
-    for (int k = 0; k < kWidth; ++k) {
-      const double lo = root.bound[2 * axis][k];
-      const double hi = root.bound[2 * axis + 1][k];
-      if (!(lo <= hi)) continue;  // an empty slot
-      reach = std::max({reach, std::abs(lo - origin_[axis]), std::abs(hi - origin_[axis])});
-    }
-    if (!std::isfinite(inverse_[axis]) || !(reach * std::abs(inverse_[axis]) < 1e300))
+    const double far = std::max(std::abs(reach.lo(axis) - o), std::abs(reach.hi(axis) - o));
+    if (d != 0 && !(far * std::abs(inverse_[axis]) < 1e300))
       inverse_[axis] = std::numeric_limits<double>::quiet_NaN();
+    far_inverse_[axis] = inverse_[axis] * kPad;
   }
 }
 
@@ -287,7 +282,8 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
   int top_count = 1;
   top[0] = {0, static_cast<std::int32_t>(count)};
   if (top[0].size() > max_leaf) top_count = builder.split_full(top[0], top);
-  builder.node(top, top_count, 1);
+  const Bounds all = builder.node(top, top_count, 1);
+  bvh.reach_ = Rect{{all.lo[0], all.lo[1]}, {all.hi[0], all.hi[1]}};
   bvh.depth_ = builder.depth();
   bvh.nodes_.shrink_to_fit();
   return bvh;

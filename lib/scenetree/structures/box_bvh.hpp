@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <span>
 #include <utility>
@@ -142,6 +143,8 @@ class BoxBvh {
   const std::vector<LeafBox>& leaf_boxes() const { return boxes_; }
   /// Levels of nodes (1: the root only), and the most stack entries a query needs.
   int depth() const { return depth_; }
+  /// The bounds of all the float boxes (the root's box).
+  const Rect& reach() const { return reach_; }
   std::size_t stack_bound() const { return 3 * static_cast<std::size_t>(depth_) + 1; }
 
   /// Bytes held: the nodes and the leaf boxes with their ids (not the caller's boxes).
@@ -153,38 +156,55 @@ class BoxBvh {
   /// for the benchmark's hook-free copy of the query.
   class RayTest {
    public:
-    RayTest(const Ray& ray, const Node& root);
+    /// `reach`: how far the tree's boxes reach, per axis (`BoxBvh::reach`).
+    RayTest(const Ray& ray, const Rect& reach);
     /// The four children's padded entry t; bit k of the result is set when
     /// the ray may meet child k before `bound` (unpadded).
-    unsigned enter4(const Node& node, double bound, double t_enter[kWidth]) const {
+    [[gnu::always_inline]] unsigned enter4(const Node& node, double bound,
+                                           double t_enter[kWidth]) const {
       const float* near_x = node.bound[near_[0]];
       const float* far_x = node.bound[near_[0] ^ 1];
       const float* near_y = node.bound[near_[1]];
       const float* far_y = node.bound[near_[1] ^ 1];
       const double far_bound = bound * kPad;
-      // Straight-line code over the four lanes, for the vectoriser.
-      double t_near[kWidth];
-      double t_far[kWidth];
-      for (int k = 0; k < kWidth; ++k) {
-        const double nx = (static_cast<double>(near_x[k]) - origin_[0]) * inverse_[0];
-        const double ny = (static_cast<double>(near_y[k]) - origin_[1]) * inverse_[1];
-        const double fx = (static_cast<double>(far_x[k]) - origin_[0]) * inverse_[0] * kPad;
-        const double fy = (static_cast<double>(far_y[k]) - origin_[1]) * inverse_[1] * kPad;
-        double tn = 0;
+#if defined(__GNUC__) || defined(__clang__)
+      // Two lanes of doubles at a time (SSE2 on x86-64, NEON on arm64); the
+      // same arithmetic as `slab`, lane by lane.
+      using Doubles = double __attribute__((vector_size(16)));
+      using Floats = float __attribute__((vector_size(8)));
+      using Mask = long long __attribute__((vector_size(16)));
+      unsigned mask = 0;
+      for (int half = 0; half < kWidth; half += 2) {
+        Floats f[4];
+        std::memcpy(&f[0], near_x + half, sizeof(Floats));
+        std::memcpy(&f[1], near_y + half, sizeof(Floats));
+        std::memcpy(&f[2], far_x + half, sizeof(Floats));
+        std::memcpy(&f[3], far_y + half, sizeof(Floats));
+        const Doubles nx = (__builtin_convertvector(f[0], Doubles) - origin_[0]) * inverse_[0];
+        const Doubles ny = (__builtin_convertvector(f[1], Doubles) - origin_[1]) * inverse_[1];
+        const Doubles fx = (__builtin_convertvector(f[2], Doubles) - origin_[0]) * far_inverse_[0];
+        const Doubles fy = (__builtin_convertvector(f[3], Doubles) - origin_[1]) * far_inverse_[1];
+        Doubles tn = Doubles{0, 0};
         tn = nx > tn ? nx : tn;
         tn = ny > tn ? ny : tn;
-        double tf = far_bound;
+        Doubles tf = Doubles{far_bound, far_bound};
         tf = fx < tf ? fx : tf;
         tf = fy < tf ? fy : tf;
-        t_near[k] = tn;
-        t_far[k] = tf;
-      }
-      unsigned mask = 0;
-      for (int k = 0; k < kWidth; ++k) {
-        t_enter[k] = t_near[k];
-        mask |= static_cast<unsigned>(t_near[k] <= t_far[k] && t_near[k] < kInfinity) << k;
+        const Mask met = (tn <= tf) & (tn < kInfinity);
+        t_enter[half] = tn[0];
+        t_enter[half + 1] = tn[1];
+        mask |= static_cast<unsigned>(met[0] & 1) << half | static_cast<unsigned>(met[1] & 1)
+                                                                << (half + 1);
       }
       return mask;
+#else
+      unsigned mask = 0;
+      for (int k = 0; k < kWidth; ++k) {
+        t_enter[k] = slab(near_x[k], far_x[k], near_y[k], far_y[k], far_bound);
+        mask |= static_cast<unsigned>(t_enter[k] >= 0) << k;
+      }
+      return mask;
+#endif
     }
     /// The padded entry t of a leaf box, or a negative value.
     double enter(const LeafBox& box, double bound) const {
@@ -205,14 +225,13 @@ class BoxBvh {
       double t_near = 0;
       double t_far = far_bound;
       const double nx = (static_cast<double>(near_x) - origin_[0]) * inverse_[0];
-      const double fx = (static_cast<double>(far_x) - origin_[0]) * inverse_[0];
+      const double fx = (static_cast<double>(far_x) - origin_[0]) * far_inverse_[0];
       const double ny = (static_cast<double>(near_y) - origin_[1]) * inverse_[1];
-      const double fy = (static_cast<double>(far_y) - origin_[1]) * inverse_[1];
+      const double fy = (static_cast<double>(far_y) - origin_[1]) * far_inverse_[1];
       t_near = nx > t_near ? nx : t_near;
       t_near = ny > t_near ? ny : t_near;
-      t_far = fx * kPad < t_far ? fx * kPad : t_far;
-      t_far = fy * kPad < t_far ? fy * kPad : t_far;
-      // (enter4 below does the same in four lanes.)
+      t_far = fx < t_far ? fx : t_far;
+      t_far = fy < t_far ? fy : t_far;
       // t_near = +inf: outside a slab the ray runs along (or an empty slot).
       return t_near <= t_far && t_near < kInfinity ? t_near : -1;
     }
@@ -220,7 +239,8 @@ class BoxBvh {
 
     double origin_[2];
     double inverse_[2];
-    int near_[2];  // the bound met first per axis: kLoX/kHiX, kLoY/kHiY
+    double far_inverse_[2];  // times kPad: the far t padded
+    int near_[2];            // the bound met first per axis: kLoX/kHiX, kLoY/kHiY
   };
 
   /// clip_ray's entry t, by clip_ray's own arithmetic (so to the bit), or
@@ -266,6 +286,7 @@ class BoxBvh {
 
   std::vector<Node> nodes_;
   std::vector<LeafBox> boxes_;  ///< leaf order
+  Rect reach_{};
   int depth_ = 0;
 };
 
@@ -274,7 +295,7 @@ BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t
                            BoxQueryStats& stats, Tracer& tracer) const {
   BoxHit best;
   if (nodes_.empty() || !(t_max >= 0)) return best;
-  const RayTest test(ray, nodes_[0]);
+  const RayTest test(ray, reach_);
   double bound = t_max;  // the nearest hit so far, or t_max
   struct Entry {
     double t_enter;
