@@ -663,7 +663,8 @@ std::size_t vector_bytes(const std::vector<T>& v) {
 }
 
 // The null tracer against the hook-free copy, in alternating batches timed
-// on the process's CPU clock, so that both see the same load.
+// on the process's CPU clock, so that both see the same load; which one
+// goes first alternates too.
 double cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -680,17 +681,30 @@ void register_paired(int distribution, int n) {
     double null_time = 0;
     double hookfree_time = 0;
     long cast_count = 0;
+    long round = 0;
     for (auto _ : state) {
       for (int kind = 0; kind < 2; ++kind) {
         const double t_max = t_max_of(kind, n);
-        const double t0 = cpu_seconds();
-        for (const Ray& ray : w.rays[kind]) benchmark::DoNotOptimize(cast_bvh(w, ray, t_max).t);
-        const double t1 = cpu_seconds();
-        for (const Ray& ray : w.rays[kind])
-          benchmark::DoNotOptimize(cast_bvh_hookfree(w, ray, t_max).t);
-        const double t2 = cpu_seconds();
-        null_time += t1 - t0;
-        hookfree_time += t2 - t1;
+        const auto run_null = [&] {
+          const double t0 = cpu_seconds();
+          for (const Ray& ray : w.rays[kind]) benchmark::DoNotOptimize(cast_bvh(w, ray, t_max).t);
+          null_time += cpu_seconds() - t0;
+        };
+        const auto run_hookfree = [&] {
+          const double t0 = cpu_seconds();
+          for (const Ray& ray : w.rays[kind])
+            benchmark::DoNotOptimize(cast_bvh_hookfree(w, ray, t_max).t);
+          hookfree_time += cpu_seconds() - t0;
+        };
+        // Each goes first every other round: the second one finds the
+        // nodes the first one brought into the cache.
+        if (round++ % 2 == 0) {
+          run_null();
+          run_hookfree();
+        } else {
+          run_hookfree();
+          run_null();
+        }
         cast_count += 2 * static_cast<long>(w.rays[kind].size());
       }
     }

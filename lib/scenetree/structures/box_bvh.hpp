@@ -295,6 +295,15 @@ BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t
                            BoxQueryStats& stats, Tracer& tracer) const {
   BoxHit best;
   if (nodes_.empty() || !(t_max >= 0)) return best;
+  // Counted in registers, added to the caller's at the end.
+  BoxQueryStats counts;
+  const auto finish = [&] {
+    stats.nodes_visited += counts.nodes_visited;
+    stats.leaves_visited += counts.leaves_visited;
+    stats.boxes_tested += counts.boxes_tested;
+    stats.exact_tests += counts.exact_tests;
+    return best;
+  };
   const RayTest test(ray, reach_);
   double bound = t_max;  // the nearest hit so far, or t_max
   struct Entry {
@@ -305,7 +314,7 @@ BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t
   std::int32_t link = 0;  // the root
   double t_link = 0;
   for (;;) {
-    ++stats.nodes_visited;
+    ++counts.nodes_visited;
     if (!is_leaf(link)) {
       if constexpr (Tracer::enabled) tracer.node(link, t_link);
       const Node& node = nodes_[static_cast<std::size_t>(link)];
@@ -329,10 +338,10 @@ BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t
         continue;
       }
     } else {
-      ++stats.leaves_visited;
+      ++counts.leaves_visited;
       const std::int32_t first = leaf_first(link);
       const std::int32_t count = leaf_count(link);
-      stats.boxes_tested += count;
+      counts.boxes_tested += count;
       // The float boxes first; the boxes they let through are tested
       // exactly nearest first (by the float box's entry t, a lower bound),
       // until one is nearer than the next one's bound.
@@ -361,7 +370,7 @@ BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t
           if constexpr (Tracer::enabled) tracer.box(id, std::numeric_limits<double>::infinity());
           continue;  // farther than the hit found in this leaf
         }
-        ++stats.exact_tests;
+        ++counts.exact_tests;
         const double t = exact_enter(ray, boxes[static_cast<std::size_t>(id)]);
         if constexpr (Tracer::enabled)
           tracer.box(id, t >= 0 ? t : std::numeric_limits<double>::infinity());
@@ -373,7 +382,7 @@ BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t
               for (int rest = c + 1; rest < met; ++rest)
                 tracer.box(boxes_[static_cast<std::size_t>(candidates[rest].k)].id,
                            std::numeric_limits<double>::infinity());
-            return best;
+            return finish();
           }
         }
       }
@@ -381,7 +390,7 @@ BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t
     // The next waiting child that a nearer hit has not ruled out since.
     const double padded = bound * RayTest::kPad;
     for (;;) {
-      if (stack.empty()) return best;
+      if (stack.empty()) return finish();
       const Entry entry = stack.pop();
       if (entry.t_enter <= padded) {
         link = entry.link;
