@@ -59,26 +59,59 @@ std::uint32_t spread_bits(std::uint32_t v) {
   return v;
 }
 
-// Sorts (code << 32 | index) by the code: least significant byte first,
-// four passes of 8 bits, a pass left out when every key has the same byte.
-void radix_sort_by_code(std::vector<std::uint64_t>& keys, std::vector<std::uint64_t>& scratch) {
+// Sorts (code << 32 | index) by the code, `code_bytes` long: least
+// significant byte first, a pass left out when every key has the same byte.
+void radix_sort_by_code(std::vector<std::uint64_t>& keys, std::vector<std::uint64_t>& scratch,
+                        int code_bytes) {
   std::array<std::array<std::uint32_t, 256>, 4> histogram{};
-  for (const std::uint64_t key : keys)
-    for (int pass = 0; pass < 4; ++pass) ++histogram[pass][(key >> (32 + 8 * pass)) & 0xff];
+  const auto byte_of = [](std::uint64_t key, int pass) {
+    return static_cast<std::size_t>((key >> (32 + 8 * pass)) & 0xff);
+  };
+  if (code_bytes <= 2) {
+    for (const std::uint64_t key : keys) {
+      ++histogram[0][byte_of(key, 0)];
+      ++histogram[1][byte_of(key, 1)];
+    }
+  } else {
+    for (const std::uint64_t key : keys)
+      for (int pass = 0; pass < 4; ++pass)
+        ++histogram[static_cast<std::size_t>(pass)][byte_of(key, pass)];
+  }
   scratch.resize(keys.size());
-  for (int pass = 0; pass < 4; ++pass) {
-    std::array<std::uint32_t, 256>& h = histogram[pass];
-    const std::uint64_t first_byte = (keys[0] >> (32 + 8 * pass)) & 0xff;
-    if (h[first_byte] == keys.size()) continue;
+  for (int pass = 0; pass < std::min(code_bytes, 4); ++pass) {
+    std::array<std::uint32_t, 256>& h = histogram[static_cast<std::size_t>(pass)];
+    if (h[byte_of(keys[0], pass)] == keys.size()) continue;
     std::uint32_t sum = 0;
     for (std::uint32_t& c : h) {
       const std::uint32_t here = c;
       c = sum;
       sum += here;
     }
-    for (const std::uint64_t key : keys) scratch[h[(key >> (32 + 8 * pass)) & 0xff]++] = key;
+    for (const std::uint64_t key : keys) scratch[h[byte_of(key, pass)]++] = key;
     keys.swap(scratch);
   }
+}
+
+// The bounds of twice the boxes' centres (the same order as the centres',
+// one operation less), for the quantisation. A function of its own, so
+// that the four bounds stay in registers.
+struct CentreBounds {
+  double lo_x, lo_y, hi_x, hi_y;
+};
+CentreBounds centre_bounds(std::span<const Rect> boxes) {
+  double lo_x = boxes[0].min.x + boxes[0].max.x;
+  double lo_y = boxes[0].min.y + boxes[0].max.y;
+  double hi_x = lo_x;
+  double hi_y = lo_y;
+  for (const Rect& b : boxes) {
+    const double cx = b.min.x + b.max.x;
+    const double cy = b.min.y + b.max.y;
+    lo_x = cx < lo_x ? cx : lo_x;
+    hi_x = cx > hi_x ? cx : hi_x;
+    lo_y = cy < lo_y ? cy : lo_y;
+    hi_y = cy > hi_y ? cy : hi_y;
+  }
+  return {lo_x, lo_y, hi_x, hi_y};
 }
 
 struct Run {
@@ -233,36 +266,34 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
   if (count == 0) return bvh;
   const int max_leaf = std::clamp(options.max_leaf_boxes, 1, kMaxLeafBoxes);
 
-  // The centres' bounds, for the quantisation.
-  double lo[2] = {boxes[0].min.x + boxes[0].max.x, boxes[0].min.y + boxes[0].max.y};
-  double hi[2] = {lo[0], lo[1]};
-  for (const Rect& b : boxes) {
-    const double c[2] = {b.min.x + b.max.x, b.min.y + b.max.y};  // twice the centre
-    for (int a = 0; a < 2; ++a) {
-      lo[a] = std::min(lo[a], c[a]);
-      hi[a] = std::max(hi[a], c[a]);
-    }
-  }
-  double scale[2];
-  for (int a = 0; a < 2; ++a) {
-    const double extent = hi[a] - lo[a];
-    scale[a] = extent > 0 && std::isfinite(extent) ? 65535.0 / extent : 0;
-  }
+  const CentreBounds centres = centre_bounds(boxes);
+  const double lo_x = centres.lo_x;
+  const double lo_y = centres.lo_y;
+  const double hi_x = centres.hi_x;
+  const double hi_y = centres.hi_y;
+  // Bits per axis: a few more than log4 N, so that the boxes' centres fall
+  // in cells of their own, up to 16; fewer bits, fewer radix passes.
+  const int bits = std::min(16, (static_cast<int>(std::bit_width(count)) + 1) / 2 + 3);
+  const double cells = static_cast<double>((1u << bits) - 1);
+  const auto scale_of = [cells](double extent) {
+    return extent > 0 && std::isfinite(extent) ? cells / extent : 0.0;
+  };
+  const double scale_x = scale_of(hi_x - lo_x);
+  const double scale_y = scale_of(hi_y - lo_y);
+  const auto quantise = [cells](double v, double lo, double scale) {
+    const double q = (v - lo) * scale;
+    return q > 0 ? static_cast<std::uint32_t>(std::min(q, cells)) : 0u;
+  };
   std::vector<std::uint64_t> keys(count);
   for (std::size_t i = 0; i < count; ++i) {
     const Rect& b = boxes[i];
-    const double c[2] = {b.min.x + b.max.x, b.min.y + b.max.y};
-    std::uint32_t q[2];
-    for (int a = 0; a < 2; ++a) {
-      const double v = (c[a] - lo[a]) * scale[a];
-      q[a] = v > 0 ? static_cast<std::uint32_t>(std::min(v, 65535.0)) : 0;
-    }
-    const std::uint32_t code = spread_bits(q[0]) | spread_bits(q[1]) << 1;
+    const std::uint32_t code = spread_bits(quantise(b.min.x + b.max.x, lo_x, scale_x)) |
+                               spread_bits(quantise(b.min.y + b.max.y, lo_y, scale_y)) << 1;
     keys[i] = static_cast<std::uint64_t>(code) << 32 | static_cast<std::uint32_t>(i);
   }
   {
     std::vector<std::uint64_t> scratch;
-    radix_sort_by_code(keys, scratch);
+    radix_sort_by_code(keys, scratch, (2 * bits + 7) / 8);
   }
   std::vector<std::uint32_t> codes(count);
   bvh.boxes_.resize(count);

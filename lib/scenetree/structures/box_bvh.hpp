@@ -2,7 +2,7 @@
 // ray hit first? A 4-wide bounding-volume hierarchy over boxes only, laid
 // out for the query:
 // - it is built from the boxes' centres on a Morton curve (a linear BVH):
-//   the centres are quantised to 16 bits per axis, their interleaved bits
+//   the centres are quantised to a grid (up to 16 bits per axis), their interleaved bits
 //   sorted by radix sort, and a run of the sorted boxes is split where its
 //   codes first differ, two bits at a time: one quadtree level, up to four
 //   children. A node with fewer than four children takes the children of
