@@ -178,6 +178,40 @@ TEST(BoxBvhBruteForce, RaysThroughCornersMatchToTheBit) {
   EXPECT_GT(hits, 30000);
 }
 
+// Where a product (bound - origin) / d would overflow, or 1 / d does, the
+// slab test leaves the axis free: far-flung boxes (up to 1e306) with rays
+// whose components are tiny (1e-300, subnormal) or zero of either sign.
+TEST(BoxBvhBruteForce, HugeScenesAndTinyDirectionsMatchToTheBit) {
+  std::mt19937 engine(23);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const double scales[] = {1, 1e150, 1e306};
+  const double tiny[] = {0.0, -0.0, 1e-300, -1e-300, 5e-324, -5e-324, 1e-310};
+  int hits = 0;
+  for (const double scale : scales) {
+    std::vector<Rect> boxes;
+    for (int i = 0; i < 200; ++i) {
+      const double x = unit(engine) * scale;
+      const double y = unit(engine) * scale;
+      const double w = (unit(engine) + 1) * scale / 20;
+      const double h = i % 3 == 0 ? 0 : (unit(engine) + 1) * scale / 20;
+      boxes.push_back(Rect{{x, y}, {x + w, y + h}});
+    }
+    std::vector<Ray> rays;
+    for (int i = 0; i < 3000; ++i) {
+      const Rect& b = boxes[engine() % boxes.size()];
+      Vec2 origin{unit(engine) * scale, unit(engine) * scale};
+      if (i % 3 == 0) origin = {b.min.x, unit(engine) * scale};  // on a box's face
+      const double small = tiny[engine() % std::size(tiny)];
+      const double big = unit(engine) < 0 ? -1.0 : 1.0;
+      const Vec2 direction = i % 2 ? Vec2{small, big} : Vec2{big, small};
+      rays.push_back({origin, direction});
+    }
+    for (const int leaf : {1, 8})
+      expect_matches(boxes, rays, {.max_leaf_boxes = leaf}, kInfinity, hits);
+  }
+  EXPECT_GT(hits, 2000);
+}
+
 TEST(BoxBvhBruteForce, EmptyAndSingle) {
   const BoxBvh empty = BoxBvh::build({});
   EXPECT_FALSE(empty.closest_hit({}, {{0, 0}, {1, 0}}).hit());

@@ -25,12 +25,20 @@ float float_up(float f) {
   bits = f > 0 ? bits + 1 : bits - 1;
   return std::bit_cast<float>(bits);
 }
-// Rounded outwards: the float bounds hold the double ones exactly.
+// Rounded outwards: the float bounds hold the double ones exactly. Beyond
+// float's range (a conversion there is undefined): the largest float
+// towards the box, infinity away from it.
+constexpr double kFloatMax = std::numeric_limits<float>::max();
 float float_below(double v) {
+  if (!(v <= kFloatMax)) return v > kFloatMax ? std::numeric_limits<float>::max() : -kFloatInfinity;
+  if (v < -kFloatMax) return -kFloatInfinity;
   const auto f = static_cast<float>(v);
   return static_cast<double>(f) > v ? float_down(f) : f;
 }
 float float_above(double v) {
+  if (!(v >= -kFloatMax))
+    return v < -kFloatMax ? -std::numeric_limits<float>::max() : kFloatInfinity;
+  if (v > kFloatMax) return kFloatInfinity;
   const auto f = static_cast<float>(v);
   return static_cast<double>(f) < v ? float_up(f) : f;
 }
