@@ -7,7 +7,7 @@
 //   Query/<structure>/<distribution>/<short|long>/<N>  rays per second
 //   Paired/bvh/null_vs_hookfree/<distribution>/<N>  the tracer's cost, paired
 //
-// structure: kdtree (SAH), bvh (BoxBvh, binned SAH), quadtree, grid, brute
+// structure: kdtree (SAH), bvh (BoxBvh, 4-wide, Morton build), quadtree, grid, brute
 // (N <= 1e4), boost_path, boost_intersects (Query) and boost (Build); on the
 // uniform boxes also bvh_hookfree (the BVH's query written again without
 // tracer hooks) and bvh_recording (with BoxBvhRecorder).
