@@ -7,7 +7,7 @@
 //   Query/<structure>/<distribution>/<short|long>/<N>  rays per second
 //   Paired/bvh/null_vs_hookfree/<distribution>/<N>  the tracer's cost, paired
 //
-// structure: kdtree (SAH), bvh (BoxBvh, binned SAH), quadtree, grid, brute
+// structure: kdtree (SAH), bvh (BoxBvh, 4-wide, Morton build), quadtree, grid, brute
 // (N <= 1e4), boost_path, boost_intersects (Query) and boost (Build); on the
 // uniform boxes also bvh_hookfree (the BVH's query written again without
 // tracer hooks) and bvh_recording (with BoxBvhRecorder).
@@ -249,6 +249,7 @@ struct Answer {
   double t = kInfinity;
   int nodes = 0;
   int tests = 0;
+  int exact = 0;  // the BVH's exact tests
 };
 
 struct Workload {
@@ -290,7 +291,7 @@ Answer cast_grid(const Workload& w, const Ray& ray, double t_max) {
 Answer cast_bvh(const Workload& w, const Ray& ray, double t_max) {
   BoxQueryStats stats;
   const BoxHit hit = w.bvh.closest_hit(w.boxes, ray, t_max, stats);
-  return {hit.box, hit.t, stats.nodes_visited, stats.boxes_tested};
+  return {hit.box, hit.t, stats.nodes_visited, stats.boxes_tested, stats.exact_tests};
 }
 Answer cast_bvh_recording(const Workload& w, const Ray& ray, double t_max) {
   BoxBvhRecorder recorder;
@@ -303,58 +304,87 @@ Answer cast_bvh_recording(const Workload& w, const Ray& ray, double t_max) {
 // BoxBvh::closest_hit written again without the tracer's hooks: the
 // yardstick for the null tracer's cost.
 Answer cast_bvh_hookfree(const Workload& w, const Ray& ray, double t_max) {
+  using Node = BoxBvh::Node;
   Answer best;
-  const std::vector<BoxBvh::Node>& nodes = w.bvh.nodes();
+  const std::vector<Node>& nodes = w.bvh.nodes();
   const std::vector<BoxBvh::LeafBox>& leaf_boxes = w.bvh.leaf_boxes();
-  const std::vector<std::int32_t>& ids = w.bvh.leaf_ids();
   if (nodes.empty() || !(t_max >= 0)) return best;
-  const BoxBvh::NodeTest test(ray);
-  constexpr double kPad = BoxBvh::NodeTest::kPad;
+  const BoxBvh::RayTest test(ray, w.bvh.reach());
   double bound = t_max;
   struct Entry {
-    std::int32_t node;
     double t_enter;
+    std::int32_t link;
   };
-  BoundedStack<Entry, 128> stack(static_cast<std::size_t>(w.bvh.depth()) + 2);
-  if (const double t = test.enter(nodes[0], bound * kPad); t >= 0) stack.push({0, t});
-  while (!stack.empty()) {
-    const Entry entry = stack.pop();
-    if (entry.t_enter > bound * kPad) continue;
-    const BoxBvh::Node& node = nodes[entry.node];
+  BoundedStack<Entry, 128> stack(w.bvh.stack_bound());
+  std::int32_t link = 0;
+  for (;;) {
     ++best.nodes;
-    if (node.count > 0) {
-      for (std::int32_t k = node.first; k < node.first + node.count; ++k) {
-        ++best.tests;
-        if (test.enter(leaf_boxes[k], bound * kPad) < 0) continue;
-        const std::int32_t id = ids[k];
-        const std::optional<RayInterval> in = clip_ray(ray, w.boxes[static_cast<std::size_t>(id)]);
-        if (in && in->t_enter <= bound && (best.box < 0 || in->t_enter < best.t)) {
+    if (!BoxBvh::is_leaf(link)) {
+      const Node& node = nodes[static_cast<std::size_t>(link)];
+      double t[BoxBvh::kWidth];
+      const unsigned mask = test.enter4(node, bound, t);
+      if (mask != 0) {
+        Entry met[BoxBvh::kWidth];
+        int count = 0;
+        for (int k = 0; k < BoxBvh::kWidth; ++k) {
+          if (!(mask >> k & 1)) continue;
+          int at = count++;
+          for (; at > 0 && met[at - 1].t_enter < t[k]; --at) met[at] = met[at - 1];
+          met[at] = {t[k], node.link[k]};
+        }
+        for (int k = 0; k < count; ++k) {
+          const std::int32_t next = met[k].link;
+          if (BoxBvh::is_leaf(next))
+            __builtin_prefetch(leaf_boxes.data() + BoxBvh::leaf_first(next));
+          else
+            __builtin_prefetch(nodes.data() + next);
+        }
+        for (int k = 0; k + 1 < count; ++k) stack.push(met[k]);
+        link = met[count - 1].link;
+        continue;
+      }
+    } else {
+      const std::int32_t first = BoxBvh::leaf_first(link);
+      const std::int32_t count = BoxBvh::leaf_count(link);
+      best.tests += count;
+      struct Candidate {
+        double t_float;
+        std::int32_t k;
+      };
+      Candidate candidates[BoxBvh::kMaxLeafBoxes];
+      int met = 0;
+      for (std::int32_t k = first; k < first + count; ++k) {
+        const double t = test.enter(leaf_boxes[static_cast<std::size_t>(k)], bound);
+        if (t < 0) continue;
+        __builtin_prefetch(
+            &w.boxes[static_cast<std::size_t>(leaf_boxes[static_cast<std::size_t>(k)].id)]);
+        int at = met++;
+        for (; at > 0 && candidates[at - 1].t_float > t; --at) candidates[at] = candidates[at - 1];
+        candidates[at] = {t, k};
+      }
+      for (int c = 0; c < met; ++c) {
+        if (candidates[c].t_float > bound * BoxBvh::RayTest::kPad) continue;
+        const std::int32_t id = leaf_boxes[static_cast<std::size_t>(candidates[c].k)].id;
+        ++best.exact;
+        const double t = BoxBvh::exact_enter(ray, w.boxes[static_cast<std::size_t>(id)]);
+        if (t >= 0 && t <= bound && (best.box < 0 || t < best.t)) {
           best.box = id;
-          best.t = in->t_enter;
-          bound = in->t_enter;
+          best.t = t;
+          bound = t;
           if (bound == 0) return best;
         }
       }
-      continue;
     }
-    const double padded = bound * kPad;
-    const double t_left = test.enter(nodes[node.first], padded);
-    const double t_right = test.enter(nodes[node.first + 1], padded);
-    if (t_left >= 0 && t_right >= 0) {
-      if (t_left <= t_right) {
-        stack.push({node.first + 1, t_right});
-        stack.push({node.first, t_left});
-      } else {
-        stack.push({node.first, t_left});
-        stack.push({node.first + 1, t_right});
+    const double padded = bound * BoxBvh::RayTest::kPad;
+    for (;;) {
+      if (stack.empty()) return best;
+      const Entry entry = stack.pop();
+      if (entry.t_enter <= padded) {
+        link = entry.link;
+        break;
       }
-    } else if (t_left >= 0) {
-      stack.push({node.first, t_left});
-    } else if (t_right >= 0) {
-      stack.push({node.first + 1, t_right});
     }
   }
-  return best;
 }
 
 Answer cast_brute(const std::vector<Rect>& boxes, const Ray& ray, double t_max) {
@@ -581,6 +611,7 @@ void register_query(const char* structure, Cast cast, int distribution, int n, i
         const double t_max = t_max_of(kind, n);
         long nodes = 0;
         long tests = 0;
+        long exact = 0;
         long hits = 0;
         long cast_count = 0;
         for (auto _ : state) {
@@ -588,6 +619,7 @@ void register_query(const char* structure, Cast cast, int distribution, int n, i
             const Answer a = cast(w, ray, t_max);
             nodes += a.nodes;
             tests += a.tests;
+            exact += a.exact;
             hits += a.box >= 0;
             benchmark::DoNotOptimize(a.t);
           }
@@ -599,6 +631,7 @@ void register_query(const char* structure, Cast cast, int distribution, int n, i
         };
         state.counters["nodes_per_ray"] = per(nodes);
         state.counters["tests_per_ray"] = per(tests);
+        if (exact > 0) state.counters["exact_per_ray"] = per(exact);
         state.counters["hit_share"] = per(hits);
       })
       ->Unit(benchmark::kMicrosecond);
@@ -630,7 +663,8 @@ std::size_t vector_bytes(const std::vector<T>& v) {
 }
 
 // The null tracer against the hook-free copy, in alternating batches timed
-// on the process's CPU clock, so that both see the same load.
+// on the process's CPU clock, so that both see the same load; which one
+// goes first alternates too.
 double cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -647,17 +681,30 @@ void register_paired(int distribution, int n) {
     double null_time = 0;
     double hookfree_time = 0;
     long cast_count = 0;
+    long round = 0;
     for (auto _ : state) {
       for (int kind = 0; kind < 2; ++kind) {
         const double t_max = t_max_of(kind, n);
-        const double t0 = cpu_seconds();
-        for (const Ray& ray : w.rays[kind]) benchmark::DoNotOptimize(cast_bvh(w, ray, t_max).t);
-        const double t1 = cpu_seconds();
-        for (const Ray& ray : w.rays[kind])
-          benchmark::DoNotOptimize(cast_bvh_hookfree(w, ray, t_max).t);
-        const double t2 = cpu_seconds();
-        null_time += t1 - t0;
-        hookfree_time += t2 - t1;
+        const auto run_null = [&] {
+          const double t0 = cpu_seconds();
+          for (const Ray& ray : w.rays[kind]) benchmark::DoNotOptimize(cast_bvh(w, ray, t_max).t);
+          null_time += cpu_seconds() - t0;
+        };
+        const auto run_hookfree = [&] {
+          const double t0 = cpu_seconds();
+          for (const Ray& ray : w.rays[kind])
+            benchmark::DoNotOptimize(cast_bvh_hookfree(w, ray, t_max).t);
+          hookfree_time += cpu_seconds() - t0;
+        };
+        // Each goes first every other round: the second one finds the
+        // nodes the first one brought into the cache.
+        if (round++ % 2 == 0) {
+          run_null();
+          run_hookfree();
+        } else {
+          run_hookfree();
+          run_null();
+        }
         cast_count += 2 * static_cast<long>(w.rays[kind].size());
       }
     }
