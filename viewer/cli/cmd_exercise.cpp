@@ -12,8 +12,10 @@
 #include <scenetree/grade/grade.hpp>
 #include <scenetree/grade/submission.hpp>
 #include <scenetree/grade/variants.hpp>
+#include <scenetree/grade/volumes_grade.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/render/sheet.hpp>
+#include <scenetree/render/volumes.hpp>
 
 #include "builtin_files.hpp"
 #include "commands.hpp"
@@ -184,6 +186,14 @@ render::Sheet sheet_for(const io::Exercise& ex) {
 int run_sheet(const ExerciseOptions& options) {
   const io::Exercise ex = load_exercise(options.exercise);
   const render::Theme theme = options.theme.theme();
+  if (io::is_volume_kind(ex.kind)) {
+    // Bounding volumes: the shapes on a grid, then with their volumes.
+    grade::prepare(ex);  // checks the exercise
+    for (const std::string& path :
+         render::render_volume_pages(grade::volume_sheet(ex), theme, options.output))
+      std::cout << path << "\n";
+    return 0;
+  }
   for (const std::string& path : render::render_sheet(sheet_for(ex), theme, options.output))
     std::cout << path << "\n";
   return 0;
@@ -217,7 +227,11 @@ int run_variants(const ExerciseOptions& options) {
     const grade::Submission solution = grade::solve(v.graded);
     io::write_json_file(grade::submission_to_json(solution), stem + "-solution.json");
     write_text_file(stem + "-solution.txt", grade::submission_to_text(solution));
-    render::render_sheet(sheet_of(v.exercise, solutions_of(v.graded)), theme, stem + "-sheet.pdf");
+    if (io::is_volume_kind(v.exercise.kind))
+      render::render_volume_pages(grade::volume_sheet(v.exercise), theme, stem + "-sheet.pdf");
+    else
+      render::render_sheet(sheet_of(v.exercise, solutions_of(v.graded)), theme,
+                           stem + "-sheet.pdf");
     std::cout << stem << ".json\n";
   }
   return 0;

@@ -1,6 +1,7 @@
 #include <scenetree/grade/grade.hpp>
 #include <scenetree/grade/scenegraph_grade.hpp>
 #include <scenetree/grade/structures.hpp>
+#include <scenetree/grade/volumes_grade.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -1882,6 +1883,8 @@ double GradingExercise::max_score() const {
 GradingExercise prepare(const io::Exercise& exercise) {
   // Scene graphs: scenegraph_grade.cpp.
   if (io::is_scenegraph_kind(exercise.kind)) return prepare_scenegraph(exercise);
+  // Bounding volumes: volumes_grade.cpp.
+  if (io::is_volume_kind(exercise.kind)) return prepare_volumes(exercise);
   GradingExercise gx;
   gx.exercise = exercise;
   Part main;
@@ -1943,6 +1946,7 @@ Reference solve_part(const GradingExercise& gx, const Part& part) {
 
 Submission solve(const GradingExercise& gx) {
   if (io::is_scenegraph_kind(gx.exercise.kind)) return solve_scenegraph(gx);
+  if (io::is_volume_kind(gx.exercise.kind)) return solve_volumes(gx);
   Submission sub;
   sub.exercise = gx.exercise.id;
   sub.student = "reference";
@@ -1998,6 +2002,7 @@ json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
 
 GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
   if (io::is_scenegraph_kind(gx.exercise.kind)) return grade_scenegraph(gx, sub);
+  if (io::is_volume_kind(gx.exercise.kind)) return grade_volumes(gx, sub);
   GradeResult result;
   result.exercise = gx.exercise.id;
   result.student = sub.student;

@@ -18,6 +18,7 @@
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/grade/submission.hpp>
 #include <scenetree/io/exercise_io.hpp>
+#include <scenetree/render/volumes.hpp>
 #include <scenetree/scenegraph/evaluation.hpp>
 #include <scenetree/scenegraph/scenegraph.hpp>
 #include <scenetree/trace/trace.hpp>
@@ -105,6 +106,8 @@ struct Figure {
   /// A scene graph and its evaluation: drawn as the diagram beside the scene.
   std::optional<SceneGraph> graph;
   std::optional<Evaluation> evaluation;
+  /// Bounding volumes: the shape with the reference's and the student's volume.
+  std::optional<render::VolumeCheckFigure> volumes;
 };
 
 struct GradeResult {

@@ -80,7 +80,9 @@ std::vector<std::string> write_student_files(const GradeResult& r, const std::st
     const std::string file = safe_file_name(f.name);
     for (const char* ext : {".png", ".pdf"}) {
       const std::string path = (folder / (file + ext)).string();
-      if (f.graph && f.evaluation)
+      if (f.volumes)
+        render::render_volume_check(*f.volumes, theme, path);
+      else if (f.graph && f.evaluation)
         render::render_scenegraph(*f.graph, *f.evaluation, render::GraphView::overview, theme,
                                   path);
       else if (f.trace)

@@ -11,6 +11,8 @@
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
 
+#include <scenetree/grade/volumes_submission.hpp>
+
 namespace scenetree::grade {
 namespace {
 
@@ -513,10 +515,15 @@ Submission TextParser::parse() {
       const std::vector<Token> tokens = words(i, line_end, false);
       std::string key = tokens[0].text;
       if (key.size() > 1 && key.back() == ':') key.pop_back();
+      // A volume line ("circle A center ...", "node 0.2 ..."): volumes_submission.cpp.
+      const bool volume_line = tokens[0].text.back() != ':' && is_volume_keyword(key);
       const bool keyword =
-          key == "exercise" || key == "student" || key == "result" || key == "tree";
+          key == "exercise" || key == "student" || key == "result" || key == "tree" || volume_line;
       if (in_tree_ && (indent > 0 || !keyword)) {
         tree_line(i, line_end, indent);
+      } else if (volume_line) {
+        finish_tree();
+        read_volume_line(text_, i, line_end, file_, sub_);
       } else if (keyword) {
         finish_tree();
         std::vector<Token> rest(tokens.begin() + 1, tokens.end());
@@ -573,9 +580,11 @@ Submission TextParser::parse() {
     begin = end + 1;
   }
   finish_tree();
-  if (!sub_.has_steps && !sub_.has_result && sub_.trees.empty())
+  if (!sub_.has_steps && !sub_.has_result && sub_.trees.empty() && sub_.volumes.empty() &&
+      sub_.circle_nodes.empty() && !sub_.children_range)
     throw InputError(file_, "line 1, column 1",
-                     "no steps, result or tree: the notation is described in docs/notation.md");
+                     "no steps, result, tree or volumes: the notation is described in "
+                     "docs/notation.md");
   return std::move(sub_);
 }
 
@@ -642,14 +651,19 @@ Submission submission_from_json(const json& value, const std::string& file) {
     sub.graph_pointer = "";
     return sub;
   }
-  const io::ObjectReader r(root, {"format", "exercise", "student", "steps", "result", "tree",
-                                  "trees", "graph", "order", "drawn"});
+  const io::ObjectReader r(
+      root, {"format", "exercise", "student", "steps", "result", "tree", "trees", "graph", "order",
+             "drawn", "volumes", "hierarchy", "children"});
   Submission sub;
   sub.file = file;
   // Scene graphs: read (and checked) by the scene-graph grader.
   if (auto v = r.optional("graph")) sub.graph = v->value();
   if (auto v = r.optional("order")) sub.order = v->value();
   if (auto v = r.optional("drawn")) sub.drawn = v->value();
+  // Bounding volumes: volumes_submission.cpp.
+  if (auto v = r.optional("volumes")) read_volumes_json(*v, sub);
+  if (auto v = r.optional("hierarchy")) read_hierarchy_json(*v, sub);
+  if (auto v = r.optional("children")) read_children_json(*v, sub);
   const Reader format = r.required("format");
   if (format.string() != kSubmissionFormat)
     format.fail("expected \"" + std::string(kSubmissionFormat) + "\", got " +
@@ -678,10 +692,11 @@ Submission submission_from_json(const json& value, const std::string& file) {
     for (std::size_t i = 0; i < n; ++i) sub.trees.push_back(read_tree(v->element(i)));
   }
   if (!sub.has_steps && !sub.has_result && sub.trees.empty() && sub.graph.is_null() &&
-      sub.order.is_null())
+      sub.order.is_null() && sub.volumes.empty() && sub.circle_nodes.empty() && !sub.children_range)
     root.fail(
         "a submission needs \"steps\" and \"result\" (a traversal), \"tree\" (a build), "
-        "\"graph\" or \"order\" (a scene graph)");
+        "\"graph\" or \"order\" (a scene graph), \"volumes\" or \"hierarchy\" (bounding "
+        "volumes)");
   return sub;
 }
 
@@ -715,6 +730,7 @@ json submission_to_json(const Submission& sub) {
   if (!sub.graph.is_null()) j["graph"] = sub.graph;
   if (!sub.order.is_null()) j["order"] = sub.order;
   if (!sub.drawn.is_null()) j["drawn"] = sub.drawn;
+  volumes_to_json(sub, j);
   auto tree_json = [](const SubmittedTree& t) {
     json tj = json::object();
     tj["format"] = io::kTreeFormat;
@@ -762,6 +778,7 @@ std::string submission_to_text(const Submission& sub) {
     out += "tree " + t.structure + "\n";
     if (!t.nodes.empty()) node_text(t, 0, 2, out);
   }
+  out += volumes_to_text(sub);
   return out;
 }
 

@@ -5,6 +5,7 @@
 // column and what was expected.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <scenetree/core/geometry.hpp>
+#include <scenetree/core/volumes.hpp>
 
 namespace scenetree::grade {
 
@@ -57,6 +59,33 @@ struct SubmittedTree {
   std::string where;
 };
 
+/// One bounding volume as the student wrote it (docs/notation.md, "Bounding
+/// volumes"): a circle, or the corners of a box or a convex polygon.
+struct SubmittedVolume {
+  VolumeKind kind = VolumeKind::circle;
+  Circle circle;             ///< circle
+  std::vector<Vec2> points;  ///< aabb: min, max; obb, kdop, hull: the corners in order
+  std::string where;
+};
+
+/// The volumes of one object of the scene, and the order from the tightest.
+struct SubmittedObjectVolumes {
+  std::string object;
+  std::vector<SubmittedVolume> volumes;  ///< each kind at most once
+  std::vector<VolumeKind> tightest;      ///< from the tightest; empty when not given
+  std::string tightest_where;
+  std::string where;
+};
+
+/// One node of a submitted circle hierarchy: its quadrant path from the root
+/// (0 = SW, 1 = SE, 2 = NW, 3 = NE; empty for the root) and its circle.
+struct SubmittedCircleNode {
+  std::vector<int> path;
+  bool leaf = false;
+  Circle circle;
+  std::string where;
+};
+
 struct Submission {
   std::string file;  ///< where it came from (for messages)
   std::string exercise;
@@ -75,6 +104,12 @@ struct Submission {
   nlohmann::ordered_json order = nullptr;
   nlohmann::ordered_json drawn = nullptr;
   std::string graph_pointer = "/graph";  ///< where `graph` sits in the file ("" for a bare graph)
+  /// Bounding-volume exercises (volumes_grade.cpp): the volumes per object;
+  /// the circle hierarchy's nodes and the answer "a node has MIN to MAX children".
+  std::vector<SubmittedObjectVolumes> volumes;
+  std::vector<SubmittedCircleNode> circle_nodes;
+  std::optional<std::array<int, 2>> children_range;
+  std::string children_where;
 };
 
 /// Reads a submission: JSON when the text starts with "{" (after blanks),

@@ -1,4 +1,5 @@
 #include <scenetree/grade/variants.hpp>
+#include <scenetree/grade/volumes_grade.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -266,6 +267,15 @@ bool keeps_character(const std::vector<PartCharacter>& original,
 std::vector<Variant> make_variants(const io::Exercise& original, int count, std::uint32_t seed) {
   if (count < 1 || count > 99)
     throw InputError("", "--count", "must be from 1 to 99, got " + std::to_string(count));
+  if (io::is_volume_kind(original.kind)) {
+    // Bounding volumes: volumes_grade.cpp turns and moves the shapes.
+    std::vector<Variant> variants;
+    for (VolumeVariant& v : volume_variants(original, count, seed)) {
+      GradingExercise prepared = prepare(v.exercise);
+      variants.push_back({std::move(v.exercise), std::move(prepared), v.attempts});
+    }
+    return variants;
+  }
   const GradingExercise graded = prepare(original);
   const std::vector<PartCharacter> wanted = character_of(graded);
   std::vector<Variant> out;

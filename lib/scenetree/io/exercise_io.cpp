@@ -47,8 +47,14 @@ const std::vector<std::string>& exercise_kinds() {
       "bsp-build",          "bsp-traversal",  "quadtree-point-query", "kdtree-point-query",
       "bsp-point-query",
       // Scene graphs (the grade layer's scenegraph_grade.cpp).
-      "scenegraph-build", "scenegraph-pointers", "scenegraph-order"};
+      "scenegraph-build", "scenegraph-pointers", "scenegraph-order",
+      // Bounding volumes (the grade layer's volumes_grade.cpp).
+      "volumes", "circletree-build"};
   return kinds;
+}
+
+bool is_volume_kind(const std::string& kind) {
+  return kind == "volumes" || kind == "circletree-build";
 }
 
 bool is_scenegraph_kind(const std::string& kind) {
@@ -109,7 +115,21 @@ Exercise exercise_from_json(const json& value, const std::string& file,
     root.fail("a point-query exercise needs its \"point\": [x, y]");
   if (auto p = o.optional("params")) {
     ObjectReader params(*p, {"max_depth", "max_objects", "split", "mode", "mailbox", "method",
-                             "cells", "after_mistake"});
+                             "cells", "after_mistake", "enclose_tolerance", "area_full",
+                             "area_zero", "leaf_edges"});
+    const bool volumes = is_volume_kind(ex.kind);
+    for (const char* member : {"enclose_tolerance", "area_full", "area_zero", "leaf_edges"})
+      if (auto v = params.optional(member); v && !volumes)
+        v->fail("only the bounding-volume exercises have \"" + std::string(member) + "\"");
+    if (auto v = params.optional("enclose_tolerance")) {
+      ex.params.enclose_tolerance = v->number_at_least(0);
+      if (ex.params.enclose_tolerance > 0.5) v->fail("must be at most 0.5 (of the shape's size)");
+    }
+    if (auto v = params.optional("area_full")) ex.params.area_full = v->number_at_least(0);
+    if (auto v = params.optional("area_zero")) ex.params.area_zero = v->number_at_least(0);
+    if (ex.params.area_zero <= ex.params.area_full || ex.params.area_zero > 100)
+      p->fail("area_zero must be greater than area_full and at most 100");
+    if (auto v = params.optional("leaf_edges")) ex.params.leaf_edges = v->integer(1, 1000000);
     if (auto v = params.optional("method")) {
       ex.params.method = v->string();
       if (ex.params.method != "bottom-up" && ex.params.method != "median" &&
@@ -175,6 +195,12 @@ json exercise_to_json(const Exercise& ex) {
   params["method"] = ex.params.method;
   if (ex.params.nx > 0 && ex.params.ny > 0) params["cells"] = {ex.params.nx, ex.params.ny};
   params["after_mistake"] = ex.params.after_mistake;
+  if (is_volume_kind(ex.kind)) {
+    params["enclose_tolerance"] = number_to_json(ex.params.enclose_tolerance);
+    params["area_full"] = number_to_json(ex.params.area_full);
+    params["area_zero"] = number_to_json(ex.params.area_zero);
+    params["leaf_edges"] = ex.params.leaf_edges;
+  }
   out["params"] = params;
   out["points"] = number_to_json(ex.points);
   if (!ex.rubric.is_null()) out["rubric"] = ex.rubric;

@@ -30,6 +30,11 @@ struct ExerciseParams {
   /// Grading of traversals: what follows the first mistake ("stop",
   /// "continue" or "resync"; see docs/grading.md).
   std::string after_mistake = "continue";
+  // Bounding volumes (kinds "volumes" and "circletree-build"; docs/grading.md).
+  double enclose_tolerance = 0.02;  ///< how far the shape may stick out, as a part of its size
+  double area_full = 0.05;          ///< an area up to this much above the least: full points
+  double area_zero = 0.30;          ///< falling linearly to none at this much above
+  int leaf_edges = 3;               ///< circle hierarchy: a cell with fewer edges is a leaf
 };
 
 struct Exercise {
@@ -59,6 +64,9 @@ struct Exercise {
 
 /// True for the kinds graded on a scene graph ("scenegraph-build", ...).
 bool is_scenegraph_kind(const std::string& kind);
+
+/// True for the bounding-volume kinds ("volumes", "circletree-build").
+bool is_volume_kind(const std::string& kind);
 
 /// The kinds this version knows.
 const std::vector<std::string>& exercise_kinds();

@@ -10,6 +10,7 @@
 #include <scenetree/core/error.hpp>
 #include <scenetree/render/canvas.hpp>
 #include <scenetree/render/panels.hpp>
+#include <scenetree/render/sheet.hpp>
 #include <scenetree/render/volumes.hpp>
 
 namespace scenetree::render {
@@ -431,6 +432,198 @@ void render_volumes(const VolumeFigure& figure, const Theme& theme, const std::s
   else
     draw_scene(canvas, theme, figure, layout);
   canvas.finish();
+}
+
+// --- the grading figure -------------------------------------------------------------------
+
+namespace {
+
+void outline_path(cairo_t* cr, const WorldView& v, const VolumeOutline& o) {
+  if (o.circle)
+    shape_path(cr, v, *o.circle);
+  else
+    polygon_path(cr, v, o.polygon);
+}
+
+Rect check_world(const VolumeCheckFigure& f) {
+  std::optional<Rect> world;
+  auto add = [&](const Rect& r) { world = world ? world->united(r) : r; };
+  for (const Shape& s : f.shapes) add(bounds(s));
+  for (const auto* list : {&f.expected, &f.got})
+    for (const VolumeOutline& o : *list) {
+      if (o.circle) add(bounds(*o.circle));
+      for (const Vec2 p : o.polygon) add({p, p});
+    }
+  for (const Rect& c : f.cells) add(c);
+  if (f.marked) add({*f.marked, *f.marked});
+  Rect r = world.value_or(Rect{{0, 0}, {1, 1}});
+  const double size = std::max({r.width(), r.height(), 1e-9});
+  const double pad = size * 0.06;
+  r.min = r.min - Vec2{pad, pad};
+  r.max = r.max + Vec2{pad, pad};
+  return r;
+}
+
+// Grid numbers as short as they are: "2", "2.5" (a decimal comma in Czech).
+std::string grid_number(const Theme& theme, double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", std::fabs(v) < 1e-9 ? 0.0 : v);
+  std::string out = buffer;
+  if (theme.language == "cs") std::replace(out.begin(), out.end(), '.', ',');
+  return out;
+}
+
+// A grid of whole units (or 2, 5, 10, ...) with numbers, so that corners can
+// be read off the printed page.
+void draw_grid(const Canvas& canvas, const Theme& theme, const WorldView& v) {
+  cairo_t* cr = canvas.cr();
+  const Rect& w = v.world;
+  const double span = std::max(w.width(), w.height());
+  double step = 1;
+  while (span / step > 30) step *= step == 1 || step == 10 || step == 100 ? 2 : 2.5;
+  while (span / step < 6 && step > 1e-6) step /= 2;
+  const double x0 = std::ceil(w.min.x / step) * step;
+  const double y0 = std::ceil(w.min.y / step) * step;
+  TextStyle label = text_style(theme, 0.7);
+  label.color = mix(label.color, {1, 1, 1}, 0.45);
+  cairo_set_line_width(cr, 0.5);
+  cairo_set_source_rgb(cr, 0.86, 0.88, 0.92);
+  for (double x = x0; x <= w.max.x; x += step) {
+    cairo_move_to(cr, v.px(x), v.py(w.min.y));
+    cairo_line_to(cr, v.px(x), v.py(w.max.y));
+  }
+  for (double y = y0; y <= w.max.y; y += step) {
+    cairo_move_to(cr, v.px(w.min.x), v.py(y));
+    cairo_line_to(cr, v.px(w.max.x), v.py(y));
+  }
+  cairo_stroke(cr);
+  const int every = span / step > 15 ? 2 : 1;
+  int k = 0;
+  for (double x = x0; x <= w.max.x; x += step, ++k)
+    if (k % every == 0)
+      canvas.draw_text(escape_markup(grid_number(theme, x)), label, v.px(x), v.py(w.min.y) + 2, 0.5,
+                       0);
+  k = 0;
+  for (double y = y0; y <= w.max.y; y += step, ++k)
+    if (k % every == 0)
+      canvas.draw_text(escape_markup(grid_number(theme, y)), label, v.px(w.min.x) - 3, v.py(y), 1,
+                       0.5);
+}
+
+void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigure& f) {
+  cairo_t* cr = canvas.cr();
+  const double W = theme.width, H = theme.height, margin = margin_of(theme);
+  const TextStyle title = text_style(theme, 1.15, true);
+  const bool cs = theme.language == "cs";
+  const Box head =
+      canvas.draw_text(escape_markup(cs ? f.title.cs : f.title.en), title, margin, margin);
+  draw_rule(canvas, margin, head.bottom() + 4, W - margin, head.bottom() + 4);
+  TextStyle note = text_style(theme, 0.9);
+  note.wrap_width = W - 2 * margin;
+  std::string notes;
+  for (const Caption& line : f.notes) {
+    if (!notes.empty()) notes += '\n';
+    notes += cs ? line.cs : line.en;
+  }
+  const double notes_h = notes.empty() ? 0 : canvas.measure(escape_markup(notes), note).h + 8;
+  const double label_room = theme.font_size * 2.2;
+  const Box drawing{margin + label_room, head.bottom() + 12, W - 2 * margin - 2 * label_room,
+                    H - head.bottom() - 12 - margin - notes_h - theme.font_size * 1.2};
+  const WorldView v = fit_world(check_world(f), drawing);
+  if (v.scale > 0) {
+    draw_grid(canvas, theme, v);
+    const Rgb shape_line = mix(parse_color(theme.text), {1, 1, 1}, 0.2);
+    for (const Shape& shape : f.shapes) {
+      shape_path(cr, v, shape);
+      if (has_no_area(shape)) {
+        canvas.set_color(shape_line);
+        cairo_set_line_width(cr, 3.2);
+        cairo_stroke(cr);
+      } else {
+        canvas.set_color({0.84, 0.84, 0.84}, 0.85);
+        cairo_fill_preserve(cr);
+        canvas.set_color(shape_line);
+        cairo_set_line_width(cr, 1.4);
+        cairo_stroke(cr);
+      }
+    }
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (const Rect& c : f.cells) {
+      cairo_rectangle(cr, v.px(c.min.x), v.py(c.max.y), c.width() * v.scale, c.height() * v.scale);
+      cairo_set_source_rgba(cr, 0.45, 0.45, 0.5, 0.6);
+      cairo_set_line_width(cr, 0.7);
+      cairo_stroke(cr);
+    }
+    for (const VolumeOutline& o : f.expected) {
+      outline_path(cr, v, o);
+      stroke_with(canvas, look_of(o.kind), 1.1 * o.weight);
+    }
+    for (const VolumeOutline& o : f.got) {
+      outline_path(cr, v, o);
+      VolumeLook red{parse_color("#c0152f"), {6, 3}, 2.6};
+      stroke_with(canvas, red, 1);
+    }
+    TextStyle id = text_style(theme, 1.0, true);
+    id.halo = true;
+    for (std::size_t i = 0; i < f.shapes.size() && i < f.labels.size(); ++i) {
+      const Vec2 c = bounds(f.shapes[i]).center();
+      canvas.draw_text(escape_markup(f.labels[i]), id, v.px(c.x), v.py(c.y), 0.5, 0.5);
+    }
+    TextStyle small = text_style(theme, 0.75, true);
+    small.color = look_of(VolumeKind::circle).color;
+    small.halo = true;
+    for (const VolumeOutline& o : f.expected)
+      if (!o.label.empty() && o.circle)
+        canvas.draw_text(escape_markup(o.label), small, v.px(o.circle->center.x),
+                         v.py(o.circle->center.y), 0.5, 0.5);
+    if (f.marked) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, v.px(f.marked->x), v.py(f.marked->y), 7, 0, 2 * std::numbers::pi);
+      canvas.set_color(parse_color("#c0152f"));
+      cairo_set_line_width(cr, 2.4);
+      cairo_stroke(cr);
+      cairo_arc(cr, v.px(f.marked->x), v.py(f.marked->y), 2.2, 0, 2 * std::numbers::pi);
+      cairo_fill(cr);
+    }
+  }
+  if (!notes.empty())
+    canvas.draw_text(escape_markup(notes), note, margin, H - margin - notes_h + 8);
+}
+
+}  // namespace
+
+void render_volume_check(const VolumeCheckFigure& figure, const Theme& theme,
+                         const std::string& path) {
+  render_volume_pages({figure}, theme, path);
+}
+
+std::vector<std::string> render_volume_pages(const std::vector<VolumeCheckFigure>& pages,
+                                             const Theme& theme, const std::string& path) {
+  const Format format = format_for_path(path);
+  check_size(theme);
+  std::vector<std::string> written;
+  if (pages.empty()) return written;
+  if (format == Format::pdf) {
+    Canvas canvas(format, path, theme.width, theme.height, theme.font);
+    canvas.set_pdf_creation_date("2000-01-01T00:00:00Z");
+    for (std::size_t i = 0; i < pages.size(); ++i) {
+      if (i > 0) canvas.next_page();
+      canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
+      draw_check(canvas, theme, pages[i]);
+    }
+    canvas.finish();
+    written.push_back(path);
+    return written;
+  }
+  for (std::size_t i = 0; i < pages.size(); ++i) {
+    const std::string out = i == 0 ? path : solution_path(path, static_cast<int>(i) - 1);
+    Canvas canvas(format, out, theme.width, theme.height, theme.font);
+    canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
+    draw_check(canvas, theme, pages[i]);
+    canvas.finish();
+    written.push_back(out);
+  }
+  return written;
 }
 
 }  // namespace scenetree::render
