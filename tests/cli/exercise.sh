@@ -5,7 +5,7 @@ source "$(dirname "$0")/lib.sh"
 
 expect_exit 0 "$ST" exercise list
 expect_stderr_empty
-for id in SD1 SD2 KD1 KD2 QT1 BV1 BV2 BT1 BSP1 BP1 QP1; do
+for id in SD1 SD2 KD1 KD2 QT1 BV1 BV2 BT1 BSP1 BP1 QP1 BVC1 CH1; do
   expect_stdout_match "^$id	"
 done
 expect_stdout_match '^SD1	quadtree-build\+kdtree-build	'
@@ -35,7 +35,7 @@ expect_stdout_match '"format": "scenetree/submission@1"'
 
 # ------------------------------------------------------------ task sheets
 # A PDF: the task, then one page per graded part (SD1: quadtree and kD-tree).
-for id in KD1 QT1 SD1 BV1 BV2 BT1 BSP1; do
+for id in KD1 QT1 SD1 BV1 BV2 BT1 BSP1 BVC1 CH1; do
   CASE=$id
   expect_exit 0 "$ST" exercise sheet "$id" -o "$TMP/sheet-$id.pdf"
   expect_stdout_match "sheet-$id\.pdf$"
@@ -61,7 +61,7 @@ expect_error 2 'KD9: no built-in exercise' "$ST" exercise sheet KD9 -o "$TMP/x.p
 expect_error 1 'cannot write' "$ST" exercise sheet KD1 -o "$TMP/no/such/dir/x.pdf"
 
 # --------------------------------------------------------------- variants
-for id in KD1 KD2 QT1 SD1; do
+for id in KD1 KD2 QT1 SD1 BVC1 CH1; do
   CASE=$id
   expect_exit 0 "$ST" exercise variants "$id" --count 3 --seed 7 -o "$TMP/va-$id"
   expect_exit 0 "$ST" exercise variants "$id" --count 3 --seed 7 -o "$TMP/vb-$id"

@@ -3,7 +3,7 @@
 # bash grade.sh /path/to/scenetree /path/to/source-dir
 source "$(dirname "$0")/lib.sh"
 
-for id in SD1 SD2 KD1 KD2 QT1 BV1 BV2 BT1 BSP1 BP1 QP1; do
+for id in SD1 SD2 KD1 KD2 QT1 BV1 BV2 BT1 BSP1 BP1 QP1 BVC1 CH1; do
   CASE=$id
   "$ST" exercise solve "$id" -o "$TMP/$id.json" 2>/dev/null
   "$ST" exercise solve "$id" --text -o "$TMP/$id.txt" 2>/dev/null

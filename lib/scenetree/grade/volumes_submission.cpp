@@ -235,8 +235,10 @@ void read_volume_line(const std::string& text, std::size_t begin, std::size_t en
   // The volumes of an object: "KIND OBJECT numbers..." and "tightest OBJECT kinds...".
   if (w.size() < 2) fail_here("expected the object's id after \"" + key + "\"");
   if (w[1].text.size() > kMaxNameLength) line.fail(w[1].offset, "a name longer than 200 bytes");
-  if (kind_of(w[1].text) || std::isdigit(static_cast<unsigned char>(w[1].text[0])) ||
-      w[1].text[0] == '-' || w[1].text[0] == '.')
+  const std::string& id = w[1].text;
+  if (kind_of(id) || std::isdigit(static_cast<unsigned char>(id[0])) || id[0] == '-' ||
+      id[0] == '.' || id[0] == '+' || id == "center" || id == "radius" || id == "corners" ||
+      id == "min" || id == "max" || id == "polygon")
     line.fail(w[1].offset, "expected the object's id after \"" + key + "\" (like \"" + key +
                                " A ...\"), got " + quote(w[1].text));
   SubmittedObjectVolumes& entry = object_entry(sub, w[1].text, where);
