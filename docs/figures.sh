@@ -131,6 +131,13 @@ scenetree exercise sheet KD1 -o docs/images/sheet-kd1.png >/dev/null
 made sheet-kd1.png
 made sheet-kd1-solution.png
 
+# grading.md, "Bounding volumes": BVC1's solution page and a graded mistake
+scenetree exercise sheet BVC1 -o docs/images/sheet-bvc1.png >/dev/null
+made sheet-bvc1.png
+made sheet-bvc1-solution.png
+scenetree grade BVC1 docs/examples/grading/bvc1-xnovak01.txt -o grades-bvc1 >/dev/null
+frame grades-bvc1/xnovak01/A-hull.png grade-bvc1-hull.png
+
 # volume-trees.md
 scenetree build docs/examples/circle-body.json --structure circletree -o circle-body-ct.json 2>/dev/null
 scenetree render circle-body-ct.json --scene docs/examples/circle-body.json -o docs/images/circle-body-circletree.png
@@ -223,6 +230,9 @@ made cs/volumes-wedge.png
 scenetree exercise sheet KD1 --lang cs -o docs/images/cs/sheet-kd1.png >/dev/null
 made cs/sheet-kd1.png
 made cs/sheet-kd1-solution.png
+scenetree exercise sheet BVC1 --lang cs -o docs/images/cs/sheet-bvc1.png >/dev/null
+made cs/sheet-bvc1.png
+made cs/sheet-bvc1-solution.png
 
 # cs/volume-trees.md
 scenetree build docs/examples/circle-body.json --structure circletree -o circle-body-ct.json 2>/dev/null

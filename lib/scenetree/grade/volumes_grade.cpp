@@ -797,6 +797,18 @@ GradingExercise prepare_volumes(const io::Exercise& exercise) {
   return gx;
 }
 
+// The reference as a student would write it: coordinates without the last
+// bits of rounding noise (2.9999999999999996 -> 3).
+double clean(double v) {
+  return std::fabs(v) < 1e6 ? std::round(v * 1e9) / 1e9 + 0.0 : v;
+}
+
+SubmittedVolume cleaned(SubmittedVolume v) {
+  v.circle = {{clean(v.circle.center.x), clean(v.circle.center.y)}, clean(v.circle.radius)};
+  for (Vec2& p : v.points) p = {clean(p.x), clean(p.y)};
+  return v;
+}
+
 Submission solve_volumes(const GradingExercise& gx) {
   const io::Exercise& ex = gx.exercise;
   Submission sub;
@@ -809,7 +821,7 @@ Submission solve_volumes(const GradingExercise& gx) {
       entry.object = o.id;
       std::vector<std::pair<double, VolumeKind>> by_area;
       for (const VolumeKind kind : kVolumeKinds) {
-        entry.volumes.push_back(reference_volume(reference, kind));
+        entry.volumes.push_back(cleaned(reference_volume(reference, kind)));
         by_area.push_back({submitted_area(entry.volumes.back()), kind});
       }
       std::stable_sort(by_area.begin(), by_area.end(),
@@ -821,7 +833,9 @@ Submission solve_volumes(const GradingExercise& gx) {
   }
   for (const CircleCell& c :
        circle_hierarchy(ex.scene.objects.front().shape, ex.params.leaf_edges, ex.params.max_depth))
-    sub.circle_nodes.push_back({c.path, c.leaf, c.circle, ""});
+    sub.circle_nodes.push_back(
+        {c.path, c.leaf, cleaned(SubmittedVolume{VolumeKind::circle, c.circle, {}, ""}).circle,
+         ""});
   sub.children_range = std::array<int, 2>{2, 4};
   return sub;
 }
