@@ -137,6 +137,10 @@ made sheet-bvc1.png
 made sheet-bvc1-solution.png
 scenetree grade BVC1 docs/examples/grading/bvc1-xnovak01.txt -o grades-bvc1 >/dev/null
 frame grades-bvc1/xnovak01/A-hull.png grade-bvc1-hull.png
+# volume-trees.md, "The exercise CH1": its solution page
+scenetree exercise sheet CH1 -o docs/images/sheet-ch1.png >/dev/null
+made sheet-ch1.png
+made sheet-ch1-solution.png
 
 # volume-trees.md
 scenetree build docs/examples/circle-body.json --structure circletree -o circle-body-ct.json 2>/dev/null
