@@ -388,26 +388,6 @@ std::vector<Vec2> cell_points(const std::vector<Segment>& pieces) {
   return points;
 }
 
-std::optional<Segment> clip(const Segment& s, const Rect& box) {
-  double t0 = 0;
-  double t1 = 1;
-  const Vec2 d = s.b - s.a;
-  for (int axis = 0; axis < 2; ++axis) {
-    const double a = s.a[axis];
-    if (d[axis] == 0) {
-      if (a < box.lo(axis) || a > box.hi(axis)) return std::nullopt;
-      continue;
-    }
-    double ta = (box.lo(axis) - a) / d[axis];
-    double tb = (box.hi(axis) - a) / d[axis];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return std::nullopt;
-  }
-  return Segment{t0 == 0 ? s.a : s.a + d * t0, t1 == 1 ? s.b : s.a + d * t1};
-}
-
 void build_cells(const std::vector<Segment>& pieces, std::vector<int> path, int leaf_edges,
                  int max_depth, std::vector<CircleCell>& out) {
   CircleCell cell;
@@ -424,22 +404,8 @@ void build_cells(const std::vector<Segment>& pieces, std::vector<int> path, int 
   const bool leaf = cell.leaf;
   out.push_back(std::move(cell));
   if (leaf) return;
-  const Vec2 c = box.center();
-  const bool split_x = box.width() > 0;
-  const bool split_y = box.height() > 0;
   for (int q = 0; q < 4; ++q) {
-    const int ix = q & 1;
-    const int iy = q >> 1;
-    if ((ix == 1 && !split_x) || (iy == 1 && !split_y)) continue;
-    Rect quadrant = box;
-    if (split_x) (ix == 0 ? quadrant.max.x : quadrant.min.x) = c.x;
-    if (split_y) (iy == 0 ? quadrant.max.y : quadrant.min.y) = c.y;
-    std::vector<Segment> inside;
-    for (const Segment& s : pieces) {
-      const std::optional<Segment> part = clip(s, quadrant);
-      // A piece that only touches the quadrant is held by its neighbour.
-      if (part && (part->a != part->b || s.a == s.b)) inside.push_back(*part);
-    }
+    const std::vector<Segment> inside = quadrant_pieces(pieces, box, q);
     if (inside.empty()) continue;
     std::vector<int> child = path;
     child.push_back(q);

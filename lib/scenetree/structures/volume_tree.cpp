@@ -118,22 +118,8 @@ class Builder {
   // the other way, so that no two children hold the same part.
   void split_quadrants(const std::vector<Segment>& pieces, const Rect& box, int object, int depth,
                        int id) {
-    const Vec2 c = box.center();
-    const bool split_x = box.width() > 0;
-    const bool split_y = box.height() > 0;
     for (int q = 0; q < 4; ++q) {  // SW, SE, NW, NE
-      const int ix = q & 1;
-      const int iy = q >> 1;
-      if ((ix == 1 && !split_x) || (iy == 1 && !split_y)) continue;
-      Rect quadrant = box;
-      if (split_x) (ix == 0 ? quadrant.max.x : quadrant.min.x) = c.x;
-      if (split_y) (iy == 0 ? quadrant.max.y : quadrant.min.y) = c.y;
-      std::vector<Segment> inside;
-      for (const Segment& s : pieces) {
-        const std::optional<Segment> part = clip_segment(s, quadrant);
-        // A piece that only touches the quadrant is held by its neighbour.
-        if (part && (part->a != part->b || s.a == s.b)) inside.push_back(*part);
-      }
+      const std::vector<Segment> inside = quadrant_pieces(pieces, box, q);
       if (inside.empty()) continue;  // an empty quadrant: no node
       build_body(inside, object, depth + 1, id, false);
     }
@@ -226,6 +212,25 @@ bool volume_holds(const OrientedBox& box, Vec2 p) {
       kRelative * (box.half[0] + box.half[1] + magnitude(box.center) + magnitude(p) + 1);
   return std::abs(dot(f, box.axes[0])) <= box.half[0] + m &&
          std::abs(dot(f, box.axes[1])) <= box.half[1] + m;
+}
+
+std::vector<Segment> quadrant_pieces(const std::vector<Segment>& pieces, const Rect& box, int q) {
+  const bool split_x = box.width() > 0;
+  const bool split_y = box.height() > 0;
+  const int ix = q & 1;
+  const int iy = (q >> 1) & 1;
+  if ((ix == 1 && !split_x) || (iy == 1 && !split_y)) return {};
+  const Vec2 c = box.center();
+  Rect quadrant = box;
+  if (split_x) (ix == 0 ? quadrant.max.x : quadrant.min.x) = c.x;
+  if (split_y) (iy == 0 ? quadrant.max.y : quadrant.min.y) = c.y;
+  std::vector<Segment> inside;
+  for (const Segment& s : pieces) {
+    const std::optional<Segment> part = clip_segment(s, quadrant);
+    // A piece that only touches the quadrant is held by its neighbour.
+    if (part && (part->a != part->b || s.a == s.b)) inside.push_back(*part);
+  }
+  return inside;
 }
 
 std::vector<Segment> outline_edges(const Shape& shape) {

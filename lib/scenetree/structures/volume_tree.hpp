@@ -93,6 +93,14 @@ bool volume_holds(const Kdop& kdop, Vec2 p);
 /// The outline edges of a shape, as the hierarchies split them.
 std::vector<Segment> outline_edges(const Shape& shape);
 
+/// The circle hierarchy's split of a node (the lecture's): the parts of
+/// `pieces` in quadrant q (0 SW, 1 SE, 2 NW, 3 NE) of `box`, clipped to the
+/// closed quadrant; a piece that only touches the quadrant belongs to its
+/// neighbour. A box of no width (or height) is only halved the other way, so
+/// that no two quadrants hold the same part: quadrants 1 and 3 (or 2 and 3)
+/// are then empty. An empty result: no child there.
+std::vector<Segment> quadrant_pieces(const std::vector<Segment>& pieces, const Rect& box, int q);
+
 class VolumeTree {
  public:
   struct Node {
