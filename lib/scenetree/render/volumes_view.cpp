@@ -565,17 +565,54 @@ void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigur
     }
     TextStyle id = text_style(theme, 1.0, true);
     id.halo = true;
+    std::vector<Box> placed;  // the labels drawn so far
     for (std::size_t i = 0; i < f.shapes.size() && i < f.labels.size(); ++i) {
       const Vec2 c = bounds(f.shapes[i]).center();
-      canvas.draw_text(escape_markup(f.labels[i]), id, v.px(c.x), v.py(c.y), 0.5, 0.5);
+      placed.push_back(
+          canvas.draw_text(escape_markup(f.labels[i]), id, v.px(c.x), v.py(c.y), 0.5, 0.5));
     }
     TextStyle small = text_style(theme, 0.75, true);
     small.color = look_of(VolumeKind::circle).color;
     small.halo = true;
+    // A hierarchy's node labels: the smallest circles first at their centres
+    // (they have the least room), each larger one moved inside its circle,
+    // off its centre, where it covers no label placed before it.
+    std::vector<const VolumeOutline*> labelled;
     for (const VolumeOutline& o : f.expected)
-      if (!o.label.empty() && o.circle)
-        canvas.draw_text(escape_markup(o.label), small, v.px(o.circle->center.x),
-                         v.py(o.circle->center.y), 0.5, 0.5);
+      if (!o.label.empty() && o.circle) labelled.push_back(&o);
+    std::stable_sort(labelled.begin(), labelled.end(),
+                     [](const VolumeOutline* a, const VolumeOutline* b) {
+                       return a->circle->radius < b->circle->radius;
+                     });
+    const auto overlaps = [&](const Box& b) {
+      for (const Box& p : placed)
+        if (b.x < p.right() + 2 && p.x < b.right() + 2 && b.y < p.bottom() + 1 &&
+            p.y < b.bottom() + 1)
+          return true;
+      return false;
+    };
+    for (const VolumeOutline* o : labelled) {
+      const std::string text = escape_markup(o->label);
+      const Box size = canvas.measure(text, small);
+      const double cx = v.px(o->circle->center.x);
+      const double cy = v.py(o->circle->center.y);
+      const double r = o->circle->radius * v.scale;
+      Box chosen{cx - size.w / 2, cy - size.h / 2, size.w, size.h};
+      bool found = !overlaps(chosen);
+      for (const double reach : {0.45, 0.75}) {
+        for (int k = 0; k < 8 && !found; ++k) {
+          const double a = std::numbers::pi / 2 + k * std::numbers::pi / 4;
+          const Box b{cx + reach * r * std::cos(a) - size.w / 2,
+                      cy - reach * r * std::sin(a) - size.h / 2, size.w, size.h};
+          if (!overlaps(b)) {
+            chosen = b;
+            found = true;
+          }
+        }
+      }
+      placed.push_back(chosen);
+      canvas.draw_text(text, small, chosen.cx(), chosen.cy(), 0.5, 0.5);
+    }
     if (f.marked) {
       cairo_new_sub_path(cr);
       cairo_arc(cr, v.px(f.marked->x), v.py(f.marked->y), 7, 0, 2 * std::numbers::pi);
