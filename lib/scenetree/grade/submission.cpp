@@ -11,6 +11,7 @@
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
 
+#include <scenetree/grade/scenegraph_notation.hpp>
 #include <scenetree/grade/volumes_submission.hpp>
 
 namespace scenetree::grade {
@@ -748,13 +749,14 @@ json submission_to_json(const Submission& sub) {
 }
 
 Submission submission_from_text(const std::string& text, const std::string& file) {
+  if (is_scenegraph_text(text)) return scenegraph_submission_from_text(text, file);
   TextParser parser(text, file);
   return parser.parse();
 }
 
 std::string submission_to_text(const Submission& sub) {
-  if (!sub.graph.is_null() || !sub.order.is_null())
-    throw InputError("--text", "", "a scene-graph submission is written as JSON only");
+  if (!sub.graph.is_null() || !sub.order.is_null() || !sub.drawn.is_null())
+    return scenegraph_submission_to_text(sub);
   std::string out;
   if (!sub.exercise.empty()) out += "exercise " + sub.exercise + "\n";
   if (!sub.student.empty()) out += "student " + sub.student + "\n";
