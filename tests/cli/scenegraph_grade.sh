@@ -75,8 +75,31 @@ printf '{"format": "scenetree/submission@1", "graph": {"format": "scenetree/scen
 expect_exit 0 "$ST" grade SG1 "$TMP/badrect.json" -o "$TMP/gbr"
 check "a broken value is pointed at in the graph" grep -q 'badrect.json: /graph/root/rect' "$TMP"/gbr/*/feedback.txt
 
+# The text notation: every reference written as text grades 10/10; a broken
+# line scores 0 and the feedback names its line and column.
+for id in $IDS; do
+  CASE="$id text"
+  expect_exit 0 "$ST" exercise solve "$id" --text -o "$TMP/$id.txt"
+  check "$id's text is no JSON" grep -qv '^{' "$TMP/$id.txt"
+  expect_exit 0 "$ST" grade "$id" "$TMP/$id.txt" -o "$TMP/gt-$id"
+  expect_stdout_match "^reference	10/10$"
+done
+CASE=""
+sed 's/rect 0 0 8 0.5/rect 0 0 8 zero/' "$TMP/SG1.txt" >"$TMP/broken.txt"
+expect_exit 0 "$ST" grade SG1 "$TMP/broken.txt" -o "$TMP/gbt"
+expect_stdout_match '0/10'
+check "the broken line is named" grep -q 'broken.txt: line 7, column 28: expected a number' \
+  "$TMP"/gbt/*/feedback.txt
+printf 'exercise SG4\nenter root | - | fill - | lights sun\nleave root |\tfill\n' >"$TMP/badorder.txt"
+expect_exit 0 "$ST" grade SG4 "$TMP/badorder.txt" -o "$TMP/gbo"
+expect_stdout_match '0/10'
+check "the broken step is named" grep -q 'badorder.txt: line 3, column 14: "fill" takes one value' \
+  "$TMP"/gbo/*/feedback.txt
+printf 'exercise SG1\ngroup g\n\tshape s rect 0 0 1 1\n' >"$TMP/tab.txt"
+expect_exit 0 "$ST" grade SG1 "$TMP/tab.txt" -o "$TMP/gtab"
+check "a tab is refused" grep -q 'tab.txt: line 3, column 1: a tab in the indentation' "$TMP"/gtab/*/feedback.txt
+
 # Wrong exercises and commands.
-expect_error 2 'a scene-graph submission is written as JSON only' "$ST" exercise solve SG1 --text
 expect_error 2 'scenegraph walkthrough' "$ST" walkthrough "$SRC/exercises/SG1.json" -o "$TMP/never"
 "$PY" - "$SRC/exercises/SG1.json" "$TMP/ex-bad.json" "$TMP/ex-scene.json" <<'PYEOF'
 import json, os, sys
