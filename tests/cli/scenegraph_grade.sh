@@ -116,4 +116,9 @@ expect_error 2 'ex-bad\.json: /rubric: the weights add up to 9, the exercise has
 expect_error 2 'ex-scene\.json: /scene: a scene-graph exercise has a "graph", no scene' \
   "$ST" grade "$TMP/ex-scene.json" "$TMP/SG1.json"
 
+# --- variants are not made of scene-graph exercises: one clear line, no folder ---------------
+expect_error 2 '/kind: variants are made of spatial and bounding-volume exercises; SG1 is a scene-graph exercise' \
+  "$ST" exercise variants SG1 --count 2 --seed 1 -o "$TMP/sg1-variants"
+expect_no_file "$TMP/sg1-variants"
+
 finish

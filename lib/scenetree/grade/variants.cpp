@@ -267,6 +267,10 @@ bool keeps_character(const std::vector<PartCharacter>& original,
 std::vector<Variant> make_variants(const io::Exercise& original, int count, std::uint32_t seed) {
   if (count < 1 || count > 99)
     throw InputError("", "--count", "must be from 1 to 99, got " + std::to_string(count));
+  if (io::is_scenegraph_kind(original.kind))
+    throw InputError(original.file.empty() ? original.id : original.file, "/kind",
+                     "variants are made of spatial and bounding-volume exercises; " + original.id +
+                         " is a scene-graph exercise (" + original.kind + ")");
   if (io::is_volume_kind(original.kind)) {
     // Bounding volumes: volumes_grade.cpp turns and moves the shapes.
     std::vector<Variant> variants;
