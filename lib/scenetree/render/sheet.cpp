@@ -6,69 +6,16 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <string_view>
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/render/canvas.hpp>
 #include <scenetree/render/panels.hpp>
+#include <scenetree/render/sheet_page.hpp>
 
 namespace scenetree::render {
 namespace {
 
 using namespace detail;
-
-double margin_of(const Theme& theme) {
-  return std::clamp(std::min(theme.width, theme.height) * 0.03, 6.0, 28.0);
-}
-
-const std::string& text_of(const Theme& theme, const Caption& caption) {
-  if (theme.language == "cs") return caption.cs.empty() ? caption.en : caption.cs;
-  return caption.en.empty() ? caption.cs : caption.en;
-}
-
-void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
-  cairo_t* cr = canvas.cr();
-  cairo_move_to(cr, x0, y0);
-  cairo_line_to(cr, x1, y1);
-  cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-  cairo_set_line_width(cr, 0.8);
-  cairo_stroke(cr);
-}
-
-TextStyle plain_style(const Theme& theme, double size) {
-  TextStyle style;
-  style.size = size;
-  style.color = parse_color(theme.text);
-  return style;
-}
-
-// A wrapped text at the largest size from `size` down that fits `max_h`.
-TextStyle fitted(const Canvas& canvas, const std::string& markup, TextStyle style, double max_h) {
-  for (; style.size > 8; style.size -= 0.5)
-    if (canvas.measure(markup, style).h <= max_h) break;
-  return style;
-}
-
-// The heading of a page: bold on the left, the rest after it, `right` at the
-// right end. Returns the y below its rule.
-double draw_heading(const Canvas& canvas, const Theme& theme, const std::string& bold,
-                    const std::string& rest, const std::string& right) {
-  const double m = margin_of(theme);
-  const double width = theme.width - 2 * m;
-  TextStyle right_style = plain_style(theme, theme.font_size * 0.95);
-  right_style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.3);
-  const std::string right_markup = escape_markup(right);
-  const Box r = canvas.measure(right_markup, right_style);
-  TextStyle style = plain_style(theme, theme.font_size * 1.3);
-  style.wrap_width = width - (right.empty() ? 0 : r.w + 16);
-  const std::string markup = "<b>" + bold + "</b>" + (rest.empty() ? "" : "   " + rest);
-  style = fitted(canvas, markup, style, theme.height * 0.14);
-  const Box drawn = canvas.draw_text(markup, style, m, m);
-  if (!right.empty()) canvas.draw_text(right_markup, right_style, theme.width - m, m + 2, 1, 0);
-  const double y = std::max(drawn.bottom(), m + r.h) + 5;
-  draw_rule(canvas, m, y, theme.width - m, y);
-  return y + 8;
-}
 
 std::string structure_name(const Theme& theme, const std::string& structure) {
   if (structure == "kdtree") return tr(theme, "kD-tree", "kD-strom");
@@ -88,32 +35,11 @@ void draw_scene_centred(const Canvas& canvas, const Theme& theme, const Scene& s
   draw_scene_panel(canvas, theme, scene, marks, box);
 }
 
-// Czech typesetting keeps a one-letter preposition or conjunction (v, s,
-// k, z, o, u, a, i) off the end of a line: a no-break space after it.
-std::string bind_short_words(const std::string& text) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    out += text[i];
-    const bool word_start = i == 0 || text[i - 1] == ' ' || text[i - 1] == '(';
-    if (word_start && i + 1 < text.size() && text[i + 1] == ' ' &&
-        std::string_view("vskzouaiVSKZOUAI").find(text[i]) != std::string_view::npos) {
-      out += "\u00A0";
-      ++i;  // the space it replaces
-    }
-  }
-  return out;
-}
-
 void draw_task_page(const Canvas& canvas, const Theme& theme, const Sheet& sheet) {
-  const double m = margin_of(theme);
-  const double top = draw_heading(canvas, theme, escape_markup(sheet.id),
-                                  escape_markup(text_of(theme, sheet.title)), "");
-  TextStyle task = plain_style(theme, theme.font_size * 1.05);
-  task.wrap_width = theme.width - 2 * m;
-  const std::string& text = text_of(theme, sheet.task);
-  const std::string markup = caption_markup(theme.language == "cs" ? bind_short_words(text) : text);
-  task = fitted(canvas, markup, task, theme.height * 0.3);
-  const Box drawn = canvas.draw_text(markup, task, m, top);
+  const double m = sheet_margin(theme);
+  const double top = draw_sheet_heading(canvas, theme, escape_markup(sheet.id),
+                                        escape_markup(caption_text(theme, sheet.title)), "");
+  const Box drawn = draw_task_text(canvas, theme, sheet.task, top);
   SceneMarks marks;
   if (sheet.tree) marks.tree = &*sheet.tree;
   if (sheet.ray) marks.rays = {*sheet.ray};
@@ -218,67 +144,6 @@ std::vector<std::vector<std::string>> step_rows(const Theme& theme, const Trace&
   return kept;
 }
 
-// A table fitted into `box`: the type shrinks until every column and row fits.
-void draw_table(const Canvas& canvas, const Theme& theme,
-                const std::vector<std::vector<std::string>>& rows, const Box& box) {
-  if (rows.empty()) return;
-  const std::size_t columns = rows.front().size();
-  const double pad = 8;
-  auto measure = [&](double size, std::vector<double>& widths, double& row_h) {
-    widths.assign(columns, 0);
-    row_h = 0;
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      TextStyle style = plain_style(theme, size);
-      style.bold = r == 0;
-      for (std::size_t c = 0; c < columns && c < rows[r].size(); ++c) {
-        const Box b = canvas.measure(rows[r][c], style);
-        widths[c] = std::max(widths[c], b.w + 2 * pad * size / theme.font_size);
-        row_h = std::max(row_h, b.h * 1.3);
-      }
-    }
-    double total = 0;
-    for (double w : widths) total += w;
-    return total;
-  };
-  // Up to a third larger than the body text: the table is read from afar.
-  double size = theme.font_size * 1.35;
-  std::vector<double> widths;
-  double row_h = 0;
-  for (int round = 0; round < 4; ++round) {
-    const double total = measure(size, widths, row_h);
-    const double scale = std::min({1.0, box.w / total, box.h / (row_h * rows.size())});
-    if (scale >= 0.995) break;
-    size = std::max(5.0, size * scale * 0.98);
-  }
-  measure(size, widths, row_h);
-  const Rgb ink = parse_color(theme.text);
-  // A very long trace still fits at the smallest size no more: it is cut
-  // at the box rather than drawn over the page's edge.
-  cairo_t* cr = canvas.cr();
-  cairo_save(cr);
-  cairo_rectangle(cr, box.x, box.y, box.w, box.h);
-  cairo_clip(cr);
-  double y = box.y;
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    double total = 0;
-    for (double w : widths) total += w;
-    const Box line{box.x, y, std::min(total, box.w), row_h};
-    if (r == 0)
-      canvas.fill_box(line, mix(parse_color(theme.stack_marker), {1, 1, 1}, 0.85));
-    else if (r % 2 == 0)
-      canvas.fill_box(line, mix(ink, {1, 1, 1}, 0.95));
-    double x = box.x;
-    TextStyle style = plain_style(theme, size);
-    style.bold = r == 0;
-    for (std::size_t c = 0; c < columns && c < rows[r].size(); ++c) {
-      canvas.draw_text(rows[r][c], style, x + pad * size / theme.font_size, y + row_h / 2, 0, 0.5);
-      x += widths[c];
-    }
-    y += row_h;
-  }
-  cairo_restore(cr);
-}
-
 std::string result_text(const Theme& theme, const Trace& trace) {
   if (!trace.result.hit()) return tr(theme, "no hit", "žádný průsečík");
   return std::string(tr(theme, "nearest hit ", "nejbližší průsečík ")) +
@@ -286,20 +151,16 @@ std::string result_text(const Theme& theme, const Trace& trace) {
          ", t = " + format_number(trace.result.t, theme.language == "cs");
 }
 
-std::string solution_word(const Theme& theme) {
-  return tr(theme, "Solution", "Řešení");
-}
-
 void draw_trace_solution(const Canvas& canvas, const Theme& theme, const Sheet& sheet,
                          const SheetSolution& solution) {
   const Trace& trace = *solution.trace;
-  const double m = margin_of(theme);
-  const std::string heading = text_of(theme, solution.heading).empty()
+  const double m = sheet_margin(theme);
+  const std::string heading = caption_text(theme, solution.heading).empty()
                                   ? structure_name(theme, trace.structure)
-                                  : text_of(theme, solution.heading);
-  const double top =
-      draw_heading(canvas, theme, escape_markup(solution_word(theme) + " \xC2\xB7 " + sheet.id),
-                   escape_markup(heading), result_text(theme, trace));
+                                  : caption_text(theme, solution.heading);
+  const double top = draw_sheet_heading(
+      canvas, theme, escape_markup(solution_word(theme) + " \xC2\xB7 " + sheet.id),
+      escape_markup(heading), result_text(theme, trace));
   const Box region{m, top, theme.width - 2 * m, theme.height - m - top};
 
   // The final frame: every leaf visited faded, the result marked.
@@ -326,21 +187,21 @@ void draw_trace_solution(const Canvas& canvas, const Theme& theme, const Sheet& 
   if (diagram) {
     const Box tree_box{region.x, scene_box.bottom() + 8, left_w,
                        region.bottom() - scene_box.bottom() - 8};
-    draw_rule(canvas, tree_box.x, tree_box.y - 4, tree_box.right(), tree_box.y - 4);
+    draw_sheet_rule(canvas, tree_box.x, tree_box.y - 4, tree_box.right(), tree_box.y - 4);
     TreeMarks tree;
     tree.done_nodes = done;
     tree.result_leaf = result_leaf;
     draw_tree_panel(canvas, theme, trace.tree, tree, tree_box);
   }
   const Box table{region.x + left_w + 16, region.y, region.w - left_w - 16, region.h};
-  draw_rule(canvas, table.x - 8, table.y, table.x - 8, table.bottom());
+  draw_sheet_rule(canvas, table.x - 8, table.y, table.x - 8, table.bottom());
   draw_table(canvas, theme, step_rows(theme, trace), table);
 }
 
 void draw_tree_solution(const Canvas& canvas, const Theme& theme, const Sheet& sheet,
                         const SheetSolution& solution) {
   const TreeModel& tree = *solution.tree;
-  const double m = margin_of(theme);
+  const double m = sheet_margin(theme);
   const TreeStats stats = compute_stats(tree, static_cast<int>(sheet.scene.objects.size()));
   std::optional<TreePointQuery> query;
   if (solution.point) query = locate_point(tree, sheet.scene, *solution.point);
@@ -364,12 +225,12 @@ void draw_tree_solution(const Canvas& canvas, const Theme& theme, const Sheet& s
           : std::to_string(stats.leaves) + " leaves (" + std::to_string(stats.empty_leaves) +
                 " empty), depth " + std::to_string(stats.depth) +
                 ", bodies cut: " + std::to_string(stats.cut_objects);
-  const std::string heading = text_of(theme, solution.heading).empty()
+  const std::string heading = caption_text(theme, solution.heading).empty()
                                   ? structure_name(theme, tree.structure)
-                                  : text_of(theme, solution.heading);
-  const double top =
-      draw_heading(canvas, theme, escape_markup(solution_word(theme) + " \xC2\xB7 " + sheet.id),
-                   escape_markup(heading), summary);
+                                  : caption_text(theme, solution.heading);
+  const double top = draw_sheet_heading(
+      canvas, theme, escape_markup(solution_word(theme) + " \xC2\xB7 " + sheet.id),
+      escape_markup(heading), summary);
   const Box region{m, top, theme.width - 2 * m, theme.height - m - top};
   SceneMarks marks;
   marks.tree = &tree;
@@ -385,7 +246,7 @@ void draw_tree_solution(const Canvas& canvas, const Theme& theme, const Sheet& s
   draw_scene_panel(canvas, theme, sheet.scene, marks, scene_box);
   const Box tree_box{scene_box.right() + 16, region.y, region.right() - scene_box.right() - 16,
                      region.h};
-  draw_rule(canvas, tree_box.x - 8, tree_box.y, tree_box.x - 8, tree_box.bottom());
+  draw_sheet_rule(canvas, tree_box.x - 8, tree_box.y, tree_box.x - 8, tree_box.bottom());
   draw_tree_panel(canvas, theme, tree, tree_marks, tree_box);
 }
 
