@@ -135,7 +135,7 @@ const char* kind_name(const Theme& theme, GraphNodeType type) {
     case GraphNodeType::property:
       return tr(theme, "property", "vlastnost");
     case GraphNodeType::shape:
-      return tr(theme, "shape", "těleso");
+      return tr(theme, "shape", "geometrie");
     case GraphNodeType::light:
       return tr(theme, "light", "světlo");
     case GraphNodeType::camera:
@@ -796,7 +796,8 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
     }
     std::string markup = escape_markup(text);
     const double w = canvas.measure(markup, s).w;
-    const bool along = w > on_page.w * 1.15 && on_page.h > on_page.w * 1.5;
+    // Along whenever across would cut it (the same 1.1 as `room`).
+    const bool along = w > on_page.w * 1.1 && on_page.h > on_page.w * 1.5;
     const double room = std::max((along ? on_page.h : on_page.w) * 1.1, s.size);
     if (w > room && marks.current != i) {
       // Cut at a character boundary until it fits (at least one character).
@@ -950,8 +951,10 @@ std::string appearance_line(const Theme& theme, const Appearance& a) {
   if (a.kd) parts.push_back("kd " + short_number(*a.kd, cs));
   if (a.ks) parts.push_back("ks " + short_number(*a.ks, cs));
   if (parts.empty()) return tr(theme, "default appearance", "výchozí vzhled");
+  // Czech numbers have a decimal comma: "kd 0,8; ks 0,1".
+  const char* separator = cs ? "; " : ", ";
   std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
+  for (const std::string& p : parts) out += (out.empty() ? "" : separator) + p;
   return out;
 }
 
