@@ -86,6 +86,10 @@ void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel&
 void draw_walk_panel(const Canvas& canvas, const Theme& theme, const Trace& trace, int index,
                      const Box& box);
 
+/// The distance of tick marks along an axis: 1, 2 or 5 times a power of ten,
+/// giving about `target` ticks over `range`.
+double nice_step(double range, int target);
+
 /// The label of a node as the diagrams draw it ("?" for a bad id).
 std::string node_label(const TreeModel& tree, int node);
 /// A small title at the top-left of a panel; returns the height it took.

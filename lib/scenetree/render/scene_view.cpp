@@ -10,6 +10,15 @@
 
 namespace scenetree::render::detail {
 
+double nice_step(double range, int target) {
+  const double raw = range / target;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * magnitude >= raw) return m * magnitude;
+  }
+  return 10 * magnitude;
+}
+
 namespace {
 
 constexpr double kPad = 10;  // page space around the world, for labels at its edge
@@ -59,16 +68,6 @@ Rect scene_frame(const Scene& scene, const SceneMarks& marks) {
     return marks.tree->bounds;
   }
   return scene.bounds;
-}
-
-// 1, 2 or 5 times a power of ten, giving about `target` ticks over `range`.
-double nice_step(double range, int target) {
-  const double raw = range / target;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * magnitude >= raw) return m * magnitude;
-  }
-  return 10 * magnitude;
 }
 
 std::string tick_text(double value, double step) {

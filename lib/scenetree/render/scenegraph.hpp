@@ -2,8 +2,9 @@
 // a diagram (tree edges solid, pointers dashed arrows, node kinds by shape and
 // colour with a legend), and one frame per evaluation step (the graph with the
 // current node, the transform stack as a column of matrices with their
-// product, the state and the lights, the scene drawn so far, a caption).
-// SVG, PNG or PDF by the extension; all steps as one multi-page PDF.
+// product, the state and the lights, the scene drawn so far, a caption);
+// and the task sheets of the scene-graph exercises. SVG, PNG or PDF by the
+// extension; all steps, or all pages of a sheet, as one multi-page PDF.
 #pragma once
 
 #include <string>
@@ -34,6 +35,39 @@ void render_evaluation_step(const SceneGraph& graph, const Evaluation& evaluatio
 void render_evaluation_pdf(const SceneGraph& graph, const Evaluation& evaluation,
                            const EvaluationTrace& trace, const Theme& theme,
                            const std::string& path);
+
+/// What a scene-graph exercise asks, and so what its task page pictures.
+enum class SceneGraphTask {
+  build,     ///< the graph of the pictured object (SG1, SG2): the evaluated scene
+  pointers,  ///< the same with pointers (SG3): the evaluated scene, copies as drawn
+  order,     ///< how the pictured graph is evaluated (SG4): its diagram
+};
+
+/// The task of a scene-graph exercise kind ("scenegraph-build",
+/// "scenegraph-pointers", "scenegraph-order"); throws InputError for another.
+SceneGraphTask scenegraph_task_of(const std::string& kind);
+
+/// A scene-graph exercise's task sheet.
+struct SceneGraphSheet {
+  std::string id;  ///< "SG1"
+  Caption title;
+  Caption task;
+  SceneGraphTask task_kind = SceneGraphTask::build;
+  SceneGraph graph;  ///< the reference graph, evaluated by its own semantics
+};
+
+/// Page 1 the task: the id and title, the task text and the figure without
+/// the answer (build, pointers: the evaluated scene on a coordinate grid;
+/// order: the diagram, with what its properties and lights set). Then the
+/// solution: the diagram beside the evaluated scene, what every node holds
+/// under them, and for order the evaluation as a table, one row per node
+/// entered or left, on as many pages as it needs to stay legible (10 pt at
+/// the default size). PDF: every page in one file; SVG or PNG: the task to
+/// `path`, the solution pages to solution_path(path, 0), solution_path(path,
+/// 1), ... (render/sheet.hpp). Returns the paths written. docs/grading.md,
+/// "Scene-graph sheets".
+std::vector<std::string> render_scenegraph_sheet(const SceneGraphSheet& sheet, const Theme& theme,
+                                                 const std::string& path);
 
 /// The RGB of a colour a property may set ("#rrggbb", "#rgb" or one of
 /// colour_names()) as "#rrggbb"; `fallback` when it is none of these.

@@ -3,18 +3,24 @@
 // highlighted, the scene drawn so far with the state below it in the middle,
 // the transform stack as a column of matrices with their product on the
 // right, the caption across the bottom. The layout depends on the graph and
-// the trace only, so the panels stay put from page to page of a PDF.
+// the trace only, so the panels stay put from page to page of a PDF. The
+// task sheets of the scene-graph exercises reuse the diagram and the scene
+// (render_scenegraph_sheet, at the end).
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <sstream>
 #include <variant>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/io/scenegraph_io.hpp>
 #include <scenetree/render/canvas.hpp>
 #include <scenetree/render/panels.hpp>
 #include <scenetree/render/scenegraph.hpp>
+#include <scenetree/render/sheet.hpp>
+#include <scenetree/render/sheet_page.hpp>
 
 namespace scenetree::render {
 
@@ -273,8 +279,9 @@ double legend_height(const Theme& theme) {
   return theme.font_size * 1.5;
 }
 
+// `max_scale` > 1 lets a small graph grow to fill a page of its own.
 DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
-                             const Box& area, bool with_legend) {
+                             const Box& area, bool with_legend, double max_scale = 1) {
   DiagramLayout out;
   const int count = graph.size();
   out.boxes.resize(static_cast<std::size_t>(count));
@@ -348,7 +355,7 @@ DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const Sce
     // Room below the last row for the pointers' arcs.
     total_w = span[0];
     total_h = (levels - 1) * row + node_h + node_h * 0.9;
-    scale = std::min({1.0, box.w / total_w, box.h / total_h});
+    scale = std::min({max_scale, box.w / total_w, box.h / total_h});
     if (scale >= 0.8 || !labelled) break;
   }
   out.fits = base * scale >= 5;
@@ -640,7 +647,52 @@ struct SceneMarksSG {
   std::vector<int>
       lights;  ///< lights to show (indices into Evaluation::lights); all when `all_lights`
   bool all_lights = true;
+  /// The world's coordinates as a light grid with tick labels (the task
+  /// page, so that positions and sizes can be read off).
+  bool grid = false;
 };
+
+// The world's coordinate lines through an upright window (a camera neither
+// turned nor mirrored); none through a turned one, whose lines would slant.
+struct WorldGrid {
+  double step = 1;
+  std::vector<double> xs;  ///< world x of the vertical lines
+  std::vector<double> ys;  ///< world y of the horizontal lines
+};
+
+std::vector<double> grid_values(double lo, double hi, double step) {
+  std::vector<double> out;
+  const double first = std::ceil(lo / step - 1e-9);
+  for (int k = 0; k < 200; ++k) {
+    const double v = (first + k) * step;
+    if (v > hi + step * 1e-9) break;
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::optional<WorldGrid> world_grid(const SceneWindow& w) {
+  const Affine2& m = w.view_from_world;
+  if (std::abs(m.b) > 1e-12 || std::abs(m.c) > 1e-12 || !(m.a > 0) || !(m.d > 0))
+    return std::nullopt;
+  const Affine2 back = inverse(m);
+  const Vec2 lo = back.apply(w.view.min);
+  const Vec2 hi = back.apply(w.view.max);
+  const double range = std::max(hi.x - lo.x, hi.y - lo.y);
+  if (!(range > 0) || !std::isfinite(range) || !std::isfinite(lo.x) || !std::isfinite(lo.y))
+    return std::nullopt;
+  WorldGrid g;
+  g.step = nice_step(range, 12);  // about a unit for a piece of furniture
+  g.xs = grid_values(lo.x, hi.x, g.step);
+  g.ys = grid_values(lo.y, hi.y, g.step);
+  return g;
+}
+
+TextStyle tick_style(const Theme& theme) {
+  TextStyle style = text_style(theme, theme.font_size * 0.72);
+  style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.35);
+  return style;
+}
 
 void draw_light(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                 const LightInstance& light, const Affine2& page, const Box& box, int slot) {
@@ -698,12 +750,40 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
                 const Evaluation& evaluation, const SceneWindow& window, const Box& area,
                 const SceneMarksSG& marks) {
   cairo_t* cr = canvas.cr();
-  const Box b = scene_box(window, area);
+  const bool cs = theme.language == "cs";
+  const std::optional<WorldGrid> grid = marks.grid ? world_grid(window) : std::nullopt;
+  const TextStyle ticks = tick_style(theme);
+  double tick_h = 0;
+  Box room = area;
+  if (grid) {  // room on the left and below for the tick labels
+    double widest = 0;
+    for (double y : grid->ys)
+      widest = std::max(widest, canvas.measure(short_number(y, cs), ticks).w);
+    tick_h = canvas.measure("0", ticks).h;
+    room = {area.x + widest + 6, area.y, std::max(1.0, area.w - widest - 6),
+            std::max(1.0, area.h - tick_h - 4)};
+  }
+  const Box b = scene_box(window, room);
   const Affine2 page = page_from_view(window.view, b) * window.view_from_world;
   canvas.fill_box(b, parse_color("#fbfbfb"));
   cairo_save(cr);
   cairo_rectangle(cr, b.x, b.y, b.w, b.h);
   cairo_clip(cr);
+  if (grid) {
+    canvas.set_color(parse_color("#e3e3e3"));
+    cairo_set_line_width(cr, 0.7);
+    for (double x : grid->xs) {
+      const double px = page.apply({x, 0}).x;
+      cairo_move_to(cr, px, b.y);
+      cairo_line_to(cr, px, b.bottom());
+    }
+    for (double y : grid->ys) {
+      const double py = page.apply({0, y}).y;
+      cairo_move_to(cr, b.x, py);
+      cairo_line_to(cr, b.right(), py);
+    }
+    cairo_stroke(cr);
+  }
 
   const int count = static_cast<int>(evaluation.drawables.size());
   const int shown = marks.drawn < 0 ? count : std::min(marks.drawn, count);
@@ -834,13 +914,23 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   }
   cairo_restore(cr);
   canvas.stroke_box(b, parse_color(theme.cell_line), 0.8);
+  if (grid) {
+    for (double x : grid->xs) {
+      const double px = page.apply({x, 0}).x;
+      canvas.draw_text(short_number(x, cs), ticks, px, b.bottom() + 2, 0.5, 0);
+    }
+    for (double y : grid->ys) {
+      const double py = page.apply({0, y}).y;
+      canvas.draw_text(short_number(y, cs), ticks, b.x - 4, py, 1, 0.5);
+    }
+  }
   if (window.camera) {
     TextStyle note = text_style(theme, theme.font_size * 0.68);
     note.color = mix(parse_color(theme.text), {1, 1, 1}, 0.35);
     const CameraInstance* cam = evaluation.camera();
     canvas.draw_text(escape_markup(std::string(tr(theme, "through camera ", "pohled kamery ")) +
                                    diagram_label(graph, cam->node)),
-                     note, b.right(), b.bottom() + 2, 1, 0);
+                     note, b.right(), b.bottom() + 2 + (grid ? tick_h + 2 : 0), 1, 0);
   }
 }
 
@@ -1170,6 +1260,34 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   cairo_restore(cr);
 }
 
+// ---------------------------------------------------------------------------
+// Figures without steps: the diagram, the evaluated scene, both side by side
+
+void draw_graph_panel(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                      const Box& box, double max_scale = 1) {
+  const double t = draw_panel_title(canvas, theme, tr(theme, "Scene graph", "Graf scény"), box);
+  const DiagramLayout layout =
+      layout_diagram(canvas, theme, graph, {box.x, box.y + t, box.w, box.h - t}, true, max_scale);
+  draw_diagram(canvas, theme, graph, layout, {});
+}
+
+void draw_evaluated_panel(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                          const Evaluation& evaluation, const Box& box) {
+  const double t =
+      draw_panel_title(canvas, theme, tr(theme, "Evaluated scene", "Vyhodnocená scéna"), box);
+  draw_scene(canvas, theme, graph, evaluation, scene_window(graph, evaluation),
+             {box.x, box.y + t, box.w, box.h - t - theme.font_size}, {});
+}
+
+void draw_overview(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
+                   const Evaluation& evaluation, const Box& region) {
+  const Box left{region.x, region.y, region.w * 0.52, region.h};
+  const Box right{left.right() + 16, region.y, region.right() - left.right() - 16, region.h};
+  draw_graph_panel(canvas, theme, graph, left);
+  draw_rule(canvas, right.x - 8, right.y, right.x - 8, right.bottom());
+  draw_evaluated_panel(canvas, theme, graph, evaluation, right);
+}
+
 void check_theme(const Theme& theme) {
   const auto ok = [](double v) { return std::isfinite(v) && v > 0 && v <= 10000; };
   if (!ok(theme.width) || !ok(theme.height))
@@ -1180,6 +1298,474 @@ void check_theme(const Theme& theme) {
 
 void check_trace(const EvaluationTrace& trace) {
   if (trace.steps.empty()) throw InputError("", "/steps", "the evaluation trace has no steps");
+}
+
+// ---------------------------------------------------------------------------
+// Task sheets: the task page, the solution (the overview), the evaluation's table
+
+// A node as the student names it (as the grader and the text notation do):
+// its id, or its path without one.
+std::string node_name(const SceneGraph& graph, int node) {
+  const std::string& id = graph.node(node).id;
+  return valid_utf8(id.empty() ? graph.display_path(node) : id);
+}
+
+// "[2, 0.5]", in Czech "[2; 0,5]" (a decimal comma, so a semicolon between).
+std::string point_text(Vec2 p, bool cs) {
+  std::string out = "[";  // appended, not "[" + ...: GCC 12 warns of that falsely (-Wrestrict)
+  out += short_number(p.x, cs);
+  out += cs ? "; " : ", ";
+  out += short_number(p.y, cs);
+  out += ']';
+  return out;
+}
+
+std::string scope_text(const Theme& theme, LightScope scope) {
+  switch (scope) {
+    case LightScope::subtree:
+      return tr(theme, "subtree: under its parent", "subtree: pod svým rodičem");
+    case LightScope::following:
+      return tr(theme, "following: like a property", "following: jako vlastnost");
+    case LightScope::global:
+      return tr(theme, "global: the whole scene", "global: celá scéna");
+  }
+  return "";
+}
+
+std::string shape_text(const Theme& theme, const Shape& shape) {
+  const bool cs = theme.language == "cs";
+  return std::visit(Overloaded{
+                        [&](const Rect& r) {
+                          return std::string(tr(theme, "rectangle ", "obdélník ")) +
+                                 point_text(r.min, cs) + "\xE2\x80\x93" + point_text(r.max, cs);
+                        },
+                        [&](const Circle& c) {
+                          return std::string(tr(theme, "circle, centre ", "kruh, střed ")) +
+                                 point_text(c.center, cs) +
+                                 std::string(tr(theme, ", radius ", ", poloměr ")) +
+                                 short_number(c.radius, cs);
+                        },
+                        [&](const Polygon& p) {
+                          std::string out = tr(theme, "polygon", "mnohoúhelník");
+                          for (std::size_t i = 0; i < p.points.size() && i < 6; ++i) {
+                            out += ' ';
+                            out += point_text(p.points[i], cs);
+                          }
+                          if (p.points.size() > 6) out += " …";
+                          return out;
+                        },
+                        [&](const Segment& s) {
+                          return std::string(tr(theme, "segment ", "úsečka ")) +
+                                 point_text(s.a, cs) + "\xE2\x80\x93" + point_text(s.b, cs);
+                        },
+                    },
+                    shape);
+}
+
+std::string transform_text(const Theme& theme, const Transform& t) {
+  const bool cs = theme.language == "cs";
+  if (t.matrix) {
+    const Affine2& m = *t.matrix;
+    return std::string(tr(theme, "matrix [", "matice [")) + short_number(m.a, cs) + " " +
+           short_number(m.c, cs) + " " + short_number(m.e, cs) + " / " + short_number(m.b, cs) +
+           " " + short_number(m.d, cs) + " " + short_number(m.f, cs) + "]";
+  }
+  std::vector<std::string> parts;
+  if (t.translate)
+    parts.push_back(std::string(tr(theme, "translate ", "posun ")) + point_text(*t.translate, cs));
+  if (t.rotate)
+    parts.push_back(std::string(tr(theme, "rotate ", "otočení ")) + short_number(*t.rotate, cs) +
+                    "°");
+  if (t.scale)
+    parts.push_back(std::string(tr(theme, "scale ", "měřítko ")) +
+                    (t.uniform_scale ? short_number(t.scale->x, cs) : point_text(*t.scale, cs)));
+  if (parts.empty()) return tr(theme, "identity", "identita");
+  std::string out;
+  for (const std::string& p : parts) out += (out.empty() ? "" : cs ? "; " : ", ") + p;
+  return out;
+}
+
+// What a node holds, in words ("" for groups and separators, whose diagram
+// shape says all): what the diagram's labels leave out.
+std::string node_contents(const Theme& theme, const SceneGraph& graph, int index) {
+  const bool cs = theme.language == "cs";
+  const GraphNode& n = graph.node(index);
+  switch (n.type) {
+    case GraphNodeType::group:
+    case GraphNodeType::separator:
+      return "";
+    case GraphNodeType::transform:
+      return transform_text(theme, n.transform);
+    case GraphNodeType::property:
+      return appearance_line(theme, n.appearance);
+    case GraphNodeType::shape:
+      return shape_text(theme, n.shape);
+    case GraphNodeType::light: {
+      std::string out = tr(theme, "light", "světlo");
+      if (n.light.position)
+        out += std::string(tr(theme, " at ", " v ")) + point_text(*n.light.position, cs);
+      else if (n.light.direction)
+        out += std::string(tr(theme, " from direction ", " ze směru ")) +
+               point_text(*n.light.direction, cs);
+      return out + " (" + scope_text(theme, n.light.scope) + ")";
+    }
+    case GraphNodeType::camera:
+      return std::string(tr(theme, "camera, view ", "kamera, pohled ")) +
+             point_text(n.camera.view.min, cs) + "\xE2\x80\x93" + point_text(n.camera.view.max, cs);
+    case GraphNodeType::use:
+      return n.target >= 0 && n.target < graph.size()
+                 ? std::string(tr(theme, "pointer to ", "ukazatel na ")) +
+                       node_name(graph, n.target)
+                 : std::string(tr(theme, "pointer", "ukazatel"));
+  }
+  return "";
+}
+
+std::string contents_entry(const Theme& theme, const SceneGraph& graph, int index) {
+  return "<b>" + escape_markup(node_name(graph, index)) + "</b>  " +
+         escape_markup(node_contents(theme, graph, index));
+}
+
+// What a solution's diagram leaves out: every node's contents, in preorder;
+// or, for the order task, what the diagram must say to be evaluated: the
+// semantics, what each property sets and how far each light reaches.
+std::vector<std::string> contents_entries(const Theme& theme, const SceneGraph& graph,
+                                          bool task_key) {
+  std::vector<std::string> out;
+  if (task_key)
+    out.push_back("<b>" + escape_markup(semantics_text(theme, graph.semantics())) + "</b>");
+  for (int i = 0; i < graph.size(); ++i) {
+    const GraphNodeType type = graph.node(i).type;
+    const bool wanted = task_key ? type == GraphNodeType::property || type == GraphNodeType::light
+                                 : !node_contents(theme, graph, i).empty();
+    if (wanted) out.push_back(contents_entry(theme, graph, i));
+  }
+  return out;
+}
+
+// Entries in columns, filled column by column, each column as wide as its
+// widest entry.
+struct ContentsBlock {
+  std::vector<std::string> entries;
+  TextStyle style;
+  int rows = 0;
+  std::vector<double> column_x;  ///< from the block's left edge
+  double line_h = 0;
+  double height() const { return rows * line_h; }
+};
+
+// The largest type from `size` down to 10 pt (at the default font size) at
+// which the entries fit `width` x `max_h`, in the columns that need the
+// fewest rows; none when they do not fit even then.
+std::optional<ContentsBlock> layout_contents(const Canvas& canvas, const Theme& theme,
+                                             std::vector<std::string> entries, double size,
+                                             double width, double max_h) {
+  ContentsBlock block;
+  block.entries = std::move(entries);
+  // A page holds a few dozen at 10 pt: thousands need not be measured.
+  if (block.entries.empty() || block.entries.size() > 200) return std::nullopt;
+  const int count = static_cast<int>(block.entries.size());
+  const double gap = theme.font_size * 1.8;
+  for (; size >= theme.font_size * 10 / 13 - 0.01; size -= 0.5) {
+    block.style = text_style(theme, size);
+    block.line_h = canvas.measure("Xy", block.style).h * 1.15;
+    const int most_rows = static_cast<int>(max_h / block.line_h);
+    if (most_rows < 1) continue;
+    std::vector<double> widths;
+    for (const std::string& e : block.entries) widths.push_back(canvas.measure(e, block.style).w);
+    // Fewest rows first: as many columns as the width has room for.
+    for (int rows = 1; rows <= most_rows; ++rows) {
+      std::vector<double> x{0};
+      double right = 0;
+      for (int first = 0; first < count; first += rows) {
+        double column = 0;
+        for (int i = first; i < std::min(count, first + rows); ++i)
+          column = std::max(column, widths[static_cast<std::size_t>(i)]);
+        right = x.back() + column;
+        x.push_back(right + gap);
+      }
+      if (right <= width) {
+        block.rows = rows;
+        x.pop_back();
+        block.column_x = std::move(x);
+        return block;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+void draw_contents(const Canvas& canvas, const ContentsBlock& block, double x, double y) {
+  for (std::size_t i = 0; i < block.entries.size(); ++i) {
+    const std::size_t column = i / static_cast<std::size_t>(block.rows);
+    const int row = static_cast<int>(i % static_cast<std::size_t>(block.rows));
+    canvas.draw_text(block.entries[i], block.style, x + block.column_x[column],
+                     y + row * block.line_h);
+  }
+}
+
+// The width of the diagram at its frame size, every label whole.
+double diagram_width(const Canvas& canvas, const Theme& theme, const SceneGraph& graph) {
+  const DiagramLayout layout = layout_diagram(canvas, theme, graph, {0, 0, 1e6, 1e6}, false);
+  double lo = 1e6, hi = 0;
+  for (const Box& b : layout.boxes) {
+    lo = std::min(lo, b.x);
+    hi = std::max(hi, b.right());
+  }
+  return std::max(0.0, hi - lo);
+}
+
+int count_of(const SceneGraph& graph, GraphNodeType type) {
+  int count = 0;
+  for (const GraphNode& n : graph.nodes()) count += n.type == type;
+  return count;
+}
+
+// The solution's heading: what the task asks to count or name.
+std::string solution_summary(const Theme& theme, const SceneGraphSheet& sheet,
+                             const Evaluation& evaluation, int steps) {
+  const bool cs = theme.language == "cs";
+  const SceneGraph& graph = sheet.graph;
+  const std::string nodes = std::to_string(graph.size());
+  const std::string shapes = std::to_string(count_of(graph, GraphNodeType::shape));
+  const std::string pointers = std::to_string(count_of(graph, GraphNodeType::use));
+  const std::string drawn = std::to_string(evaluation.drawables.size());
+  switch (sheet.task_kind) {
+    case SceneGraphTask::build:
+      return cs ? "uzly: " + nodes + ", uzly geometrie: " + shapes
+                : nodes + " nodes, " + shapes + " geometry nodes";
+    case SceneGraphTask::pointers:
+      return cs ? "uzly geometrie: " + shapes + ", ukazatele: " + pointers +
+                      ", vykreslené geometrie: " + drawn
+                : shapes + " geometry nodes, " + pointers + " pointers, " + drawn + " shapes drawn";
+    case SceneGraphTask::order:
+      return (cs ? "kroky: " + std::to_string(steps) + ", vykreslené geometrie: " + drawn
+                 : std::to_string(steps) + " steps, " + drawn + " shapes drawn") +
+             " \xC2\xB7 " + semantics_text(theme, graph.semantics());
+  }
+  return "";
+}
+
+std::string solution_bold(const Theme& theme, const SceneGraphSheet& sheet) {
+  return escape_markup(solution_word(theme) + " \xC2\xB7 " + sheet.id);
+}
+
+// A diagram on a page of its own may grow to half again its frame size.
+constexpr double kSheetDiagramScale = 1.5;
+
+void draw_task_page(const Canvas& canvas, const Theme& theme, const SceneGraphSheet& sheet,
+                    const Evaluation& evaluation) {
+  const double m = sheet_margin(theme);
+  canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
+  const double top = draw_sheet_heading(canvas, theme, escape_markup(sheet.id),
+                                        escape_markup(caption_text(theme, sheet.title)), "");
+  const Box text = draw_task_text(canvas, theme, sheet.task, top);
+  const double figure_top = text.bottom() + 12;
+  const Box figure{m, figure_top, theme.width - 2 * m,
+                   std::max(10.0, theme.height - m - figure_top)};
+  if (sheet.task_kind == SceneGraphTask::order) {
+    // The graph to evaluate, what its nodes set under it; no step marked.
+    const std::vector<std::string> entries = contents_entries(theme, sheet.graph, true);
+    const auto key =
+        layout_contents(canvas, theme, entries, theme.font_size * 0.95, figure.w, figure.h * 0.4);
+    // Too many to list in columns: one wrapped paragraph.
+    TextStyle paragraph = text_style(theme, theme.font_size * 0.85);
+    paragraph.wrap_width = figure.w;
+    std::string markup;
+    for (const std::string& e : entries) markup += (markup.empty() ? "" : "   \xC2\xB7   ") + e;
+    const double key_h = key ? key->height() : canvas.measure(markup, paragraph).h;
+    const Box diagram{figure.x, figure.y, figure.w, std::max(10.0, figure.h - key_h - 14)};
+    draw_diagram(canvas, theme, sheet.graph,
+                 layout_diagram(canvas, theme, sheet.graph, diagram, true, kSheetDiagramScale), {});
+    draw_sheet_rule(canvas, figure.x, diagram.bottom() + 5, figure.right(), diagram.bottom() + 5);
+    if (key)
+      draw_contents(canvas, *key, figure.x, figure.bottom() - key_h);
+    else
+      canvas.draw_text(markup, paragraph, figure.x, figure.bottom() - key_h);
+    return;
+  }
+  // The pictured object: the shapes as drawn, on the world's grid.
+  SceneMarksSG marks;
+  marks.grid = true;
+  draw_scene(canvas, theme, sheet.graph, evaluation, scene_window(sheet.graph, evaluation),
+             {figure.x, figure.y, figure.w, figure.h - theme.font_size * 0.5}, marks);
+}
+
+void draw_overview_solution(const Canvas& canvas, const Theme& theme, const SceneGraphSheet& sheet,
+                            const Evaluation& evaluation, int steps) {
+  const double m = sheet_margin(theme);
+  canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
+  const double top = draw_sheet_heading(canvas, theme, solution_bold(theme, sheet),
+                                        escape_markup(caption_text(theme, sheet.title)),
+                                        solution_summary(theme, sheet, evaluation, steps));
+  Box region{m, top, theme.width - 2 * m, theme.height - m - top};
+  if (sheet.task_kind == SceneGraphTask::pointers) {
+    // The other half of the pointer task's question, in the lecture's words.
+    TextStyle style = text_style(theme, theme.font_size * 0.95);
+    style.wrap_width = region.w;
+    const std::string rule =
+        tr(theme,
+           "A pointer must not point to an ancestor nor to a node to its right in the tree: "
+           "evaluation would meet a cycle.",
+           "Ukazatel nesmí ukazovat na předchůdce ani na uzel ve stromu vpravo: při vyhodnocení "
+           "by vznikl cyklus.");
+    const std::string markup =
+        escape_markup(theme.language == "cs" ? bind_short_words(rule) : rule);
+    const double h = canvas.measure(markup, style).h;
+    canvas.draw_text(markup, style, region.x, region.bottom() - h);
+    draw_sheet_rule(canvas, region.x, region.bottom() - h - 6, region.right(),
+                    region.bottom() - h - 6);
+    region.h -= h + 12;
+  }
+  // The nodes' contents across the foot of the page, the diagram and the
+  // scene above them. Contents too many to list legibly are left out
+  // (`exercise solve --text` writes them all).
+  if (const auto contents =
+          layout_contents(canvas, theme, contents_entries(theme, sheet.graph, false),
+                          theme.font_size * 0.85, region.w, region.h * 0.3)) {
+    region.h -= contents->height() + 14;
+    draw_sheet_rule(canvas, region.x, region.bottom() + 5, region.right(), region.bottom() + 5);
+    draw_contents(canvas, *contents, region.x, region.bottom() + 14);
+  }
+  // A wide graph takes more of the width (its labels stay whole), up to a
+  // share that leaves the scene room.
+  const double left_w =
+      std::clamp(diagram_width(canvas, theme, sheet.graph) + 16, region.w * 0.45, region.w * 0.62);
+  const Box left{region.x, region.y, left_w, region.h};
+  const Box right{left.right() + 16, region.y, region.right() - left.right() - 16, region.h};
+  draw_graph_panel(canvas, theme, sheet.graph, left, kSheetDiagramScale);
+  draw_rule(canvas, right.x - 8, right.y, right.x - 8, right.bottom());
+  draw_evaluated_panel(canvas, theme, sheet.graph, evaluation, right);
+}
+
+// The evaluation as the grader reads it: one row per node entered or left,
+// numbered from 1 as the feedback's "Step N" (and `scenegraph render --step N`).
+std::vector<std::vector<std::string>> order_rows(const Theme& theme, const SceneGraph& graph,
+                                                 const Evaluation& evaluation,
+                                                 const EvaluationTrace& trace) {
+  const std::string none = "\xE2\x80\x93";  // an en dash, as the notation's "-"
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({tr(theme, "step", "krok"), tr(theme, "node", "uzel"),
+                  tr(theme, "transform stack", "zásobník transformací"), tr(theme, "state", "stav"),
+                  tr(theme, "drawn", "vykresleno")});
+  int number = 0;
+  for (const EvaluationStep& s : trace.steps) {
+    if (s.action != EvaluationAction::enter && s.action != EvaluationAction::leave) continue;
+    if (s.node < 0 || s.node >= graph.size()) continue;
+    std::vector<std::string> row;
+    row.push_back(std::to_string(++number));
+    std::string node = s.action == EvaluationAction::enter ? tr(theme, "enter ", "vstup do ")
+                                                           : tr(theme, "leave ", "odchod z ");
+    node += "<b>" + escape_markup(node_name(graph, s.node)) + "</b>";
+    if (s.through >= 0 && s.through < graph.size())
+      node += escape_markup(std::string(tr(theme, " (through ", " (přes ")) +
+                            node_name(graph, s.through) + ")");
+    row.push_back(node);
+    row.push_back(s.transforms.empty() ? none : escape_markup(product_name(graph, s.transforms)));
+    const Appearance& a = s.state.appearance;
+    row.push_back(a.empty() ? none : escape_markup(appearance_line(theme, a)));
+    std::string drawn = none;
+    if (s.drawable >= 0 && s.drawable < static_cast<int>(evaluation.drawables.size())) {
+      const Drawable& d = evaluation.drawables[static_cast<std::size_t>(s.drawable)];
+      std::string lights;
+      for (int l : d.lights) {
+        if (l < 0 || l >= static_cast<int>(evaluation.lights.size())) continue;
+        if (!lights.empty()) lights += ", ";
+        lights += io::light_name(graph, evaluation.lights[static_cast<std::size_t>(l)]);
+      }
+      drawn = "<b>" + escape_markup(node_name(graph, d.node)) + "</b>" +
+              escape_markup(std::string(tr(theme, ", lights: ", ", světla: ")) +
+                            (lights.empty() ? tr(theme, "none", "žádná") : lights));
+    }
+    row.push_back(drawn);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+// The table's pages: the largest type that needs no more pages than the
+// smallest legible one (10 pt at the default size), the steps shared out
+// evenly, every page with the header row.
+struct OrderPages {
+  TableLayout layout;
+  std::vector<std::pair<std::size_t, std::size_t>> ranges;  ///< body rows [first, last)
+};
+
+Box table_box(const Theme& theme, double top) {
+  const double m = sheet_margin(theme);
+  return {m, top, theme.width - 2 * m, theme.height - m - top};
+}
+
+// Where a table page's body starts (draw_sheet_heading of one line).
+double table_top(const Canvas& canvas, const Theme& theme) {
+  const double m = sheet_margin(theme);
+  const double h = canvas.measure("<b>Xy</b>", sheet_text_style(theme, theme.font_size * 1.3)).h;
+  const double right = canvas.measure("Xy", sheet_text_style(theme, theme.font_size * 0.95)).h;
+  return std::max(m + h, m + right) + 13;
+}
+
+OrderPages paginate_order(const Canvas& canvas, const Theme& theme,
+                          const std::vector<std::vector<std::string>>& rows, const Box& box) {
+  const std::size_t steps = rows.size() - 1;
+  const double largest = theme.font_size * 1.1;
+  const double smallest = theme.font_size * 10 / 13;
+  auto per_page = [&](const TableLayout& t) {
+    const double fit = t.row_h > 0 ? std::floor(box.h / t.row_h) - 1 : 1;
+    return static_cast<std::size_t>(std::max(1.0, fit));
+  };
+  auto pages_at = [&](const TableLayout& t) {
+    return std::max<std::size_t>(1, (steps + per_page(t) - 1) / per_page(t));
+  };
+  OrderPages out;
+  out.layout = measure_table(canvas, theme, rows, smallest);
+  // Long ids: narrower type rather than columns cut off at the edge.
+  if (out.layout.width() > box.w)
+    out.layout = measure_table(canvas, theme, rows, smallest * box.w / out.layout.width() * 0.98);
+  const std::size_t pages = pages_at(out.layout);
+  for (double size = largest; size > out.layout.size + 0.01; size -= 0.5) {
+    const TableLayout t = measure_table(canvas, theme, rows, size);
+    if (t.width() <= box.w && pages_at(t) <= pages) {
+      out.layout = t;
+      break;
+    }
+  }
+  const std::size_t each = std::max<std::size_t>(1, (steps + pages - 1) / pages);
+  for (std::size_t first = 0; first < steps; first += each)
+    out.ranges.push_back({first, std::min(steps, first + each)});
+  if (out.ranges.empty()) out.ranges.push_back({0, 0});
+  return out;
+}
+
+void draw_order_page(const Canvas& canvas, const Theme& theme, const SceneGraphSheet& sheet,
+                     const std::vector<std::vector<std::string>>& rows, const OrderPages& pages,
+                     std::size_t page) {
+  canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
+  const auto [first, last] = pages.ranges[page];
+  const std::size_t steps = rows.size() - 1;
+  const bool cs = theme.language == "cs";
+  std::string right;
+  if (pages.ranges.size() > 1)
+    right = (cs ? "kroky " : "steps ") + std::to_string(first + 1) + "\xE2\x80\x93" +
+            std::to_string(last) + (cs ? " z " : " of ") + std::to_string(steps);
+  else
+    right = cs ? "kroky: " + std::to_string(steps) : std::to_string(steps) + " steps";
+  right += " \xC2\xB7 " + semantics_text(theme, sheet.graph.semantics());
+  const double top =
+      draw_sheet_heading(canvas, theme, solution_bold(theme, sheet),
+                         escape_markup(tr(theme, "Evaluation order", "Pořadí vyhodnocení")), right);
+  const Box box = table_box(theme, top);
+  std::vector<std::vector<std::string>> shown{rows.front()};
+  shown.insert(shown.end(), rows.begin() + static_cast<std::ptrdiff_t>(first) + 1,
+               rows.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+  draw_table_rows(canvas, theme, shown, pages.layout, box);
+  // A narrow table leaves room for the graph beside it, to follow the steps on.
+  const double gap = 24;
+  const double free = box.w - pages.layout.width() - gap;
+  if (free >= box.w * 0.3) {
+    const Box graph{box.right() - free, box.y, free, box.h};
+    draw_rule(canvas, graph.x - gap / 2, graph.y, graph.x - gap / 2, graph.bottom());
+    draw_graph_panel(canvas, theme, sheet.graph, graph, kSheetDiagramScale);
+  }
 }
 
 }  // namespace
@@ -1220,34 +1806,16 @@ void render_scenegraph(const SceneGraph& graph, const Evaluation& evaluation, Gr
   draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
   const Box region{m, header.bottom() + 10, theme.width - 2 * m,
                    theme.height - m - header.bottom() - 10};
-  const SceneWindow window = scene_window(graph, evaluation);
-  auto draw_graph = [&](const Box& box) {
-    const double t = draw_panel_title(canvas, theme, tr(theme, "Scene graph", "Graf scény"), box);
-    const DiagramLayout layout =
-        layout_diagram(canvas, theme, graph, {box.x, box.y + t, box.w, box.h - t}, true);
-    draw_diagram(canvas, theme, graph, layout, {});
-  };
-  auto draw_picture = [&](const Box& box) {
-    const double t =
-        draw_panel_title(canvas, theme, tr(theme, "Evaluated scene", "Vyhodnocená scéna"), box);
-    draw_scene(canvas, theme, graph, evaluation, window,
-               {box.x, box.y + t, box.w, box.h - t - theme.font_size}, {});
-  };
   switch (view) {
     case GraphView::graph:
-      draw_graph(region);
+      draw_graph_panel(canvas, theme, graph, region);
       break;
     case GraphView::scene:
-      draw_picture(region);
+      draw_evaluated_panel(canvas, theme, graph, evaluation, region);
       break;
-    case GraphView::overview: {
-      const Box left{region.x, region.y, region.w * 0.52, region.h};
-      const Box right{left.right() + 16, region.y, region.right() - left.right() - 16, region.h};
-      draw_graph(left);
-      draw_rule(canvas, right.x - 8, right.y, right.x - 8, right.bottom());
-      draw_picture(right);
+    case GraphView::overview:
+      draw_overview(canvas, theme, graph, evaluation, region);
       break;
-    }
   }
   canvas.finish();
 }
@@ -1280,6 +1848,60 @@ void render_evaluation_pdf(const SceneGraph& graph, const Evaluation& evaluation
     draw_frame(canvas, theme, graph, evaluation, trace, layout, i);
   }
   canvas.finish();
+}
+
+SceneGraphTask scenegraph_task_of(const std::string& kind) {
+  if (kind == "scenegraph-build") return SceneGraphTask::build;
+  if (kind == "scenegraph-pointers") return SceneGraphTask::pointers;
+  if (kind == "scenegraph-order") return SceneGraphTask::order;
+  throw InputError("", "/kind", "\"" + kind + "\" is no scene-graph exercise kind");
+}
+
+std::vector<std::string> render_scenegraph_sheet(const SceneGraphSheet& sheet, const Theme& theme,
+                                                 const std::string& path) {
+  const Format format = format_for_path(path);
+  check_theme(theme);
+  const bool order = sheet.task_kind == SceneGraphTask::order;
+  EvaluationTrace trace;
+  const Evaluation evaluation = order ? evaluate(sheet.graph, trace) : evaluate(sheet.graph);
+
+  std::vector<std::string> written;
+  std::string current = path;
+  auto open = [&](const std::string& out) {
+    auto canvas = std::make_unique<Canvas>(format, out, theme.width, theme.height, theme.font);
+    // The same exercise must give the same file, byte for byte.
+    canvas->set_pdf_creation_date("2000-01-01T00:00:00Z");
+    current = out;
+    return canvas;
+  };
+  std::unique_ptr<Canvas> canvas = open(path);
+  // The table's pages are known before the first solution file is named.
+  std::vector<std::vector<std::string>> rows;
+  OrderPages pages;
+  if (order) {
+    rows = order_rows(theme, sheet.graph, evaluation, trace);
+    pages = paginate_order(*canvas, theme, rows, table_box(theme, table_top(*canvas, theme)));
+  }
+  const int steps = rows.empty() ? 0 : static_cast<int>(rows.size()) - 1;
+  const std::size_t solution_pages = 1 + (order ? pages.ranges.size() : 0);
+
+  draw_task_page(*canvas, theme, sheet, evaluation);
+  for (std::size_t i = 0; i < solution_pages; ++i) {
+    if (format == Format::pdf) {
+      canvas->next_page();
+    } else {
+      canvas->finish();
+      written.push_back(current);
+      canvas = open(solution_path(path, static_cast<int>(i)));
+    }
+    if (i == 0)
+      draw_overview_solution(*canvas, theme, sheet, evaluation, steps);
+    else
+      draw_order_page(*canvas, theme, sheet, rows, pages, i - 1);
+  }
+  canvas->finish();
+  written.push_back(current);
+  return written;
 }
 
 }  // namespace scenetree::render
