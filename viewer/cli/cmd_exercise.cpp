@@ -14,6 +14,7 @@
 #include <scenetree/grade/variants.hpp>
 #include <scenetree/grade/volumes_grade.hpp>
 #include <scenetree/io/json_io.hpp>
+#include <scenetree/render/scenegraph.hpp>
 #include <scenetree/render/sheet.hpp>
 #include <scenetree/render/volumes.hpp>
 
@@ -183,6 +184,18 @@ render::Sheet sheet_for(const io::Exercise& ex) {
   return sheet_of(ex, std::move(solutions));
 }
 
+// A scene-graph exercise's sheet: what its task pictures follows its kind.
+render::SceneGraphSheet scenegraph_sheet_of(const io::Exercise& ex) {
+  if (!ex.graph) throw InputError(ex.file, "/graph", "a scene-graph exercise needs its \"graph\"");
+  render::SceneGraphSheet sheet;
+  sheet.id = ex.id;
+  sheet.title = ex.title;
+  sheet.task = ex.task;
+  sheet.task_kind = render::scenegraph_task_of(ex.kind);
+  sheet.graph = *ex.graph;
+  return sheet;
+}
+
 int run_sheet(const ExerciseOptions& options) {
   const io::Exercise ex = load_exercise(options.exercise);
   const render::Theme theme = options.theme.theme();
@@ -191,6 +204,14 @@ int run_sheet(const ExerciseOptions& options) {
     grade::prepare(ex);  // checks the exercise
     for (const std::string& path :
          render::render_volume_pages(grade::volume_sheet(ex), theme, options.output))
+      std::cout << path << "\n";
+    return 0;
+  }
+  if (io::is_scenegraph_kind(ex.kind)) {
+    // The pictured object (or graph) on the task page, the graph as the solution.
+    grade::prepare(ex);  // checks the exercise
+    for (const std::string& path :
+         render::render_scenegraph_sheet(scenegraph_sheet_of(ex), theme, options.output))
       std::cout << path << "\n";
     return 0;
   }
