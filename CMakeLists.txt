@@ -13,8 +13,12 @@ endif()
 
 option(SCENETREE_BUILD_TESTS "Build the tests" ${SCENETREE_TOP_LEVEL})
 option(SCENETREE_BUILD_BENCH "Build the benchmarks" ${SCENETREE_TOP_LEVEL})
-option(SCENETREE_BUILD_VIEWER "Build the scenetree command (needs Cairo, Pango, CLI11)" ON)
+option(SCENETREE_BUILD_RENDER "Build the renderer and the grader (need Cairo and Pango)" ON)
+option(SCENETREE_BUILD_VIEWER "Build the scenetree command (needs the renderer and CLI11)" ON)
 option(SCENETREE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SCENETREE_BUILD_VIEWER AND NOT SCENETREE_BUILD_RENDER)
+  message(FATAL_ERROR "SCENETREE_BUILD_VIEWER needs SCENETREE_BUILD_RENDER")
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -25,9 +29,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_library(scenetree_warnings INTERFACE)
 target_compile_options(scenetree_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(SCENETREE_SANITIZE)
-  target_compile_options(scenetree_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 -g after the build type's flags: quick to compile, and the reports
+  # still name the line.
+  target_compile_options(scenetree_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined -O1 -g)
   target_link_options(scenetree_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ScenetreeBuild)
 
 include(GNUInstallDirs)
 add_subdirectory(lib)

@@ -11,6 +11,13 @@ target_include_directories(scenetree_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(scenetree_core PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
 target_compile_features(scenetree_core PUBLIC cxx_std_20)
+scenetree_unity(scenetree_core
+  GROUP scenetree/core/geometry.cpp scenetree/core/point_query.cpp scenetree/core/scene.cpp
+    scenetree/core/tree_model.cpp scenetree/scenegraph/evaluation.cpp scenetree/structures/box_bvh.cpp
+    scenetree/structures/bvh.cpp scenetree/structures/leaf_visit.cpp
+  GROUP scenetree/core/volumes.cpp scenetree/scenegraph/scenegraph.cpp scenetree/structures/kdtree.cpp
+    scenetree/structures/quadtree.cpp scenetree/trace/captions.cpp scenetree/trace/trace.cpp
+  GROUP scenetree/structures/bsp.cpp scenetree/structures/grid.cpp)
 
 file(GLOB SCENETREE_IO_SOURCES CONFIGURE_DEPENDS scenetree/io/*.cpp)
 add_library(scenetree_io ${SCENETREE_IO_SOURCES})
@@ -18,10 +25,13 @@ add_library(scenetree::io ALIAS scenetree_io)
 set_target_properties(scenetree_io PROPERTIES EXPORT_NAME io OUTPUT_NAME scenetree-io)
 target_link_libraries(scenetree_io PUBLIC scenetree_core nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
+scenetree_precompile(scenetree_io <nlohmann/json.hpp>)
+scenetree_unity(scenetree_io GROUP scenetree/io/exercise_io.cpp scenetree/io/json_io.cpp
+  scenetree/io/json_reader.cpp scenetree/io/scenegraph_io.cpp scenetree/io/volumes_io.cpp)
 
 set(SCENETREE_EXPORTED scenetree_core scenetree_io)
 
-if(SCENETREE_BUILD_VIEWER)
+if(SCENETREE_BUILD_RENDER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo pangocairo)
   file(GLOB SCENETREE_RENDER_SOURCES CONFIGURE_DEPENDS scenetree/render/*.cpp)
@@ -30,6 +40,11 @@ if(SCENETREE_BUILD_VIEWER)
   set_target_properties(scenetree_render PROPERTIES EXPORT_NAME render OUTPUT_NAME scenetree-render)
   target_link_libraries(scenetree_render PUBLIC scenetree_io PRIVATE PkgConfig::CAIRO
     $<BUILD_INTERFACE:scenetree_warnings>)
+  scenetree_precompile(scenetree_render <nlohmann/json.hpp> <cairo.h> <pango/pangocairo.h>)
+  scenetree_unity(scenetree_render
+    GROUP scenetree/render/canvas.cpp scenetree/render/frame.cpp scenetree/render/scene_view.cpp
+      scenetree/render/theme.cpp scenetree/render/tree_view.cpp
+    GROUP scenetree/render/scenegraph_view.cpp scenetree/render/walk_view.cpp)
   list(APPEND SCENETREE_EXPORTED scenetree_render)
 
   # Grading: reference solutions, submissions, comparison, feedback, reports
@@ -39,6 +54,12 @@ if(SCENETREE_BUILD_VIEWER)
   add_library(scenetree::grade ALIAS scenetree_grade)
   set_target_properties(scenetree_grade PROPERTIES EXPORT_NAME grade OUTPUT_NAME scenetree-grade)
   target_link_libraries(scenetree_grade PUBLIC scenetree_render PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
+  scenetree_precompile(scenetree_grade <nlohmann/json.hpp>)
+  scenetree_unity(scenetree_grade
+    GROUP scenetree/grade/grade.cpp scenetree/grade/report.cpp scenetree/grade/scenegraph_notation.cpp
+      scenetree/grade/structures.cpp scenetree/grade/variants.cpp
+    GROUP scenetree/grade/scenegraph_grade.cpp scenetree/grade/volumes_submission.cpp
+    GROUP scenetree/grade/submission.cpp scenetree/grade/volumes_grade.cpp)
   list(APPEND SCENETREE_EXPORTED scenetree_grade)
 endif()
 

@@ -1,15 +1,46 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The measured seconds of each command-line suite (release, 2 quiet cores;
+# `bash scripts/bootstrap test` lists the slowest after every run): CTest
+# starts the costliest first. A suite not listed costs 10.
+function(scenetree_cli_cost name out)
+  set(costs exercise=40 bad_input=27 scenegraph_render=25 walkthrough=23 scenegraph=22
+    structures=22 grade=18 render=15 trace=15 scenegraph_grade=15 volumes=13 volume_exercises=12
+    volume_trees=11 demo=10 build=8 lib=6)
+  foreach(pair ${costs})
+    string(REPLACE "=" ";" pair "${pair}")
+    list(GET pair 0 key)
+    if(key STREQUAL name)
+      list(GET pair 1 value)
+      set(${out} ${value} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  set(${out} 10 PARENT_SCOPE)
+endfunction()
+
 # Unit and property tests of the std-only layers and of io.
 file(GLOB SCENETREE_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp property/*.cpp golden/*.cpp)
 add_executable(scenetree-tests ${SCENETREE_UNIT_TESTS})
 target_link_libraries(scenetree-tests PRIVATE scenetree_io GTest::gtest_main scenetree_warnings)
 target_include_directories(scenetree-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(scenetree-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+scenetree_precompile(scenetree-tests <gtest/gtest.h> <nlohmann/json.hpp>)
+scenetree_unity(scenetree-tests
+  GROUP golden/kd1_test.cpp golden/scenegraph_golden_test.cpp golden/volume_tree_golden_test.cpp
+    property/box_bvh_brute_force_test.cpp property/bsp_brute_force_test.cpp
+    property/grid_brute_force_test.cpp property/point_query_brute_force_test.cpp
+    property/volumes_property_test.cpp
+  GROUP golden/structures_golden_test.cpp property/bvh_brute_force_test.cpp
+    property/kdtree_brute_force_test.cpp property/scenegraph_property_test.cpp unit/bsp_test.cpp
+    unit/bvh_test.cpp unit/geometry_test.cpp unit/json_io_test.cpp
+  GROUP property/quadtree_brute_force_test.cpp unit/grid_test.cpp unit/kdtree_test.cpp
+    unit/scenegraph_io_test.cpp unit/scenegraph_test.cpp unit/volumes_test.cpp
+  GROUP property/volume_tree_brute_force_test.cpp unit/trace_structures_test.cpp)
 gtest_discover_tests(scenetree-tests DISCOVERY_TIMEOUT 60)
 
-if(SCENETREE_BUILD_VIEWER)
+if(SCENETREE_BUILD_RENDER)
   file(GLOB SCENETREE_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp)
   if(SCENETREE_RENDER_TESTS)
     find_package(PkgConfig REQUIRED)
@@ -18,6 +49,8 @@ if(SCENETREE_BUILD_VIEWER)
     target_link_libraries(scenetree-render-tests PRIVATE scenetree_render PkgConfig::CAIRO_T
       GTest::gtest_main scenetree_warnings)
     target_compile_definitions(scenetree-render-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    scenetree_precompile(scenetree-render-tests <gtest/gtest.h> <nlohmann/json.hpp> <cairo.h>)
+    scenetree_unity(scenetree-render-tests GROUP render/scenegraph_render_test.cpp render/sheet_test.cpp)
     gtest_discover_tests(scenetree-render-tests DISCOVERY_TIMEOUT 60)
   endif()
   # Grading (needs the renderer for its figures): tests/grade/.
@@ -27,13 +60,33 @@ if(SCENETREE_BUILD_VIEWER)
     target_link_libraries(scenetree-grade-tests PRIVATE scenetree_grade GTest::gtest_main
       scenetree_warnings)
     target_compile_definitions(scenetree-grade-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    scenetree_precompile(scenetree-grade-tests <gtest/gtest.h> <nlohmann/json.hpp>)
+    scenetree_unity(scenetree-grade-tests
+      GROUP grade/grade_test.cpp grade/scenegraph_grade_test.cpp grade/scenegraph_notation_test.cpp
+      GROUP grade/structures_grade_test.cpp grade/variants_test.cpp grade/volumes_grade_test.cpp)
     gtest_discover_tests(scenetree-grade-tests DISCOVERY_TIMEOUT 60)
   endif()
+endif()
+
+if(SCENETREE_BUILD_VIEWER)
   # Command-line tests: a shell script per subcommand group, run by CTest.
+  # They run once, in the release build: what they reach beyond the command's
+  # own code is the library, which its own tests cover under the sanitizers.
+  # The suites in SCENETREE_SANITIZED_CLI also run under the sanitizers: the
+  # hostile inputs through every reader and subcommand, and the option
+  # handling that only the command has (docs/ci.md).
+  set(SCENETREE_SANITIZED_CLI bad_input build lib)
   file(GLOB SCENETREE_CLI_TESTS CONFIGURE_DEPENDS cli/*.sh)
   foreach(script ${SCENETREE_CLI_TESTS})
     get_filename_component(name ${script} NAME_WE)
+    if(SCENETREE_SANITIZE AND NOT name IN_LIST SCENETREE_SANITIZED_CLI)
+      continue()
+    endif()
     add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:scenetree> ${PROJECT_SOURCE_DIR})
+    # Seconds on 2 quiet cores (release): CTest starts the costliest first, so
+    # that the long suites do not end up alone at the end of the run.
+    scenetree_cli_cost(${name} cost)
+    set_tests_properties(cli.${name} PROPERTIES COST ${cost} LABELS cli)
   endforeach()
   # The walkthrough player in Debian's chromium, headless (tests/browser/):
   # run.sh installs chromium and playwright-core when they are missing.
@@ -41,7 +94,8 @@ if(SCENETREE_BUILD_VIEWER)
   if(NOT SCENETREE_SANITIZE)
     add_test(NAME browser.player COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh
       $<TARGET_FILE:scenetree> ${PROJECT_SOURCE_DIR})
-    set_tests_properties(browser.player PROPERTIES TIMEOUT 1200 RESOURCE_LOCK browser)
+    set_tests_properties(browser.player PROPERTIES TIMEOUT 1200 RESOURCE_LOCK browser COST 60
+      LABELS browser)
   endif()
 endif()
 
@@ -64,7 +118,7 @@ if(SCENETREE_BUILD_BENCH)
       # A smoke run: the gates and every benchmark at N = 1000, briefly (no timing is checked).
       add_test(NAME bench.smoke COMMAND scenetree-bench "--benchmark_filter=^(Build|Query)/[a-z_]+/[a-z]+(/short|/long)?/1000$"
         --benchmark_min_time=0.001)
-      set_tests_properties(bench.smoke PROPERTIES TIMEOUT 600)
+      set_tests_properties(bench.smoke PROPERTIES TIMEOUT 600 COST 20 LABELS bench)
       # The scaling figure of docs/performance.md, from the benchmark's JSON.
       if(SCENETREE_BUILD_VIEWER)
         find_package(PkgConfig REQUIRED)
@@ -83,4 +137,5 @@ endif()
 if(NOT SCENETREE_SANITIZE)
   add_test(NAME package.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh
     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.find_package PROPERTIES COST 12 LABELS package)
 endif()

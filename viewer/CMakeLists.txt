@@ -32,5 +32,14 @@ add_executable(scenetree ${SCENETREE_CLI_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/bu
 target_sources(scenetree PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 target_include_directories(scenetree PRIVATE cli)
 target_link_libraries(scenetree PRIVATE scenetree_grade scenetree_render CLI11::CLI11 scenetree_warnings)
+scenetree_precompile(scenetree <nlohmann/json.hpp> <CLI/CLI.hpp>)
+scenetree_unity(scenetree
+  GROUP ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp cli/builtin_exercises.cpp cli/cmd_build.cpp
+    cli/cmd_demo.cpp cli/cmd_exercise.cpp cli/cmd_grade.cpp cli/cmd_locate.cpp cli/cmd_render.cpp
+  GROUP cli/cmd_scenegraph.cpp cli/cmd_trace.cpp cli/cmd_volumes.cpp cli/cmd_walkthrough.cpp
+    cli/common.cpp cli/main.cpp cli/player.cpp)
+# The embedded exercises are a string table: nothing for the headers to speed up.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/builtin_files.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 install(TARGETS scenetree RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/exercises DESTINATION ${CMAKE_INSTALL_DATADIR}/scenetree)

@@ -33,10 +33,12 @@ before(async () => {
 after(async () => { await browser?.close(); });
 
 // A fresh context (so fresh localStorage) with a page that records every
-// error it logs and every request it makes.
-async function open(url, { context: given, viewport = { width: 1440, height: 900 } } = {}) {
+// error it logs and every request it makes. With `clock`, the page's timers
+// run on a fake clock that the test moves (page.clock.runFor): no real waits.
+async function open(url, { context: given, viewport = { width: 1440, height: 900 }, clock = false } = {}) {
   const context = given ?? await browser.newContext({ viewport });
   const page = await context.newPage();
+  if (clock) await page.clock.install();
   const problems = [];
   const requests = [];
   page.on('console', (message) => {
@@ -132,7 +134,7 @@ test('buttons: forward, back, last, first, and the slider', async () => {
 });
 
 test('keyboard: arrows, Home, End, space plays and pauses', async () => {
-  const { context, page, problems } = await open(pageUrl(DEMO));
+  const { context, page, problems } = await open(pageUrl(DEMO), { clock: true });
   const total = demoTrace.steps.length;
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('ArrowRight');
@@ -150,12 +152,12 @@ test('keyboard: arrows, Home, End, space plays and pauses', async () => {
   await page.keyboard.press(' ');
   const play = page.locator('#play');
   assert.equal((await play.textContent()).trim(), 'Pause');
-  await page.waitForFunction(() => document.getElementById('counter').textContent.startsWith('3 /'), null, { timeout: 5000 });
+  await page.clock.runFor(1000);  // two steps at 0.5 s a step
+  await expectStep(page, demoTrace, 3);
   await page.keyboard.press(' ');
   assert.equal((await play.textContent()).trim(), 'Play');
-  const stopped = await counter(page);
-  await page.waitForTimeout(1200);
-  assert.equal(await counter(page), stopped);
+  await page.clock.runFor(1200);  // paused: more than two steps' time changes nothing
+  await expectStep(page, demoTrace, 3);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -223,10 +225,10 @@ for (const [name, dir, trace, lang] of [['demo (lecture)', DEMO, demoTrace, 'en'
 }
 
 test('a deep link opens its step, paused; the address follows the step', async () => {
-  const { context, page, problems } = await open(pageUrl(DEMO, '#step=4'));
+  const { context, page, problems } = await open(pageUrl(DEMO, '#step=4'), { clock: true });
   await expectStep(page, demoTrace, 4);
   assert.equal((await page.locator('#play').textContent()).trim(), 'Play');
-  await page.waitForTimeout(2500);  // longer than one step at the default speed
+  await page.clock.runFor(2500);  // longer than one step at the default speed
   await expectStep(page, demoTrace, 4);
   await page.keyboard.press('ArrowRight');
   assert.equal(new URL(page.url()).hash, '#step=5');

@@ -14,28 +14,12 @@
 #include <scenetree/io/exercise_io.hpp>
 #include <scenetree/io/json_io.hpp>
 
+#include "../support/grading.hpp"
+
 namespace scenetree::grade {
 namespace {
 
-const std::string kExercises = std::string(SCENETREE_SOURCE_DIR) + "/exercises/";
-
-GradingExercise load(const std::string& id) {
-  return prepare(io::read_exercise(kExercises + id + ".json"));
-}
-
-GradeResult grade_text(const GradingExercise& ex, const std::string& text) {
-  return grade_submission(ex, parse_submission(text, "test.txt"));
-}
-
-// The error message of a submission that cannot be read.
-std::string read_error(const std::string& text) {
-  try {
-    parse_submission(text, "s.txt");
-  } catch (const InputError& e) {
-    return e.message();
-  }
-  return "";
-}
+using namespace scenetree::testing;
 
 const std::string kKd1 =
     "student xnovak01\n"

@@ -15,16 +15,14 @@
 #include <scenetree/io/exercise_io.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
 
+#include "../support/grading.hpp"
+
 namespace scenetree::grade {
 namespace {
 
+using namespace scenetree::testing;
+
 using json = nlohmann::ordered_json;
-
-const std::string kExercises = std::string(SCENETREE_SOURCE_DIR) + "/exercises/";
-
-GradingExercise load(const std::string& id) {
-  return prepare(io::read_exercise(kExercises + id + ".json"));
-}
 
 const std::vector<std::string> kGraphExercises = {"SG1",   "SG1-2", "SG1-3", "SG2",  "SG2-2",
                                                   "SG2-3", "SG3",   "SG3-2", "SG3-3"};

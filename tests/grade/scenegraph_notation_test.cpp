@@ -17,19 +17,17 @@
 #include <scenetree/io/exercise_io.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
 
+#include "../support/grading.hpp"
+
 namespace scenetree::grade {
 namespace {
 
-using json = nlohmann::ordered_json;
+using namespace scenetree::testing;
 
-const std::string kExercises = std::string(SCENETREE_SOURCE_DIR) + "/exercises/";
+using json = nlohmann::ordered_json;
 
 const std::vector<std::string> kSceneGraphExercises = {
     "SG1", "SG1-2", "SG1-3", "SG2", "SG2-2", "SG2-3", "SG3", "SG3-2", "SG3-3", "SG4", "SG4-2"};
-
-GradingExercise load(const std::string& id) {
-  return prepare(io::read_exercise(kExercises + id + ".json"));
-}
 
 // "line L, column C" of an error, or the message when something else failed.
 std::string where_of(const std::string& text) {

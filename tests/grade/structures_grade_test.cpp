@@ -17,26 +17,20 @@
 #include <scenetree/structures/kdtree.hpp>
 #include <scenetree/structures/quadtree.hpp>
 
+#include "../support/grading.hpp"
+
 #include "../support/random_scene.hpp"
 
 namespace scenetree::grade {
 namespace {
 
-const std::string kExercises = std::string(SCENETREE_SOURCE_DIR) + "/exercises/";
-
-GradingExercise load(const std::string& id) {
-  return prepare(io::read_exercise(kExercises + id + ".json"));
-}
+using namespace scenetree::testing;
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
   return text;
-}
-
-GradeResult grade_text(const GradingExercise& ex, const std::string& text) {
-  return grade_submission(ex, parse_submission(text, "test.txt"));
 }
 
 class StructureExercise : public ::testing::TestWithParam<const char*> {};
@@ -263,15 +257,6 @@ TEST(Notation, PruneGroupsAndResultSetsRoundTrip) {
   EXPECT_EQ(submission_to_json(again), submission_to_json(s));
   const Submission from_json = submission_from_json(submission_to_json(s), "s.json");
   EXPECT_EQ(submission_to_json(from_json), submission_to_json(s));
-}
-
-std::string read_error(const std::string& text) {
-  try {
-    parse_submission(text, "s.txt");
-  } catch (const InputError& e) {
-    return e.message();
-  }
-  return "";
 }
 
 TEST(Notation, BadGroupsAndPrunesSayWhere) {

@@ -16,10 +16,12 @@
 #include <scenetree/io/exercise_io.hpp>
 #include <scenetree/io/json_io.hpp>
 
+#include "../support/grading.hpp"
+
 namespace scenetree::grade {
 namespace {
 
-const std::string kExercises = std::string(SCENETREE_SOURCE_DIR) + "/exercises/";
+using namespace scenetree::testing;
 
 io::Exercise original(const std::string& id) {
   return io::read_exercise(kExercises + id + ".json");

@@ -24,14 +24,12 @@
 #include <scenetree/io/exercise_io.hpp>
 #include <scenetree/structures/volume_tree.hpp>
 
+#include "../support/grading.hpp"
+
 namespace scenetree::grade {
 namespace {
 
-const std::string kExercises = std::string(SCENETREE_SOURCE_DIR) + "/exercises/";
-
-GradingExercise load(const std::string& id) {
-  return prepare(io::read_exercise(kExercises + id + ".json"));
-}
+using namespace scenetree::testing;
 
 double uniform(std::mt19937& rng, double lo, double hi) {
   return lo + (hi - lo) * (static_cast<double>(rng()) / 4294967296.0);
