@@ -83,8 +83,8 @@ using Labels = std::vector<std::string>;
 
 TEST(KD1, LectureModeTellsTheLecturesStory) {
   const io::Exercise ex = kd1();
-  const Trace trace = record_trace(kd1_tree(ex), "kdtree", ex.scene, ex.scene.rays.at(ex.ray),
-                                   {TraversalMode::lecture, false});
+  const Trace trace = record_trace(kd1_tree(ex), StructureKind::kdtree, ex.scene,
+                                   ex.scene.rays.at(ex.ray), {TraversalMode::lecture, false});
   ASSERT_EQ(trace.steps.size(), 7u);
   // Start with the whole space.
   EXPECT_EQ(trace.steps[0].action, StepAction::start);
@@ -133,8 +133,10 @@ TEST(KD1, ExactModeVisitsTheSecondLeafOfCAndTheMailboxSavesItsTest) {
   const io::Exercise ex = kd1();
   const Ray ray = ex.scene.rays.at(ex.ray);
   const KdTree tree = kd1_tree(ex);
-  const Trace plain = record_trace(tree, "kdtree", ex.scene, ray, {TraversalMode::exact, false});
-  const Trace mailbox = record_trace(tree, "kdtree", ex.scene, ray, {TraversalMode::exact, true});
+  const Trace plain =
+      record_trace(tree, StructureKind::kdtree, ex.scene, ray, {TraversalMode::exact, false});
+  const Trace mailbox =
+      record_trace(tree, StructureKind::kdtree, ex.scene, ray, {TraversalMode::exact, true});
   ASSERT_EQ(mailbox.steps.size(), 9u);
   const TraceStep& s6 = mailbox.steps[6];
   EXPECT_EQ(s6.label, "4");
@@ -154,14 +156,14 @@ using testing::check_golden;
 
 TEST(KD1, GoldenTraceLecture) {
   const io::Exercise ex = kd1();
-  check_golden(record_trace(kd1_tree(ex), "kdtree", ex.scene, ex.scene.rays.at(ex.ray),
+  check_golden(record_trace(kd1_tree(ex), StructureKind::kdtree, ex.scene, ex.scene.rays.at(ex.ray),
                             {TraversalMode::lecture, false}),
                "kd1-lecture.trace.json");
 }
 
 TEST(KD1, GoldenTraceExactMailbox) {
   const io::Exercise ex = kd1();
-  check_golden(record_trace(kd1_tree(ex), "kdtree", ex.scene, ex.scene.rays.at(ex.ray),
+  check_golden(record_trace(kd1_tree(ex), StructureKind::kdtree, ex.scene, ex.scene.rays.at(ex.ray),
                             {TraversalMode::exact, true}),
                "kd1-exact-mailbox.trace.json");
 }

@@ -70,8 +70,8 @@ TEST(BV1, BottomUpMergesTheLecturesGroups) {
 
 TEST(BT1, TheRayMissesBoxesAndPrunesTheLastOne) {
   const io::Exercise ex = exercise("BT1");
-  const Trace trace = record_trace(bv1_bvh(ex), "bvh", ex.scene, ex.scene.rays.at(ex.ray),
-                                   {ex.params.mode, ex.params.mailbox});
+  const Trace trace = record_trace(bv1_bvh(ex), StructureKind::bvh, ex.scene,
+                                   ex.scene.rays.at(ex.ray), {ex.params.mode, ex.params.mailbox});
   ASSERT_EQ(trace.steps.size(), 8u);
   // 1: the root's children: the upper group is hit, the lower (EFG) missed.
   const TraceStep& s1 = trace.steps[1];
@@ -102,7 +102,7 @@ TEST(BT1, TheRayMissesBoxesAndPrunesTheLastOne) {
 
 TEST(BT1, GoldenTrace) {
   const io::Exercise ex = exercise("BT1");
-  check_golden(record_trace(bv1_bvh(ex), "bvh", ex.scene, ex.scene.rays.at(ex.ray),
+  check_golden(record_trace(bv1_bvh(ex), StructureKind::bvh, ex.scene, ex.scene.rays.at(ex.ray),
                             {ex.params.mode, ex.params.mailbox}),
                "bt1-exact.trace.json");
 }
@@ -114,8 +114,8 @@ QuadTree qt1_tree(const io::Exercise& ex) {
 
 TEST(QT1, QuadrantsArePushedInTheOrderTheRayEntersThem) {
   const io::Exercise ex = exercise("QT1");
-  const Trace trace = record_trace(qt1_tree(ex), "quadtree", ex.scene, ex.scene.rays.at(ex.ray),
-                                   {ex.params.mode, ex.params.mailbox});
+  const Trace trace = record_trace(qt1_tree(ex), StructureKind::quadtree, ex.scene,
+                                   ex.scene.rays.at(ex.ray), {ex.params.mode, ex.params.mailbox});
   // The root: the ray enters NW (node 5), then SW (2), then SE (3); NE is not crossed.
   const TraceStep& s1 = trace.steps[1];
   ASSERT_EQ(s1.crossed.size(), 3u);
@@ -131,8 +131,8 @@ TEST(QT1, QuadrantsArePushedInTheOrderTheRayEntersThem) {
 
 TEST(QT1, GoldenTrace) {
   const io::Exercise ex = exercise("QT1");
-  check_golden(record_trace(qt1_tree(ex), "quadtree", ex.scene, ex.scene.rays.at(ex.ray),
-                            {ex.params.mode, ex.params.mailbox}),
+  check_golden(record_trace(qt1_tree(ex), StructureKind::quadtree, ex.scene,
+                            ex.scene.rays.at(ex.ray), {ex.params.mode, ex.params.mailbox}),
                "qt1-lecture.trace.json");
 }
 
@@ -141,7 +141,7 @@ TEST(BSP1, SlantedCutsNearAndFarAsInTheKdTree) {
   EXPECT_EQ(ex.kind, "bsp-traversal");
   const BspTree tree = BspTree::build(
       ex.scene, {.max_depth = ex.params.max_depth, .max_objects = ex.params.max_objects});
-  const Trace trace = record_trace(tree, "bsp", ex.scene, ex.scene.rays.at(ex.ray),
+  const Trace trace = record_trace(tree, StructureKind::bsp, ex.scene, ex.scene.rays.at(ex.ray),
                                    {ex.params.mode, ex.params.mailbox});
   // The root's line (through an edge of B) is slanted; the ray crosses it
   // between P_N and P_F: 6.3.
@@ -161,8 +161,8 @@ TEST(BSP1, SlantedCutsNearAndFarAsInTheKdTree) {
 TEST(SD1Grid, TheWalkCrossesLinesInOrder) {
   const io::Exercise ex = exercise("QT1");  // the SD1 scene and the KD1 ray
   const Grid grid = Grid::build(ex.scene, {.nx = 4, .ny = 2});
-  const Trace trace =
-      record_trace(grid, "grid", ex.scene, ex.scene.rays.at(ex.ray), {TraversalMode::exact, true});
+  const Trace trace = record_trace(grid, StructureKind::grid, ex.scene, ex.scene.rays.at(ex.ray),
+                                   {TraversalMode::exact, true});
   std::vector<GridCell> cells;
   std::vector<GridEntry> entries;
   for (const TraceStep& s : trace.steps) {

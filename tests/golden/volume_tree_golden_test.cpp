@@ -57,7 +57,7 @@ TEST(CircleTree, BuildsTheLecturesSphereHierarchy) {
 TEST(CircleTree, TraceOfTheRay) {
   const Scene scene = body_scene();
   const VolumeTree tree = VolumeTree::build(scene, VolumeTreeKind::circle);
-  const Trace trace = record_trace(tree, "circletree", scene, scene.rays.at(0), {});
+  const Trace trace = record_trace(tree, StructureKind::circletree, scene, scene.rays.at(0), {});
   // The ray from (11.5, 9.5) along (-1, -0.55) first meets the body on its
   // edge x = 7 (4 <= y <= 8): t = 4.5, y = 9.5 - 0.55 * 4.5 = 7.025.
   ASSERT_TRUE(trace.result.hit());
@@ -96,7 +96,7 @@ TEST(CircleTree, ARayFromInsideTestsTheBodyAtItsRoot) {
   const Scene scene = body_scene();
   for (const VolumeTreeKind kind : {VolumeTreeKind::circle, VolumeTreeKind::obb}) {
     const VolumeTree tree = VolumeTree::build(scene, kind);
-    const Trace trace = record_trace(tree, tree.name(), scene, Ray{{5, 5}, {1, 0}}, {});
+    const Trace trace = record_trace(tree, tree.structure(), scene, Ray{{5, 5}, {1, 0}}, {});
     ASSERT_GE(trace.steps.size(), 3u);
     const TraceStep& root = trace.steps[1];
     EXPECT_EQ(root.action, StepAction::inner);
@@ -122,7 +122,7 @@ TEST(ObbTree, HalvesAtTheMedianAlongTheLongAxis) {
   EXPECT_EQ(nodes[static_cast<std::size_t>(nodes[0].children[1])].edges, 6);
   // The root is the minimum-area box of the body.
   EXPECT_NEAR(nodes[0].obb.area(), min_area_box(scene.objects[0].shape).area(), 1e-9);
-  const Trace trace = record_trace(tree, "obbtree", scene, scene.rays.at(0), {});
+  const Trace trace = record_trace(tree, StructureKind::obbtree, scene, scene.rays.at(0), {});
   EXPECT_NEAR(trace.result.t, 4.5, 1e-12);
   EXPECT_NE(trace.steps.at(1).caption.en.find("the oriented box of"), std::string::npos);
 }
@@ -132,7 +132,8 @@ TEST(VolumeTreeTrace, ReadBackFromItsFile) {
   for (const VolumeTreeKind kind : {VolumeTreeKind::circle, VolumeTreeKind::obb}) {
     const VolumeTree tree = VolumeTree::build(scene, kind);
     for (const TraversalMode mode : {TraversalMode::exact, TraversalMode::lecture}) {
-      const Trace trace = record_trace(tree, tree.name(), scene, scene.rays.at(0), {mode, false});
+      const Trace trace =
+          record_trace(tree, tree.structure(), scene, scene.rays.at(0), {mode, false});
       const io::json written = io::trace_to_json(trace);
       const Trace read = io::trace_from_json(written, "trace.json");
       EXPECT_EQ(io::trace_to_json(read), written);

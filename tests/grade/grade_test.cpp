@@ -171,7 +171,7 @@ TEST(SD1Grade, CutOutsideItsCell) {
   const GradingExercise ex = load("SD1");
   Submission s = solve(ex);
   SubmittedTree& kd = s.trees[1];
-  ASSERT_EQ(kd.structure, "kdtree");
+  ASSERT_EQ(kd.structure, StructureKind::kdtree);
   kd.nodes[0].at = 17;
   const GradeResult r = grade_submission(ex, s);
   ASSERT_TRUE(r.first_mistake);

@@ -256,7 +256,7 @@ TEST(Notation, PruneGroupsAndResultSetsRoundTrip) {
   EXPECT_TRUE(s.steps[1].pruned);
   EXPECT_EQ(s.result_set, (std::vector<std::string>{"A", "B"}));
   ASSERT_EQ(s.trees.size(), 1u);
-  EXPECT_EQ(s.trees[0].structure, "bvh");
+  EXPECT_EQ(s.trees[0].structure, StructureKind::bvh);
   ASSERT_TRUE(s.trees[0].nodes[0].box);
   EXPECT_EQ(s.trees[0].nodes[0].box->max.x, 2);
   const Submission again = parse_submission(submission_to_text(s), "again.txt");
@@ -295,7 +295,8 @@ TEST(Notation, BadGroupsAndPrunesSayWhere) {
 // traversal opens, the step worked out from the tree cut down to the path
 // to it gives the same case and pushes.
 template <class Build>
-void check_inner_steps(const std::string& name, Build build, int scenes) {
+void check_inner_steps(StructureKind kind, Build build, int scenes) {
+  const std::string& name = to_string(kind);
   int checked = 0;
   for (int seed = 0; seed < scenes; ++seed) {
     testing::SceneGenerator gen(static_cast<unsigned>(9000 + seed));
@@ -303,14 +304,14 @@ void check_inner_steps(const std::string& name, Build build, int scenes) {
     const auto structure = build(scene);
     for (int r = 0; r < 6; ++r) {
       const Ray ray = gen.ray(scene, {});
-      const Trace full = record_trace(structure, name, scene, ray, {TraversalMode::exact, false});
+      const Trace full = record_trace(structure, kind, scene, ray, {TraversalMode::exact, false});
       Trace bare = full;
       bare.steps.resize(1);  // no opened node to copy from
       for (const TraceStep& s : full.steps) {
         if (s.action != StepAction::inner) continue;
         const detail::InnerStep got = detail::inner_step(bare, s.node);
         EXPECT_EQ(got.pushed, s.pushed) << name << " seed " << seed << " node " << s.node;
-        if (name != "bvh") {
+        if (kind != StructureKind::bvh) {
           EXPECT_EQ(got.kd_case, s.kd_case) << name << " seed " << seed;
         }
         ++checked;
@@ -322,13 +323,15 @@ void check_inner_steps(const std::string& name, Build build, int scenes) {
 
 TEST(Continuation, InnerStepsEqualTheStructuresOwnOnRandomTrees) {
   check_inner_steps(
-      "kdtree", [](const Scene& s) { return KdTree::build(s, {.max_depth = 5}); }, 150);
+      StructureKind::kdtree, [](const Scene& s) { return KdTree::build(s, {.max_depth = 5}); },
+      150);
   check_inner_steps(
-      "quadtree", [](const Scene& s) { return QuadTree::build(s, {.max_depth = 4}); }, 150);
+      StructureKind::quadtree, [](const Scene& s) { return QuadTree::build(s, {.max_depth = 4}); },
+      150);
   check_inner_steps(
-      "bsp", [](const Scene& s) { return BspTree::build(s, {}); }, 150);
+      StructureKind::bsp, [](const Scene& s) { return BspTree::build(s, {}); }, 150);
   check_inner_steps(
-      "bvh", [](const Scene& s) { return Bvh::build(s, {}); }, 150);
+      StructureKind::bvh, [](const Scene& s) { return Bvh::build(s, {}); }, 150);
 }
 
 }  // namespace

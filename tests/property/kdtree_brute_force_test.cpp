@@ -85,7 +85,7 @@ TEST(KdTreeProperty, TracedAndUntracedRunsAgree) {
         for (bool mailbox : {false, true}) {
           const TraversalOptions options{mode, mailbox};
           const TraversalResult plain = tree.traverse(scene, ray, options);
-          const Trace trace = record_trace(tree, "kdtree", scene, ray, options);
+          const Trace trace = record_trace(tree, StructureKind::kdtree, scene, ray, options);
           ASSERT_EQ(plain.hit.object, trace.result.object);
           ASSERT_EQ(plain.hit.t, trace.result.t);
           EXPECT_EQ(plain.stats.object_tests, trace.stats.object_tests);

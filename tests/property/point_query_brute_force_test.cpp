@@ -66,12 +66,13 @@ TEST(PointQueryProperty, EveryStructureEqualsBruteForce) {
                        : Vec2{gen.coordinate(scene.bounds.min.x, scene.bounds.max.x, k % 4 == 0),
                               gen.coordinate(scene.bounds.min.y, scene.bounds.max.y, k % 4 == 0)};
         // The subdivisions cover the scene's bounds only; a BVH every body.
-        if (model.structure != "bvh" && !scene.bounds.contains(p)) continue;
+        if (model.structure != StructureKind::bvh && !scene.bounds.contains(p)) continue;
         const TreePointQuery r = locate_point(model, scene, p);
-        ASSERT_EQ(r.objects, brute_force(scene, p)) << model.structure << " scene " << scene_index
-                                                    << " point (" << p.x << ", " << p.y << ")";
-        if (model.structure != "bvh") {
-          EXPECT_FALSE(r.leaves.empty()) << model.structure;
+        ASSERT_EQ(r.objects, brute_force(scene, p))
+            << to_string(model.structure) << " scene " << scene_index << " point (" << p.x << ", "
+            << p.y << ")";
+        if (model.structure != StructureKind::bvh) {
+          EXPECT_FALSE(r.leaves.empty()) << to_string(model.structure);
         } else {
           const BvhPointQuery own = bvh.locate(scene, p);
           EXPECT_EQ(r.objects, own.objects);

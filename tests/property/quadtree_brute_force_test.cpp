@@ -94,7 +94,7 @@ TEST(QuadTreeProperty, TracedAndUntracedRunsAgree) {
       for (TraversalMode mode : {TraversalMode::lecture, TraversalMode::exact}) {
         const TraversalOptions options{mode, k % 2 == 0};
         const TraversalResult plain = tree.traverse(scene, ray, options);
-        const Trace trace = record_trace(tree, "quadtree", scene, ray, options);
+        const Trace trace = record_trace(tree, StructureKind::quadtree, scene, ray, options);
         ASSERT_EQ(plain.hit.object, trace.result.object);
         ASSERT_EQ(plain.hit.t, trace.result.t);
         EXPECT_EQ(plain.stats.object_tests, trace.stats.object_tests);

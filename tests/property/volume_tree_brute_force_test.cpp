@@ -73,7 +73,7 @@ void expect_exact_matches_brute_force(VolumeTreeKind kind, unsigned seed) {
         ASSERT_EQ(again.hit.t, r.hit.t);
       }
       if (k % 8 == 0) {
-        const Trace trace = record_trace(tree, tree.name(), scene, ray, {});
+        const Trace trace = record_trace(tree, tree.structure(), scene, ray, {});
         const TraversalResult plain = tree.traverse(scene, ray, {});
         ASSERT_EQ(trace.result.object, plain.hit.object);
         ASSERT_EQ(trace.result.t, plain.hit.t);

@@ -87,7 +87,7 @@ Scene lecture_scene() {
 // cuts x = 10 (leaves B, C). Ids are the preorder index.
 TreeModel lecture_tree() {
   TreeModel tree;
-  tree.structure = "kdtree";
+  tree.structure = StructureKind::kdtree;
   tree.bounds = {{0, 0}, {16, 10}};
   auto node = [](int id, std::string label, Rect cell, int depth, int parent) {
     TreeNode n;
@@ -159,7 +159,7 @@ TraceStep leaf(int index, int node, std::string label, RayInterval interval,
 // The ray (0.5, 7) + t (1, -0.4) through the tree above, step by step.
 Trace lecture_trace() {
   Trace trace;
-  trace.structure = "kdtree";
+  trace.structure = StructureKind::kdtree;
   trace.options.mode = TraversalMode::lecture;
   trace.scene = lecture_scene();
   trace.tree = lecture_tree();
@@ -405,7 +405,7 @@ TEST(RenderTree, CellsWithoutCutsAndEmptyTrees) {
   TempDir dir;
   const Scene scene = lecture_scene();
   TreeModel quad;
-  quad.structure = "quadtree";
+  quad.structure = StructureKind::quadtree;
   quad.bounds = scene.bounds;
   TreeNode root;
   root.label = "1";

@@ -78,7 +78,7 @@ Sheet traversal_sheet() {
   sheet.scene.rays.clear();
   sheet.ray = scene.rays[0];
   SheetSolution solution;
-  solution.trace = record_trace(tree, "kdtree", scene, scene.rays[0], {});
+  solution.trace = record_trace(tree, StructureKind::kdtree, scene, scene.rays[0], {});
   sheet.solutions.push_back(solution);
   return sheet;
 }

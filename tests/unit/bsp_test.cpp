@@ -384,7 +384,7 @@ TEST(BspBuild, TooManyNodesIsAnInputError) {
 TEST(BspModel, NodesInPreorderWithRegionsCellsAndLabels) {
   const Scene scene = two_boxes();
   const TreeModel model = BspTree::build(scene).to_model(scene);
-  EXPECT_EQ(model.structure, "bsp");
+  EXPECT_EQ(model.structure, StructureKind::bsp);
   EXPECT_EQ(model.bounds, kSquare);
   ASSERT_EQ(model.nodes.size(), 3u);
   const TreeNode& root = model.nodes[0];
@@ -412,7 +412,7 @@ TEST(BspModel, NodesInPreorderWithRegionsCellsAndLabels) {
 // Root x + y = 10 over [0, 10]^2; node 1 the back triangle, node 2 the front one.
 TreeModel diagonal_model() {
   TreeModel model;
-  model.structure = "bsp";
+  model.structure = StructureKind::bsp;
   model.bounds = kSquare;
   model.nodes.resize(3);
   for (int i = 0; i < 3; ++i) model.nodes[i].id = i;

@@ -93,7 +93,7 @@ Scene a_and_bcd() {
 void expect_two_pairs(const Scene& scene, const Bvh& bvh) {
   const TreeModel m = bvh.to_model(scene);
   ASSERT_EQ(m.nodes.size(), 7u);
-  EXPECT_EQ(m.structure, "bvh");
+  EXPECT_EQ(m.structure, StructureKind::bvh);
   // Preorder: 0 {1 {2 A, 3 B}, 4 {5 C, 6 D}}; the pair with A (id 0) first.
   EXPECT_EQ(m.nodes[0].children, Ids({1, 4}));
   EXPECT_EQ(m.nodes[1].children, Ids({2, 3}));

@@ -183,7 +183,7 @@ TEST(GridModel, RootAndRowMajorLeavesWithLabels) {
   const Scene scene = six_bodies();
   const Grid grid = Grid::build(scene, {.nx = 4, .ny = 2});
   const TreeModel model = grid.to_model(scene);
-  EXPECT_EQ(model.structure, "grid");
+  EXPECT_EQ(model.structure, StructureKind::grid);
   EXPECT_EQ(model.bounds, scene.bounds);
   ASSERT_EQ(model.nodes.size(), 9u);
   EXPECT_EQ(model.root().label, "1");

@@ -429,7 +429,7 @@ TEST(JsonIoTree, ReadsNodesInPreorderWithCells) {
   std::vector<std::string> pointers;
   const TreeModel tree =
       tree_from_json(hand_tree_json(), scene, "tree.json", "", &given, &pointers);
-  EXPECT_EQ(tree.structure, "kdtree");
+  EXPECT_EQ(tree.structure, StructureKind::kdtree);
   EXPECT_EQ(tree.bounds, scene.bounds);
   ASSERT_EQ(tree.nodes.size(), 5u);
   for (std::size_t i = 0; i < tree.nodes.size(); ++i)
@@ -673,7 +673,8 @@ TEST(JsonIoTree, DepthSixtyFourIsAllowed) {
 Trace lecture_trace(TraversalMode mode, bool mailbox = false) {
   const Scene scene = lecture_scene();
   const KdTree kd = KdTree::build(scene, {.max_depth = 3, .max_objects = 1});
-  return record_trace(kd, "kdtree", scene, scene.rays[0], {.mode = mode, .mailbox = mailbox});
+  return record_trace(kd, StructureKind::kdtree, scene, scene.rays[0],
+                      {.mode = mode, .mailbox = mailbox});
 }
 
 TEST(JsonIoTrace, WriterGivesTheContractShape) {
@@ -752,7 +753,7 @@ TEST(JsonIoTrace, MissWritesNullObject) {
   Scene scene = lecture_scene();
   scene.rays = {Ray{{-5, -5}, {-1, 0}}};  // points away from the scene
   const KdTree kd = KdTree::build(scene, {.max_depth = 3, .max_objects = 1});
-  const Trace trace = record_trace(kd, "kdtree", scene, scene.rays[0], {});
+  const Trace trace = record_trace(kd, StructureKind::kdtree, scene, scene.rays[0], {});
   const json j = trace_to_json(trace);
   EXPECT_EQ(j["result"], json::parse(R"({"hit": false, "object": null})"));
   EXPECT_EQ(j["steps"][0]["stack"], json::array());

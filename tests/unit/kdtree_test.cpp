@@ -253,7 +253,7 @@ TEST(KdBuild, NodeIdsArePreorderWithTheLowChildNext) {
 TEST(KdModel, LabelsInnerNodesInPreorderAndLeavesByTheirBodies) {
   const Scene scene = five_bodies();
   const TreeModel model = KdTree::build(scene, {.max_depth = 8, .max_objects = 1}).to_model(scene);
-  EXPECT_EQ(model.structure, "kdtree");
+  EXPECT_EQ(model.structure, StructureKind::kdtree);
   EXPECT_EQ(model.bounds, scene.bounds);
   ASSERT_EQ(model.nodes.size(), 9u);
   const std::vector<std::string> labels = {"1", "2", "3", "A", "E", "C", "4", "B", "D"};
@@ -317,7 +317,7 @@ TEST(KdModel, StatsCountReferencesAndCutObjects) {
 
 TEST(KdModel, StatsCountABodyInThreeLeavesAsOneCutObject) {
   TreeModel model;
-  model.structure = "kdtree";
+  model.structure = StructureKind::kdtree;
   model.nodes.resize(5);
   model.nodes[0].children = {1, 2};
   model.nodes[2].children = {3, 4};
@@ -351,7 +351,7 @@ Scene three_bodies() {
 // 0: x = 4 {1: y = 4 {2: leaf, 3: leaf}, 4: leaf}, with wrong cells on purpose.
 TreeModel hand_model() {
   TreeModel model;
-  model.structure = "kdtree";
+  model.structure = StructureKind::kdtree;
   model.bounds = {{0, 0}, {8, 8}};
   model.nodes.resize(5);
   for (std::size_t i = 0; i < model.nodes.size(); ++i) {

@@ -34,9 +34,10 @@ Scene make_scene(Rect bounds, const std::vector<std::pair<std::string, Shape>>& 
 
 // What every trace must satisfy, whatever the structure.
 template <class Structure>
-void check_trace(const Structure& structure, const std::string& name, const Scene& scene,
-                 const Ray& ray, const TraversalOptions& options) {
-  const Trace trace = record_trace(structure, name, scene, ray, options);
+void check_trace(const Structure& structure, StructureKind kind, const Scene& scene, const Ray& ray,
+                 const TraversalOptions& options) {
+  const std::string& name = to_string(kind);
+  const Trace trace = record_trace(structure, kind, scene, ray, options);
   const TraversalResult plain = structure.traverse(scene, ray, options);
   ASSERT_GE(trace.steps.size(), 2u);
   EXPECT_EQ(trace.result.object, plain.hit.object);
@@ -54,7 +55,7 @@ void check_trace(const Structure& structure, const std::string& name, const Scen
     EXPECT_FALSE(s.caption.cs.empty()) << name << " step " << i;
     for (const ObjectTest& t : s.tested) tests += t.cached ? 0 : 1;
     // A stack structure pops the top and pushes `pushed` on what is left.
-    if (name != "grid" && i > 0 && s.action != StepAction::done) {
+    if (kind != StructureKind::grid && i > 0 && s.action != StepAction::done) {
       std::vector<int> expected = trace.steps[i - 1].stack;
       ASSERT_FALSE(expected.empty()) << name << " step " << i << " pops an empty stack";
       EXPECT_EQ(expected.back(), s.node) << name << " step " << i;
@@ -84,11 +85,11 @@ TEST(StructureTraces, AgreeWithUntracedRunsAndRoundTrip) {
       for (const TraversalMode mode : {TraversalMode::exact, TraversalMode::lecture}) {
         for (const bool mailbox : {false, true}) {
           const TraversalOptions options{mode, mailbox};
-          check_trace(quad, "quadtree", scene, ray, options);
-          check_trace(bottom_up, "bvh", scene, ray, options);
-          check_trace(sah, "bvh", scene, ray, options);
-          check_trace(grid, "grid", scene, ray, options);
-          check_trace(bsp, "bsp", scene, ray, options);
+          check_trace(quad, StructureKind::quadtree, scene, ray, options);
+          check_trace(bottom_up, StructureKind::bvh, scene, ray, options);
+          check_trace(sah, StructureKind::bvh, scene, ray, options);
+          check_trace(grid, StructureKind::grid, scene, ray, options);
+          check_trace(bsp, StructureKind::bsp, scene, ray, options);
         }
       }
     }
@@ -104,7 +105,8 @@ TEST(BvhTrace, RecordsBoxTestsAndPrunes) {
   // A hand hierarchy: root {A, {B, C}}.
   const Bvh bvh = Bvh::build(scene, {.method = BvhBuildMethod::bottom_up});
   const Ray ray{{0, 5}, {1, 0}};
-  const Trace trace = record_trace(bvh, "bvh", scene, ray, {TraversalMode::exact, false});
+  const Trace trace =
+      record_trace(bvh, StructureKind::bvh, scene, ray, {TraversalMode::exact, false});
   bool pruned = false;
   bool missed = false;
   for (const TraceStep& s : trace.steps) {
@@ -139,7 +141,7 @@ TEST(BvhTrace, LectureModeSaysWhereOverlapMakesItWrong) {
   const Scene scene = make_scene({{0, 0}, {20, 10}},
                                  {{"A", Rect{{5, 4}, {6, 6}}}, {"B", Segment{{1, 1}, {15, 9}}}});
   TreeModel model;
-  model.structure = "bvh";
+  model.structure = StructureKind::bvh;
   model.bounds = scene.bounds;
   auto node = [&](Rect box, int parent, std::vector<int> objects) {
     TreeNode n;
@@ -157,8 +159,10 @@ TEST(BvhTrace, LectureModeSaysWhereOverlapMakesItWrong) {
   assign_labels(model, scene);
   const Bvh bvh = Bvh::from_model(model, scene);
   const Ray ray{{0, 5}, {1, 0}};
-  const Trace lecture = record_trace(bvh, "bvh", scene, ray, {TraversalMode::lecture, false});
-  const Trace exact = record_trace(bvh, "bvh", scene, ray, {TraversalMode::exact, false});
+  const Trace lecture =
+      record_trace(bvh, StructureKind::bvh, scene, ray, {TraversalMode::lecture, false});
+  const Trace exact =
+      record_trace(bvh, StructureKind::bvh, scene, ray, {TraversalMode::exact, false});
   EXPECT_EQ(exact.result.object, 0);
   EXPECT_EQ(lecture.result.object, 1);
   bool said = false;
@@ -171,7 +175,8 @@ TEST(GridTrace, EveryCellStepCarriesTheWalk) {
   const Scene scene = make_scene({{0, 0}, {8, 4}}, {{"A", Rect{{5, 1}, {7, 3}}}});
   const Grid grid = Grid::build(scene, {.nx = 4, .ny = 2});
   const Ray ray{{0.5, 0.5}, {2, 1}};  // from cell (0, 0) up to the right, into A
-  const Trace trace = record_trace(grid, "grid", scene, ray, {TraversalMode::exact, false});
+  const Trace trace =
+      record_trace(grid, StructureKind::grid, scene, ray, {TraversalMode::exact, false});
   int cells = 0;
   for (const TraceStep& s : trace.steps) {
     if (s.action != StepAction::leaf) continue;
@@ -197,7 +202,8 @@ TEST(GridTrace, LectureModeStopsAtAHitOutsideTheCell) {
       make_scene({{0, 0}, {16, 10}}, {{"A", Rect{{3, 6}, {14, 8}}}, {"B", Circle{{9.5, 5}, 0.6}}});
   const Grid grid = Grid::build(scene, {.nx = 2, .ny = 1});
   const Ray ray{{1, 1}, {1, 0.5}};
-  const Trace lecture = record_trace(grid, "grid", scene, ray, {TraversalMode::lecture, false});
+  const Trace lecture =
+      record_trace(grid, StructureKind::grid, scene, ray, {TraversalMode::lecture, false});
   ASSERT_EQ(lecture.steps.size(), 3u);
   const TraceStep& s1 = lecture.steps[1];
   EXPECT_EQ(s1.grid->cell, (GridCell{0, 0}));
@@ -207,7 +213,8 @@ TEST(GridTrace, LectureModeStopsAtAHitOutsideTheCell) {
   EXPECT_TRUE(has(s1.caption.en, "the lecture's answer is wrong here")) << s1.caption.en;
   EXPECT_TRUE(has(s1.caption.en, "B at t = 7.90")) << s1.caption.en;
   EXPECT_TRUE(has(lecture.steps[2].caption.en, "the true closest hit is B"));
-  const Trace exact = record_trace(grid, "grid", scene, ray, {TraversalMode::exact, false});
+  const Trace exact =
+      record_trace(grid, StructureKind::grid, scene, ray, {TraversalMode::exact, false});
   ASSERT_EQ(exact.steps.size(), 4u);
   EXPECT_EQ(exact.steps[1].accepted, -1);
   EXPECT_EQ(exact.steps[2].grid->cell, (GridCell{1, 0}));
@@ -223,7 +230,8 @@ TEST(BspTrace, LectureAndExactAgreeWhereTheCellHoldsTheHit) {
       make_scene({{0, 0}, {16, 10}}, {{"A", Rect{{3, 6}, {14, 8}}}, {"B", Circle{{9.5, 5}, 0.6}}});
   const BspTree bsp = BspTree::build(scene, {});
   const Ray ray{{1, 1}, {1, 0.5}};
-  const Trace lecture = record_trace(bsp, "bsp", scene, ray, {TraversalMode::lecture, false});
+  const Trace lecture =
+      record_trace(bsp, StructureKind::bsp, scene, ray, {TraversalMode::lecture, false});
   // By hand: the root cuts along A's bottom edge y = 6 (it separates A from
   // B without cutting either); P at t = 10 lies between P_N and P_F: 6.3,
   // the far side (A, front) pushed first, the near side (B) on top.
@@ -238,7 +246,9 @@ TEST(BspTrace, LectureAndExactAgreeWhereTheCellHoldsTheHit) {
   EXPECT_EQ(lecture.steps[2].label, "B");
   EXPECT_EQ(lecture.steps[2].accepted, 1);
   EXPECT_EQ(lecture.result.object, 1);
-  EXPECT_EQ(record_trace(bsp, "bsp", scene, ray, {TraversalMode::exact, false}).result.object, 1);
+  EXPECT_EQ(record_trace(bsp, StructureKind::bsp, scene, ray, {TraversalMode::exact, false})
+                .result.object,
+            1);
 }
 
 TEST(StructureTrees, BvhAndGridTreesRoundTripThroughJson) {

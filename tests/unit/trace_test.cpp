@@ -39,7 +39,7 @@ KdTree one_cut(const Scene& scene) {
 }
 
 Trace trace_of(const Scene& scene, const Ray& ray, TraversalMode mode, bool mailbox = false) {
-  return record_trace(one_cut(scene), "kdtree", scene, ray, {mode, mailbox});
+  return record_trace(one_cut(scene), StructureKind::kdtree, scene, ray, {mode, mailbox});
 }
 
 // A left, B right of x = 5; the ray y = 5 from x = 0.5 crosses the cut at t = 4.5 (6.3).
@@ -122,8 +122,8 @@ TEST(TraceRecorder, StackIsBottomFirstThroughTwoLevels) {
                                                     {"C", Rect{{1, 5}, {2, 6}}},
                                                     {"D", Rect{{5, 5}, {6, 6}}}});
   const KdTree tree = KdTree::build(scene, {.max_depth = 8, .max_objects = 1});
-  const Trace trace =
-      record_trace(tree, "kdtree", scene, {{0.5, 0.5}, {1, 0}}, {TraversalMode::exact, false});
+  const Trace trace = record_trace(tree, StructureKind::kdtree, scene, {{0.5, 0.5}, {1, 0}},
+                                   {TraversalMode::exact, false});
   ASSERT_EQ(trace.steps.size(), 7u);
   const std::vector<StepAction> actions = {StepAction::start, StepAction::inner, StepAction::inner,
                                            StepAction::leaf,  StepAction::inner, StepAction::leaf,
@@ -158,7 +158,7 @@ TEST(TraceRecorder, DrivenDirectlyItRecordsTheSameSteps) {
   const TraversalOptions options{TraversalMode::exact, false};
   TraceRecorder recorder(scene, model, kAcross, options);
   tree.traverse(scene, kAcross, options, recorder);
-  const Trace trace = record_trace(tree, "kdtree", scene, kAcross, options);
+  const Trace trace = record_trace(tree, StructureKind::kdtree, scene, kAcross, options);
   ASSERT_EQ(recorder.steps().size(), trace.steps.size());
   for (std::size_t i = 0; i < trace.steps.size(); ++i) {
     EXPECT_EQ(recorder.steps()[i].action, trace.steps[i].action);

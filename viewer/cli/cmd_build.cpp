@@ -1,8 +1,6 @@
 // scenetree build SCENE --structure S [options] [-o TREE.json]
 #include <iostream>
 #include <memory>
-#include <type_traits>
-#include <variant>
 
 #include <scenetree/io/json_io.hpp>
 
@@ -25,20 +23,18 @@ std::string per_ray_costs(const Structure& structure, const Scene& scene) {
   double nodes = 0;
   double bodies = 0;
   auto cast = [&](const auto& s) {
-    using S = std::decay_t<decltype(s)>;
-    if constexpr (std::is_same_v<S, Bvh> || std::is_same_v<S, VolumeTree>) {
-      for (const Ray& ray : scene.rays) {
-        VolumeTestCounter counter;
-        const TraversalResult r = s.traverse(scene, ray, {}, counter);
-        volume_tests += counter.volume_tests;
-        nodes += counter.nodes_visited;
-        bodies += r.stats.object_tests;
-      }
+    for (const Ray& ray : scene.rays) {
+      VolumeTestCounter counter;
+      const TraversalResult r = s.traverse(scene, ray, {}, counter);
+      volume_tests += counter.volume_tests;
+      nodes += counter.nodes_visited;
+      bodies += r.stats.object_tests;
     }
   };
-  std::visit(cast, structure.value);
+  const auto* tree = structure.get_if<VolumeTree>();
+  if (const auto* bvh = structure.get_if<Bvh>()) cast(*bvh);
+  if (tree) cast(*tree);
   const double n = static_cast<double>(scene.rays.size());
-  const auto* tree = std::get_if<VolumeTree>(&structure.value);
   return std::string("volume ") + (tree ? to_string(tree->kind()) : "aabb") + ", per ray (" +
          std::to_string(scene.rays.size()) + " rays): " + io::format_number(volume_tests / n) +
          " volume tests, " + io::format_number(nodes / n) + " nodes visited, " +
@@ -51,18 +47,18 @@ int run_build(const BuildOptions& options) {
   const TreeModel model = structure.to_model(scene);
   io::write_json_file(io::tree_to_json(model, scene),
                       options.output.empty() ? "-" : options.output);
-  const auto* tree = std::get_if<VolumeTree>(&structure.value);
+  const auto* tree = structure.get_if<VolumeTree>();
   if (!options.output.empty()) {
     std::string stats = describe_stats(compute_stats(model, static_cast<int>(scene.objects.size())),
                                        model.structure);
     // A BVH bounded by other volumes sums their areas, not its boxes'.
-    if (const std::size_t at = stats.find("box area"); tree && tree->name() == "bvh" &&
-                                                       tree->kind() != VolumeTreeKind::aabb &&
-                                                       at != std::string::npos)
+    if (const std::size_t at = stats.find("box area");
+        tree && tree->structure() == StructureKind::bvh && tree->kind() != VolumeTreeKind::aabb &&
+        at != std::string::npos)
       stats.replace(at, 3, to_string(tree->kind()));
     std::cerr << options.structure.structure << ": " << stats << " -> " << options.output << "\n";
   }
-  if (tree && tree->name() != "bvh" && !options.output.empty())
+  if (tree && tree->structure() != StructureKind::bvh && !options.output.empty())
     std::cerr << options.structure.structure << ": " << describe_children(volume_tree_stats(*tree))
               << "\n";
   if (!options.output.empty() && !scene.rays.empty() &&

@@ -21,7 +21,8 @@ int run_demo(const DemoOptions& options) {
   const KdTree tree = KdTree::from_model(*ex.tree, ex.scene, ex.leaf_objects_given);
   TraversalOptions traversal{
       options.mode == "exact" ? TraversalMode::exact : TraversalMode::lecture, ex.params.mailbox};
-  const Trace trace = record_trace(tree, "kdtree", ex.scene, ex.scene.rays.at(ex.ray), traversal);
+  const Trace trace =
+      record_trace(tree, StructureKind::kdtree, ex.scene, ex.scene.rays.at(ex.ray), traversal);
   const render::Theme theme = options.theme.theme();
   write_walkthrough(trace, theme, options.output,
                     ex.id + ": " + (theme.language == "cs" ? ex.title.cs : ex.title.en), true);

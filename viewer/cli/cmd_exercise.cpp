@@ -104,13 +104,13 @@ render::SheetSolution solution_by_params(const io::Exercise& ex, const std::stri
     if (ex.scene.rays.empty())
       throw InputError(ex.file, "/scene", "a traversal exercise needs a ray in its scene");
     const Structure s =
-        ex.tree && ex.tree->structure == structure
+        ex.tree && ex.tree->structure == parse_structure(structure)
             ? structure_from_model(*ex.tree, ex.scene, ex.leaf_objects_given, ex.tree_file)
             : build_by_params(ex.scene, structure, params);
     out.trace = s.trace(ex.scene, ex.scene.rays.at(static_cast<std::size_t>(ex.ray)),
                         {params.mode, params.mailbox});
   } else {
-    out.tree = ex.tree && ex.tree->structure == structure
+    out.tree = ex.tree && ex.tree->structure == parse_structure(structure)
                    ? *ex.tree
                    : build_by_params(ex.scene, structure, params).to_model(ex.scene);
   }
@@ -165,7 +165,8 @@ render::Sheet sheet_of(const io::Exercise& ex, std::vector<render::SheetSolution
   if (traversal && !ex.scene.rays.empty())
     sheet.ray = ex.scene.rays.at(static_cast<std::size_t>(ex.ray));
   sheet.point = ex.point;
-  if (traversal && io::structure_of(ex) == "bsp" && !solutions.empty() && solutions[0].trace)
+  if (traversal && io::structure_kind_of(ex.kind) == StructureKind::bsp && !solutions.empty() &&
+      solutions[0].trace)
     sheet.tree = solutions[0].trace->tree;
   sheet.solutions = std::move(solutions);
   return sheet;

@@ -46,8 +46,7 @@ std::string describe(const TreeModel& tree, const Scene& scene, Vec2 p, const Tr
                      bool cs) {
   std::string ids;
   for (const int o : q.objects) ids += (ids.empty() ? "" : ", ") + scene.objects[o].id;
-  const bool bvh =
-      tree.structure == "bvh" || tree.structure == "circletree" || tree.structure == "obbtree";
+  const bool bvh = structure_facts(tree.structure).bounding_volumes;
   std::ostringstream out;
   out << (cs ? "bod " : "point ") << captions::point(p, cs) << "\n"
       << (cs ? (bvh ? "testované obálky: " : "testované buňky: ")
@@ -65,7 +64,7 @@ int run_locate(const LocateOptions& options) {
   const Vec2 p = parse_point(options.point, "--point");
   const Structure structure = make_structure(scene, options.tree_path, options.structure);
   const TreeModel tree = structure.to_model(scene);
-  const TreePointQuery q = locate_point(tree, scene, p);
+  const TreePointQuery q = structure.locate(scene, p);
   if (!options.figure.empty()) {
     render::Theme theme =
         options.theme_path.empty() ? render::Theme{} : render::load_theme(options.theme_path);
@@ -75,7 +74,7 @@ int run_locate(const LocateOptions& options) {
   if (!options.output.empty() || (!options.text && options.figure.empty())) {
     io::json j = io::json::object();
     j["format"] = "scenetree/point-query@1";
-    j["structure"] = tree.structure;
+    j["structure"] = to_string(tree.structure);
     j["point"] = io::point_to_json(p);
     j["nodes_tested"] = q.nodes_tested;
     j["nodes_entered"] = q.nodes_entered;

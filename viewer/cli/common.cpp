@@ -10,6 +10,7 @@
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
+#include <scenetree/structures/grid.hpp>
 
 #include "player.hpp"
 
@@ -40,9 +41,11 @@ bool parse_count(std::string_view text, long& value) {
 }  // namespace
 
 void StructureArgs::add_to(CLI::App& app) {
+  std::vector<std::string> names;
+  for (const StructureKind kind : structure_kinds()) names.push_back(to_string(kind));
   app.add_option("--structure", structure,
                  "The structure to build: kdtree, quadtree, bvh, grid, bsp, circletree or obbtree")
-      ->check(CLI::IsMember({"kdtree", "quadtree", "bvh", "grid", "bsp", "circletree", "obbtree"}))
+      ->check(CLI::IsMember(names))
       ->default_str("kdtree");
   max_depth_option =
       app.add_option("--max-depth", max_depth,
@@ -77,41 +80,27 @@ void StructureArgs::add_to(CLI::App& app) {
       ->default_val(2.0);
 }
 
-namespace {
-
-bool depth_given(const StructureArgs& args) {
-  return args.max_depth_option != nullptr && args.max_depth_option->count() > 0;
+StructureKind StructureArgs::kind() const {
+  // --structure is checked by its option. A name from an exercise's kind that
+  // is no structure ("volumes") builds the kD-tree, and the command fails on
+  // what the exercise lacks for it (its rays).
+  return parse_structure(structure).value_or(StructureKind::kdtree);
 }
 
-}  // namespace
-
-KdBuildOptions StructureArgs::kd_options() const {
-  KdBuildOptions options;
-  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
+StructureOptions StructureArgs::options() const {
+  StructureOptions options;
+  // Not given on the command line: each structure's own default depth.
+  const bool depth_given = max_depth_option == nullptr || max_depth_option->count() > 0;
+  if (depth_given) options.max_depth = max_depth;
   options.max_objects = max_objects;
   parse_split_rule(split, options.split);
-  return options;
-}
-
-QuadBuildOptions StructureArgs::quad_options() const {
-  QuadBuildOptions options;
-  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
-  options.max_objects = max_objects;
-  return options;
-}
-
-BvhBuildOptions StructureArgs::bvh_options() const {
-  BvhBuildOptions options;
-  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
-  options.max_objects = max_objects;
   parse_bvh_build_method(method, options.method);
-  return options;
-}
-
-GridBuildOptions StructureArgs::grid_options() const {
-  GridBuildOptions options;
+  parse_volume_kind(volume, options.bvh_volume);
   options.density = density;
-  if (!cells.empty()) {
+  options.candidates = candidates;
+  options.leaf_edges = leaf_edges;
+  // Read (and refused when wrong) only for a structure of cells.
+  if (!cells.empty() && structure_facts(kind()).layout == NodeLayout::cells) {
     const std::size_t comma = cells.find(',');
     long nx = 0;
     long ny = 0;
@@ -128,45 +117,8 @@ GridBuildOptions StructureArgs::grid_options() const {
   return options;
 }
 
-BspBuildOptions StructureArgs::bsp_options() const {
-  BspBuildOptions options;
-  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
-  options.max_objects = max_objects;
-  options.max_candidates = candidates;
-  return options;
-}
-
-VolumeTreeBuildOptions StructureArgs::volume_tree_options() const {
-  VolumeTreeBuildOptions options;
-  if (depth_given(*this) || max_depth_option == nullptr) options.max_depth = max_depth;
-  options.leaf_edges = leaf_edges;
-  return options;
-}
-
 Structure StructureArgs::build(const Scene& scene) const {
-  if (structure == "circletree")
-    return {structure, VolumeTree::build(scene, VolumeTreeKind::circle, volume_tree_options())};
-  if (structure == "obbtree")
-    return {structure, VolumeTree::build(scene, VolumeTreeKind::obb, volume_tree_options())};
-  if (structure == "bsp") return {structure, BspTree::build(scene, bsp_options())};
-  if (structure == "quadtree") return {structure, QuadTree::build(scene, quad_options())};
-  if (structure == "bvh" && volume != "aabb") {
-    VolumeTreeKind kind = VolumeTreeKind::aabb;
-    parse_volume_kind(volume, kind);
-    return {structure, VolumeTree::from_bvh(Bvh::build(scene, bvh_options()), scene, kind)};
-  }
-  if (structure == "bvh") return {structure, Bvh::build(scene, bvh_options())};
-  if (structure == "grid") return {structure, Grid::build(scene, grid_options())};
-  return {"kdtree", KdTree::build(scene, kd_options())};
-}
-
-TreeModel Structure::to_model(const Scene& scene) const {
-  return std::visit([&](const auto& s) { return s.to_model(scene); }, value);
-}
-
-Trace Structure::trace(const Scene& scene, const Ray& ray, const TraversalOptions& options) const {
-  return std::visit([&](const auto& s) { return record_trace(s, name, scene, ray, options); },
-                    value);
+  return build_structure(kind(), scene, options());
 }
 
 void TraversalArgs::add_to(CLI::App& app) {
@@ -212,19 +164,7 @@ Structure structure_from_model(const TreeModel& model, const Scene& scene,
                                const std::vector<bool>& given, const std::string& file,
                                const std::vector<std::string>& node_pointers) {
   try {
-    if (model.structure == "quadtree")
-      return {model.structure, QuadTree::from_model(model, scene, given)};
-    if (model.structure == "bvh" && !model.nodes.empty() &&
-        (model.nodes[0].circle || model.nodes[0].obb || model.nodes[0].kdop))
-      return {model.structure, VolumeTree::from_model(model, scene)};
-    if (model.structure == "bvh") return {model.structure, Bvh::from_model(model, scene)};
-    if (model.structure == "circletree" || model.structure == "obbtree")
-      return {model.structure, VolumeTree::from_model(model, scene)};
-    if (model.structure == "grid") return {model.structure, Grid::from_model(model, scene, given)};
-    if (model.structure == "bsp")
-      return {model.structure, BspTree::from_model(model, scene, given)};
-    if (model.structure == "kdtree")
-      return {model.structure, KdTree::from_model(model, scene, given)};
+    return scenetree::structure_from_model(model, scene, given);
   } catch (const InputError& e) {
     // The structures name a node by its preorder index: point at it in the file.
     std::string where = e.where();
@@ -236,8 +176,6 @@ Structure structure_from_model(const TreeModel& model, const Scene& scene,
     }
     throw InputError(file, where, e.what());
   }
-  throw InputError(file, "/structure",
-                   "structure \"" + model.structure + "\" cannot be traversed yet");
 }
 
 Structure make_structure(const Scene& scene, const std::string& tree_path,
@@ -311,15 +249,20 @@ Vec2 parse_point(const std::string& text, const std::string& option) {
   return {x, y};
 }
 
-std::string describe_stats(const TreeStats& s, const std::string& structure) {
+std::string describe_stats(const TreeStats& s, std::optional<StructureKind> structure) {
+  // The space redundancy of volumes that may overlap (a subdivision has none).
+  const std::optional<NodeLayout> layout =
+      structure ? std::optional(structure_facts(*structure).layout) : std::nullopt;
   return std::to_string(s.nodes) + " nodes (" + std::to_string(s.inner) + " inner, " +
          std::to_string(s.leaves) + " leaves, " + std::to_string(s.empty_leaves) + " empty), " +
          std::to_string(s.references) + " references, " + std::to_string(s.cut_objects) +
          " cut objects, depth " + std::to_string(s.depth) +
-         (structure == "bvh" ? ", box area " + io::format_number(s.total_area) +
-                                   ", sibling overlap " + io::format_number(s.sibling_overlap)
-          : structure == "circletree" || structure == "obbtree"
-              ? std::string(structure == "circletree" ? ", circle area " : ", box area ") +
+         (layout == NodeLayout::boxes
+              ? ", box area " + io::format_number(s.total_area) + ", sibling overlap " +
+                    io::format_number(s.sibling_overlap)
+          : layout == NodeLayout::body_volumes
+              ? std::string(structure == StructureKind::circletree ? ", circle area "
+                                                                   : ", box area ") +
                     io::format_number(s.total_area)
               : std::string());
 }

@@ -12,30 +12,13 @@
 #include <scenetree/core/scene.hpp>
 #include <scenetree/io/exercise_io.hpp>
 #include <scenetree/render/render.hpp>
-#include <scenetree/structures/bsp.hpp>
-#include <scenetree/structures/bvh.hpp>
-#include <scenetree/structures/grid.hpp>
-#include <scenetree/structures/kdtree.hpp>
-#include <scenetree/structures/quadtree.hpp>
-#include <scenetree/structures/volume_tree.hpp>
+#include <scenetree/structures/registry.hpp>
 #include <scenetree/trace/trace.hpp>
 
 namespace scenetree::cli {
 
-/// Every structure the command builds and traverses.
-using AnyStructure = std::variant<KdTree, QuadTree, Bvh, Grid, BspTree, VolumeTree>;
-
-/// A structure with its name ("kdtree", ...), as `build` and `trace` use it.
-struct Structure {
-  std::string name;
-  AnyStructure value;
-
-  TreeModel to_model(const Scene& scene) const;
-  /// Casts the ray and records every step.
-  Trace trace(const Scene& scene, const Ray& ray, const TraversalOptions& options) const;
-};
-
-/// The build options of `build`, `trace` and `walkthrough`.
+/// The build options of `build`, `trace` and `walkthrough`, as typed; the
+/// registry's names and options are made of them here.
 struct StructureArgs {
   std::string structure = "kdtree";
   int max_depth = 8;
@@ -51,12 +34,8 @@ struct StructureArgs {
   CLI::Option* volume_option = nullptr;
 
   void add_to(CLI::App& app);
-  KdBuildOptions kd_options() const;
-  QuadBuildOptions quad_options() const;
-  BvhBuildOptions bvh_options() const;
-  GridBuildOptions grid_options() const;
-  BspBuildOptions bsp_options() const;
-  VolumeTreeBuildOptions volume_tree_options() const;
+  StructureKind kind() const;
+  StructureOptions options() const;
   /// Builds args.structure over the scene.
   Structure build(const Scene& scene) const;
 };
@@ -103,7 +82,7 @@ Ray select_ray(const Scene& scene, const std::string& scene_file, const std::str
 Vec2 parse_point(const std::string& text, const std::string& option);
 /// The stats line that `build` prints.
 /// For a BVH also its space redundancy (box area, sibling overlap).
-std::string describe_stats(const TreeStats& stats, const std::string& structure = "");
+std::string describe_stats(const TreeStats& stats, std::optional<StructureKind> structure = {});
 
 void create_directories(const std::string& dir);
 void write_text_file(const std::string& path, const std::string& text);

@@ -12,7 +12,8 @@ int main() {
   const KdTree tree = KdTree::build(scene, {.max_depth = 1, .split = KdSplitRule::midpoint});
   const Ray ray{{1, 1}, {1, 0.5}};
 
-  const Trace trace = record_trace(tree, "kdtree", scene, ray, {.mode = TraversalMode::lecture});
+  const Trace trace =
+      record_trace(tree, StructureKind::kdtree, scene, ray, {.mode = TraversalMode::lecture});
   for (const TraceStep& step : trace.steps)
     std::printf("%d %s: %s\n", step.index, to_string(step.action).c_str(), step.caption.en.c_str());
   std::printf("\n%s", format_trace_table(trace).c_str());

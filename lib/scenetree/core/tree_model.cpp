@@ -24,7 +24,7 @@ double children_overlap(const TreeModel& tree, const TreeNode& node) {
 TreeStats compute_stats(const TreeModel& tree, int object_count) {
   TreeStats stats;
   std::vector<int> leaves_holding(std::max(object_count, 0), 0);
-  const bool boxes = tree.structure == "bvh";  // volumes that may overlap
+  const bool boxes = structure_facts(tree.structure).layout == NodeLayout::boxes;  // may overlap
   for (const TreeNode& node : tree.nodes) {
     ++stats.nodes;
     stats.depth = std::max(stats.depth, node.depth);
@@ -52,7 +52,7 @@ TreeStats compute_stats(const TreeModel& tree, int object_count) {
 void assign_labels(TreeModel& tree, const Scene& scene) {
   // A body of a circle or oriented-box hierarchy has many leaves: they are
   // told apart by a number after the body's id (A1, A2, ...).
-  const bool numbered = tree.structure == "circletree" || tree.structure == "obbtree";
+  const bool numbered = structure_facts(tree.structure).layout == NodeLayout::body_volumes;
   std::vector<int> leaves_of(scene.objects.size(), 0);
   if (numbered) {
     for (const TreeNode& node : tree.nodes)

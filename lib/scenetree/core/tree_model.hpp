@@ -10,6 +10,7 @@
 
 #include <scenetree/core/geometry.hpp>
 #include <scenetree/core/scene.hpp>
+#include <scenetree/core/structure_kind.hpp>
 #include <scenetree/core/volumes.hpp>
 
 namespace scenetree {
@@ -76,7 +77,7 @@ struct TreeStats {
 };
 
 struct TreeModel {
-  std::string structure;  ///< "kdtree", ...
+  StructureKind structure = StructureKind::kdtree;
   Rect bounds;
   std::vector<TreeNode> nodes;  ///< preorder: nodes[i].id == i, root = nodes[0]
 

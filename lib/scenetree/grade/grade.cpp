@@ -14,6 +14,7 @@
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/structures/kdtree.hpp>
 #include <scenetree/structures/quadtree.hpp>
+#include <scenetree/structures/registry.hpp>
 #include <scenetree/trace/captions.hpp>
 
 namespace scenetree::grade {
@@ -75,10 +76,11 @@ std::string where_cs(std::string where) {
 
 // A build part's structure in words.
 std::string part_name(const std::string& id, bool czech) {
-  if (id == "kdtree") return czech ? "kD-strom" : "kD-tree";
-  if (id == "quadtree") return czech ? "kvadrantový strom" : "quadtree";
-  if (id == "bvh") return "BVH";
-  return id;
+  const std::optional<StructureKind> structure = parse_structure(id);
+  if (!structure) return id;
+  if (*structure == StructureKind::bvh) return "BVH";  // short, in either language
+  const Words& noun = structure_facts(*structure).noun;
+  return czech ? noun.cs : noun.en;
 }
 
 std::string method_name(const std::string& method) {
@@ -129,7 +131,7 @@ void fill_defaults(Part& part) {
     }
     part.points = r.steps + r.result;
   } else {
-    const bool quad = structure_of(part.kind) == "quadtree";
+    const bool quad = detail::structure_of_kind(part.kind) == StructureKind::quadtree;
     double* all[] = {&r.cuts, &r.stop, &r.references, &r.match};
     const double defaults[] = {quad ? 0.0 : 0.2, 0.2, 0.2, quad ? 0.6 : 0.4};
     double given = 0;
@@ -183,10 +185,9 @@ io::ExerciseParams read_params(const Reader& at, io::ExerciseParams params) {
 }
 
 void check_kind(const Part& part, const std::string& file, const std::string& pointer) {
-  const std::string s = structure_of(part.kind);
-  const bool known = (is_traversal(part.kind) && detail::traversal_gradable(s)) ||
-                     (is_build(part.kind) && detail::build_gradable(s)) ||
-                     (is_point_query(part.kind) && detail::point_query_gradable(s));
+  const bool known = (is_traversal(part.kind) && detail::traversal_gradable(part.kind)) ||
+                     (is_build(part.kind) && detail::build_gradable(part.kind)) ||
+                     (is_point_query(part.kind) && detail::point_query_gradable(part.kind));
   if (!known)
     throw InputError(file, pointer,
                      "exercises of kind " + quote(part.kind) +
@@ -211,7 +212,7 @@ SubmittedTree submitted_from_model(const TreeModel& tree, const Scene& scene) {
       s.at = n.split->at;
     }
     s.children = n.children;
-    if (tree.structure == "bvh") s.box = n.cell;
+    if (structure_facts(tree.structure).layout == NodeLayout::boxes) s.box = n.cell;
     for (int o : n.objects) s.objects.push_back(scene.objects[static_cast<std::size_t>(o)].id);
     s.depth = n.depth;
     out.nodes.push_back(std::move(s));
@@ -289,7 +290,7 @@ class Continuation {
     e.node = node;
     e.label = n.label;
     e.action = n.is_leaf() ? StepAction::leaf : StepAction::inner;
-    const bool bvh = trace_.structure == "bvh";
+    const bool bvh = trace_.structure == StructureKind::bvh;
     const auto interval = detail::node_interval(trace_.tree, node, trace_.ray);
     e.interval = interval;
     if (state.best.hit()) e.best_t = state.best.t;
@@ -337,7 +338,7 @@ class Continuation {
     const std::string name_cs = captions::node_name(e.label, true, true);
     if (part_.params.mode == TraversalMode::lecture) {
       state.ended = leaf_best.hit();
-    } else if (trace_.structure == "bvh") {
+    } else if (trace_.structure == StructureKind::bvh) {
       // Exact: the BVH goes on until its stack is empty (pruning on the way).
       state.ended = state.stack.empty();
     } else if (state.best.hit() && interval) {
@@ -347,7 +348,8 @@ class Continuation {
           blocked |= i->t_enter < state.best.t;
       state.ended = state.best.t <= interval->t_exit && !blocked;
     }
-    const bool bvh_end = trace_.structure == "bvh" && part_.params.mode == TraversalMode::exact;
+    const bool bvh_end =
+        trace_.structure == StructureKind::bvh && part_.params.mode == TraversalMode::exact;
     e.caption = {"Pop " + name_en + " and test its bodies (step 2)" +
                      (!state.ended ? "."
                       : bvh_end    ? "; the stack is empty: the traversal ends."
@@ -415,8 +417,8 @@ std::string field_cs(const std::string& field) {
 }
 
 std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, const Trace& trace) {
-  const bool quad = trace.structure == "quadtree";
-  const bool bvh = trace.structure == "bvh";
+  const bool quad = trace.structure == StructureKind::quadtree;
+  const bool bvh = trace.structure == StructureKind::bvh;
   const std::vector<std::string> stack = labels(trace.tree, e.stack);
   if (s.start) {
     return Difference{"node",
@@ -436,7 +438,7 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
                           e.caption)};
   }
   if (e.action == StepAction::prune || s.pruned) {
-    if (e.action != StepAction::prune && trace.structure != "bvh")
+    if (e.action != StepAction::prune && trace.structure != StructureKind::bvh)
       return Difference{"pruned", false, true,
                         cat({"Only a BVH drops a node unopened (its box beginning beyond the "
                              "nearest hit); here the node taken from the stack is processed.",
@@ -1035,7 +1037,7 @@ std::string cell_text(const Rect& r, bool czech) {
 std::string node_text(const SubmittedTree& t, int i) {
   const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
   if (!n.inner) return n.objects.empty() ? std::string(kEmptyLeafLabel) : join(n.objects, ",");
-  if (t.structure == "kdtree")
+  if (t.structure == StructureKind::kdtree)
     return std::string(n.axis == 0 ? "x=" : "y=") + io::format_number(n.at);
   return "split";
 }
@@ -1044,7 +1046,7 @@ std::string node_text(const SubmittedTree& t, int i) {
 /// outside its cell is clamped to it, so that the tree can be drawn).
 TreeModel model_of(const SubmittedTree& t, const Scene& scene, const Rect& bounds) {
   TreeModel m;
-  m.structure = t.structure;
+  m.structure = t.structure.value_or(StructureKind::kdtree);
   m.bounds = bounds;
   m.nodes.resize(t.nodes.size());
   for (std::size_t i = 0; i < t.nodes.size(); ++i) {
@@ -1061,7 +1063,7 @@ TreeModel model_of(const SubmittedTree& t, const Scene& scene, const Rect& bound
     for (std::size_t c = 0; c < n.children.size(); ++c) {
       const auto child = static_cast<std::size_t>(n.children[c]);
       m.nodes[child].parent = static_cast<int>(i);
-      if (t.structure == "kdtree") {
+      if (t.structure == StructureKind::kdtree) {
         const double at = std::clamp(n.at, cell.lo(n.axis), cell.hi(n.axis));
         m.nodes[i].split = AxisSplit{n.axis, at};
         m.nodes[child].cell = cell.half(n.axis, at, c == 1);
@@ -1161,7 +1163,7 @@ double sah_cost(const SubmittedTree& t, const std::vector<Rect>& boxes, int i = 
 TreeModel bvh_model_of(const SubmittedTree& t, const Scene& scene, const std::vector<Rect>& boxes,
                        const Rect& bounds) {
   TreeModel m;
-  m.structure = "bvh";
+  m.structure = StructureKind::bvh;
   m.bounds = bounds;
   m.nodes.resize(t.nodes.size());
   for (std::size_t i = 0; i < t.nodes.size(); ++i) {
@@ -1398,10 +1400,11 @@ PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const Sub
 
 PartGrade grade_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given) {
   PartGrade g;
-  if (structure_of(part.kind) == "bvh") return grade_bvh_build(gx, part, given);
+  if (detail::structure_of_kind(part.kind) == StructureKind::bvh)
+    return grade_bvh_build(gx, part, given);
   const io::Exercise& ex = gx.exercise;
   const Scene& scene = ex.scene;
-  const bool quad = structure_of(part.kind) == "quadtree";
+  const bool quad = detail::structure_of_kind(part.kind) == StructureKind::quadtree;
   const TreeModel ref = part.reference.tree ? *part.reference.tree
                         : part.model_tree   ? *part.model_tree
                                             : built_tree(ex, part);
@@ -1727,7 +1730,7 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
   const std::size_t m = sub.steps.size();
   const double per = n > 0 ? rubric.steps / static_cast<double>(n) : 0;
   const double extra_cost = rubric.extra_step >= 0 ? rubric.extra_step : per;
-  const bool bvh = tree.structure == "bvh";
+  const bool bvh = tree.structure == StructureKind::bvh;
 
   auto same = [&](const PointStep& e, const SubmittedStep& s) {
     if (s.start || s.node != tree.nodes[static_cast<std::size_t>(e.node)].label) return false;
@@ -1924,7 +1927,8 @@ GradingExercise prepare(const io::Exercise& exercise) {
   if (gx.parts.size() > 1 && !is_build(main.kind))
     throw InputError(exercise.file, "/parts", "only build exercises have further parts");
   for (Part& p : gx.parts) {
-    if (is_build(p.kind) && exercise.tree && exercise.tree->structure == structure_of(p.kind))
+    if (is_build(p.kind) && exercise.tree &&
+        exercise.tree->structure == detail::structure_of_kind(p.kind))
       p.model_tree = exercise.tree;
     fill_defaults(p);
     p.reference = solve_part(gx, p);
@@ -2023,7 +2027,7 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
       g = grade_point_query(gx, part, sub);
     } else {
       const SubmittedTree* given = nullptr;
-      const std::string want = structure_of(part.kind);
+      const std::optional<StructureKind> want = detail::structure_of_kind(part.kind);
       for (std::size_t i = 0; i < sub.trees.size() && !given; ++i)
         if (!tree_used[i] && sub.trees[i].structure == want) {
           given = &sub.trees[i];
@@ -2040,10 +2044,11 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
   for (std::size_t i = 0; i < sub.trees.size(); ++i)
     if (!tree_used[i])
       result.feedback.push_back(
-          {"A " + sub.trees[i].structure +
+          {"A " + to_string(sub.trees[i].structure.value_or(StructureKind::kdtree)) +
                " tree that the exercise does "
                "not ask for was not graded.",
-           "Strom " + sub.trees[i].structure + ", který úloha nežádá, nebyl hodnocen."});
+           "Strom " + to_string(sub.trees[i].structure.value_or(StructureKind::kdtree)) +
+               ", který úloha nežádá, nebyl hodnocen."});
   result.score = round2(std::clamp(score, 0.0, gx.max_score()));
   return result;
 }

@@ -5,63 +5,49 @@
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
-#include <scenetree/structures/bsp.hpp>
-#include <scenetree/structures/bvh.hpp>
-#include <scenetree/structures/grid.hpp>
-#include <scenetree/structures/kdtree.hpp>
-#include <scenetree/structures/quadtree.hpp>
+#include <scenetree/structures/registry.hpp>
 
 namespace scenetree::grade::detail {
 
-std::string structure_of_kind(const std::string& kind) {
-  return kind.substr(0, kind.find('-'));
+std::optional<StructureKind> structure_of_kind(const std::string& kind) {
+  return io::structure_kind_of(kind);
 }
 
-bool traversal_gradable(const std::string& s) {
-  return s == "kdtree" || s == "quadtree" || s == "bvh" || s == "bsp";
+bool traversal_gradable(const std::string& kind) {
+  const std::optional<StructureKind> s = structure_of_kind(kind);
+  return s && structure_facts(*s).traversal_graded;
 }
-bool build_gradable(const std::string& s) {
-  return s == "kdtree" || s == "quadtree" || s == "bvh";
+bool build_gradable(const std::string& kind) {
+  const std::optional<StructureKind> s = structure_of_kind(kind);
+  return s && structure_facts(*s).build_graded;
 }
-bool point_query_gradable(const std::string& s) {
-  return s == "kdtree" || s == "quadtree" || s == "bvh" || s == "bsp";
+bool point_query_gradable(const std::string& kind) {
+  const std::optional<StructureKind> s = structure_of_kind(kind);
+  return s && structure_facts(*s).point_query_graded;
 }
 
-TreeModel built_tree(const io::Exercise& ex, const Part& part) {
-  const std::string s = structure_of_kind(part.kind);
+namespace {
+
+// The part's structure, built by its params as `scenetree build` would.
+Structure build_by_params(const io::Exercise& ex, const Part& part) {
   const io::ExerciseParams& p = part.params;
-  if (s == "quadtree") {
-    QuadBuildOptions options;
-    options.max_depth = p.max_depth;
-    options.max_objects = p.max_objects;
-    return QuadTree::build(ex.scene, options).to_model(ex.scene);
-  }
-  if (s == "bvh") {
-    BvhBuildOptions options;
-    options.max_depth = p.max_depth;
-    options.max_objects = p.max_objects;
-    if (!parse_bvh_build_method(p.method, options.method))
-      throw InputError(ex.file, "/params/method",
-                       "method must be \"bottom-up\", \"median\" or \"sah\"");
-    return Bvh::build(ex.scene, options).to_model(ex.scene);
-  }
-  if (s == "bsp") {
-    BspBuildOptions options;
-    options.max_depth = p.max_depth;
-    options.max_objects = p.max_objects;
-    return BspTree::build(ex.scene, options).to_model(ex.scene);
-  }
-  if (s == "grid") {
-    GridBuildOptions options;
-    options.nx = p.nx;
-    options.ny = p.ny;
-    return Grid::build(ex.scene, options).to_model(ex.scene);
-  }
-  KdBuildOptions options;
+  const StructureKind s = structure_of_kind(part.kind).value_or(StructureKind::kdtree);
+  StructureOptions options;
   options.max_depth = p.max_depth;
   options.max_objects = p.max_objects;
   parse_split_rule(p.split, options.split);
-  return KdTree::build(ex.scene, options).to_model(ex.scene);
+  if (!parse_bvh_build_method(p.method, options.method) && s == StructureKind::bvh)
+    throw InputError(ex.file, "/params/method",
+                     "method must be \"bottom-up\", \"median\" or \"sah\"");
+  options.nx = p.nx;
+  options.ny = p.ny;
+  return build_structure(s, ex.scene, options);
+}
+
+}  // namespace
+
+TreeModel built_tree(const io::Exercise& ex, const Part& part) {
+  return build_by_params(ex, part).to_model(ex.scene);
 }
 
 TreeModel query_tree(const io::Exercise& ex, const Part& part) {
@@ -69,68 +55,24 @@ TreeModel query_tree(const io::Exercise& ex, const Part& part) {
   return built_tree(ex, part);
 }
 
-namespace {
-
-template <class Structure>
-Trace record(const Structure& s, const std::string& name, const Scene& scene, const Ray& ray,
-             const TraversalOptions& options) {
-  return record_trace(s, name, scene, ray, options);
-}
-
-Trace trace_given(const TreeModel& tree, const Scene& scene, const std::vector<bool>& given,
-                  const Ray& ray, const TraversalOptions& options) {
-  const std::string& s = tree.structure;
-  if (s == "quadtree")
-    return record(QuadTree::from_model(tree, scene, given), s, scene, ray, options);
-  if (s == "bvh") return record(Bvh::from_model(tree, scene), s, scene, ray, options);
-  if (s == "bsp") return record(BspTree::from_model(tree, scene, given), s, scene, ray, options);
-  if (s == "grid") return record(Grid::from_model(tree, scene, given), s, scene, ray, options);
-  return record(KdTree::from_model(tree, scene, given), "kdtree", scene, ray, options);
-}
-
-}  // namespace
-
 Trace trace_model(const TreeModel& tree, const Scene& scene, const Ray& ray,
                   const TraversalOptions& options) {
-  return trace_given(tree, scene, std::vector<bool>(tree.nodes.size(), true), ray, options);
+  const std::vector<bool> given(tree.nodes.size(), true);
+  return structure_from_model(tree, scene, given).trace(scene, ray, options);
 }
 
 Trace reference_trace(const io::Exercise& ex, const Part& part) {
   if (ex.scene.rays.empty())
     throw InputError(ex.file, "/scene", "a traversal exercise needs a ray in its scene");
-  const std::string s = structure_of_kind(part.kind);
   const TraversalOptions options{part.params.mode, part.params.mailbox};
   const Ray& ray = ex.scene.rays.at(static_cast<std::size_t>(ex.ray));
   try {
-    if (ex.tree && ex.tree->structure == s)
-      return trace_given(*ex.tree, ex.scene, ex.leaf_objects_given, ray, options);
+    if (ex.tree && ex.tree->structure == structure_of_kind(part.kind))
+      return structure_from_model(*ex.tree, ex.scene, ex.leaf_objects_given)
+          .trace(ex.scene, ray, options);
     // Built structures are traced as built (not through their model), so the
     // reference is the trace `scenetree walkthrough` shows for the exercise.
-    const io::ExerciseParams& p = part.params;
-    if (s == "quadtree") {
-      QuadBuildOptions o;
-      o.max_depth = p.max_depth;
-      o.max_objects = p.max_objects;
-      return record(QuadTree::build(ex.scene, o), s, ex.scene, ray, options);
-    }
-    if (s == "bvh") {
-      BvhBuildOptions o;
-      o.max_depth = p.max_depth;
-      o.max_objects = p.max_objects;
-      parse_bvh_build_method(p.method, o.method);
-      return record(Bvh::build(ex.scene, o), s, ex.scene, ray, options);
-    }
-    if (s == "bsp") {
-      BspBuildOptions o;
-      o.max_depth = p.max_depth;
-      o.max_objects = p.max_objects;
-      return record(BspTree::build(ex.scene, o), s, ex.scene, ray, options);
-    }
-    KdBuildOptions o;
-    o.max_depth = p.max_depth;
-    o.max_objects = p.max_objects;
-    parse_split_rule(p.split, o.split);
-    return record(KdTree::build(ex.scene, o), "kdtree", ex.scene, ray, options);
+    return build_by_params(ex, part).trace(ex.scene, ray, options);
   } catch (InputError& e) {
     if (e.file().empty()) e.set_file(ex.tree_file.empty() ? ex.file : ex.tree_file);
     throw;
@@ -235,7 +177,7 @@ InnerStep inner_step(const Trace& reference, int node) {
       return out;
     }
   const TreeModel& tree = reference.tree;
-  if (tree.structure == "bvh") {
+  if (structure_facts(tree.structure).layout == NodeLayout::boxes) {
     // Every child whose box the ray meets, the one entered first on top
     // (ties: the earlier child on top), as the BVH's traversal pushes them.
     struct Met {

@@ -4,6 +4,7 @@
 // per structure, so that the grader itself speaks only of the node model.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,13 +15,14 @@
 
 namespace scenetree::grade::detail {
 
-/// "kdtree" for "kdtree-traversal".
-std::string structure_of_kind(const std::string& kind);
+/// kdtree for "kdtree-traversal"; nullopt when the kind names no structure.
+std::optional<StructureKind> structure_of_kind(const std::string& kind);
 
-/// The structures whose traversals, builds and point queries are graded.
-bool traversal_gradable(const std::string& structure);
-bool build_gradable(const std::string& structure);
-bool point_query_gradable(const std::string& structure);
+/// Whether the grader grades the traversals, builds and point queries of the
+/// structure an exercise kind names ("bsp-traversal").
+bool traversal_gradable(const std::string& kind);
+bool build_gradable(const std::string& kind);
+bool point_query_gradable(const std::string& kind);
 
 /// The tree the part's params build over the exercise's scene.
 TreeModel built_tree(const io::Exercise& exercise, const Part& part);

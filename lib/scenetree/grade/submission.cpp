@@ -10,12 +10,31 @@
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
+#include <scenetree/structures/registry.hpp>
 
 #include <scenetree/grade/scenegraph_notation.hpp>
 #include <scenetree/grade/volumes_submission.hpp>
 
 namespace scenetree::grade {
 namespace {
+
+// A submitted tree is of a structure whose builds are graded.
+std::optional<StructureKind> graded_structure(std::string_view name) {
+  const std::optional<StructureKind> kind = parse_structure(name);
+  if (kind && structure_facts(*kind).build_graded) return kind;
+  return std::nullopt;
+}
+
+// "\"kdtree\", \"quadtree\" or \"bvh\"" for the messages.
+std::string graded_structure_names() {
+  std::vector<std::string> names;
+  for (const StructureKind kind : structure_kinds())
+    if (structure_facts(kind).build_graded) names.push_back("\"" + to_string(kind) + "\"");
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return out;
+}
 
 using io::json;
 using io::quote;
@@ -99,7 +118,7 @@ void read_node(const Reader& at, int depth, SubmittedTree& tree) {
   if (auto v = r.optional("label")) v->string();
   if (auto v = r.optional("cell")) v->rect();
   if (auto v = r.optional("box")) {
-    if (tree.structure != "bvh") v->fail("only a BVH's nodes have a \"box\"");
+    if (tree.structure != StructureKind::bvh) v->fail("only a BVH's nodes have a \"box\"");
     tree.nodes.back().box = v->rect();
   }
   const auto split = r.optional("split");
@@ -107,10 +126,10 @@ void read_node(const Reader& at, int depth, SubmittedTree& tree) {
   if (children) {
     if (auto objects = r.optional("objects"))
       objects->fail("only leaves list objects; this node has children");
-    const std::size_t n = children->array(1, tree.structure == "bvh" ? 64 : 4);
-    if (tree.structure == "bvh") {
+    const std::size_t n = children->array(1, tree.structure == StructureKind::bvh ? 64 : 4);
+    if (tree.structure == StructureKind::bvh) {
       if (split) split->fail("a BVH node has no \"split\": its children are groups of bodies");
-    } else if (tree.structure == "kdtree") {
+    } else if (tree.structure == StructureKind::kdtree) {
       if (!split) at.fail("a kD-tree node with \"children\" needs a \"split\"");
       const io::ObjectReader s(*split, {"axis", "at"});
       const Reader axis = s.required("axis");
@@ -152,9 +171,9 @@ SubmittedTree read_tree(const Reader& at) {
   SubmittedTree tree;
   tree.where = at.pointer();
   const Reader structure = r.required("structure");
-  tree.structure = structure.string();
-  if (tree.structure != "kdtree" && tree.structure != "quadtree" && tree.structure != "bvh")
-    structure.fail("expected \"kdtree\", \"quadtree\" or \"bvh\", got " + quote(tree.structure));
+  tree.structure = graded_structure(structure.string());
+  if (!tree.structure)
+    structure.fail("expected " + graded_structure_names() + ", got " + quote(structure.string()));
   if (auto b = r.optional("bounds")) b->rect();
   if (auto s = r.optional("stats"))
     if (!s->value().is_object()) s->fail("expected an object, got " + io::describe(s->value()));
@@ -356,12 +375,14 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
     if (!p.inner)
       fail(tokens[0].offset, "the node above (" + position(text_, node_offsets_[parent]) +
                                  ") is a leaf: only a cut or a split has children");
-    const std::size_t max = tree.structure == "quadtree" ? 4 : tree.structure == "bvh" ? 64 : 2;
+    const std::size_t max = tree.structure == StructureKind::quadtree ? 4
+                            : tree.structure == StructureKind::bvh    ? 64
+                                                                      : 2;
     if (p.children.size() >= max)
       fail(tokens[0].offset,
-           tree.structure == "quadtree"
+           tree.structure == StructureKind::quadtree
                ? "a fifth child: a quadtree split has 4 children (SW, SE, NW, NE)"
-           : tree.structure == "bvh"
+           : tree.structure == StructureKind::bvh
                ? "a 65th member: a BVH group has at most 64"
                : "a third child: a kD-tree cut has 2 children (low side, high side)");
   }
@@ -376,7 +397,7 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
     static const char* const kKd[] = {"low", "high"};
     static const char* const kQuad[] = {"SW", "SE", "NW", "NE"};
     const std::size_t place = parent < 0 ? 0 : tree.nodes[parent].children.size();
-    const bool quad = tree.structure == "quadtree";
+    const bool quad = tree.structure == StructureKind::quadtree;
     if (parent < 0) fail(begin, "the root has no position tag");
     const char* want = quad ? kQuad[place] : (place < 2 ? kKd[place] : "");
     if (tag != want)
@@ -391,8 +412,8 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
     if (c != ' ') compact += c;
   const std::size_t at_offset = tokens[0].offset;
   if ((compact.starts_with("x=") || compact.starts_with("y=")) && compact.size() > 2) {
-    if (tree.structure.empty()) tree.structure = "kdtree";
-    if (tree.structure != "kdtree")
+    if (!tree.structure) tree.structure = StructureKind::kdtree;
+    if (tree.structure != StructureKind::kdtree)
       fail(at_offset, "a quadtree splits at the centre: write \"split\", not a cut");
     node.inner = true;
     node.axis = compact[0] == 'x' ? 0 : 1;
@@ -405,12 +426,12 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
         std::fabs(node.at) > io::kMaxCoordinate)
       fail(at_offset, "expected a number after \"" + compact.substr(0, 2) +
                           "\" (like x=5 or y=2.5, at most 1e15), got " + quote(number));
-  } else if ((tree.structure.empty() || tree.structure == "bvh") &&
+  } else if ((!tree.structure || tree.structure == StructureKind::bvh) &&
              ((tokens[0].text == "group" &&
                (tokens.size() == 1 || tokens[1].text.starts_with("["))) ||
               tokens[0].text.starts_with("group["))) {
     // A BVH group, optionally with its box: "group", "group [0, 0, 5, 4]".
-    if (tree.structure.empty()) tree.structure = "bvh";
+    if (!tree.structure) tree.structure = StructureKind::bvh;
     node.inner = true;
     std::string numbers = body.substr(5);
     for (char& c : numbers)
@@ -439,8 +460,8 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
       node.box = Rect{{values[0], values[1]}, {values[2], values[3]}};
     }
   } else if (compact == "split" || compact == "+") {
-    if (tree.structure.empty()) tree.structure = "quadtree";
-    if (tree.structure != "quadtree")
+    if (!tree.structure) tree.structure = StructureKind::quadtree;
+    if (tree.structure != StructureKind::quadtree)
       fail(at_offset, "a kD-tree node cuts across an axis: write x=NUMBER or y=NUMBER");
     node.inner = true;
   } else if (compact.find('=') != std::string::npos) {
@@ -470,22 +491,23 @@ void TextParser::finish_tree() {
   SubmittedTree& tree = sub_.trees.back();
   if (tree.nodes.empty())
     throw InputError(file_, tree.where, "the tree has no nodes: write them on indented lines");
-  if (tree.structure.empty()) tree.structure = "kdtree";
+  if (!tree.structure) tree.structure = StructureKind::kdtree;
   for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
     const SubmittedNode& n = tree.nodes[i];
     if (!n.inner) continue;
-    if (tree.structure == "bvh") {
+    if (tree.structure == StructureKind::bvh) {
       if (n.children.empty())
         fail(node_offsets_[i], "this group has no members: indent its children below it");
       continue;
     }
-    const std::size_t want = tree.structure == "quadtree" ? 4 : 2;
+    const std::size_t want = tree.structure == StructureKind::quadtree ? 4 : 2;
     if (n.children.size() != want)
-      fail(node_offsets_[i],
-           "this node has " + std::to_string(n.children.size()) + " child(ren); " +
-               (tree.structure == "quadtree" ? "a quadtree split has 4 (SW, SE, NW, NE)"
-                                             : "a kD-tree cut has 2 (low side, high side)") +
-               ", indented below it");
+      fail(node_offsets_[i], "this node has " + std::to_string(n.children.size()) +
+                                 " child(ren); " +
+                                 (tree.structure == StructureKind::quadtree
+                                      ? "a quadtree split has 4 (SW, SE, NW, NE)"
+                                      : "a kD-tree cut has 2 (low side, high side)") +
+                                 ", indented below it");
   }
   node_offsets_.clear();
 }
@@ -535,10 +557,10 @@ Submission TextParser::parse() {
           sub_.trees.emplace_back();
           sub_.trees.back().where = position(text_, i);
           if (!rest.empty()) {
-            if (rest[0].text != "kdtree" && rest[0].text != "quadtree" && rest[0].text != "bvh")
+            sub_.trees.back().structure = graded_structure(rest[0].text);
+            if (!sub_.trees.back().structure)
               fail(rest[0].offset,
-                   "expected \"kdtree\", \"quadtree\" or \"bvh\", got " + quote(rest[0].text));
-            sub_.trees.back().structure = rest[0].text;
+                   "expected " + graded_structure_names() + ", got " + quote(rest[0].text));
           }
           if (sub_.trees.size() > 16) fail(i, "more than 16 trees");
           in_tree_ = true;
@@ -608,7 +630,7 @@ json node_json(const SubmittedTree& tree, int id) {
   const SubmittedNode& n = tree.nodes[id];
   json j = json::object();
   if (n.inner) {
-    if (tree.structure == "kdtree")
+    if (tree.structure == StructureKind::kdtree)
       j["split"] = {{"axis", n.axis == 0 ? "x" : "y"}, {"at", io::number_to_json(n.at)}};
     if (n.box) j["box"] = io::rect_to_json(*n.box);
     json children = json::array();
@@ -624,13 +646,13 @@ json node_json(const SubmittedTree& tree, int id) {
 void node_text(const SubmittedTree& tree, int id, int indent, std::string& out) {
   const SubmittedNode& n = tree.nodes[id];
   out += std::string(static_cast<std::size_t>(indent), ' ');
-  if (n.inner && tree.structure == "bvh") {
+  if (n.inner && tree.structure == StructureKind::bvh) {
     out += "group";
     if (n.box)
       out += " [" + io::format_number(n.box->min.x) + ", " + io::format_number(n.box->min.y) +
              ", " + io::format_number(n.box->max.x) + ", " + io::format_number(n.box->max.y) + "]";
   } else if (n.inner) {
-    out += tree.structure == "kdtree"
+    out += tree.structure == StructureKind::kdtree
                ? std::string(n.axis == 0 ? "x=" : "y=") + io::format_number(n.at)
                : std::string("split");
   } else {
@@ -735,7 +757,7 @@ json submission_to_json(const Submission& sub) {
   auto tree_json = [](const SubmittedTree& t) {
     json tj = json::object();
     tj["format"] = io::kTreeFormat;
-    tj["structure"] = t.structure;
+    tj["structure"] = to_string(t.structure.value_or(StructureKind::kdtree));
     tj["root"] = node_json(t, 0);
     return tj;
   };
@@ -777,7 +799,7 @@ std::string submission_to_text(const Submission& sub) {
                                       : std::string("none")) +
            "\n";
   for (const SubmittedTree& t : sub.trees) {
-    out += "tree " + t.structure + "\n";
+    out += "tree " + to_string(t.structure.value_or(StructureKind::kdtree)) + "\n";
     if (!t.nodes.empty()) node_text(t, 0, 2, out);
   }
   out += volumes_to_text(sub);

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <scenetree/core/geometry.hpp>
+#include <scenetree/core/structure_kind.hpp>
 #include <scenetree/core/volumes.hpp>
 
 namespace scenetree::grade {
@@ -54,7 +55,9 @@ struct SubmittedNode {
 };
 
 struct SubmittedTree {
-  std::string structure;             ///< "kdtree", "quadtree" or "bvh"
+  /// kdtree, quadtree or bvh (the structures whose builds are graded); the
+  /// text notation knows it at its first inner node.
+  std::optional<StructureKind> structure;
   std::vector<SubmittedNode> nodes;  ///< preorder, root = 0
   std::string where;
 };

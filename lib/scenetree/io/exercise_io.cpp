@@ -7,6 +7,7 @@
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
+#include <scenetree/structures/registry.hpp>
 
 namespace scenetree::io {
 namespace {
@@ -173,6 +174,10 @@ Exercise exercise_from_json(const json& value, const std::string& file,
 
 std::string structure_of(const Exercise& ex) {
   return ex.kind.substr(0, ex.kind.find('-'));
+}
+
+std::optional<StructureKind> structure_kind_of(const std::string& kind) {
+  return parse_structure(std::string_view(kind).substr(0, kind.find('-')));
 }
 
 json exercise_to_json(const Exercise& ex) {

@@ -83,5 +83,8 @@ Exercise read_exercise(const std::string& path);
 nlohmann::ordered_json exercise_to_json(const Exercise& ex);
 /// The structure an exercise is about: its kind up to the first "-" ("kdtree", "bvh", ...).
 std::string structure_of(const Exercise& ex);
+/// The structure an exercise kind names ("kdtree-build": kdtree), or nullopt
+/// ("volumes", "scenegraph-eval").
+std::optional<StructureKind> structure_kind_of(const std::string& kind);
 
 }  // namespace scenetree::io

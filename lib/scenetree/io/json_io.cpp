@@ -17,6 +17,7 @@
 #include <scenetree/structures/bsp.hpp>
 #include <scenetree/structures/grid.hpp>
 #include <scenetree/structures/quadtree.hpp>
+#include <scenetree/structures/registry.hpp>
 
 namespace scenetree::io {
 
@@ -720,13 +721,14 @@ json ray_to_json(const Ray& ray) {
 
 namespace {
 
-const std::string& read_structure(const Reader& at) {
+StructureKind read_structure(const Reader& at) {
   const std::string& s = at.string();
-  if (s == "kdtree" || s == "quadtree" || s == "bvh" || s == "grid" || s == "bsp" ||
-      s == "circletree" || s == "obbtree")
-    return s;
-  at.fail("unknown structure " + quote(s) +
-          " (known: kdtree, quadtree, bvh, grid, bsp, circletree, obbtree)");
+  if (const std::optional<StructureKind> kind = parse_structure(s)) return *kind;
+  at.fail("unknown structure " + quote(s) + " (known: " + structure_names() + ")");
+}
+
+NodeLayout layout_of(StructureKind structure) {
+  return structure_facts(structure).layout;
 }
 
 struct TreeReading {
@@ -824,7 +826,7 @@ void add_node_with_children(const Reader& at, const ObjectReader& r, TreeNode no
 // An OBB-tree node: its "obb" instead of the circle.
 void read_volume_node(const Reader& at, int depth, int parent, TreeReading& reading) {
   check_tree_depth(at, depth);
-  const bool circle = reading.tree.structure == "circletree";
+  const bool circle = reading.tree.structure == StructureKind::circletree;
   const ObjectReader r(
       at, {"id", "label", circle ? "circle" : "obb", "box", "body", "children", "objects"});
   const int id = static_cast<int>(reading.tree.nodes.size());
@@ -1053,7 +1055,7 @@ void read_kd_node(const Reader& at, int depth, int parent, const Rect& cell, Tre
 
   const auto split_at = r.optional("split");
   const auto children = r.optional("children");
-  if (reading.tree.structure == "quadtree") {
+  if (layout_of(reading.tree.structure) == NodeLayout::quadrants) {
     if (split_at) split_at->fail("a quadtree node splits at its cell's centre: no \"split\"");
     if (children) {
       if (auto objects = r.optional("objects"))
@@ -1127,7 +1129,8 @@ json node_to_json(const TreeModel& tree, const Scene& scene, int id) {
   j["label"] = node.label;
   // A BVH node's cell is its bounding volume, the contract's "box"; a circle
   // hierarchy's is the box it splits into quadrants.
-  const bool volume_tree = tree.structure == "circletree" || tree.structure == "obbtree";
+  const NodeLayout layout = layout_of(tree.structure);
+  const bool volume_tree = layout == NodeLayout::body_volumes;
   if (node.circle)
     j["circle"] = {{"center", point_to_json(node.circle->center)},
                    {"radius", number_to_json(node.circle->radius)}};
@@ -1144,8 +1147,8 @@ json node_to_json(const TreeModel& tree, const Scene& scene, int id) {
     for (const double v : node.kdop->max) max.push_back(number_to_json(v));
     j["kdop"] = {{"k", node.kdop->k}, {"min", std::move(min)}, {"max", std::move(max)}};
   }
-  if (!node.obb || tree.structure == "bvh")
-    j[tree.structure == "bvh" || volume_tree ? "box" : "cell"] = rect_to_json(node.cell);
+  const bool boxes = layout == NodeLayout::boxes;
+  if (!node.obb || boxes) j[boxes || volume_tree ? "box" : "cell"] = rect_to_json(node.cell);
   if (node.body >= 0) j["body"] = object_id(scene, node.body);
   if (node.split)
     j["split"] = {{"axis", axis_name(node.split->axis)}, {"at", number_to_json(node.split->at)}};
@@ -1175,7 +1178,7 @@ json node_to_json(const TreeModel& tree, const Scene& scene, int id) {
   return j;
 }
 
-json stats_to_json(const TreeStats& s, const std::string& structure) {
+json stats_to_json(const TreeStats& s, StructureKind structure) {
   json j = {{"nodes", s.nodes},
             {"inner", s.inner},
             {"leaves", s.leaves},
@@ -1184,9 +1187,9 @@ json stats_to_json(const TreeStats& s, const std::string& structure) {
             {"cut_objects", s.cut_objects},
             {"depth", s.depth}};
   // The space redundancy of volumes that may overlap (a subdivision has none).
-  if (structure == "circletree" || structure == "obbtree")
-    j["total_area"] = number_to_json(s.total_area);
-  if (structure == "bvh") {
+  const NodeLayout layout = layout_of(structure);
+  if (layout == NodeLayout::body_volumes) j["total_area"] = number_to_json(s.total_area);
+  if (layout == NodeLayout::boxes) {
     j["total_area"] = number_to_json(s.total_area);
     j["sibling_overlap"] = number_to_json(s.sibling_overlap);
   }
@@ -1203,7 +1206,8 @@ TreeModel tree_from_json(const json& value, const Scene& scene, const std::strin
   const ObjectReader r(document, {"format", "structure", "bounds", "cells", "root", "stats"});
   TreeReading reading{scene, index_ids(scene), {}, {}, {}};
   reading.tree.structure = read_structure(r.required("structure"));
-  const bool grid = reading.tree.structure == "grid";
+  const NodeLayout layout = layout_of(reading.tree.structure);
+  const bool grid = layout == NodeLayout::cells;
   const auto bounds = r.optional("bounds");
   reading.tree.bounds = bounds ? bounds->rect() : scene.bounds;
   if (auto stats = r.optional("stats")) {  // ignored: recomputed from the nodes
@@ -1224,11 +1228,11 @@ TreeModel tree_from_json(const json& value, const Scene& scene, const std::strin
                  " cells, got " + std::to_string(static_cast<long long>(size.nx) * size.ny));
     }
     read_grid_root(r.required("root"), size, reading);
-  } else if (reading.tree.structure == "bvh") {
+  } else if (layout == NodeLayout::boxes) {
     read_bvh_node(r.required("root"), 0, -1, reading);
-  } else if (reading.tree.structure == "circletree" || reading.tree.structure == "obbtree") {
+  } else if (layout == NodeLayout::body_volumes) {
     read_volume_node(r.required("root"), 0, -1, reading);
-  } else if (reading.tree.structure == "bsp") {
+  } else if (layout == NodeLayout::lines) {
     read_bsp_node(r.required("root"), 0, -1, rect_region(reading.tree.bounds), reading);
   } else {
     read_kd_node(r.required("root"), 0, -1, reading.tree.bounds, reading);
@@ -1242,9 +1246,9 @@ TreeModel tree_from_json(const json& value, const Scene& scene, const std::strin
 json tree_to_json(const TreeModel& tree, const Scene& scene) {
   json j = json::object();
   j["format"] = kTreeFormat;
-  j["structure"] = tree.structure;
+  j["structure"] = to_string(tree.structure);
   j["bounds"] = rect_to_json(tree.bounds);
-  if (tree.structure == "grid" && !tree.nodes.empty()) {
+  if (layout_of(tree.structure) == NodeLayout::cells && !tree.nodes.empty()) {
     const GridSize size = infer_grid_size(tree);
     j["cells"] = {size.nx, size.ny};
   }
@@ -1415,8 +1419,7 @@ json step_to_json(const TraceStep& step, const Trace& trace) {
     j["boxes"] = std::move(boxes);
   }
   if (step.grid) j["grid"] = grid_step_to_json(*step.grid);
-  if (inner && step.interval && trace.structure != "bvh" && trace.structure != "circletree" &&
-      trace.structure != "obbtree") {
+  if (inner && step.interval && !structure_facts(trace.structure).bounding_volumes) {
     // The lecture's points, so that readers need not compute them.
     json points = json::object();
     if (step.t_split) points["P"] = point_to_json(trace.ray.at(*step.t_split));
@@ -1560,8 +1563,8 @@ TraceStep step_from_json(const Reader& at, std::size_t position, const Trace& tr
   }
   if (auto t_split = r.optional("t_split"))
     step.t_split = t_split->number();  // <= 0: behind the origin
-  const bool kdtree = trace.structure == "kdtree" || trace.structure == "bsp";
-  if (auto kd_case = inner && kdtree ? r.required("case") : r.optional("case"))
+  const bool near_far = structure_facts(trace.structure).near_far;
+  if (auto kd_case = inner && near_far ? r.required("case") : r.optional("case"))
     step.kd_case = read_name(*kd_case, kCases);
   if (auto reason = r.optional("reason")) step.kd_reason = read_name(*reason, kReasons);
 
@@ -1708,7 +1711,7 @@ json trace_to_json(const Trace& trace) {
   for (const TraceStep& step : trace.steps) steps.push_back(step_to_json(step, trace));
   json j = json::object();
   j["format"] = kTraceFormat;
-  j["structure"] = trace.structure;
+  j["structure"] = to_string(trace.structure);
   j["mode"] = mode_name(trace.options.mode);
   j["mailbox"] = trace.options.mailbox;
   j["scene"] = scene_to_json(trace.scene);
@@ -1743,8 +1746,8 @@ Trace trace_from_json(const json& value, const std::string& file, const std::str
       tree_from_json(tree.value(), trace.scene, file, tree.pointer(), &given, &node_pointers);
   if (trace.tree.structure != trace.structure) {
     Reader(tree.value()["structure"], file, pointer_append(tree.pointer(), "structure"))
-        .fail("the tree is a " + quote(trace.tree.structure) + " but the trace is for a " +
-              quote(trace.structure));
+        .fail("the tree is a " + quote(to_string(trace.tree.structure)) +
+              " but the trace is for a " + quote(to_string(trace.structure)));
   }
   // A trace shows what was tested: its tree must say what each leaf holds.
   for (std::size_t i = 0; i < trace.tree.nodes.size(); ++i) {

@@ -300,7 +300,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
     draw_rule(canvas, layout.tree.x - 7, layout.tree.y, layout.tree.x - 7, layout.stack.bottom());
     draw_rule(canvas, layout.stack.x, layout.stack.y - 4, layout.stack.right(), layout.stack.y - 4);
   }
-  if (trace.structure == "grid")
+  if (structure_facts(trace.structure).cell_walk)
     draw_walk_panel(canvas, theme, trace, index, layout.tree);
   else
     draw_tree_panel(canvas, theme, trace.tree, tree, layout.tree);
@@ -432,7 +432,7 @@ void draw_tree_figure(const Scene& scene, const TreeModel& tree, const std::stri
   const double m = frame_margin(theme);
   const Box header{m, m, theme.width - 2 * m, canvas.measure("X", frame_header_style(theme)).h + 4};
   draw_header(canvas, theme, header,
-              escape_markup(scene.name.empty() ? tree.structure : scene.name),
+              escape_markup(scene.name.empty() ? to_string(tree.structure) : scene.name),
               escape_markup(summary), "");
   draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
 

@@ -446,7 +446,8 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     const TreeNode& node = tree->nodes[id];
     if ((node.split || node.line) && !node.is_leaf())
       cut_line(node);
-    else if ((id > 0 || tree->structure == "bvh" || node.circle || node.obb || node.kdop) &&
+    else if ((id > 0 || structure_facts(tree->structure).bounding_volumes || node.circle ||
+              node.obb || node.kdop) &&
              !node.split && node.region.empty())
       volume_path(node);
   }
@@ -602,9 +603,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   cut_style.size = theme.font_size * 0.72;
   cut_style.bold = true;
   cut_style.color = mix(cell_line, black, 0.3);
-  const bool boxes =
-      tree != nullptr &&
-      (tree->structure == "bvh" || tree->structure == "circletree" || tree->structure == "obbtree");
+  const bool boxes = tree != nullptr && structure_facts(tree->structure).bounding_volumes;
   for (int id = 0; id < node_count; ++id) {
     const TreeNode& node = tree->nodes[id];
     // A BVH's inner boxes are named at their top-left corner, inside.

@@ -70,13 +70,9 @@ double draw_heading(const Canvas& canvas, const Theme& theme, const std::string&
   return y + 8;
 }
 
-std::string structure_name(const Theme& theme, const std::string& structure) {
-  if (structure == "kdtree") return tr(theme, "kD-tree", "kD-strom");
-  if (structure == "quadtree") return tr(theme, "quadtree", "kvadrantový strom");
-  if (structure == "bsp") return tr(theme, "BSP tree", "BSP strom");
-  if (structure == "bvh") return tr(theme, "BVH", "hierarchie obálek (BVH)");
-  if (structure == "grid") return tr(theme, "grid", "mřížka");
-  return structure;
+std::string structure_name(const Theme& theme, StructureKind structure) {
+  const Words& noun = structure_facts(structure).noun;
+  return tr(theme, noun.en.c_str(), noun.cs.c_str());
 }
 
 // Draws the scene panel centred in `box`.
@@ -320,7 +316,7 @@ void draw_trace_solution(const Canvas& canvas, const Theme& theme, const Sheet& 
   scene.final_result = true;
   const double left_w = region.w * 0.42;
   // A grid has no tree diagram: its scene takes the whole column.
-  const bool diagram = trace.structure != "grid";
+  const bool diagram = !structure_facts(trace.structure).cell_walk;
   const Box scene_box{region.x, region.y, left_w, diagram ? region.h * 0.58 : region.h};
   draw_scene_centred(canvas, theme, trace.scene, scene, scene_box);
   if (diagram) {

@@ -42,15 +42,9 @@ std::vector<int> node_depths(const TreeModel& tree) {
   return depth;
 }
 
-std::string structure_title(const Theme& theme, const std::string& structure) {
-  if (structure == "kdtree") return tr(theme, "kD-tree", "kD-strom");
-  if (structure == "quadtree") return tr(theme, "Quadtree", "Kvadrantový strom");
-  if (structure == "bsp") return tr(theme, "BSP tree", "BSP strom");
-  if (structure == "bvh") return tr(theme, "BVH", "hierarchie obálek (BVH)");
-  if (structure == "circletree") return tr(theme, "Circle hierarchy", "hierarchie kružnic");
-  if (structure == "obbtree") return tr(theme, "OBB tree", "strom OBB");
-  if (structure == "grid") return tr(theme, "Grid", "Mřížka");
-  return structure.empty() ? std::string(tr(theme, "tree", "strom")) : structure;
+std::string structure_title(const Theme& theme, StructureKind structure) {
+  const Words& title = structure_facts(structure).title;
+  return tr(theme, title.en.c_str(), title.cs.c_str());
 }
 
 // The stack position(s) of a node, 1 = bottom, as a badge text ("3", "1,3").

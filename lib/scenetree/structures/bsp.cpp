@@ -699,7 +699,7 @@ BspTree BspTree::from_model(const TreeModel& model, const Scene& scene,
 
 TreeModel BspTree::to_model(const Scene& scene) const {
   TreeModel model;
-  model.structure = "bsp";
+  model.structure = StructureKind::bsp;
   model.bounds = bounds_;
   model.nodes.resize(nodes_.size());
   for (std::size_t i = 0; i < nodes_.size(); ++i) {

@@ -625,7 +625,7 @@ void Bvh::lay_out() {
 
 TreeModel Bvh::to_model(const Scene& scene) const {
   TreeModel model;
-  model.structure = "bvh";
+  model.structure = StructureKind::bvh;
   model.bounds = scene.bounds.united(bounds());
   model.nodes.resize(nodes_.size());
   for (std::size_t i = 0; i < nodes_.size(); ++i) {

@@ -238,7 +238,7 @@ Grid Grid::from_model(const TreeModel& model, const Scene& scene,
 
 TreeModel Grid::to_model(const Scene& scene) const {
   TreeModel model;
-  model.structure = "grid";
+  model.structure = StructureKind::grid;
   model.bounds = bounds_;
   const int cells = nx_ * ny_;
   model.nodes.resize(static_cast<std::size_t>(cells) + 1);

@@ -241,7 +241,7 @@ std::size_t KdTree::find_stack_bound() const {
 
 TreeModel KdTree::to_model(const Scene& scene) const {
   TreeModel model;
-  model.structure = "kdtree";
+  model.structure = StructureKind::kdtree;
   model.bounds = bounds();
   model.nodes.resize(nodes_.size());
   for (std::size_t i = 0; i < nodes_.size(); ++i) {

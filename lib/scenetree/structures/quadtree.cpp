@@ -113,7 +113,7 @@ std::size_t QuadTree::find_stack_bound() const {
 
 TreeModel QuadTree::to_model(const Scene& scene) const {
   TreeModel model;
-  model.structure = "quadtree";
+  model.structure = StructureKind::quadtree;
   model.bounds = bounds();
   model.nodes.resize(nodes_.size());
   for (std::size_t i = 0; i < nodes_.size(); ++i) {

@@ -248,7 +248,8 @@ VolumeTree VolumeTree::build(const Scene& scene, VolumeTreeKind kind,
                              const VolumeTreeBuildOptions& options) {
   VolumeTree tree;
   tree.kind_ = kind == VolumeTreeKind::obb ? kind : VolumeTreeKind::circle;
-  tree.name_ = tree.kind_ == VolumeTreeKind::obb ? "obbtree" : "circletree";
+  tree.structure_ =
+      tree.kind_ == VolumeTreeKind::obb ? StructureKind::obbtree : StructureKind::circletree;
   kind = tree.kind_;
   Builder builder(kind, options, tree.nodes_);
   const std::size_t n = scene.objects.size();
@@ -378,7 +379,7 @@ bool VolumeTree::holds_volume(const Node& n, Vec2 p) const {
 VolumeTree VolumeTree::from_bvh(const Bvh& bvh, const Scene& scene, VolumeTreeKind kind) {
   VolumeTree tree;
   tree.kind_ = kind;
-  tree.name_ = "bvh";
+  tree.structure_ = StructureKind::bvh;
   const auto& source = bvh.nodes();
   tree.nodes_.resize(source.size());
   // Children come after their parents (preorder): the bodies below a node
@@ -427,7 +428,7 @@ VolumeTree VolumeTree::from_bvh(const Bvh& bvh, const Scene& scene, VolumeTreeKi
 
 TreeModel VolumeTree::to_model(const Scene& scene) const {
   TreeModel model;
-  model.structure = name();
+  model.structure = structure_;
   model.bounds = scene.bounds;
   model.nodes.resize(nodes_.size());
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
@@ -461,13 +462,13 @@ TreeModel VolumeTree::to_model(const Scene& scene) const {
 VolumeTree VolumeTree::from_model(const TreeModel& model, const Scene& scene) {
   if (model.nodes.empty()) throw InputError("", "/root", "the tree has no nodes");
   VolumeTree tree;
-  tree.name_ = model.structure;
+  tree.structure_ = model.structure;
   // A BVH file bounded by other volumes: the root's volume names the kind.
-  const bool bvh = model.structure == "bvh";
+  const bool bvh = model.structure == StructureKind::bvh;
   const TreeNode& root = model.nodes.front();
-  tree.kind_ = model.structure == "obbtree" || (bvh && root.obb) ? VolumeTreeKind::obb
-               : bvh && root.kdop                                ? VolumeTreeKind::kdop8
-                                                                 : VolumeTreeKind::circle;
+  tree.kind_ = model.structure == StructureKind::obbtree || (bvh && root.obb) ? VolumeTreeKind::obb
+               : bvh && root.kdop ? VolumeTreeKind::kdop8
+                                  : VolumeTreeKind::circle;
   const bool circle = tree.kind_ == VolumeTreeKind::circle;
   const std::string kind_name = bvh      ? std::string("BVH of ") + to_string(tree.kind_) + "s"
                                 : circle ? std::string("circle hierarchy")

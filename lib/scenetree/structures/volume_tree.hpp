@@ -140,7 +140,8 @@ class VolumeTree {
   TreeModel to_model(const Scene& scene) const;
 
   VolumeTreeKind kind() const { return kind_; }
-  const std::string& name() const { return name_; }
+  /// circletree, obbtree, or bvh with other volumes than boxes.
+  StructureKind structure() const { return structure_; }
   const std::vector<Node>& nodes() const { return nodes_; }
 
   /// The ray's part in a node's volume (the pre-test), or nullopt.
@@ -166,7 +167,7 @@ class VolumeTree {
 
  private:
   VolumeTreeKind kind_ = VolumeTreeKind::circle;
-  std::string name_ = "circletree";
+  StructureKind structure_ = StructureKind::circletree;
   std::vector<Node> nodes_;  ///< preorder, root = 0
 };
 

@@ -84,14 +84,13 @@ Caption grid_intro(const GridStepEvent& e) {
 
 // The bounding volume of a hierarchy's node, in English ("obálka" in Czech
 // fits them all).
-std::string volume_word(const std::string& structure, bool plural = false) {
-  if (structure == "circletree") return plural ? "circles" : "circle";
-  if (structure == "obbtree") return plural ? "oriented boxes" : "oriented box";
-  return plural ? "boxes" : "box";
+std::string volume_word(StructureKind structure, bool plural = false) {
+  const StructureFacts& facts = structure_facts(structure);
+  return plural ? facts.volume_words : facts.volume_word;
 }
 
-bool is_hierarchy(const std::string& structure) {
-  return structure == "bvh" || structure == "circletree" || structure == "obbtree";
+bool is_hierarchy(StructureKind structure) {
+  return structure_facts(structure).bounding_volumes;
 }
 
 }  // namespace
@@ -123,7 +122,7 @@ void TraceRecorder::start(std::span<const StackEntry> stack) {
   step.stack = stack_nodes(stack);
   const bool bvh = is_hierarchy(tree_.structure);
   const std::string box = volume_word(tree_.structure);
-  const bool grid = tree_.structure == "grid";
+  const bool grid = structure_facts(tree_.structure).cell_walk;
   if (!stack.empty() && (bvh || grid)) {
     step.interval = stack.front().interval;
     const std::string t0_en = number(step.interval->t_enter, false);

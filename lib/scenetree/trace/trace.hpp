@@ -53,7 +53,7 @@ struct TraceStep {
 };
 
 struct Trace {
-  std::string structure = "kdtree";
+  StructureKind structure = StructureKind::kdtree;
   TraversalOptions options;
   Scene scene;
   TreeModel tree;
@@ -125,11 +125,11 @@ class TraceRecorder {
 /// traverse(), such as KdTree) and records every step: the trace that
 /// `scenetree trace` writes. In lecture mode the exact answer is computed too,
 /// so the captions can say where the lecture's rule goes wrong.
-template <class Structure>
-Trace record_trace(const Structure& structure, const std::string& structure_name,
-                   const Scene& scene, const Ray& ray, const TraversalOptions& options) {
+template <class S>
+Trace record_trace(const S& structure, StructureKind kind, const Scene& scene, const Ray& ray,
+                   const TraversalOptions& options) {
   Trace trace;
-  trace.structure = structure_name;
+  trace.structure = kind;
   trace.options = options;
   trace.scene = scene;
   trace.tree = structure.to_model(scene);
