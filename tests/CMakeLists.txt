@@ -14,7 +14,8 @@ if(SCENETREE_BUILD_VIEWER)
   if(SCENETREE_RENDER_TESTS)
     find_package(PkgConfig REQUIRED)
     pkg_check_modules(CAIRO_T REQUIRED IMPORTED_TARGET cairo)
-    add_executable(scenetree-render-tests ${SCENETREE_RENDER_TESTS})
+    # The tests' own structure (unit/strip.cpp), drawn by render/strip_render_test.cpp.
+    add_executable(scenetree-render-tests ${SCENETREE_RENDER_TESTS} unit/strip.cpp)
     target_link_libraries(scenetree-render-tests PRIVATE scenetree_render PkgConfig::CAIRO_T
       GTest::gtest_main scenetree_warnings)
     target_compile_definitions(scenetree-render-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
