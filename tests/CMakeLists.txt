@@ -1,13 +1,27 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
+
+# A GoogleTest binary as SCENETREE_TEST_SHARDS CTest tests, each running its
+# share of the cases (GoogleTest's sharding) in one process: a process per
+# case costs more than most cases (a tenth of a second each under the
+# sanitizers, 600 times). A failure prints the failing case and its message.
+# Run one case alone with the binary itself: bin/scenetree-tests --gtest_filter=...
+set(SCENETREE_TEST_SHARDS 4 CACHE STRING "CTest tests per GoogleTest binary")
+function(scenetree_gtest target)
+  math(EXPR last "${SCENETREE_TEST_SHARDS} - 1")
+  foreach(shard RANGE 0 ${last})
+    add_test(NAME ${target}.${shard} COMMAND ${target} --gtest_brief=1)
+    set_tests_properties(${target}.${shard} PROPERTIES LABELS gtest COST 10
+      ENVIRONMENT "GTEST_TOTAL_SHARDS=${SCENETREE_TEST_SHARDS};GTEST_SHARD_INDEX=${shard}")
+  endforeach()
+endfunction()
 
 # The measured seconds of each command-line suite (release, 2 quiet cores;
 # `bash scripts/bootstrap test` lists the slowest after every run): CTest
 # starts the costliest first. A suite not listed costs 10.
 function(scenetree_cli_cost name out)
-  set(costs exercise=40 bad_input=27 scenegraph_render=25 walkthrough=23 scenegraph=22
-    structures=22 grade=18 render=15 trace=15 scenegraph_grade=15 volumes=13 volume_exercises=12
-    volume_trees=11 demo=10 build=8 lib=6)
+  set(costs exercise=29 bad_input=23 scenegraph_sheet=16 scenegraph_render=13 structures=8
+    scenegraph=8 walkthrough=8 grade=7 volumes=7 volume_trees=6 render=6 scenegraph_grade=6 trace=5
+    demo=5 volume_exercises=4 build=4 lib=3)
   foreach(pair ${costs})
     string(REPLACE "=" ";" pair "${pair}")
     list(GET pair 0 key)
@@ -38,7 +52,7 @@ scenetree_unity(scenetree-tests
   GROUP property/quadtree_brute_force_test.cpp unit/grid_test.cpp unit/kdtree_test.cpp
     unit/scenegraph_io_test.cpp unit/scenegraph_test.cpp unit/volumes_test.cpp
   GROUP property/volume_tree_brute_force_test.cpp unit/trace_structures_test.cpp)
-gtest_discover_tests(scenetree-tests DISCOVERY_TIMEOUT 60)
+scenetree_gtest(scenetree-tests)
 
 if(SCENETREE_BUILD_RENDER)
   file(GLOB SCENETREE_RENDER_TESTS CONFIGURE_DEPENDS render/*.cpp)
@@ -52,7 +66,7 @@ if(SCENETREE_BUILD_RENDER)
     target_compile_definitions(scenetree-render-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     scenetree_precompile(scenetree-render-tests <gtest/gtest.h> <nlohmann/json.hpp> <cairo.h>)
     scenetree_unity(scenetree-render-tests GROUP render/scenegraph_render_test.cpp render/sheet_test.cpp)
-    gtest_discover_tests(scenetree-render-tests DISCOVERY_TIMEOUT 60)
+    scenetree_gtest(scenetree-render-tests)
   endif()
   # Grading (needs the renderer for its figures): tests/grade/.
   file(GLOB SCENETREE_GRADE_TESTS CONFIGURE_DEPENDS grade/*.cpp)
@@ -65,7 +79,7 @@ if(SCENETREE_BUILD_RENDER)
     scenetree_unity(scenetree-grade-tests
       GROUP grade/grade_test.cpp grade/scenegraph_grade_test.cpp grade/scenegraph_notation_test.cpp
       GROUP grade/structures_grade_test.cpp grade/variants_test.cpp grade/volumes_grade_test.cpp)
-    gtest_discover_tests(scenetree-grade-tests DISCOVERY_TIMEOUT 60)
+    scenetree_gtest(scenetree-grade-tests)
   endif()
 endif()
 
@@ -74,9 +88,10 @@ if(SCENETREE_BUILD_VIEWER)
   # They run once, in the release build: what they reach beyond the command's
   # own code is the library, which its own tests cover under the sanitizers.
   # The suites in SCENETREE_SANITIZED_CLI also run under the sanitizers: the
-  # hostile inputs through every reader and subcommand, and the option
-  # handling that only the command has (docs/ci.md).
-  set(SCENETREE_SANITIZED_CLI bad_input build lib)
+  # hostile inputs through every reader and subcommand, the option handling
+  # that only the command has, and students' submissions graded by the
+  # command (docs/ci.md).
+  set(SCENETREE_SANITIZED_CLI bad_input build grade lib scenegraph_grade)
   file(GLOB SCENETREE_CLI_TESTS CONFIGURE_DEPENDS cli/*.sh)
   foreach(script ${SCENETREE_CLI_TESTS})
     get_filename_component(name ${script} NAME_WE)
