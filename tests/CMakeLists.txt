@@ -7,6 +7,7 @@ find_package(GTest REQUIRED)
 # Run one case alone with the binary itself: bin/scenetree-tests --gtest_filter=...
 set(SCENETREE_TEST_SHARDS 4 CACHE STRING "CTest tests per GoogleTest binary")
 function(scenetree_gtest target)
+  set_target_properties(${target} PROPERTIES SCENETREE_TEST_CODE ON)
   math(EXPR last "${SCENETREE_TEST_SHARDS} - 1")
   foreach(shard RANGE 0 ${last})
     add_test(NAME ${target}.${shard} COMMAND ${target} --gtest_brief=1)
@@ -21,7 +22,7 @@ endfunction()
 function(scenetree_cli_cost name out)
   set(costs exercise=29 bad_input=23 scenegraph_sheet=16 scenegraph_render=13 structures=8
     scenegraph=8 walkthrough=8 grade=7 volumes=7 volume_trees=6 render=6 scenegraph_grade=6 trace=5
-    demo=5 volume_exercises=4 build=4 lib=3)
+    demo=5 volume_exercises=4 build=4 lib=3 figures=40)
   foreach(pair ${costs})
     string(REPLACE "=" ";" pair "${pair}")
     list(GET pair 0 key)
