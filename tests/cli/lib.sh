@@ -250,36 +250,40 @@ EOF
 }
 
 # pdf_page_colours PDF [FILL]: one line per page of PDF (pdftoppm, 36 dpi):
-# the percentage of pixels that are not white ("ink"), then the percentage
-# of the hue of FILL ("#rrggbb": pixels between it and white, a body drawn
-# with transparency included). What a person sees, in numbers.
+# the percentage of pixels that are not white ("ink"), then, for page 1
+# only (0 for the others), the percentage of the hue of FILL ("#rrggbb":
+# pixels between it and white, a body drawn with transparency included).
+# What a person sees, in numbers.
 pdf_page_colours() {
   local dir
   dir=$(mktemp -d "$TMP/pages.XXXXXX")
-  pdftoppm -r 36 "$1" "$dir/p" 2>/dev/null || return 1
-  "$PY" - "${2:-#000000}" "$dir"/p*.ppm <<'EOF'
-import sys
+  pdftoppm -r 36 -gray "$1" "$dir/g" 2>/dev/null && pdftoppm -r 36 -f 1 -l 1 "$1" "$dir/c" 2>/dev/null ||
+    return 1
+  "$PY" - "${2:-#000000}" "$dir" <<'EOF'
+import glob, os, sys
 fill = [int(sys.argv[1][i:i + 2], 16) for i in (1, 3, 5)]
-def pixels(path):
+def body(path):
     data = open(path, "rb").read()
     fields, at = [], 0
-    while len(fields) < 4:  # P6 header: magic, width, height, maxval
+    while len(fields) < 4:  # PGM/PPM header: magic, width, height, maxval
         while data[at:at + 1].isspace(): at += 1
         start = at
         while not data[at:at + 1].isspace(): at += 1
         fields.append(data[start:at])
-    body = data[at + 1:]
-    return [body[i:i + 3] for i in range(0, len(body), 3)]
+    return data[at + 1:]
 def of_fill(p):
     # p = white + a * (fill - white) for some a in [0.3, 1], within 24 a channel
     d = [f - 255 for f in fill]
     a = sum((c - 255) * k for c, k in zip(p, d)) / max(1, sum(k * k for k in d))
     return 0.3 <= a <= 1.05 and all(abs(255 + a * k - c) <= 24 for c, k in zip(p, d))
-for path in sorted(sys.argv[2:], key=lambda p: int(p.rsplit("-", 1)[1].split(".")[0])):
-    px = pixels(path)
-    ink = sum(1 for p in px if min(p) < 245)
-    hue = sum(1 for p in px if min(p) < 245 and of_fill(p))
-    print("%.2f %.2f" % (100 * ink / len(px), 100 * hue / len(px)))
+number = lambda p: int(p.rsplit("-", 1)[1].split(".")[0])
+colour = body(glob.glob(os.path.join(sys.argv[2], "c*.ppm"))[0])
+pixels = [colour[i:i + 3] for i in range(0, len(colour), 3)]
+hue = 100 * sum(1 for p in pixels if min(p) < 245 and of_fill(p)) / len(pixels)
+for page, path in enumerate(sorted(glob.glob(os.path.join(sys.argv[2], "g*.pgm")), key=number)):
+    grey = body(path)
+    ink = sum(grey.count(bytes([v])) for v in range(245))  # counted in C, not pixel by pixel
+    print("%.2f %.2f" % (100 * ink / len(grey), hue if page == 0 else 0))
 EOF
   rm -rf "$dir"
 }
