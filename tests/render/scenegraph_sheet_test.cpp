@@ -26,28 +26,17 @@
 #include <scenetree/render/scenegraph.hpp>
 #include <scenetree/scenegraph/evaluation.hpp>
 
+#include "../support/test_dir.hpp"
+
 namespace scenetree::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-class SheetDir {
+// A temporary folder of the case's own.
+class SheetDir : public scenetree::testing::TestDir {
  public:
-  SheetDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("scenetree-sgsheet-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~SheetDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
+  SheetDir() : TestDir("scenetree-sgsheet-") {}
 };
 
 struct Rgb8 {

@@ -16,28 +16,17 @@
 #include <scenetree/render/sheet.hpp>
 #include <scenetree/structures/kdtree.hpp>
 
+#include "../support/test_dir.hpp"
+
 namespace scenetree::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-class SheetDir {
+// A temporary folder of the case's own.
+class SheetDir : public scenetree::testing::TestDir {
  public:
-  SheetDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("scenetree-sheet-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~SheetDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
+  SheetDir() : TestDir("scenetree-sheet-") {}
 };
 
 std::string slurp(const std::string& path) {
