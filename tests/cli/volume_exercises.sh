@@ -32,6 +32,23 @@ expect_exit 0 "$ST" grade CH1 "$TMP/ch.txt" -o "$TMP/ch"
 expect_json_value "node 2.1 named" "$TMP/ch/ch/grade.json" '[d["first_mistake"]["part"], "Node 2.1 is missing" in d["first_mistake"]["why"]["en"]]' '["nodes", true]'
 expect_png "$TMP/ch/ch/node-2.1.png"
 
+# CH1, the question: 2-4 is full, 1-4 and 2-8 half of its point, each with its reason.
+"$ST" exercise solve CH1 --text >"$TMP/ch-ref.txt"
+if grep -q '^children 2-4$' "$TMP/ch-ref.txt"; then pass; else fail "the reference answers children 2-4"; fi
+for answer in 1-4 2-8; do
+  CASE="children $answer"
+  sed "s/^children 2-4\$/children $answer/; s/^student .*/student c$answer/" "$TMP/ch-ref.txt" >"$TMP/c$answer.txt"
+  expect_exit 0 "$ST" grade CH1 "$TMP/c$answer.txt" -o "$TMP/chq"
+  expect_stdout_match "^c$answer	9\.5/10\$"
+  expect_exit 0 "$ST" grade CH1 "$TMP/c$answer.txt" -o "$TMP/chq-cs" --lang cs
+done
+CASE=""
+expect_json_value "1-4: half the point" "$TMP/chq/c1-4/grade.json" '[(t["score"], t["max_score"]) for t in d["tests"] if t["name"] == "children"]' '[[0.5, 1]]'
+expect_json_value "1-4: why, in English and Czech" "$TMP/chq/c1-4/grade.json" '"never has just 1 child" in d["first_mistake"]["why"]["en"] and "jediného potomka" in d["first_mistake"]["why"]["cs"]' true
+expect_json_value "2-8: why, in English and Czech" "$TMP/chq/c2-8/grade.json" '"octants of a box in 3D" in d["first_mistake"]["why"]["en"] and "oktanty kvádru ve 3D" in d["first_mistake"]["why"]["cs"]' true
+expect_exit 0 "$ST" grade CH1 "$TMP/ch-ref.txt" -o "$TMP/chq"
+expect_stdout_match '	10/10$'
+
 # Sheets: PDF of 2 pages, PNG task and solution, SVG.
 for id in BVC1 CH1; do
   CASE=$id

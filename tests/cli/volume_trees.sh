@@ -14,8 +14,8 @@ expect_stderr_match '^circletree: children per inner node: 1 x[0-9]+ 2 x[0-9]+ 3
 expect_json_value "circletree structure" "$TMP/ct.json" 'd["structure"]' circletree
 expect_json_value "one body: its root is the tree's root" "$TMP/ct.json" 'd["root"]["body"]' A
 expect_json_value "root box is the body's AABB" "$TMP/ct.json" 'd["root"]["box"]' '[1, 1, 10, 9]'
-expect_json_value "1 to 4 children" "$TMP/ct.json" \
-  '(lambda f: f(f, d["root"]))(lambda f, n: (1 <= len(n["children"]) <= 4 and all(f(f, c) for c in n["children"])) if "children" in n else n["objects"] == ["A"])' true
+expect_json_value "2 to 4 children" "$TMP/ct.json" \
+  '(lambda f: f(f, d["root"]))(lambda f, n: (2 <= len(n["children"]) <= 4 and all(f(f, c) for c in n["children"])) if "children" in n else n["objects"] == ["A"])' true
 expect_exit 0 "$ST" build "$BODY" --structure circletree --leaf-edges 100 -o "$TMP/ct-one.json"
 expect_json_value "a threshold above the edge count: one leaf" "$TMP/ct-one.json" 'd["stats"]["nodes"]' 1
 

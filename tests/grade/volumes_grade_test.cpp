@@ -441,12 +441,40 @@ TEST(VolumesGrade, HierarchyMistakesAreFoundAtTheFirstWrongNode) {
     EXPECT_LT(test_named(r, "nodes").score, test_named(r, "nodes").max_score);
   }
   {
-    // The question: 1 to 4 (the lecture) and 2 to 4 (tight boxes) are right.
-    for (const auto& [lo, hi, right] : {std::tuple{1, 4, true}, std::tuple{2, 4, true},
-                                        std::tuple{1, 8, false}, std::tuple{4, 4, false}}) {
+    // The question: 2 to 4 is right; 1 to 4 (1 never happens with tight
+    // boxes) and 2 to 8 (the lecture's octants, in 3D) earn
+    // kChildrenNearCredit of the question's points, with their reason.
+    struct Case {
+      int lo, hi;
+      double credit;
+      const char* en;
+      const char* cs;
+    };
+    for (const Case& c :
+         {Case{2, 4, 1.0, "", ""},
+          Case{1, 4, kChildrenNearCredit, "never has just 1 child",
+               "jediného potomka tedy uzel nemá nikdy"},
+          Case{2, 8, kChildrenNearCredit, "octants of a box in 3D", "oktanty kvádru ve 3D"},
+          Case{1, 8, 0.0, "not 1 to 8", "ne 1 až 8"}, Case{4, 4, 0.0, "not 4 to 4", "ne 4 až 4"}}) {
       Submission sub = ref;
-      sub.children_range = std::array<int, 2>{lo, hi};
-      EXPECT_EQ(grade_submission(gx, sub).score == 10, right) << lo << "-" << hi;
+      sub.children_range = std::array<int, 2>{c.lo, c.hi};
+      const GradeResult r = grade_submission(gx, sub);
+      const TestResult& t = test_named(r, "children");
+      EXPECT_DOUBLE_EQ(t.max_score, 10 * kChildrenShare);
+      EXPECT_DOUBLE_EQ(t.score, 10 * kChildrenShare * c.credit) << c.lo << "-" << c.hi;
+      EXPECT_DOUBLE_EQ(r.score, 10 - t.max_score + t.score) << c.lo << "-" << c.hi;
+      if (c.credit == 1.0) {
+        EXPECT_EQ(t.output.en, "right");
+        EXPECT_FALSE(r.first_mistake);
+        continue;
+      }
+      EXPECT_NE(t.output.en.find(c.en), std::string::npos) << t.output.en;
+      EXPECT_NE(t.output.cs.find(c.cs), std::string::npos) << t.output.cs;
+      EXPECT_NE(t.output.en.find("2 to 4"), std::string::npos) << t.output.en;
+      ASSERT_TRUE(r.first_mistake) << c.lo << "-" << c.hi;
+      EXPECT_EQ(r.first_mistake->part, "children");
+      ASSERT_FALSE(r.feedback.empty());
+      EXPECT_EQ(r.feedback.back().en, t.output.en);
     }
   }
 }

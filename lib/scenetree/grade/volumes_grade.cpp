@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -571,36 +572,57 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
       "the circles: " + num(100 * circle_credit / static_cast<double>(cells.size())) +
           " % of the credit",
       "kružnice: " + num(100 * circle_credit / static_cast<double>(cells.size())) + " % bodů"};
-  // The question: the lecture says 1 to 4, our tight boxes make it 2 to 4
-  // (docs/volume-trees.md); both are right.
+  // The question. The lecture answers "2-8": octants, in 3D. In 2D each node's
+  // box is the tight box of its piece, so the piece touches all four sides of
+  // the box and reaches at least two quadrants: 2 to 4 (docs/volume-trees.md).
+  // "1-4" and "2-8" are near: kChildrenNearCredit of the points, with the
+  // reason.
   TestResult children{"children", 0, round2(total * kChildrenShare), {}};
-  const bool range_ok = sub.children_range && (*sub.children_range)[1] == 4 &&
-                        ((*sub.children_range)[0] == 1 || (*sub.children_range)[0] == 2);
-  if (range_ok) {
+  const auto range_is = [&](int lo, int hi) {
+    return sub.children_range && (*sub.children_range)[0] == lo && (*sub.children_range)[1] == hi;
+  };
+  const std::string tight_reason_en =
+      "a node's box is the tight box of its piece, so the piece touches all four sides of the "
+      "box and reaches at least two quadrants";
+  const std::string tight_reason_cs =
+      "obdélník uzlu je těsná obálka jeho části, ta se tedy dotýká všech čtyř jeho stran a "
+      "zasahuje nejméně do dvou kvadrantů";
+  std::optional<Caption> why;
+  if (range_is(2, 4)) {
     children.score = children.max_score;
     children.output = {"right", "správně"};
+  } else if (range_is(1, 4)) {
+    children.score = round2(children.max_score * kChildrenNearCredit);
+    why = Caption{"A node has 2 to 4 children, not 1 to 4: " + tight_reason_en +
+                      ", so a node never has just 1 child.",
+                  "Uzel má 2 až 4 potomky, ne 1 až 4: " + tight_reason_cs +
+                      ", jediného potomka tedy uzel nemá nikdy."};
+  } else if (range_is(2, 8)) {
+    children.score = round2(children.max_score * kChildrenNearCredit);
+    why = Caption{
+        "A node has 2 to 4 children, not 2 to 8: the lecture's 2 to 8 counts the "
+        "octants of a box in 3D; in 2D a box has four quadrants.",
+        "Uzel má 2 až 4 potomky, ne 2 až 8: 2 až 8 z přednášky počítá oktanty "
+        "kvádru ve 3D; ve 2D má obdélník čtyři kvadranty."};
+  } else if (sub.children_range) {
+    why = Caption{"A node has 2 to 4 children, not " + std::to_string((*sub.children_range)[0]) +
+                      " to " + std::to_string((*sub.children_range)[1]) +
+                      ": an empty quadrant gets no node, and " + tight_reason_en + ".",
+                  "Uzel má 2 až 4 potomky, ne " + std::to_string((*sub.children_range)[0]) +
+                      " až " + std::to_string((*sub.children_range)[1]) +
+                      ": prázdný kvadrant uzel nemá a " + tight_reason_cs + "."};
   } else {
-    const Caption why =
-        sub.children_range
-            ? Caption{"A node has 2 to 4 children (1 to 4 as the lecture counts), not " +
-                          std::to_string((*sub.children_range)[0]) + " to " +
-                          std::to_string((*sub.children_range)[1]) +
-                          ": an empty quadrant gets no node, and the part of the body reaches "
-                          "both halves of its tight box.",
-                      "Uzel má 2 až 4 potomky (1 až 4 podle přednášky), ne " +
-                          std::to_string((*sub.children_range)[0]) + " až " +
-                          std::to_string((*sub.children_range)[1]) +
-                          ": prázdný kvadrant uzel nemá a část tělesa sahá do obou polovin své "
-                          "těsné obálky."}
-            : Caption{"The answer how many children a node can have is missing (2 to 4).",
-                      "Chybí odpověď, kolik potomků může mít uzel (2 až 4)."};
-    children.output = why;
-    j.feedback.push_back(why);
+    why = Caption{"The answer how many children a node can have is missing (2 to 4).",
+                  "Chybí odpověď, kolik potomků může mít uzel (2 až 4)."};
+  }
+  if (why) {
+    children.output = *why;
+    j.feedback.push_back(*why);
     if (!j.mistake) {
       Mistake m;
       m.part = "children";
       m.where = sub.children_where;
-      m.why = why;
+      m.why = *why;
       j.mistake = m;
     }
   }
@@ -903,11 +925,12 @@ std::vector<render::VolumeCheckFigure> volume_sheet(const io::Exercise& ex) {
     const std::string n = std::to_string(cells.size());
     const std::string l = std::to_string(leaves);
     const std::string d = std::to_string(depth);
-    solution.notes = {{"nodes (* a leaf): " + list, "uzly (* list): " + list},
-                      {n + " nodes, " + l + " leaves, depth " + d +
-                           "; a node has 2 to 4 children (the lecture: 1 to 4)",
-                       n + " uzlů, " + l + " listů, hloubka " + d +
-                           "; uzel má 2 až 4 potomky (přednáška: 1 až 4)"}};
+    solution.notes = {
+        {"nodes (* a leaf): " + list, "uzly (* list): " + list},
+        {n + " nodes, " + l + " leaves, depth " + d +
+             "; a node has 2 to 4 children (the lecture's 2 to 8 counts octants, in 3D)",
+         n + " uzlů, " + l + " listů, hloubka " + d +
+             "; uzel má 2 až 4 potomky (2 až 8 z přednášky počítá oktanty ve 3D)"}};
   }
   return {task, solution};
 }

@@ -25,6 +25,9 @@ inline constexpr double kOrderShare = 0.10;
 inline constexpr double kStructureShare = 0.5;
 inline constexpr double kCirclesShare = 0.4;
 inline constexpr double kChildrenShare = 0.1;
+/// The share of the question's points for a near answer: "1-4" (1 never
+/// happens with tight boxes) or "2-8" (the lecture's octants, in 3D).
+inline constexpr double kChildrenNearCredit = 0.5;
 
 GradingExercise prepare_volumes(const io::Exercise& exercise);
 Submission solve_volumes(const GradingExercise& exercise);

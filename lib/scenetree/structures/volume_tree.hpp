@@ -7,7 +7,9 @@
 // (one that holds a part of the body's edges) becomes a child with the AABB
 // and the enclosing circle of that part, and is split again; a quadrant with
 // fewer edges than a threshold is a leaf, an empty one is no node. A node has
-// 1 to 4 children.
+// 2 to 4 children: its box is the tight box of its part, which touches all
+// four sides and so reaches at least two quadrants (the lecture's "2-8" is
+// for octants, in 3D).
 //
 // OBB tree, per body: the minimum-area oriented box of the body's edges is
 // the root; its edges are halved at the median of their midpoints projected
