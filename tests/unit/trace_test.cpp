@@ -471,6 +471,27 @@ TEST(CzechNumbers, UseADecimalComma) {
   EXPECT_EQ(captions::node_name("A", true, false), "leaf A");
 }
 
+TEST(CzechNumbers, ShortAndFullNumbersTakeTheLanguage) {
+  EXPECT_EQ(captions::number(0.5, false, 1), "0.5");
+  EXPECT_EQ(captions::number(0.5, true, 1), "0,5");
+  EXPECT_EQ(captions::number(2, true, 0), "2");
+  EXPECT_EQ(captions::number(-0.01, true, 1), "0,0");
+  EXPECT_EQ(captions::short_number(358.55370928684437, false), "358.55");
+  EXPECT_EQ(captions::short_number(0.8500000000000008, false), "0.85");
+  EXPECT_EQ(captions::short_number(7.5, true), "7,5");
+  EXPECT_EQ(captions::short_number(2, true), "2");
+  EXPECT_EQ(captions::short_number(1200, false), "1200");
+  EXPECT_EQ(captions::short_number(-0.001, false), "0");
+  EXPECT_EQ(captions::short_number(0.125, false, 6), "0.125");
+  EXPECT_EQ(captions::short_number(12.34, true, 1), "12,3");
+  EXPECT_EQ(captions::short_point({9.3, 0}, false), "(9.3, 0)");
+  EXPECT_EQ(captions::short_point({5, 7.5}, true), "[5; 7,5]");
+  EXPECT_EQ(captions::full_number(1.0 / 3, false), "0.3333333333333333");
+  EXPECT_EQ(captions::full_number(7.5, true), "7,5");
+  EXPECT_STREQ(captions::list_separator(true), "; ");
+  EXPECT_STREQ(captions::list_separator(false), ", ");
+}
+
 TEST(CzechNumbers, CaptionsInCzechHaveNoDecimalPoint) {
   for (const Trace& trace : every_case()) {
     for (const TraceStep& s : trace.steps) {

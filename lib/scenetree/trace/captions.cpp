@@ -1,20 +1,62 @@
 #include <scenetree/trace/captions.hpp>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
 namespace scenetree::captions {
 
-std::string number(double value, bool czech) {
+std::string number(double value, bool czech, int decimals) {
   if (value == 0) value = 0;  // no "-0.00"
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.2f", value);
+  decimals = std::clamp(decimals, 0, 12);
+  char buffer[400];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
   std::string text = buffer;
-  if (text == "-0.00") text = "0.00";
+  if (text.starts_with('-') && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
   if (czech)
     for (char& c : text)
       if (c == '.') c = ',';
   return text;
+}
+
+std::string short_number(double value, bool czech, int decimals) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "\xE2\x88\x9E" : "-\xE2\x88\x9E";  // ∞
+  decimals = std::clamp(decimals, 0, 12);
+  char buffer[400];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  std::string text = buffer;
+  if (text.find('.') != std::string::npos) {
+    while (text.back() == '0') text.pop_back();
+    if (text.back() == '.') text.pop_back();
+  }
+  if (text == "-0") text = "0";
+  if (czech)
+    for (char& c : text)
+      if (c == '.') c = ',';
+  return text;
+}
+
+std::string full_number(double value, bool czech) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "\xE2\x88\x9E" : "-\xE2\x88\x9E";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  std::string text(buffer, result.ptr);
+  if (czech)
+    for (char& c : text)
+      if (c == '.') c = ',';
+  return text;
+}
+
+std::string short_point(Vec2 p, bool czech) {
+  std::string out(1, czech ? '[' : '(');
+  out += short_number(p.x, czech);
+  out += list_separator(czech);
+  out += short_number(p.y, czech);
+  out += czech ? ']' : ')';
+  return out;
 }
 
 std::string point(Vec2 p, bool czech) {
