@@ -3,6 +3,7 @@
 #include <memory>
 
 #include <scenetree/io/json_io.hpp>
+#include <scenetree/trace/captions.hpp>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -35,10 +36,10 @@ std::string per_ray_costs(const Structure& structure, const Scene& scene) {
   if (const auto* bvh = structure.get_if<Bvh>()) cast(*bvh);
   if (tree) cast(*tree);
   const double n = static_cast<double>(scene.rays.size());
+  const auto average = [n](double total) { return captions::short_number(total / n, false); };
   return std::string("volume ") + (tree ? to_string(tree->kind()) : "aabb") + ", per ray (" +
-         std::to_string(scene.rays.size()) + " rays): " + io::format_number(volume_tests / n) +
-         " volume tests, " + io::format_number(nodes / n) + " nodes visited, " +
-         io::format_number(bodies / n) + " body tests";
+         std::to_string(scene.rays.size()) + " rays): " + average(volume_tests) +
+         " volume tests, " + average(nodes) + " nodes visited, " + average(bodies) + " body tests";
 }
 
 int run_build(const BuildOptions& options) {

@@ -11,6 +11,7 @@
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/structures/grid.hpp>
+#include <scenetree/trace/captions.hpp>
 
 #include "player.hpp"
 
@@ -250,20 +251,21 @@ Vec2 parse_point(const std::string& text, const std::string& option) {
 }
 
 std::string describe_stats(const TreeStats& s, std::optional<StructureKind> structure) {
-  // The space redundancy of volumes that may overlap (a subdivision has none).
+  // The space redundancy of volumes that may overlap (a subdivision has none),
+  // rounded as the captions round (the tree file keeps the full numbers).
+  const auto number = [](double v) { return captions::short_number(v, false); };
   const std::optional<NodeLayout> layout =
       structure ? std::optional(structure_facts(*structure).layout) : std::nullopt;
   return std::to_string(s.nodes) + " nodes (" + std::to_string(s.inner) + " inner, " +
          std::to_string(s.leaves) + " leaves, " + std::to_string(s.empty_leaves) + " empty), " +
          std::to_string(s.references) + " references, " + std::to_string(s.cut_objects) +
          " cut objects, depth " + std::to_string(s.depth) +
-         (layout == NodeLayout::boxes
-              ? ", box area " + io::format_number(s.total_area) + ", sibling overlap " +
-                    io::format_number(s.sibling_overlap)
+         (layout == NodeLayout::boxes ? ", box area " + number(s.total_area) +
+                                            ", sibling overlap " + number(s.sibling_overlap)
           : layout == NodeLayout::body_volumes
               ? std::string(structure == StructureKind::circletree ? ", circle area "
                                                                    : ", box area ") +
-                    io::format_number(s.total_area)
+                    number(s.total_area)
               : std::string());
 }
 
