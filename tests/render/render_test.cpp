@@ -658,5 +658,16 @@ TEST(FormatNumber, TwoDecimalsCzechComma) {
   EXPECT_EQ(detail::format_number(-0.0001), "0.00");
 }
 
+TEST(SceneGraphCounts, ShapesDrawnSingularAndPlural) {
+  EXPECT_EQ(detail::shapes_drawn_text(1, false), "1 shape drawn");
+  EXPECT_EQ(detail::shapes_drawn_text(0, false), "0 shapes drawn");
+  EXPECT_EQ(detail::shapes_drawn_text(4, false), "4 shapes drawn");
+  EXPECT_EQ(detail::shapes_drawn_text(1, true), "1 vykreslená geometrie");
+  for (std::size_t n : {2, 3, 4})
+    EXPECT_EQ(detail::shapes_drawn_text(n, true), std::to_string(n) + " vykreslené geometrie");
+  for (std::size_t n : {0, 5, 12})
+    EXPECT_EQ(detail::shapes_drawn_text(n, true), std::to_string(n) + " vykreslených geometrií");
+}
+
 }  // namespace
 }  // namespace scenetree::render

@@ -1163,8 +1163,7 @@ std::string action_markup(const Theme& theme, const SceneGraph& graph, const Eva
       return tr(theme, "start at the root", "začátek v kořeni");
     case EvaluationAction::done:
       return std::string(tr(theme, "done", "konec")) + dot +
-             std::to_string(evaluation.drawables.size()) +
-             tr(theme, " shapes drawn", " vykreslených těles");
+             shapes_drawn_text(evaluation.drawables.size(), theme.language == "cs");
     case EvaluationAction::enter:
     case EvaluationAction::leave:
       break;
@@ -1529,18 +1528,17 @@ std::string solution_summary(const Theme& theme, const SceneGraphSheet& sheet,
   const std::string nodes = std::to_string(graph.size());
   const std::string shapes = std::to_string(count_of(graph, GraphNodeType::shape));
   const std::string pointers = std::to_string(count_of(graph, GraphNodeType::use));
-  const std::string drawn = std::to_string(evaluation.drawables.size());
+  const std::string drawn = shapes_drawn_text(evaluation.drawables.size(), cs);
   switch (sheet.task_kind) {
     case SceneGraphTask::build:
       return cs ? "uzly: " + nodes + ", uzly geometrie: " + shapes
                 : nodes + " nodes, " + shapes + " geometry nodes";
     case SceneGraphTask::pointers:
-      return cs ? "uzly geometrie: " + shapes + ", ukazatele: " + pointers +
-                      ", vykreslené geometrie: " + drawn
-                : shapes + " geometry nodes, " + pointers + " pointers, " + drawn + " shapes drawn";
+      return cs ? "uzly geometrie: " + shapes + ", ukazatele: " + pointers + ", " + drawn
+                : shapes + " geometry nodes, " + pointers + " pointers, " + drawn;
     case SceneGraphTask::order:
-      return (cs ? "kroky: " + std::to_string(steps) + ", vykreslené geometrie: " + drawn
-                 : std::to_string(steps) + " steps, " + drawn + " shapes drawn") +
+      return (cs ? "kroky: " + std::to_string(steps) + ", " + drawn
+                 : std::to_string(steps) + " steps, " + drawn) +
              " \xC2\xB7 " + semantics_text(theme, graph.semantics());
   }
   return "";
@@ -1795,10 +1793,10 @@ void render_scenegraph(const SceneGraph& graph, const Evaluation& evaluation, Gr
   const std::string summary =
       theme.language == "cs"
           ? "uzly: " + std::to_string(graph.size()) + ", ukazatele: " + std::to_string(pointers) +
-                ", vykreslená tělesa: " + std::to_string(evaluation.drawables.size())
+                ", " + shapes_drawn_text(evaluation.drawables.size(), true)
           : std::to_string(graph.size()) + " nodes, " + std::to_string(pointers) +
                 (pointers == 1 ? " pointer, " : " pointers, ") +
-                std::to_string(evaluation.drawables.size()) + " shapes drawn";
+                shapes_drawn_text(evaluation.drawables.size(), false);
   draw_header(canvas, theme, header,
               escape_markup(graph.name().empty() ? tr(theme, "Scene graph", "Graf scény")
                                                  : valid_utf8(graph.name())),
@@ -1903,5 +1901,17 @@ std::vector<std::string> render_scenegraph_sheet(const SceneGraphSheet& sheet, c
   written.push_back(current);
   return written;
 }
+
+namespace detail {
+
+std::string shapes_drawn_text(std::size_t count, bool czech) {
+  const std::string n = std::to_string(count);
+  if (!czech) return n + (count == 1 ? " shape drawn" : " shapes drawn");
+  if (count == 1) return n + " vykreslená geometrie";
+  if (count >= 2 && count <= 4) return n + " vykreslené geometrie";
+  return n + " vykreslených geometrií";
+}
+
+}  // namespace detail
 
 }  // namespace scenetree::render

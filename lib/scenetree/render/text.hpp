@@ -2,6 +2,7 @@
 // it): colours, page boxes, and the text helpers shared by the panels.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include <scenetree/render/render.hpp>
@@ -49,5 +50,10 @@ inline const char* tr(const Theme& theme, const char* en, const char* cs) {
 /// A ray parameter for labels, always 2 decimals: "4.20", in Czech "4,20"
 /// (as the captions write it).
 std::string format_number(double value, bool czech = false);
+
+/// How many shapes a scene-graph evaluation drew, singular and plural:
+/// "1 shape drawn", "3 shapes drawn"; "1 vykreslená geometrie", "2 vykreslené
+/// geometrie", "5 vykreslených geometrií" (the scene graph's "geometrie").
+std::string shapes_drawn_text(std::size_t count, bool czech);
 
 }  // namespace scenetree::render::detail
