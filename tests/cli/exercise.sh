@@ -129,4 +129,18 @@ expect_error 2 'KD9: no built-in exercise' "$ST" exercise solve KD9
 expect_error 2 'missing\.json: cannot read file' "$ST" exercise solve "$TMP/missing.json"
 expect_error 2 '' "$ST" exercise
 expect_error 2 '' "$ST" exercise frobnicate
+
+# A build's solution page: bodies cut in its heading for a subdivision, not
+# for a bounding-volume hierarchy (which cuts none).
+if command -v pdftotext >/dev/null 2>&1; then
+  for lang in en cs; do
+    CASE="bodies cut, $lang"
+    word=$([ $lang = cs ] && echo "rozdělená tělesa" || echo "bodies cut")
+    expect_exit 0 "$ST" exercise sheet BV1 --lang $lang -o "$TMP/bv1-$lang.pdf"
+    check "BV1 (bvh): no \"$word\"" bash -c '! pdftotext "$1" - | grep -q "$2"' _ "$TMP/bv1-$lang.pdf" "$word"
+    expect_exit 0 "$ST" exercise sheet SD1 --lang $lang -o "$TMP/sd1-$lang.pdf"
+    check "SD1 (quadtree, kd-tree): \"$word: N\"" bash -c 'pdftotext "$1" - | grep -qE "$2: [0-9]"' _ "$TMP/sd1-$lang.pdf" "$word"
+  done
+  CASE=""
+fi
 finish

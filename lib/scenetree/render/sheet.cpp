@@ -208,6 +208,11 @@ void draw_tree_solution(const Canvas& canvas, const Theme& theme, const Sheet& s
       bodies += sheet.scene.objects[static_cast<std::size_t>(o)].id;
     }
   const bool cs = theme.language == "cs";
+  // Bodies cut tell a subdivision's cost; bounding volumes never cut a body.
+  const std::string cut =
+      structure_facts(tree.structure).bounding_volumes
+          ? std::string()
+          : (cs ? ", rozdělená tělesa: " : ", bodies cut: ") + std::to_string(stats.cut_objects);
   const std::string summary =
       query ? (cs ? std::string("navštíveno uzlů: ") : std::string("nodes entered: ")) +
                   node_list(tree, query->nodes_entered) +
@@ -216,11 +221,9 @@ void draw_tree_solution(const Canvas& canvas, const Theme& theme, const Sheet& s
       : theme.language == "cs"
           ? "listy: " + std::to_string(stats.leaves) +
                 " (prázdné: " + std::to_string(stats.empty_leaves) +
-                "), hloubka: " + std::to_string(stats.depth) +
-                ", rozdělená tělesa: " + std::to_string(stats.cut_objects)
+                "), hloubka: " + std::to_string(stats.depth) + cut
           : std::to_string(stats.leaves) + " leaves (" + std::to_string(stats.empty_leaves) +
-                " empty), depth " + std::to_string(stats.depth) +
-                ", bodies cut: " + std::to_string(stats.cut_objects);
+                " empty), depth " + std::to_string(stats.depth) + cut;
   const std::string heading = caption_text(theme, solution.heading).empty()
                                   ? structure_name(theme, tree.structure)
                                   : caption_text(theme, solution.heading);
