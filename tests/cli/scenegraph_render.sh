@@ -72,6 +72,15 @@ mkdir -p "$TMP/walkcs"
 expect_exit 0 "$ST" scenegraph walkthrough "$SG/sg3.json" --lang cs -o "$TMP/walkcs/index.html"
 cp "$TMP/walk/trace.json" "$TMP/walkcs/"
 expect_player "$TMP/walkcs" cs
+# -o without an extension is a folder, as for `scenetree walkthrough -o DIR`.
+expect_exit 0 "$ST" scenegraph walkthrough "$SG/sg3.json" -o "$TMP/sg4wt"
+expect_stderr_match 'steps -> .*/sg4wt/index\.html$'
+check "no file sg4wt: a folder" test -d "$TMP/sg4wt"
+expect_player "$TMP/sg4wt" en
+check "the folder holds index.html and trace.json" bash -c '[ "$(ls -A "$1" | tr "\n" " ")" = "index.html trace.json " ]' _ "$TMP/sg4wt"
+mkdir -p "$TMP/walk.d"
+expect_exit 0 "$ST" scenegraph walkthrough "$SG/sg3.json" -o "$TMP/walk.d"
+expect_player "$TMP/walk.d" en
 
 # --- every exercise graph draws ------------------------------------------------------------
 for f in "$SG"/*.json; do

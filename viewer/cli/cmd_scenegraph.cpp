@@ -3,7 +3,7 @@
 //                           [--semantics scoped|sequential]
 // scenetree scenegraph render GRAPH.json -o OUT.(svg|png|pdf) [--step N | --frames]
 //                           [--view overview|scene|graph] [--lang cs] [--semantics ...]
-// scenetree scenegraph walkthrough GRAPH.json -o OUT.html [--lang cs] [--semantics ...]
+// scenetree scenegraph walkthrough GRAPH.json -o (OUT.html | DIR) [--lang cs] [--semantics ...]
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -164,12 +164,25 @@ int run_render(const SceneGraphOptions& options) {
   return 0;
 }
 
+// -o names the page; a name without an extension, or a folder that exists,
+// is a folder as for `scenetree walkthrough -o DIR`: DIR/index.html and
+// DIR/trace.json. Empty when -o names the page itself.
+std::filesystem::path walkthrough_folder(const std::string& output) {
+  const std::filesystem::path out(output);
+  std::error_code error;
+  if (std::filesystem::is_directory(out, error) || !out.has_extension()) return out;
+  return {};
+}
+
 int run_walkthrough(const SceneGraphOptions& options) {
   const render::Theme theme = options.theme.theme();
   const Evaluated e = evaluate_traced(options);
   const SceneGraph& graph = e.loaded.graph;
+  const std::filesystem::path folder = walkthrough_folder(options.output);
+  if (!folder.empty()) create_directories(folder.string());
   // Every frame in both languages, drawn into a scratch folder beside the page.
-  const std::filesystem::path out(options.output);
+  const std::filesystem::path out =
+      folder.empty() ? std::filesystem::path(options.output) : folder / "index.html";
   const std::filesystem::path scratch =
       out.parent_path() / (".scenetree-" + out.filename().string() + "-frames");
   struct Remove {  // the scratch folder goes, also when drawing fails
@@ -198,8 +211,9 @@ int run_walkthrough(const SceneGraphOptions& options) {
   }
   const io::json trace_json = io::evaluation_trace_to_json(graph, e.evaluation, e.trace);
   const std::string title = graph.name().empty() ? e.loaded.file : graph.name();
-  write_text_file(options.output, player_html(captions, trace_json, frames, title, theme.language));
-  std::cerr << "scenegraph walkthrough: " << count << " steps -> " << options.output << "\n";
+  write_text_file(out.string(), player_html(captions, trace_json, frames, title, theme.language));
+  if (!folder.empty()) io::write_json_file(trace_json, (folder / "trace.json").string());
+  std::cerr << "scenegraph walkthrough: " << count << " steps -> " << out.string() << "\n";
   return 0;
 }
 
@@ -293,7 +307,9 @@ Run register_scenegraph(CLI::App& app) {
   CLI::App* walk = app.add_subcommand(
       "walkthrough", "Write a page that steps through the evaluation (frames in en and cs)");
   walk->add_option("GRAPH", options->graph, "The scene-graph file (- for stdin)")->required();
-  walk->add_option("-o,--output", options->output, "The HTML page to write")
+  walk->add_option("-o,--output", options->output,
+                   "The HTML page to write, or a folder (a name without an extension) for "
+                   "index.html and trace.json")
       ->check(non_empty_path())
       ->required();
   walk->add_option("--semantics", options->semantics,
