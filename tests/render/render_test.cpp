@@ -658,6 +658,22 @@ TEST(FormatNumber, TwoDecimalsCzechComma) {
   EXPECT_EQ(detail::format_number(-0.0001), "0.00");
 }
 
+TEST(FrameHeader, MailboxAnswersAreNotCountedAsTests) {
+  Theme en;
+  Theme cs;
+  cs.language = "cs";
+  ObjectTest real;
+  real.object = 0;
+  ObjectTest cached;
+  cached.object = 1;
+  cached.cached = true;
+  EXPECT_EQ(detail::objects_tested_text(en, {real, real}), "objects tested: 2");
+  EXPECT_EQ(detail::objects_tested_text(en, {cached}), "objects tested: 0, 1 cached");
+  EXPECT_EQ(detail::objects_tested_text(en, {real, cached, cached}), "objects tested: 1, 2 cached");
+  EXPECT_EQ(detail::objects_tested_text(cs, {cached}), "testovaná tělesa: 0, z paměti: 1");
+  EXPECT_EQ(detail::objects_tested_text(cs, {real}), "testovaná tělesa: 1");
+}
+
 TEST(SceneGraphCounts, ShapesDrawnSingularAndPlural) {
   EXPECT_EQ(detail::shapes_drawn_text(1, false), "1 shape drawn");
   EXPECT_EQ(detail::shapes_drawn_text(0, false), "0 shapes drawn");

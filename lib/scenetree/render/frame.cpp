@@ -151,8 +151,7 @@ std::string action_text(const Theme& theme, const Trace& trace, const TraceStep&
       if (step.tested.empty()) {
         out += tr(theme, "nothing to test", "nic k testování");
       } else {
-        out += tr(theme, "objects tested: ", "testovaná tělesa: ") +
-               std::to_string(step.tested.size());
+        out += objects_tested_text(theme, step.tested);
       }
       if (step.accepted >= 0) {
         out += dot + tr(theme, "accepted ", "přijato ") +
@@ -401,7 +400,8 @@ void render_scene(const Scene& scene, const Theme& theme, const std::string& pat
   const double m = frame_margin(theme);
   Box body{m, m, theme.width - 2 * m, theme.height - 2 * m};
   if (!scene.name.empty()) {
-    const Box header{m, m, theme.width - 2 * m, canvas.measure("X", frame_header_style(theme)).h + 4};
+    const Box header{m, m, theme.width - 2 * m,
+                     canvas.measure("X", frame_header_style(theme)).h + 4};
     draw_header(canvas, theme, header, escape_markup(scene.name), "",
                 theme.language == "cs" ? "tělesa: " + std::to_string(scene.objects.size())
                                        : std::to_string(scene.objects.size()) + " objects");
@@ -512,5 +512,20 @@ void render_point_query(const Scene& scene, const TreeModel& tree, Vec2 point,
   tree_marks.highlighted = query.nodes_entered;
   draw_tree_figure(scene, tree, summary, marks, tree_marks, theme, path);
 }
+
+namespace detail {
+
+std::string objects_tested_text(const Theme& theme, const std::vector<ObjectTest>& tested) {
+  const auto cached = static_cast<std::size_t>(
+      std::count_if(tested.begin(), tested.end(), [](const ObjectTest& t) { return t.cached; }));
+  std::string out =
+      tr(theme, "objects tested: ", "testovaná tělesa: ") + std::to_string(tested.size() - cached);
+  if (cached > 0)
+    out += theme.language == "cs" ? ", z paměti: " + std::to_string(cached)
+                                  : ", " + std::to_string(cached) + " cached";
+  return out;
+}
+
+}  // namespace detail
 
 }  // namespace scenetree::render

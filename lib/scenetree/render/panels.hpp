@@ -90,6 +90,11 @@ void draw_walk_panel(const Canvas& canvas, const Theme& theme, const Trace& trac
 /// giving about `target` ticks over `range`.
 double nice_step(double range, int target);
 
+/// A leaf step's header: the real tests only, the ones the mailbox answered
+/// apart: "objects tested: 2", "objects tested: 0, 1 cached" ("testovaná
+/// tělesa: 0, z paměti: 1").
+std::string objects_tested_text(const Theme& theme, const std::vector<ObjectTest>& tested);
+
 /// The label of a node as the diagrams draw it ("?" for a bad id).
 std::string node_label(const TreeModel& tree, int node);
 /// A small title at the top-left of a panel; returns the height it took.
