@@ -658,5 +658,32 @@ TEST(FormatNumber, TwoDecimalsCzechComma) {
   EXPECT_EQ(detail::format_number(-0.0001), "0.00");
 }
 
+TEST(FrameHeader, MailboxAnswersAreNotCountedAsTests) {
+  Theme en;
+  Theme cs;
+  cs.language = "cs";
+  ObjectTest real;
+  real.object = 0;
+  ObjectTest cached;
+  cached.object = 1;
+  cached.cached = true;
+  EXPECT_EQ(detail::objects_tested_text(en, {real, real}), "objects tested: 2");
+  EXPECT_EQ(detail::objects_tested_text(en, {cached}), "objects tested: 0, 1 cached");
+  EXPECT_EQ(detail::objects_tested_text(en, {real, cached, cached}), "objects tested: 1, 2 cached");
+  EXPECT_EQ(detail::objects_tested_text(cs, {cached}), "testovaná tělesa: 0, z paměti: 1");
+  EXPECT_EQ(detail::objects_tested_text(cs, {real}), "testovaná tělesa: 1");
+}
+
+TEST(SceneGraphCounts, ShapesDrawnSingularAndPlural) {
+  EXPECT_EQ(detail::shapes_drawn_text(1, false), "1 shape drawn");
+  EXPECT_EQ(detail::shapes_drawn_text(0, false), "0 shapes drawn");
+  EXPECT_EQ(detail::shapes_drawn_text(4, false), "4 shapes drawn");
+  EXPECT_EQ(detail::shapes_drawn_text(1, true), "1 vykreslená geometrie");
+  for (std::size_t n : {2, 3, 4})
+    EXPECT_EQ(detail::shapes_drawn_text(n, true), std::to_string(n) + " vykreslené geometrie");
+  for (std::size_t n : {0, 5, 12})
+    EXPECT_EQ(detail::shapes_drawn_text(n, true), std::to_string(n) + " vykreslených geometrií");
+}
+
 }  // namespace
 }  // namespace scenetree::render
