@@ -483,6 +483,8 @@ TEST(CzechNumbers, ShortAndFullNumbersTakeTheLanguage) {
   EXPECT_EQ(captions::short_number(1200, false), "1200");
   EXPECT_EQ(captions::short_number(-0.001, false), "0");
   EXPECT_EQ(captions::short_number(0.125, false, 6), "0.125");
+  EXPECT_EQ(captions::short_number(0.125, true), "0,13");
+  EXPECT_EQ(captions::short_number(-0.125, false), "-0.13");
   EXPECT_EQ(captions::short_number(12.34, true, 1), "12,3");
   EXPECT_EQ(captions::short_point({9.3, 0}, false), "(9.3, 0)");
   EXPECT_EQ(captions::short_point({5, 7.5}, true), "[5; 7,5]");

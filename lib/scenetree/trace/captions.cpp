@@ -24,6 +24,9 @@ std::string short_number(double value, bool czech, int decimals) {
   if (std::isnan(value)) return "NaN";
   if (std::isinf(value)) return value > 0 ? "\xE2\x88\x9E" : "-\xE2\x88\x9E";  // ∞
   decimals = std::clamp(decimals, 0, 12);
+  // Halves away from zero (0.125 -> 0.13), as std::round does, before printf.
+  const double scale = std::pow(10.0, decimals);
+  if (std::fabs(value) * scale < 1e15) value = std::round(value * scale) / scale;
   char buffer[400];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
   std::string text = buffer;
