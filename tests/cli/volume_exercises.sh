@@ -19,7 +19,7 @@ expect_exit 0 "$ST" grade BVC1 "$TMP/novak.txt" -o "$TMP/out"
 expect_stdout_match '^xnovak01	'
 G=$TMP/out/xnovak01/grade.json
 expect_json_value "the hull's mistake first" "$G" '[d["first_mistake"]["part"], d["first_mistake"]["where"]]' '["A hull", "line 6, column 1"]'
-expect_json_value "the corner named" "$G" '"its corner (2, 4) lies 0.71 outside" in d["first_mistake"]["why"]["en"] and "vrchol (2, 4)" in d["first_mistake"]["why"]["cs"]' true
+expect_json_value "the corner named" "$G" '"its corner (2, 4) lies 0.71 outside" in d["first_mistake"]["why"]["en"] and "vrchol [2; 4] leží 0,71 vně" in d["first_mistake"]["why"]["cs"]' true
 expect_json_value "B missing" "$G" '[t["output"] for t in d["tests"] if t["name"] == "B circle"]' '["missing"]'
 expect_png "$TMP/out/xnovak01/A-hull.png"
 expect_file "$TMP/out/xnovak01/A-hull.pdf"

@@ -45,8 +45,8 @@ double round2(double v) {
   return std::round(v * 100) / 100;
 }
 
-std::string num(double v) {
-  return io::format_number(round2(v));
+std::string num(double v, bool cs = false) {
+  return captions::full_number(round2(v), cs);
 }
 
 Caption cat(const Caption& a, const Caption& b) {
@@ -301,8 +301,9 @@ class Continuation {
                        ": its box begins at t = " + io::format_number(interval->t_enter) +
                        ", beyond the nearest hit (t = " + io::format_number(state.best.t) + ").",
                    "Uzel " + n.label + " zahodíme: jeho obálka začíná v t = " +
-                       io::format_number(interval->t_enter) +
-                       ", za nejbližším průsečíkem (t = " + io::format_number(state.best.t) + ")."};
+                       captions::full_number(interval->t_enter, true) +
+                       ", za nejbližším průsečíkem (t = " +
+                       captions::full_number(state.best.t, true) + ")."};
       if (part_.params.mode == TraversalMode::exact && state.stack.empty()) state.ended = true;
     } else if (n.is_leaf()) {
       leaf(n, state, e);
@@ -466,10 +467,11 @@ std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, con
                              : ", and no hit is known yet") +
                    ", so it may hold a nearer hit.",
                "Uzel " + e.label + " se nezahazuje: jeho obálka začíná v t = " +
-                   (step_interval ? io::format_number(step_interval->t_enter) : std::string("?")) +
-                   (e.best_t
-                        ? ", před nejbližším průsečíkem (t = " + io::format_number(*e.best_t) + ")"
-                        : " a žádný průsečík zatím neznáme") +
+                   (step_interval ? captions::full_number(step_interval->t_enter, true)
+                                  : std::string("?")) +
+                   (e.best_t ? ", před nejbližším průsečíkem (t = " +
+                                   captions::full_number(*e.best_t, true) + ")"
+                             : " a žádný průsečík zatím neznáme") +
                    ", takže může obsahovat bližší průsečík."},
               e.caption)};
     }
@@ -1004,10 +1006,10 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
     g.feedback.push_back({"The steps after the first mistake are not graded (rule \"stop\").",
                           "Kroky po první chybě se nehodnotí (pravidlo \"stop\")."});
   if (extra > 0)
-    g.feedback.push_back(
-        {std::to_string(extra) + " step(s) after the end of the traversal cost " + num(penalty) +
-             " point(s).",
-         std::to_string(extra) + " krok(ů) po konci procházení stojí " + num(penalty) + " b."});
+    g.feedback.push_back({std::to_string(extra) + " step(s) after the end of the traversal cost " +
+                              num(penalty) + " point(s).",
+                          std::to_string(extra) + " krok(ů) po konci procházení stojí " +
+                              num(penalty, true) + " b."});
   if (result_ok) {
     g.feedback.push_back(
         {"The result is right: " + want_result + ".", "Výsledek je správně: " + want_result + "."});
@@ -1027,18 +1029,19 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
 // Builds
 
 std::string cell_text(const Rect& r, bool czech) {
-  auto n = [&](double v) { return io::format_number(v); };
+  auto n = [&](double v) { return captions::full_number(v, czech); };
   return czech
              ? "[" + n(r.min.x) + "; " + n(r.max.x) + "] × [" + n(r.min.y) + "; " + n(r.max.y) + "]"
              : "[" + n(r.min.x) + ", " + n(r.max.x) + "] × [" + n(r.min.y) + ", " + n(r.max.y) +
                    "]";
 }
 
-std::string node_text(const SubmittedTree& t, int i) {
+// The node as the notation writes it ("x=7.5"); `cs` for a Czech sentence ("x=7,5").
+std::string node_text(const SubmittedTree& t, int i, bool cs = false) {
   const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
   if (!n.inner) return n.objects.empty() ? std::string(kEmptyLeafLabel) : join(n.objects, ",");
   if (t.structure == StructureKind::kdtree)
-    return std::string(n.axis == 0 ? "x=" : "y=") + io::format_number(n.at);
+    return std::string(n.axis == 0 ? "x=" : "y=") + captions::full_number(n.at, cs);
   return "split";
 }
 
@@ -1364,9 +1367,9 @@ PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const Sub
                                "the groups few."
                              : ""),
            "Jiné seskupení než ve vzorovém řešení (" + method_name(part.params.method) +
-               "): dotaz vaší hierarchií stojí v průměru " + num(got_cost) +
-               " testů (heuristika SAH), ve vzorové " + num(ref_cost) + " (" + num(100 * ratio) +
-               " %)." +
+               "): dotaz vaší hierarchií stojí v průměru " + num(got_cost, true) +
+               " testů (heuristika SAH), ve vzorové " + num(ref_cost, true) + " (" +
+               num(100 * ratio, true) + " %)." +
                (ratio > 1.05 ? " Slučování nejbližších obálek napřed drží obálky malé a "
                                "skupin málo."
                              : "")},
@@ -1444,7 +1447,7 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
             {"The cut " + node_text(t, static_cast<int>(i)) + " of node " + m.nodes[i].label +
                  " does not lie inside its cell " + cell_text(cell, false) +
                  ": a cut divides the cell B into two parts B_i.",
-             "Řez " + node_text(t, static_cast<int>(i)) + " uzlu " + m.nodes[i].label +
+             "Řez " + node_text(t, static_cast<int>(i), true) + " uzlu " + m.nodes[i].label +
                  " neleží uvnitř jeho buňky " + cell_text(cell, true) +
                  ": řez dělí buňku B na dvě části B_i."},
             json::array({io::number_to_json(cell.lo(n.axis)), io::number_to_json(cell.hi(n.axis))}),
@@ -1624,29 +1627,36 @@ PartGrade grade_build(const GradingExercise& gx, const Part& part, const Submitt
           for (std::size_t c = rn.children.size(); c-- > 0;)
             todo.push_back({rn.children[c], sn.children[c]});
       } else if (!differ || s < differ->node) {
-        const std::string want_text = rn.is_leaf() ? rn.label
-                                      : rn.split ? std::string(rn.split->axis == 0 ? "x=" : "y=") +
-                                                       io::format_number(rn.split->at)
-                                                 : std::string("split");
+        // want_text, got_text go into the report as they are; the Czech
+        // sentence writes the cut with a decimal comma.
+        const auto want_in = [&](bool cs) {
+          return rn.is_leaf() ? rn.label
+                 : rn.split   ? std::string(rn.split->axis == 0 ? "x=" : "y=") +
+                                  captions::full_number(rn.split->at, cs)
+                            : std::string("split");
+        };
+        const std::string want_text = want_in(false);
         const std::string got_text = node_text(t, s);
+        const std::string want_cs = want_in(true);
+        const std::string got_cs = node_text(t, s, true);
         Caption why;
         if (!rn.is_leaf() && rn.split && sn.inner)
           why = {"The " + part.params.split + " rule cuts the cell " + cell_text(rn.cell, false) +
                      " at " + want_text + ", not " + got_text + ".",
                  "Pravidlo " + part.params.split + " řeže buňku " + cell_text(rn.cell, true) +
-                     " v " + want_text + ", ne " + got_text + "."};
+                     " v " + want_cs + ", ne " + got_cs + "."};
         else if (rn.is_leaf() && !sn.inner)
           why = {"The leaf with cell " + cell_text(rn.cell, false) + " holds " + want_text +
                      ", not " + got_text + ".",
-                 "List s buňkou " + cell_text(rn.cell, true) + " obsahuje " + want_text + ", ne " +
-                     got_text + "."};
+                 "List s buňkou " + cell_text(rn.cell, true) + " obsahuje " + want_cs + ", ne " +
+                     got_cs + "."};
         else
           why = {"The node with cell " + cell_text(rn.cell, false) + " is " +
                      (rn.is_leaf() ? "a leaf (" + want_text + ")" : "split (" + want_text + ")") +
                      ", not " + got_text + ".",
                  "Uzel s buňkou " + cell_text(rn.cell, true) + " je " +
-                     (rn.is_leaf() ? "list (" + want_text + ")" : "dělen (" + want_text + ")") +
-                     ", ne " + got_text + "."};
+                     (rn.is_leaf() ? "list (" + want_cs + ")" : "dělen (" + want_cs + ")") +
+                     ", ne " + got_cs + "."};
         differ = Violation{s, why, want_text, got_text};
       }
     }
@@ -1713,8 +1723,14 @@ std::vector<PointStep> point_steps(const TreeModel& tree, const Scene& scene,
   return out;
 }
 
-std::string point_text(Vec2 p) {
-  return "(" + io::format_number(p.x) + ", " + io::format_number(p.y) + ")";
+// "(2, 4.5)", in Czech "[2; 4,5]".
+std::string point_text(Vec2 p, bool cs = false) {
+  std::string out(1, cs ? '[' : '(');
+  out += captions::full_number(p.x, cs);
+  out += captions::list_separator(cs);
+  out += captions::full_number(p.y, cs);
+  out += cs ? ']' : ')';
+  return out;
 }
 
 PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const Submission& sub) {
@@ -1795,7 +1811,7 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
         mistake.why = {"The query is over: every " + std::string(volume_en) +
                            " holding the point " + point_text(p) + " has been visited.",
                        "Dotaz je u konce: všechny uzly, jejichž " + std::string(volume_cs) +
-                           " obsahuje bod " + point_text(p) + ", jsou navštíveny."};
+                           " obsahuje bod " + point_text(p, true) + ", jsou navštíveny."};
       } else if (given < 0) {
         mistake.why = {"The tree has no node " + quote(s.node) + ".",
                        "Strom nemá uzel " + quote(s.node) + "."};
@@ -1804,7 +1820,8 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
                            " does not hold the point " + point_text(p) +
                            ": the query descends only into volumes that hold it (and skips "
                            "everything below the others).",
-                       "Uzel " + s.node + " bod " + point_text(p) + " neobsahuje (" + volume_cs +
+                       "Uzel " + s.node + " bod " + point_text(p, true) + " neobsahuje (" +
+                           volume_cs +
                            "): dotaz sestupuje jen do obálek, které bod obsahují (a vše pod "
                            "ostatními přeskočí)."};
       } else if (s.node != tree.nodes[static_cast<std::size_t>(ref[k].node)].label) {
@@ -1835,7 +1852,7 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
                          " is missing: its " + volume_en + " holds the point " + point_text(p) +
                          ".",
                      "Chybí uzel " + tree.nodes[static_cast<std::size_t>(ref[k].node)].label +
-                         ": jeho " + volume_cs + " obsahuje bod " + point_text(p) + "."};
+                         ": jeho " + volume_cs + " obsahuje bod " + point_text(p, true) + "."};
       g.feedback.push_back({"Step " + std::to_string(k + 1) + " is missing. " + mistake.why.en,
                             "Krok " + std::to_string(k + 1) + " chybí. " + mistake.why.cs});
     }
@@ -1870,7 +1887,7 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
                           "Výsledek je správně: " + want_text + "."}
                 : Caption{"The point " + point_text(p) + " lies in " + want_text + ", not " +
                               (sub.has_result ? got_text : std::string("(missing)")) + ".",
-                          "Bod " + point_text(p) + " leží v " + want_text + ", ne " +
+                          "Bod " + point_text(p, true) + " leží v " + want_text + ", ne " +
                               (sub.has_result ? got_text : std::string("(chybí)")) + "."});
   return g;
 }

@@ -10,6 +10,7 @@
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
 #include <scenetree/render/scenegraph.hpp>
+#include <scenetree/trace/captions.hpp>
 
 namespace scenetree::grade {
 
@@ -23,14 +24,14 @@ double round2(double v) {
   return std::round(v * 100) / 100;
 }
 
-std::string num(double v) {
-  std::ostringstream out;
-  out << round2(v);
-  return out.str();
+// A number of the feedback: two decimals at most, a decimal comma in Czech.
+std::string num(double v, bool cs = false) {
+  return captions::short_number(v, cs);
 }
 
-std::string point_text(Vec2 p) {
-  return "(" + num(p.x) + ", " + num(p.y) + ")";
+// "(9.3, 0)", in Czech "[9,3; 0]".
+std::string point_text(Vec2 p, bool cs = false) {
+  return captions::short_point(p, cs);
 }
 
 // A submitted graph may multiply its shapes with pointers: a hand-made answer
@@ -127,11 +128,11 @@ std::string appearance_text(const Appearance& a, bool cs) {
   if (a.fill) parts.push_back(std::string(cs ? "výplň " : "fill ") + *a.fill);
   if (a.stroke) parts.push_back(std::string(cs ? "obrys " : "stroke ") + *a.stroke);
   if (a.texture) parts.push_back(std::string(cs ? "textura " : "texture ") + *a.texture);
-  if (a.kd) parts.push_back("kd " + num(*a.kd));
-  if (a.ks) parts.push_back("ks " + num(*a.ks));
+  if (a.kd) parts.push_back("kd " + num(*a.kd, cs));
+  if (a.ks) parts.push_back("ks " + num(*a.ks, cs));
   if (parts.empty()) return cs ? "výchozí vzhled" : "the default appearance";
   std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : ", ") + p;
+  for (const std::string& p : parts) out += (out.empty() ? "" : captions::list_separator(cs)) + p;
   return out;
 }
 
@@ -195,12 +196,12 @@ double tolerance_of(const SceneGraph& g, const Evaluation& e) {
   return 1e-3 * std::max({1.0, b.width(), b.height()});
 }
 
-std::string shape_where(const WorldShape& w) {
+std::string shape_where(const WorldShape& w, bool cs = false) {
   if (w.points.empty()) return "";
-  if (w.kind == WorldShape::Kind::circle) return point_text(w.points[0]);
+  if (w.kind == WorldShape::Kind::circle) return point_text(w.points[0], cs);
   std::string out;
   for (std::size_t i = 0; i < w.points.size() && i < 4; ++i)
-    out += (i ? " " : "") + point_text(w.points[i]);
+    out += (i ? " " : "") + point_text(w.points[i], cs);
   if (w.points.size() > 4) out += " …";
   return out;
 }
@@ -274,23 +275,26 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
     if (match[i] >= 0) continue;
     const Drawable& w = want.drawables[i];
     const std::string name = node_name(ref, w.node);
-    const std::string at = shape_where(world_shape(ref.node(w.node).shape, w.matrix));
-    first =
-        Mistake{gx.exercise.id,
-                static_cast<int>(i) + 1,
-                "/graph",
-                json(name),
-                nullptr,
-                {"No drawn shape lies where the reference draws " + name + " (world " + at +
-                     "): a missing shape, or a wrong transformation above it.",
-                 "Žádné vykreslené těleso neleží tam, kde vzorové řešení kreslí " + name +
-                     " (ve světě " + at + "): chybí těleso, nebo je nad ním špatná transformace."}};
+    const WorldShape shape = world_shape(ref.node(w.node).shape, w.matrix);
+    const std::string at = shape_where(shape);
+    const std::string at_cs = shape_where(shape, true);
+    first = Mistake{
+        gx.exercise.id,
+        static_cast<int>(i) + 1,
+        "/graph",
+        json(name),
+        nullptr,
+        {"No drawn shape lies where the reference draws " + name + " (world " + at +
+             "): a missing shape, or a wrong transformation above it.",
+         "Žádné vykreslené těleso neleží tam, kde vzorové řešení kreslí " + name + " (ve světě " +
+             at_cs + "): chybí těleso, nebo je nad ním špatná transformace."}};
   }
   for (std::size_t j = 0; j < n_have && !first; ++j) {
     if (used[j]) continue;
     const Drawable& d = have.drawables[j];
     const std::string name = node_name(g, d.node);
     const std::string at = shape_where(have_shapes[j]);
+    const std::string at_cs = shape_where(have_shapes[j], true);
     first = Mistake{
         gx.exercise.id,
         static_cast<int>(j) + 1,
@@ -298,7 +302,7 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
         nullptr,
         json(name),
         {"Your shape " + name + " is drawn at " + at + ", where the reference draws nothing.",
-         "Vaše těleso " + name + " se vykreslí v " + at + ", kde vzorové řešení nic nekreslí."}};
+         "Vaše těleso " + name + " se vykreslí v " + at_cs + ", kde vzorové řešení nic nekreslí."}};
   }
   for (std::size_t i = 0; i < n_want && !first; ++i) {
     if (match[i] < 0) continue;

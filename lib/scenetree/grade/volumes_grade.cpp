@@ -13,6 +13,7 @@
 #include <scenetree/grade/volumes_submission.hpp>
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/structures/volume_tree.hpp>
+#include <scenetree/trace/captions.hpp>
 
 namespace scenetree::grade {
 
@@ -22,24 +23,22 @@ double round2(double v) {
   return std::round(v * 100) / 100;
 }
 
-std::string num(double v) {
-  std::ostringstream out;
-  out << round2(v);
-  return out.str();
+// A number of the feedback: two decimals at most, a decimal comma in Czech.
+std::string num(double v, bool cs = false) {
+  return captions::short_number(v, cs);
 }
 
 std::string quote_name(const std::string& name) {
   return io::quote(name);
 }
 
-std::string point_text(Vec2 p) {
-  return "(" + num(p.x) + ", " + num(p.y) + ")";
+// "(2, 4.5)", in Czech "[2; 4,5]".
+std::string point_text(Vec2 p, bool cs = false) {
+  return captions::short_point(p, cs);
 }
 
-std::string percent(double ratio) {
-  std::ostringstream out;
-  out << std::round(ratio * 1000) / 10 << " %";
-  return out.str();
+std::string percent(double ratio, bool cs = false) {
+  return captions::short_number(ratio * 100, cs, 1) + " %";
 }
 
 Caption volume_names(VolumeKind kind) {
@@ -116,8 +115,8 @@ double outside(const SubmittedVolume& v, Vec2 p, double size) {
 Caption point_name(bool round_shape, Vec2 p) {
   if (round_shape)
     return {"the point " + point_text(p) + " of its boundary",
-            "bod " + point_text(p) + " jeho hranice"};
-  return {"its corner " + point_text(p), "jeho vrchol " + point_text(p)};
+            "bod " + point_text(p, true) + " jeho hranice"};
+  return {"its corner " + point_text(p), "jeho vrchol " + point_text(p, true)};
 }
 
 // Convex within `tol`: every corner on the inner side of every edge.
@@ -276,24 +275,26 @@ Judged grade_bvc(const GradingExercise& gx, const Submission& sub) {
         why = {object.id + ": the " + name.en + " (" + v->where + ") does not enclose the shape: " +
                    p.en + " lies " + num(c.outside) + " outside it.",
                object.id + ": " + name.cs + " (" + v->where + ") neobsahuje těleso: " + p.cs +
-                   " leží " + num(c.outside) + " vně."};
+                   " leží " + num(c.outside, true) + " vně."};
       } else if (c.credit < 1) {
-        const std::string least_text = num(least[static_cast<std::size_t>(kind)]);
+        const Caption least_text{num(least[static_cast<std::size_t>(kind)]),
+                                 num(least[static_cast<std::size_t>(kind)], true)};
         why = {object.id + ": the " + name.en + " encloses the shape, but its area " + num(c.area) +
-                   " exceeds the least " + least_text + " (" + num(c.allowed) +
+                   " exceeds the least " + least_text.en + " (" + num(c.allowed) +
                    " with the drawing tolerance) by " + percent(c.excess) +
                    " of it (full points up to " + percent(params.area_full) + ", none from " +
                    percent(params.area_zero) + ").",
-               object.id + ": " + name.cs + " těleso obsahuje, ale její obsah " + num(c.area) +
-                   " převyšuje nejmenší " + least_text + " (" + num(c.allowed) +
-                   " s tolerancí kreslení) o " + percent(c.excess) + " z něj (plný počet bodů do " +
-                   percent(params.area_full) + ", žádné od " + percent(params.area_zero) + ")."};
+               object.id + ": " + name.cs + " těleso obsahuje, ale její obsah " +
+                   num(c.area, true) + " převyšuje nejmenší " + least_text.cs + " (" +
+                   num(c.allowed, true) + " s tolerancí kreslení) o " + percent(c.excess, true) +
+                   " z něj (plný počet bodů do " + percent(params.area_full, true) + ", žádné od " +
+                   percent(params.area_zero, true) + ")."};
       }
       if (c.credit >= 1) {
         t.output = {"encloses the shape, area " + num(c.area) + " (least " +
                         num(least[static_cast<std::size_t>(kind)]) + ")",
-                    "obsahuje těleso, obsah " + num(c.area) + " (nejmenší " +
-                        num(least[static_cast<std::size_t>(kind)]) + ")"};
+                    "obsahuje těleso, obsah " + num(c.area, true) + " (nejmenší " +
+                        num(least[static_cast<std::size_t>(kind)], true) + ")"};
       } else {
         t.output = why;
         j.feedback.push_back(why);
@@ -508,16 +509,16 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
                             ") does not enclose its part of the body: the point " +
                             point_text(c.worst) + " lies " + num(c.outside) + " outside it.",
                         "Kružnice uzlu " + p + " (" + n.where +
-                            ") neobsahuje jeho část tělesa: bod " + point_text(c.worst) + " leží " +
-                            num(c.outside) + " vně."}
+                            ") neobsahuje jeho část tělesa: bod " + point_text(c.worst, true) +
+                            " leží " + num(c.outside, true) + " vně."}
               : Caption{"The circle of node " + p + " (" + n.where + ") has the area " +
                             num(c.area) + ": it exceeds the least " +
                             num(volume_area(cell.circle)) + " (" + num(c.allowed) +
                             " with the drawing tolerance) by " + percent(c.excess) + " of it.",
-                        "Kružnice uzlu " + p + " (" + n.where + ") má obsah " + num(c.area) +
-                            ": převyšuje nejmenší " + num(volume_area(cell.circle)) + " (" +
-                            num(c.allowed) + " s tolerancí kreslení) o " + percent(c.excess) +
-                            " z něj."};
+                        "Kružnice uzlu " + p + " (" + n.where + ") má obsah " + num(c.area, true) +
+                            ": převyšuje nejmenší " + num(volume_area(cell.circle), true) + " (" +
+                            num(c.allowed, true) + " s tolerancí kreslení) o " +
+                            percent(c.excess, true) + " z něj."};
       j.feedback.push_back(why);
       Figure f = node_figure("node-" + p, &cell, &n, cell.box);
       if (!c.encloses) f.volumes->marked = c.worst;
@@ -571,7 +572,8 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
   circles.output = {
       "the circles: " + num(100 * circle_credit / static_cast<double>(cells.size())) +
           " % of the credit",
-      "kružnice: " + num(100 * circle_credit / static_cast<double>(cells.size())) + " % bodů"};
+      "kružnice: " + num(100 * circle_credit / static_cast<double>(cells.size()), true) +
+          " % bodů"};
   // The question. The lecture answers "2-8": octants, in 3D. In 2D each node's
   // box is the tight box of its piece, so the piece touches all four sides of
   // the box and reaches at least two quadrants: 2 to 4 (docs/volume-trees.md).
@@ -737,8 +739,8 @@ VolumeCheck check_submitted_volume(const SubmittedVolume& v, const std::vector<V
           c.problem = {"has a side " + point_text(poly[i]) + " - " +
                            point_text(poly[(i + 1) % poly.size()]) +
                            " that is not horizontal, vertical or at 45 degrees",
-                       "má stranu " + point_text(poly[i]) + " - " +
-                           point_text(poly[(i + 1) % poly.size()]) +
+                       "má stranu " + point_text(poly[i], true) + " - " +
+                           point_text(poly[(i + 1) % poly.size()], true) +
                            ", která není vodorovná, svislá ani pod 45 stupni"};
         }
       }
@@ -890,12 +892,13 @@ std::vector<render::VolumeCheckFigure> volume_sheet(const io::Exercise& ex) {
       Caption line{o.id + ":", o.id + ":"};
       for (std::size_t i = 0; i < by_area.size(); ++i) {
         const Caption name = volume_names(by_area[i].second);
-        const std::string area = num(by_area[i].first);
-        for (auto [text, word] : {std::pair{&line.en, &name.en}, std::pair{&line.cs, &name.cs}}) {
+        const Caption area{num(by_area[i].first), num(by_area[i].first, true)};
+        for (auto [text, word, number] :
+             {std::tuple{&line.en, &name.en, &area.en}, std::tuple{&line.cs, &name.cs, &area.cs}}) {
           text->append(i == 0 ? " " : " < ");
           text->append(*word);
           text->append(" ");
-          text->append(area);
+          text->append(*number);
         }
       }
       solution.notes.push_back(line);

@@ -132,12 +132,7 @@ std::string caption_markup(const std::string& text) {
 
 std::string format_number(double value, bool czech) {
   if (!std::isfinite(value)) return value > 0 ? "\xE2\x88\x9E" : "-\xE2\x88\x9E";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.2f", value);
-  std::string out = buffer;
-  if (out == "-0.00") out = "0.00";
-  if (czech) std::replace(out.begin(), out.end(), '.', ',');
-  return out;
+  return captions::number(value, czech);
 }
 
 // ---------------------------------------------------------------------------

@@ -70,12 +70,9 @@ Rect scene_frame(const Scene& scene, const SceneMarks& marks) {
   return scene.bounds;
 }
 
-std::string tick_text(double value, double step) {
+std::string tick_text(double value, double step, bool czech) {
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals,
-                std::abs(value) < step * 1e-6 ? 0.0 : value);
-  return buffer;
+  return captions::number(std::abs(value) < step * 1e-6 ? 0.0 : value, czech, decimals);
 }
 
 std::vector<double> ticks(double lo, double hi) {
@@ -101,7 +98,8 @@ TickMargins tick_margins(const Canvas& canvas, const Theme& theme, const Rect& f
   double widest = 0;
   const auto ys = ticks(frame.min.y, frame.max.y);
   const double step = ys.size() > 1 ? ys[1] - ys[0] : 1;
-  for (double y : ys) widest = std::max(widest, canvas.measure(tick_text(y, step), style).w);
+  for (double y : ys)
+    widest = std::max(widest, canvas.measure(tick_text(y, step, theme.language == "cs"), style).w);
   const double height = canvas.measure("0", style).h;
   return {widest + 7, height + 5};
 }
@@ -348,6 +346,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   // placed later keep clear of them.
   std::vector<Box> tick_boxes;
   if (theme.show_grid_labels && finite_rect(frame)) {
+    const bool cs = theme.language == "cs";
     TextStyle style;
     style.size = theme.font_size * 0.72;
     style.color = mix(text, {1, 1, 1}, 0.35);
@@ -359,8 +358,8 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
       cairo_move_to(cr, v.px(x), fb.bottom());
       cairo_line_to(cr, v.px(x), fb.bottom() + 3);
       cairo_stroke(cr);
-      tick_boxes.push_back(canvas.draw_text(tick_text(x, xs.size() > 1 ? xs[1] - xs[0] : 1), style,
-                                            v.px(x), fb.bottom() + 4, 0.5, 0));
+      tick_boxes.push_back(canvas.draw_text(tick_text(x, xs.size() > 1 ? xs[1] - xs[0] : 1, cs),
+                                            style, v.px(x), fb.bottom() + 4, 0.5, 0));
     }
     const auto ys = ticks(frame.min.y, frame.max.y);
     for (double y : ys) {
@@ -368,8 +367,8 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
       cairo_move_to(cr, fb.x, v.py(y));
       cairo_line_to(cr, fb.x - 3, v.py(y));
       cairo_stroke(cr);
-      tick_boxes.push_back(canvas.draw_text(tick_text(y, ys.size() > 1 ? ys[1] - ys[0] : 1), style,
-                                            fb.x - 5, v.py(y), 1, 0.5));
+      tick_boxes.push_back(canvas.draw_text(tick_text(y, ys.size() > 1 ? ys[1] - ys[0] : 1, cs),
+                                            style, fb.x - 5, v.py(y), 1, 0.5));
     }
   }
 

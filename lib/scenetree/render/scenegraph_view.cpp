@@ -64,18 +64,7 @@ Rgb colour_rgb(const std::optional<std::string>& colour, const std::string& fall
 
 // "2", "-0.5", "0.98": at most two decimals, no trailing zeros, no "-0".
 std::string short_number(double value, bool czech) {
-  if (!std::isfinite(value)) return value > 0 ? "∞" : value < 0 ? "-∞" : "NaN";
-  double rounded = std::round(value * 100) / 100;
-  if (rounded == 0) rounded = 0;
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(2);
-  out << rounded;
-  std::string text = out.str();
-  while (text.back() == '0') text.pop_back();
-  if (text.back() == '.') text.pop_back();
-  if (czech) std::replace(text.begin(), text.end(), '.', ',');
-  return text;
+  return captions::short_number(value, czech);
 }
 
 const std::string& caption_of(const Theme& theme, const EvaluationCaption& caption) {
@@ -1117,7 +1106,8 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
   });
   if (longest.size() > 8) longest.resize(8);
   std::vector<std::string> captions;
-  for (const EvaluationCaption* c : longest) captions.push_back(caption_markup(caption_of(theme, *c)));
+  for (const EvaluationCaption* c : longest)
+    captions.push_back(caption_markup(caption_of(theme, *c)));
   const CaptionFit fit = fit_captions(canvas, captions, std::max(14.0, theme.font_size * 1.1),
                                       W - 2 * m, H, 0.2, 0.25);
   const double caption_h = fit.height;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <scenetree/render/render.hpp>
+#include <scenetree/trace/captions.hpp>
 
 namespace scenetree::render::detail {
 
@@ -48,7 +49,9 @@ inline const char* tr(const Theme& theme, const char* en, const char* cs) {
 }
 
 /// A ray parameter for labels, always 2 decimals: "4.20", in Czech "4,20"
-/// (as the captions write it).
+/// (captions::number; "∞" for an infinity). Every number on a figure goes
+/// through this or captions::number / captions::short_number with the
+/// theme's language, so that a Czech figure has decimal commas throughout.
 std::string format_number(double value, bool czech = false);
 
 /// How many shapes a scene-graph evaluation drew, singular and plural:

@@ -466,11 +466,7 @@ Rect check_world(const VolumeCheckFigure& f) {
 
 // Grid numbers as short as they are: "2", "2.5" (a decimal comma in Czech).
 std::string grid_number(const Theme& theme, double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", std::fabs(v) < 1e-9 ? 0.0 : v);
-  std::string out = buffer;
-  if (theme.language == "cs") std::replace(out.begin(), out.end(), '.', ',');
-  return out;
+  return captions::short_number(std::fabs(v) < 1e-9 ? 0.0 : v, theme.language == "cs", 6);
 }
 
 // A grid of whole units (or 2, 5, 10, ...) with numbers, so that corners can

@@ -99,8 +99,10 @@ void draw_walk_panel(const Canvas& canvas, const Theme& theme, const Trace& trac
     row(tr(theme, "entered", "vstup"), escape_markup(entry_text(theme, g.entry)) +
                                            ", t\u00A0=\u00A0" +
                                            format_number(g.interval.t_enter, cs));
-    row("t_max (x, y)", t_text(g.t_max_x, cs) + ", " + t_text(g.t_max_y, cs));
-    row("t_delta (x, y)", t_text(g.t_delta_x, cs) + ", " + t_text(g.t_delta_y, cs));
+    row(cs ? "t_max (x; y)" : "t_max (x, y)",
+        t_text(g.t_max_x, cs) + captions::list_separator(cs) + t_text(g.t_max_y, cs));
+    row(cs ? "t_delta (x; y)" : "t_delta (x, y)",
+        t_text(g.t_delta_x, cs) + captions::list_separator(cs) + t_text(g.t_delta_y, cs));
     row(tr(theme, "next", "další"),
         g.next.valid() ? cell_text(g.next) : tr(theme, "(leaves the grid)", "(opouští mřížku)"));
     if (g.along_line) row("", tr(theme, "along a grid line", "po čáře mřížky"));
