@@ -29,22 +29,37 @@ scenetree_precompile(scenetree_io <nlohmann/json.hpp>)
 scenetree_unity(scenetree_io GROUP scenetree/io/exercise_io.cpp scenetree/io/json_io.cpp
   scenetree/io/json_reader.cpp scenetree/io/scenegraph_io.cpp scenetree/io/volumes_io.cpp)
 
-set(SCENETREE_EXPORTED scenetree_core scenetree_io)
+# The figures' layout: every view draws onto the drawing interface
+# (render/drawing.hpp) and records a display list; text is measured by a
+# pluggable measurer. No Cairo or Pango, so that it builds for any target.
+set(SCENETREE_RENDER_BACKEND scenetree/render/cairo_backend.cpp scenetree/render/files.cpp)
+file(GLOB SCENETREE_DRAW_SOURCES CONFIGURE_DEPENDS scenetree/render/*.cpp)
+list(TRANSFORM SCENETREE_RENDER_BACKEND PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(REMOVE_ITEM SCENETREE_DRAW_SOURCES ${SCENETREE_RENDER_BACKEND})
+add_library(scenetree_draw ${SCENETREE_DRAW_SOURCES})
+add_library(scenetree::draw ALIAS scenetree_draw)
+set_target_properties(scenetree_draw PROPERTIES EXPORT_NAME draw OUTPUT_NAME scenetree-draw)
+target_link_libraries(scenetree_draw PUBLIC scenetree_io PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
+scenetree_precompile(scenetree_draw <nlohmann/json.hpp>)
+scenetree_unity(scenetree_draw
+  GROUP scenetree/render/canvas.cpp scenetree/render/frame.cpp scenetree/render/scene_view.cpp
+    scenetree/render/theme.cpp scenetree/render/tree_view.cpp
+  GROUP scenetree/render/scenegraph_view.cpp scenetree/render/walk_view.cpp)
+
+set(SCENETREE_EXPORTED scenetree_core scenetree_io scenetree_draw)
 
 if(SCENETREE_BUILD_RENDER)
+  # The Cairo/Pango backend: display lists painted into SVG, PDF and PNG.
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo pangocairo)
-  file(GLOB SCENETREE_RENDER_SOURCES CONFIGURE_DEPENDS scenetree/render/*.cpp)
-  add_library(scenetree_render ${SCENETREE_RENDER_SOURCES})
+  add_library(scenetree_render ${SCENETREE_RENDER_BACKEND})
   add_library(scenetree::render ALIAS scenetree_render)
   set_target_properties(scenetree_render PROPERTIES EXPORT_NAME render OUTPUT_NAME scenetree-render)
-  target_link_libraries(scenetree_render PUBLIC scenetree_io PRIVATE PkgConfig::CAIRO
+  target_link_libraries(scenetree_render PUBLIC scenetree_draw PRIVATE PkgConfig::CAIRO
     $<BUILD_INTERFACE:scenetree_warnings>)
   scenetree_precompile(scenetree_render <nlohmann/json.hpp> <cairo.h> <pango/pangocairo.h>)
   scenetree_unity(scenetree_render
-    GROUP scenetree/render/canvas.cpp scenetree/render/frame.cpp scenetree/render/scene_view.cpp
-      scenetree/render/theme.cpp scenetree/render/tree_view.cpp
-    GROUP scenetree/render/scenegraph_view.cpp scenetree/render/walk_view.cpp)
+    GROUP scenetree/render/cairo_backend.cpp scenetree/render/files.cpp)
   list(APPEND SCENETREE_EXPORTED scenetree_render)
 
   # Grading: reference solutions, submissions, comparison, feedback, reports

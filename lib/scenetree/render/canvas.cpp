@@ -1,15 +1,9 @@
 #include <scenetree/render/canvas.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <numbers>
-
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
-
-#include <scenetree/core/error.hpp>
 
 namespace scenetree::render::detail {
 
@@ -48,27 +42,6 @@ void append_escaped(std::string& out, char c) {
   }
 }
 
-// Pango 1.50 sizes <sub> wrongly when the page is scaled (the PNG's 2x):
-// an explicit smaller span with a rise looks the same everywhere.
-std::string expand_subscripts(const std::string& markup, double size) {
-  const std::string open = "<span size=\"70%\" rise=\"" +
-                           std::to_string(-static_cast<long>(size * 0.2 * PANGO_SCALE)) + "\">";
-  std::string out;
-  out.reserve(markup.size());
-  for (std::size_t i = 0; i < markup.size();) {
-    if (markup.compare(i, 5, "<sub>") == 0) {
-      out += open;
-      i += 5;
-    } else if (markup.compare(i, 6, "</sub>") == 0) {
-      out += "</span>";
-      i += 6;
-    } else {
-      out += markup[i++];
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 Rgb parse_color(const std::string& hex) {
@@ -88,11 +61,53 @@ Rgb mix(Rgb a, Rgb b, double f) {
 }
 
 std::string valid_utf8(const std::string& text) {
-  if (g_utf8_validate(text.data(), static_cast<gssize>(text.size()), nullptr)) return text;
-  gchar* fixed = g_utf8_make_valid(text.data(), static_cast<gssize>(text.size()));
-  std::string out(fixed);
-  g_free(fixed);
-  return out;
+  // As GLib's g_utf8_make_valid: each byte that does not start a valid,
+  // shortest-form sequence (U+0000 included) becomes U+FFFD.
+  std::string out;
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  std::size_t i = 0;
+  bool changed = false;
+  while (i < text.size()) {
+    const unsigned char c = byte(i);
+    std::size_t length = 0;
+    std::uint32_t code = 0;
+    std::uint32_t least = 0;
+    if (c >= 0x01 && c < 0x80) {
+      length = 1;
+      code = c;
+    } else if (c >= 0xC2 && c < 0xE0) {
+      length = 2;
+      code = c & 0x1F;
+      least = 0x80;
+    } else if (c >= 0xE0 && c < 0xF0) {
+      length = 3;
+      code = c & 0x0F;
+      least = 0x800;
+    } else if (c >= 0xF0 && c < 0xF5) {
+      length = 4;
+      code = c & 0x07;
+      least = 0x10000;
+    }
+    bool valid = length > 0 && i + length <= text.size();
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      if ((byte(i + k) & 0xC0) != 0x80) valid = false;
+      code = (code << 6) | (byte(i + k) & 0x3F);
+    }
+    if (valid && length > 1)
+      valid = code >= least && code <= 0x10FFFF && !(code >= 0xD800 && code <= 0xDFFF);
+    if (valid) {
+      if (changed) out.append(text, i, length);
+      i += length;
+      continue;
+    }
+    if (!changed) {
+      out.assign(text, 0, i);
+      changed = true;
+    }
+    out += "\xEF\xBF\xBD";
+    ++i;
+  }
+  return changed ? out : text;
 }
 
 std::string escape_markup(const std::string& text) {
@@ -138,206 +153,41 @@ std::string format_number(double value, bool czech) {
 // ---------------------------------------------------------------------------
 // Canvas
 
-Canvas::Canvas(Format format, std::string path, double width, double height, std::string font)
-    : format_(format),
-      path_(std::move(path)),
-      width_(width),
-      height_(height),
-      font_(std::move(font)) {
-  file_ = std::fopen(path_.c_str(), "wb");
-  if (!file_) {
-    throw EnvironmentError("cannot write " + path_ + ": " + std::strerror(errno));
-  }
-  switch (format_) {
-    case Format::svg:
-      surface_ = cairo_svg_surface_create_for_stream(&Canvas::write_chunk, this, width_, height_);
-      // Points, so that an SVG and a PDF of the same frame have the same size.
-      cairo_svg_surface_set_document_unit(surface_, CAIRO_SVG_UNIT_PT);
-      break;
-    case Format::pdf:
-      surface_ = cairo_pdf_surface_create_for_stream(&Canvas::write_chunk, this, width_, height_);
-      cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATOR, "scenetree");
-      break;
-    case Format::png:
-      surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32,
-                                            static_cast<int>(std::lround(width_ * kPngScale)),
-                                            static_cast<int>(std::lround(height_ * kPngScale)));
-      break;
-  }
-  cr_ = cairo_create(surface_);
-  if (format_ == Format::png) cairo_scale(cr_, kPngScale, kPngScale);
-  cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
-
-  pango_ = pango_cairo_create_context(cr_);
-  // No hinting, so that text is laid out alike in SVG, PDF and PNG.
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
-  pango_cairo_context_set_font_options(pango_, options);
-  cairo_font_options_destroy(options);
-}
-
-Canvas::~Canvas() {
-  if (pango_) g_object_unref(pango_);
-  if (cr_) cairo_destroy(cr_);
-  if (surface_) cairo_surface_destroy(surface_);  // SVG, PDF: may still write
-  if (file_) {
-    std::fclose(file_);
-    // Not finished: an exception is on its way; leave no half-written file.
-    if (!finished_) std::remove(path_.c_str());
-  }
-}
-
-cairo_status_t Canvas::write_chunk(void* closure, const unsigned char* data, unsigned int length) {
-  auto* self = static_cast<Canvas*>(closure);
-  if (!self->file_) return CAIRO_STATUS_WRITE_ERROR;
-  if (std::fwrite(data, 1, length, self->file_) != length) {
-    self->write_errno_ = errno;
-    return CAIRO_STATUS_WRITE_ERROR;
-  }
-  return CAIRO_STATUS_SUCCESS;
-}
-
-void Canvas::fail(const std::string& reason) {
-  throw EnvironmentError("cannot write " + path_ + ": " + reason);
-}
-
-void Canvas::set_pdf_creation_date(const char* iso_date) {
-  if (format_ == Format::pdf)
-    cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATE_DATE, iso_date);
-}
-
-void Canvas::next_page() {
-  // Each page starts from a clean state: no clip or transform left over.
-  cairo_show_page(cr_);
-}
-
-void Canvas::finish() {
-  if (finished_) return;
-  if (cairo_status(cr_) != CAIRO_STATUS_SUCCESS) fail(cairo_status_to_string(cairo_status(cr_)));
-  cairo_status_t status = CAIRO_STATUS_SUCCESS;
-  if (format_ == Format::png) {
-    cairo_surface_flush(surface_);
-    status = cairo_surface_write_to_png_stream(surface_, &Canvas::write_chunk, this);
-  } else {
-    cairo_surface_finish(surface_);
-    status = cairo_surface_status(surface_);
-  }
-  if (status != CAIRO_STATUS_SUCCESS) {
-    fail(write_errno_ ? std::strerror(write_errno_) : cairo_status_to_string(status));
-  }
-  std::FILE* file = file_;
-  file_ = nullptr;
-  const bool flushed = std::fflush(file) == 0;
-  const int flush_errno = errno;
-  if (std::fclose(file) != 0 || !flushed) {
-    std::remove(path_.c_str());
-    finished_ = true;  // nothing left for the destructor to clean up
-    fail(std::strerror(flushed ? errno : flush_errno));
-  }
-  finished_ = true;
-}
-
-void Canvas::set_color(Rgb c, double alpha) const {
-  if (alpha >= 1)
-    cairo_set_source_rgb(cr_, c.r, c.g, c.b);
-  else
-    cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha);
-}
-
 void Canvas::fill_box(const Box& box, Rgb c, double alpha) const {
-  cairo_rectangle(cr_, box.x, box.y, box.w, box.h);
+  pen_->rectangle(box.x, box.y, box.w, box.h);
   set_color(c, alpha);
-  cairo_fill(cr_);
+  pen_->fill();
 }
 
 void Canvas::stroke_box(const Box& box, Rgb c, double line_width) const {
-  cairo_rectangle(cr_, box.x, box.y, box.w, box.h);
+  pen_->rectangle(box.x, box.y, box.w, box.h);
   set_color(c);
-  cairo_set_line_width(cr_, line_width);
-  cairo_stroke(cr_);
+  pen_->set_line_width(line_width);
+  pen_->stroke();
 }
 
 void Canvas::rounded_box_path(const Box& box, double radius) const {
   const double r = std::max(0.0, std::min({radius, box.w / 2, box.h / 2}));
   const double pi = std::numbers::pi;
-  cairo_new_sub_path(cr_);
-  cairo_arc(cr_, box.right() - r, box.y + r, r, -pi / 2, 0);
-  cairo_arc(cr_, box.right() - r, box.bottom() - r, r, 0, pi / 2);
-  cairo_arc(cr_, box.x + r, box.bottom() - r, r, pi / 2, pi);
-  cairo_arc(cr_, box.x + r, box.y + r, r, pi, 3 * pi / 2);
-  cairo_close_path(cr_);
-}
-
-PangoLayout* Canvas::make_layout(const std::string& markup, const TextStyle& style) const {
-  PangoLayout* layout = pango_layout_new(pango_);
-  PangoFontDescription* font = pango_font_description_new();
-  pango_font_description_set_family(font, font_.c_str());
-  // Absolute size: one point of text is one unit of the page.
-  pango_font_description_set_absolute_size(font, std::max(1.0, style.size) * PANGO_SCALE);
-  pango_font_description_set_weight(font, style.bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
-  pango_font_description_set_style(font, style.italic ? PANGO_STYLE_ITALIC : PANGO_STYLE_NORMAL);
-  pango_layout_set_font_description(layout, font);
-  pango_font_description_free(font);
-
-  if (style.wrap_width > 0) {
-    pango_layout_set_width(layout, static_cast<int>(style.wrap_width * PANGO_SCALE));
-    pango_layout_set_wrap(layout, PANGO_WRAP_WORD_CHAR);
-  }
-  pango_layout_set_alignment(layout, style.align == 1   ? PANGO_ALIGN_CENTER
-                                     : style.align == 2 ? PANGO_ALIGN_RIGHT
-                                                        : PANGO_ALIGN_LEFT);
-  // Check the markup first: pango_layout_set_markup would print a warning.
-  const std::string plain = valid_utf8(markup);
-  const std::string text = expand_subscripts(plain, style.size);
-  if (pango_parse_markup(text.c_str(), -1, 0, nullptr, nullptr, nullptr, nullptr)) {
-    pango_layout_set_markup(layout, text.c_str(), -1);
-  } else {
-    pango_layout_set_text(layout, plain.c_str(), -1);
-  }
-  return layout;
+  pen_->new_sub_path();
+  pen_->arc(box.right() - r, box.y + r, r, -pi / 2, 0);
+  pen_->arc(box.right() - r, box.bottom() - r, r, 0, pi / 2);
+  pen_->arc(box.x + r, box.bottom() - r, r, pi / 2, pi);
+  pen_->arc(box.x + r, box.y + r, r, pi, 3 * pi / 2);
+  pen_->close_path();
 }
 
 Box Canvas::measure(const std::string& markup, const TextStyle& style) const {
-  PangoLayout* layout = make_layout(markup, style);
-  pango_cairo_update_layout(cr_, layout);
-  PangoRectangle logical;
-  pango_layout_get_extents(layout, nullptr, &logical);
-  g_object_unref(layout);
-  const double w = style.wrap_width > 0 ? style.wrap_width : logical.width / double(PANGO_SCALE);
-  return {0, 0, w, logical.height / double(PANGO_SCALE)};
+  return pen_->measurer().measure(valid_utf8(markup), style);
 }
 
 Box Canvas::draw_text(const std::string& markup, const TextStyle& style, double x, double y,
                       double ax, double ay) const {
-  PangoLayout* layout = make_layout(markup, style);
-  pango_cairo_update_layout(cr_, layout);
-  PangoRectangle logical;
-  pango_layout_get_extents(layout, nullptr, &logical);
-  const double w = style.wrap_width > 0 ? style.wrap_width : logical.width / double(PANGO_SCALE);
-  const double h = logical.height / double(PANGO_SCALE);
-  const double left = x - ax * w;
-  const double top = y - ay * h;
-  // Unwrapped text may start right of the layout origin (logical.x).
-  const double origin_x = style.wrap_width > 0 ? left : left - logical.x / double(PANGO_SCALE);
-
-  cairo_save(cr_);
-  cairo_move_to(cr_, origin_x, top);
-  if (style.halo) {
-    pango_cairo_layout_path(cr_, layout);
-    cairo_set_source_rgba(cr_, 1, 1, 1, 0.9 * style.alpha);
-    cairo_set_line_width(cr_, std::max(2.0, style.size * 0.28));
-    cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
-    cairo_stroke(cr_);
-    cairo_move_to(cr_, origin_x, top);
-  }
-  set_color(style.color, style.alpha);
-  pango_cairo_show_layout(cr_, layout);
-  cairo_restore(cr_);
-  g_object_unref(layout);
-  return {left, top, w, h};
+  const std::string text = valid_utf8(markup);
+  const Box size = pen_->measurer().measure(text, style);
+  const Box box{x - ax * size.w, y - ay * size.h, size.w, size.h};
+  pen_->text(text, style, box);
+  return box;
 }
 
 double frame_margin(const Theme& theme) {

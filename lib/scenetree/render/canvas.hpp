@@ -1,61 +1,34 @@
-// Internal to the renderer: a Cairo surface writing to one file (SVG, PNG or
-// PDF) and the few drawing helpers the panels share, text through Pango.
-// All coordinates are in points, y down (the world's y-up flip happens in
-// the scene panel).
+// Internal to the renderer: what the views draw on, a Drawing (a display
+// list as a rule) with the page's size and the few drawing helpers the panels
+// share. All coordinates are in points, y down (the world's y-up flip happens
+// in the scene panel). Free of Cairo and Pango.
 #pragma once
 
-#include <cstdio>
 #include <string>
 #include <vector>
 
-#include <cairo.h>
-#include <pango/pangocairo.h>
-
+#include <scenetree/render/drawing.hpp>
 #include <scenetree/render/render.hpp>
 #include <scenetree/render/text.hpp>
 
 namespace scenetree::render::detail {
 
-/// How a piece of text looks. `wrap_width` > 0 wraps at words; `align` is
-/// 0 left, 1 centre, 2 right inside the wrap width.
-struct TextStyle {
-  double size = 13;
-  bool bold = false;
-  bool italic = false;
-  Rgb color;
-  double alpha = 1;
-  double wrap_width = -1;
-  int align = 0;
-  bool halo = false;  ///< a white outline behind the glyphs, for labels over drawings
-};
-
-/// One output file: owns the FILE, the surface, the cairo_t and a Pango
-/// context. Drawing is in points; PNG pages are scaled by kPngScale.
+/// A page to draw on: the Drawing and its size.
 class Canvas {
  public:
-  /// Opens `path` for writing; throws EnvironmentError when it cannot.
-  /// `font` is the family of all text (the theme's).
-  Canvas(Format format, std::string path, double width, double height, std::string font);
-  ~Canvas();
-  Canvas(const Canvas&) = delete;
-  Canvas& operator=(const Canvas&) = delete;
+  Canvas(Drawing& drawing, double width, double height)
+      : pen_(&drawing), width_(width), height_(height) {}
 
-  cairo_t* cr() const { return cr_; }
+  /// The drawing operations (paths, strokes, text, groups).
+  Drawing& pen() const { return *pen_; }
   double width() const { return width_; }
   double height() const { return height_; }
 
-  /// PDF: ends the page, so that the next drawing goes on a new one.
-  void next_page();
-  /// PDF: the document's creation date (ISO 8601, "2000-01-01T00:00:00Z")
-  /// instead of the time of writing, so that the same input gives the same
-  /// bytes. Nothing for other formats.
-  void set_pdf_creation_date(const char* iso_date);
-  /// Writes everything out and closes the file; throws EnvironmentError
-  /// ("cannot write PATH: reason") when anything went wrong.
-  void finish();
+  /// Ends the page, so that the next drawing goes on a new one.
+  void next_page() const { pen_->next_page(); }
 
   // Drawing helpers.
-  void set_color(Rgb c, double alpha = 1) const;
+  void set_color(Rgb c, double alpha = 1) const { pen_->set_color(c, alpha); }
   void fill_box(const Box& box, Rgb c, double alpha = 1) const;
   void stroke_box(const Box& box, Rgb c, double line_width) const;
   void rounded_box_path(const Box& box, double radius) const;
@@ -68,21 +41,21 @@ class Canvas {
                 double ax = 0, double ay = 0) const;
 
  private:
-  PangoLayout* make_layout(const std::string& markup, const TextStyle& style) const;
-  void fail(const std::string& reason);
-  static cairo_status_t write_chunk(void* closure, const unsigned char* data, unsigned int length);
-
-  Format format_;
-  std::string path_;
+  Drawing* pen_;
   double width_;
   double height_;
-  std::string font_;
-  std::FILE* file_ = nullptr;
-  int write_errno_ = 0;
-  cairo_surface_t* surface_ = nullptr;
-  cairo_t* cr_ = nullptr;
-  PangoContext* pango_ = nullptr;
-  bool finished_ = false;
+};
+
+/// Begins a group on construction, ends it on destruction.
+class Group {
+ public:
+  Group(const Canvas& canvas, const std::string& id) : pen_(canvas.pen()) { pen_.begin_group(id); }
+  ~Group() { pen_.end_group(); }
+  Group(const Group&) = delete;
+  Group& operator=(const Group&) = delete;
+
+ private:
+  Drawing& pen_;
 };
 
 // --- what the step frames share (the spatial walkthrough, the scene graph's) ----

@@ -4,9 +4,6 @@
 // on the step, so that the panels stay put from page to page of a PDF.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <optional>
-#include <system_error>
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/render/canvas.hpp>
@@ -191,12 +188,12 @@ void draw_background(const Canvas& canvas, const Theme& theme) {
 }
 
 void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
-  cairo_t* cr = canvas.cr();
-  cairo_move_to(cr, x0, y0);
-  cairo_line_to(cr, x1, y1);
-  cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-  cairo_set_line_width(cr, 0.8);
-  cairo_stroke(cr);
+  Drawing& pen = canvas.pen();
+  pen.move_to(x0, y0);
+  pen.line_to(x1, y1);
+  pen.set_color({0.85, 0.85, 0.85});
+  pen.set_line_width(0.8);
+  pen.stroke();
 }
 
 // Draws the header: bold text on the left, plain text after it, `right` at
@@ -311,14 +308,13 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
   style.size = layout.caption_size;
   style.color = parse_color(theme.text);
   style.wrap_width = layout.caption.w;
-  cairo_t* cr = canvas.cr();
-  cairo_save(cr);
-  cairo_rectangle(cr, layout.caption.x, layout.caption.y - 2, layout.caption.w,
-                  layout.caption.h + 4);
-  cairo_clip(cr);
+  Drawing& pen = canvas.pen();
+  pen.save();
+  pen.rectangle(layout.caption.x, layout.caption.y - 2, layout.caption.w, layout.caption.h + 4);
+  pen.clip();
   canvas.draw_text(caption_markup(caption_text(theme, step.caption)), style, layout.caption.x,
                    layout.caption.y);
-  cairo_restore(cr);
+  pen.restore();
 }
 
 void check_step(const Trace& trace, int step) {
@@ -343,59 +339,37 @@ void check_theme(const Theme& theme) {
 
 }  // namespace
 
-void render_step(const Trace& trace, int step, const Theme& theme, const std::string& path) {
-  const Format format = format_for_path(path);
+DisplayList draw_step(const Trace& trace, int step, const Theme& theme,
+                      const TextMeasurer& measurer) {
   check_theme(theme);
   check_step(trace, step);
-  Canvas canvas(format, path, theme.width, theme.height, theme.font);
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
   const FrameLayout layout = layout_frame(canvas, theme, trace);
   draw_frame(canvas, theme, trace, layout, step);
-  canvas.finish();
+  return list;
 }
 
-void render_trace_pdf(const Trace& trace, const Theme& theme, const std::string& path) {
+DisplayList draw_trace(const Trace& trace, const Theme& theme, const TextMeasurer& measurer) {
   check_theme(theme);
-  Canvas canvas(Format::pdf, path, theme.width, theme.height, theme.font);
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
+  // One layout for all frames, so that the panels stay put from page to page
+  // (and captions are measured once, not once per frame).
   const FrameLayout layout = layout_frame(canvas, theme, trace);
   const int count = std::max<int>(1, static_cast<int>(trace.steps.size()));
   for (int i = 0; i < count; ++i) {
     if (i > 0) canvas.next_page();
     draw_frame(canvas, theme, trace, layout, i);
   }
-  canvas.finish();
+  return list;
 }
 
-std::vector<std::string> render_frames(const Trace& trace, const Theme& theme,
-                                       const std::string& dir, Format format) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw EnvironmentError("cannot write " + dir + ": " + error.message());
-  const int count = static_cast<int>(trace.steps.size());
-  const int digits = std::max(2, static_cast<int>(std::to_string(std::max(count - 1, 0)).size()));
-  const char* ext = format == Format::svg ? ".svg" : format == Format::png ? ".png" : ".pdf";
+DisplayList draw_scene_figure(const Scene& scene, const Theme& theme,
+                              const TextMeasurer& measurer) {
   check_theme(theme);
-  std::vector<std::string> paths;
-  // One layout for all frames: measuring every caption once per frame would
-  // cost time quadratic in the number of steps. Text measures alike on every
-  // surface (no hinting), so the first canvas's layout serves them all.
-  std::optional<FrameLayout> layout;
-  for (int i = 0; i < count; ++i) {
-    std::string number = std::to_string(i);  // the step's index, as in the trace
-    number.insert(0, digits - number.size(), '0');
-    const std::string path = (std::filesystem::path(dir) / ("step-" + number + ext)).string();
-    Canvas canvas(format, path, theme.width, theme.height, theme.font);
-    if (!layout) layout = layout_frame(canvas, theme, trace);
-    draw_frame(canvas, theme, trace, *layout, i);
-    canvas.finish();
-    paths.push_back(path);
-  }
-  return paths;
-}
-
-void render_scene(const Scene& scene, const Theme& theme, const std::string& path) {
-  const Format format = format_for_path(path);
-  check_theme(theme);
-  Canvas canvas(format, path, theme.width, theme.height, theme.font);
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
   draw_background(canvas, theme);
   const double m = frame_margin(theme);
   Box body{m, m, theme.width - 2 * m, theme.height - 2 * m};
@@ -415,19 +389,20 @@ void render_scene(const Scene& scene, const Theme& theme, const std::string& pat
   const Box used = scene_panel_extent(canvas, theme, scene, marks, body);
   body.x += std::max(0.0, (body.w - used.w) / 2);
   draw_scene_panel(canvas, theme, scene, marks, body);
-  canvas.finish();
+  return list;
 }
 
 namespace {
 
 // A figure of a scene with its tree: the heading, the scene panel with the
-// cells and the diagram beside it (render_tree, render_point_query).
-void draw_tree_figure(const Scene& scene, const TreeModel& tree, const std::string& summary,
-                      const SceneMarks& marks, const TreeMarks& tree_marks, const Theme& theme,
-                      const std::string& path) {
-  const Format format = format_for_path(path);
+// cells and the diagram beside it (draw_tree_figure, draw_point_query_figure).
+DisplayList scene_and_tree_figure(const Scene& scene, const TreeModel& tree,
+                                  const std::string& summary, const SceneMarks& marks,
+                                  const TreeMarks& tree_marks, const Theme& theme,
+                                  const TextMeasurer& measurer) {
   check_theme(theme);
-  Canvas canvas(format, path, theme.width, theme.height, theme.font);
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
   draw_background(canvas, theme);
   const double m = frame_margin(theme);
   const Box header{m, m, theme.width - 2 * m, canvas.measure("X", frame_header_style(theme)).h + 4};
@@ -446,13 +421,13 @@ void draw_tree_figure(const Scene& scene, const TreeModel& tree, const std::stri
                      region.h};
   draw_rule(canvas, tree_box.x - 7, tree_box.y, tree_box.x - 7, tree_box.bottom());
   draw_tree_panel(canvas, theme, tree, tree_marks, tree_box);
-  canvas.finish();
+  return list;
 }
 
 }  // namespace
 
-void render_tree(const Scene& scene, const TreeModel& tree, const Theme& theme,
-                 const std::string& path) {
+DisplayList draw_tree_figure(const Scene& scene, const TreeModel& tree, const Theme& theme,
+                             const TextMeasurer& measurer) {
   const TreeStats stats = compute_stats(tree, static_cast<int>(scene.objects.size()));
   const std::string summary =
       theme.language == "cs"
@@ -465,11 +440,12 @@ void render_tree(const Scene& scene, const TreeModel& tree, const Theme& theme,
   SceneMarks marks;
   marks.tree = &tree;
   marks.rays = scene.rays;
-  draw_tree_figure(scene, tree, summary, marks, TreeMarks{}, theme, path);
+  return scene_and_tree_figure(scene, tree, summary, marks, TreeMarks{}, theme, measurer);
 }
 
-void render_point_query(const Scene& scene, const TreeModel& tree, Vec2 point,
-                        const TreePointQuery& query, const Theme& theme, const std::string& path) {
+DisplayList draw_point_query_figure(const Scene& scene, const TreeModel& tree, Vec2 point,
+                                    const TreePointQuery& query, const Theme& theme,
+                                    const TextMeasurer& measurer) {
   const bool cs = theme.language == "cs";
   std::string bodies;
   for (int o : query.objects) {
@@ -510,7 +486,7 @@ void render_point_query(const Scene& scene, const TreeModel& tree, Vec2 point,
   marks.query_point = point;
   TreeMarks tree_marks;
   tree_marks.highlighted = query.nodes_entered;
-  draw_tree_figure(scene, tree, summary, marks, tree_marks, theme, path);
+  return scene_and_tree_figure(scene, tree, summary, marks, tree_marks, theme, measurer);
 }
 
 namespace detail {

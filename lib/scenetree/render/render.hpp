@@ -1,6 +1,8 @@
-// Drawing with Cairo (text with Pango): a frame is one step of a trace (the
-// scene with the cells and the ray, the tree diagram, the stack, the caption);
-// scenes and trees alone are drawn too. Output SVG, PNG or multi-page PDF.
+// A frame is one step of a trace (the scene with the cells and the ray, the
+// tree diagram, the stack, the caption); scenes and trees alone are drawn
+// too. The draw_* functions lay a figure out as a display list (data, no
+// Cairo: display_list.hpp); the render_* functions write it with Cairo and
+// Pango as SVG, PNG or multi-page PDF.
 #pragma once
 
 #include <string>
@@ -11,6 +13,7 @@
 #include <scenetree/core/point_query.hpp>
 #include <scenetree/core/scene.hpp>
 #include <scenetree/core/tree_model.hpp>
+#include <scenetree/render/display_list.hpp>
 #include <scenetree/trace/trace.hpp>
 
 namespace scenetree::render {
@@ -54,6 +57,22 @@ inline constexpr double kPngScale = 2.0;
 enum class Format { svg, png, pdf };
 /// By file extension; throws InputError for an unknown extension.
 Format format_for_path(const std::string& path);
+
+// --- as display lists (one page each, unless said) ---------------------------------
+
+/// One step of a trace (`step`: the trace's step index, 0 = "Step 1").
+DisplayList draw_step(const Trace& trace, int step, const Theme& theme,
+                      const TextMeasurer& measurer);
+/// Every step of a trace, a page each (one page for a trace without steps).
+DisplayList draw_trace(const Trace& trace, const Theme& theme, const TextMeasurer& measurer);
+DisplayList draw_scene_figure(const Scene& scene, const Theme& theme, const TextMeasurer& measurer);
+DisplayList draw_tree_figure(const Scene& scene, const TreeModel& tree, const Theme& theme,
+                             const TextMeasurer& measurer);
+DisplayList draw_point_query_figure(const Scene& scene, const TreeModel& tree, Vec2 point,
+                                    const TreePointQuery& query, const Theme& theme,
+                                    const TextMeasurer& measurer);
+
+// --- as files -------------------------------------------------------------------
 
 /// One step of a trace to SVG or PNG (PDF: one page).
 void render_step(const Trace& trace, int step, const Theme& theme, const std::string& path);

@@ -153,32 +153,32 @@ class Placer {
   std::vector<Box> taken_;
 };
 
-void shape_path(cairo_t* cr, const WorldView& v, const Shape& shape) {
+void shape_path(Drawing& pen, const WorldView& v, const Shape& shape) {
   std::visit(Overloaded{
                  [&](const Rect& r) {
-                   cairo_rectangle(cr, v.px(r.min.x), v.py(r.max.y), r.width() * v.scale,
-                                   r.height() * v.scale);
+                   pen.rectangle(v.px(r.min.x), v.py(r.max.y), r.width() * v.scale,
+                                 r.height() * v.scale);
                  },
                  [&](const Circle& c) {
-                   cairo_new_sub_path(cr);
-                   cairo_arc(cr, v.px(c.center.x), v.py(c.center.y),
-                             std::max(0.0, c.radius) * v.scale, 0, 2 * std::numbers::pi);
-                   cairo_close_path(cr);
+                   pen.new_sub_path();
+                   pen.arc(v.px(c.center.x), v.py(c.center.y), std::max(0.0, c.radius) * v.scale, 0,
+                           2 * std::numbers::pi);
+                   pen.close_path();
                  },
                  [&](const Polygon& p) {
                    for (std::size_t i = 0; i < p.points.size(); ++i) {
                      const double x = v.px(p.points[i].x);
                      const double y = v.py(p.points[i].y);
                      if (i == 0)
-                       cairo_move_to(cr, x, y);
+                       pen.move_to(x, y);
                      else
-                       cairo_line_to(cr, x, y);
+                       pen.line_to(x, y);
                    }
-                   if (!p.points.empty()) cairo_close_path(cr);
+                   if (!p.points.empty()) pen.close_path();
                  },
                  [&](const Segment& s) {
-                   cairo_move_to(cr, v.px(s.a.x), v.py(s.a.y));
-                   cairo_line_to(cr, v.px(s.b.x), v.py(s.b.y));
+                   pen.move_to(v.px(s.a.x), v.py(s.a.y));
+                   pen.line_to(v.px(s.b.x), v.py(s.b.y));
                  },
              },
              shape);
@@ -213,15 +213,15 @@ Box page_box_of(const WorldView& v, const Rect& r) {
 }
 
 // A BSP node's convex region as a path.
-void region_path(cairo_t* cr, const WorldView& v, const std::vector<Vec2>& region) {
+void region_path(Drawing& pen, const WorldView& v, const std::vector<Vec2>& region) {
   for (std::size_t i = 0; i < region.size(); ++i) {
     const double x = v.px(region[i].x), y = v.py(region[i].y);
     if (i == 0)
-      cairo_move_to(cr, x, y);
+      pen.move_to(x, y);
     else
-      cairo_line_to(cr, x, y);
+      pen.line_to(x, y);
   }
-  cairo_close_path(cr);
+  pen.close_path();
 }
 
 // The part of a BSP node's line inside its region: where the region's edges
@@ -256,26 +256,26 @@ Vec2 upper_normal(Vec2 page_dir) {
 }
 
 void draw_dot(const Canvas& canvas, double x, double y, double r, Rgb fill) {
-  cairo_t* cr = canvas.cr();
-  cairo_new_sub_path(cr);
-  cairo_arc(cr, x, y, r, 0, 2 * std::numbers::pi);
+  Drawing& pen = canvas.pen();
+  pen.new_sub_path();
+  pen.arc(x, y, r, 0, 2 * std::numbers::pi);
   canvas.set_color(fill);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_set_line_width(cr, 1.5);
-  cairo_stroke(cr);
+  pen.fill_preserve();
+  pen.set_color({1, 1, 1});
+  pen.set_line_width(1.5);
+  pen.stroke();
 }
 
 // A small tag in a white rounded box with a coloured border.
 void draw_tag(const Canvas& canvas, const std::string& markup, const TextStyle& style,
               const Box& box, Rgb border) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   canvas.rounded_box_path(box, 3);
-  cairo_set_source_rgba(cr, 1, 1, 1, 0.92);
-  cairo_fill_preserve(cr);
+  pen.set_color({1, 1, 1}, 0.92);
+  pen.fill_preserve();
   canvas.set_color(border);
-  cairo_set_line_width(cr, 1.3);
-  cairo_stroke(cr);
+  pen.set_line_width(1.3);
+  pen.stroke();
   canvas.draw_text(markup, style, box.cx(), box.cy(), 0.5, 0.5);
 }
 
@@ -322,7 +322,7 @@ Box scene_panel_extent(const Canvas& canvas, const Theme& theme, const Scene& sc
 
 void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& scene,
                       const SceneMarks& marks, const Box& box) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   const WorldView v = panel_view(canvas, theme, scene, marks, box);
   if (v.scale <= 0) return;
   const Rect frame = scene_frame(scene, marks);
@@ -338,9 +338,9 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   const Rgb split_point = parse_color(theme.split_point);
   const Rgb black{0, 0, 0};
 
-  cairo_save(cr);
-  cairo_rectangle(cr, box.x, box.y, box.w, box.h);
-  cairo_clip(cr);
+  pen.save();
+  pen.rectangle(box.x, box.y, box.w, box.h);
+  pen.clip();
 
   // Tick labels along the bottom and the left of the scene's frame; labels
   // placed later keep clear of them.
@@ -351,22 +351,22 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     style.size = theme.font_size * 0.72;
     style.color = mix(text, {1, 1, 1}, 0.35);
     const Box fb = page_box_of(v, frame);
-    cairo_set_line_width(cr, 0.8);
+    pen.set_line_width(0.8);
     const auto xs = ticks(frame.min.x, frame.max.x);
     for (double x : xs) {
       canvas.set_color(cell_line);
-      cairo_move_to(cr, v.px(x), fb.bottom());
-      cairo_line_to(cr, v.px(x), fb.bottom() + 3);
-      cairo_stroke(cr);
+      pen.move_to(v.px(x), fb.bottom());
+      pen.line_to(v.px(x), fb.bottom() + 3);
+      pen.stroke();
       tick_boxes.push_back(canvas.draw_text(tick_text(x, xs.size() > 1 ? xs[1] - xs[0] : 1, cs),
                                             style, v.px(x), fb.bottom() + 4, 0.5, 0));
     }
     const auto ys = ticks(frame.min.y, frame.max.y);
     for (double y : ys) {
       canvas.set_color(cell_line);
-      cairo_move_to(cr, fb.x, v.py(y));
-      cairo_line_to(cr, fb.x - 3, v.py(y));
-      cairo_stroke(cr);
+      pen.move_to(fb.x, v.py(y));
+      pen.line_to(fb.x - 3, v.py(y));
+      pen.stroke();
       tick_boxes.push_back(canvas.draw_text(tick_text(y, ys.size() > 1 ? ys[1] - ys[0] : 1, cs),
                                             style, fb.x - 5, v.py(y), 1, 0.5));
     }
@@ -381,20 +381,20 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     if (node.circle) {
       const double r =
           std::abs(v.px(node.circle->center.x + node.circle->radius) - v.px(node.circle->center.x));
-      cairo_new_sub_path(cr);
-      cairo_arc(cr, v.px(node.circle->center.x), v.py(node.circle->center.y), r, 0,
-                2 * 3.14159265358979323846);
-      cairo_close_path(cr);
+      pen.new_sub_path();
+      pen.arc(v.px(node.circle->center.x), v.py(node.circle->center.y), r, 0,
+              2 * 3.14159265358979323846);
+      pen.close_path();
     } else if (node.obb) {
       const auto corners = node.obb->corners();
-      cairo_move_to(cr, v.px(corners[0].x), v.py(corners[0].y));
-      for (int k = 1; k < 4; ++k) cairo_line_to(cr, v.px(corners[k].x), v.py(corners[k].y));
-      cairo_close_path(cr);
+      pen.move_to(v.px(corners[0].x), v.py(corners[0].y));
+      for (int k = 1; k < 4; ++k) pen.line_to(v.px(corners[k].x), v.py(corners[k].y));
+      pen.close_path();
     } else if (node.kdop && node.kdop->polygon().size() >= 3) {
-      region_path(cr, v, node.kdop->polygon());
+      region_path(pen, v, node.kdop->polygon());
     } else {
       const Box b = page_box_of(v, node.cell);
-      cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+      pen.rectangle(b.x, b.y, b.w, b.h);
     }
   };
   // A cell is its rectangle, or a BSP node's convex region.
@@ -402,11 +402,11 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     if (node.circle || node.obb || node.kdop) {
       volume_path(node);
       canvas.set_color(color, alpha);
-      cairo_fill(cr);
+      pen.fill();
     } else if (node.region.size() >= 3) {
-      region_path(cr, v, node.region);
+      region_path(pen, v, node.region);
       canvas.set_color(color, alpha);
-      cairo_fill(cr);
+      pen.fill();
     } else {
       canvas.fill_box(page_box_of(v, node.cell), color, alpha);
     }
@@ -427,19 +427,19 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     const Rect& c = node.cell;
     if (node.line) {
       if (const auto seg = line_in_region(*node.line, node.region)) {
-        cairo_move_to(cr, v.px(seg->a.x), v.py(seg->a.y));
-        cairo_line_to(cr, v.px(seg->b.x), v.py(seg->b.y));
+        pen.move_to(v.px(seg->a.x), v.py(seg->a.y));
+        pen.line_to(v.px(seg->b.x), v.py(seg->b.y));
       }
     } else if (node.split->axis == 0) {
-      cairo_move_to(cr, v.px(node.split->at), v.py(c.min.y));
-      cairo_line_to(cr, v.px(node.split->at), v.py(c.max.y));
+      pen.move_to(v.px(node.split->at), v.py(c.min.y));
+      pen.line_to(v.px(node.split->at), v.py(c.max.y));
     } else {
-      cairo_move_to(cr, v.px(c.min.x), v.py(node.split->at));
-      cairo_line_to(cr, v.px(c.max.x), v.py(node.split->at));
+      pen.move_to(v.px(c.min.x), v.py(node.split->at));
+      pen.line_to(v.px(c.max.x), v.py(node.split->at));
     }
   };
   canvas.set_color(cell_line);
-  cairo_set_line_width(cr, 1.3);
+  pen.set_line_width(1.3);
   for (int id = 0; id < node_count; ++id) {
     const TreeNode& node = tree->nodes[id];
     if ((node.split || node.line) && !node.is_leaf())
@@ -449,24 +449,24 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
              !node.split && node.region.empty())
       volume_path(node);
   }
-  cairo_stroke(cr);
+  pen.stroke();
 
   // The scene's frame.
   if (finite_rect(frame)) canvas.stroke_box(page_box_of(v, frame), cell_line, 1.6);
 
   // Objects: filled, outlined.
   for (const SceneObject& object : scene.objects) {
-    shape_path(cr, v, object.shape);
+    shape_path(pen, v, object.shape);
     if (is_segment(object.shape)) {
       canvas.set_color(object_line);
-      cairo_set_line_width(cr, 3.2);
-      cairo_stroke(cr);
+      pen.set_line_width(3.2);
+      pen.stroke();
     } else {
       canvas.set_color(object_fill, 0.6);
-      cairo_fill_preserve(cr);
+      pen.fill_preserve();
       canvas.set_color(object_line);
-      cairo_set_line_width(cr, 1.5);
-      cairo_stroke(cr);
+      pen.set_line_width(1.5);
+      pen.stroke();
     }
   }
 
@@ -477,18 +477,18 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
       if (node.circle || node.obb || node.kdop)
         volume_path(node);
       else
-        region_path(cr, v, node.region);
+        region_path(pen, v, node.region);
       canvas.set_color(mix(cell_current, black, 0.45));
-      cairo_set_line_width(cr, 2.6);
-      cairo_stroke(cr);
+      pen.set_line_width(2.6);
+      pen.stroke();
     } else {
       canvas.stroke_box(page_box_of(v, node.cell), mix(cell_current, black, 0.45), 2.6);
     }
     if ((node.split || node.line) && !node.is_leaf()) {
       cut_line(node);
       canvas.set_color(mix(cell_line, black, 0.5));
-      cairo_set_line_width(cr, 3.2);
-      cairo_stroke(cr);
+      pen.set_line_width(3.2);
+      pen.stroke();
     }
   }
 
@@ -499,38 +499,38 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     if (!valid_node(test.node)) continue;
     volume_path(tree->nodes[test.node]);
     canvas.set_color(test.hit ? hit : miss);
-    cairo_set_line_width(cr, test.hit ? 2.6 : 2.2);
-    if (!test.hit) cairo_set_dash(cr, box_dash, 2, 0);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
+    pen.set_line_width(test.hit ? 2.6 : 2.2);
+    if (!test.hit) pen.set_dash(box_dash);
+    pen.stroke();
+    pen.set_dash({});
   }
   if (marks.pruned && valid_node(marks.current_node)) {
     volume_path(tree->nodes[marks.current_node]);
     canvas.set_color(parse_color(theme.cell_done), 0.7);
-    cairo_fill_preserve(cr);
+    pen.fill_preserve();
     canvas.set_color(mix(cell_line, black, 0.3));
-    cairo_set_line_width(cr, 2.4);
-    cairo_set_dash(cr, box_dash, 2, 0);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
+    pen.set_line_width(2.4);
+    pen.set_dash(box_dash);
+    pen.stroke();
+    pen.set_dash({});
   }
 
   // The tested objects, outlined in the colour of their answer.
   const int object_count = static_cast<int>(scene.objects.size());
   for (const ObjectTest& test : marks.tested) {
     if (test.object < 0 || test.object >= object_count) continue;
-    shape_path(cr, v, scene.objects[test.object].shape);
+    shape_path(pen, v, scene.objects[test.object].shape);
     canvas.set_color(test.hit ? hit : miss);
-    cairo_set_line_width(cr, is_segment(scene.objects[test.object].shape) ? 5 : 3.6);
-    cairo_stroke(cr);
+    pen.set_line_width(is_segment(scene.objects[test.object].shape) ? 5 : 3.6);
+    pen.stroke();
   }
   const bool result_shown = marks.final_result && marks.best.hit() && marks.best.object >= 0 &&
                             marks.best.object < object_count;
   if (result_shown) {
-    shape_path(cr, v, scene.objects[marks.best.object].shape);
+    shape_path(pen, v, scene.objects[marks.best.object].shape);
     canvas.set_color(hit);
-    cairo_set_line_width(cr, 4.5);
-    cairo_stroke(cr);
+    pen.set_line_width(4.5);
+    pen.stroke();
   }
 
   // Where the rays run on the page, and the points to mark: all known before
@@ -641,10 +641,10 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     const bool current = id == marks.current_node;
     canvas.rounded_box_path(b, 1.5);
     canvas.set_color(current ? cell_current : Rgb{1, 1, 1});
-    cairo_fill_preserve(cr);
+    pen.fill_preserve();
     canvas.set_color(cut_style.color);
-    cairo_set_line_width(cr, current ? 1.6 : 0.9);
-    cairo_stroke(cr);
+    pen.set_line_width(current ? 1.6 : 0.9);
+    pen.stroke();
     canvas.draw_text(markup, cut_style, b.cx(), b.cy(), 0.5, 0.5);
     placer.reserve(b);
   }
@@ -687,11 +687,11 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   // The ray: from the origin to where it leaves the scene, with an arrowhead.
   // The part inside the current cell (P_N to P_F) as a band under it.
   if (pn && pf) {
-    cairo_move_to(cr, pn->x, pn->y);
-    cairo_line_to(cr, pf->x, pf->y);
+    pen.move_to(pn->x, pn->y);
+    pen.line_to(pf->x, pf->y);
     canvas.set_color(ray_color, 0.28);
-    cairo_set_line_width(cr, 8);
-    cairo_stroke(cr);
+    pen.set_line_width(8);
+    pen.stroke();
   }
   for (const PageRay& pr : rays) {
     // On the done step the ray is solid up to the hit and faint beyond it.
@@ -701,29 +701,29 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     if (result_shown && &pr == main_ray && hit_point && marks.best.t < pr.t_end) {
       solid = std::min(shaft_end, length(*hit_point - pr.a));
     }
-    cairo_set_line_width(cr, 2.2);
+    pen.set_line_width(2.2);
     canvas.set_color(ray_color);
-    cairo_move_to(cr, pr.a.x, pr.a.y);
-    cairo_line_to(cr, pr.a.x + pr.dir.x * solid, pr.a.y + pr.dir.y * solid);
-    cairo_stroke(cr);
+    pen.move_to(pr.a.x, pr.a.y);
+    pen.line_to(pr.a.x + pr.dir.x * solid, pr.a.y + pr.dir.y * solid);
+    pen.stroke();
     if (solid < shaft_end) {
       const double dash[] = {5, 4};
-      cairo_set_dash(cr, dash, 2, 0);
+      pen.set_dash(dash);
       canvas.set_color(ray_color, 0.45);
-      cairo_move_to(cr, pr.a.x + pr.dir.x * solid, pr.a.y + pr.dir.y * solid);
-      cairo_line_to(cr, pr.a.x + pr.dir.x * shaft_end, pr.a.y + pr.dir.y * shaft_end);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0);
+      pen.move_to(pr.a.x + pr.dir.x * solid, pr.a.y + pr.dir.y * solid);
+      pen.line_to(pr.a.x + pr.dir.x * shaft_end, pr.a.y + pr.dir.y * shaft_end);
+      pen.stroke();
+      pen.set_dash({});
     }
     if (pr.len > 0) {
       const Vec2 n{-pr.dir.y, pr.dir.x};
       const Vec2 back = pr.b - pr.dir * arrow;
-      cairo_move_to(cr, pr.b.x, pr.b.y);
-      cairo_line_to(cr, back.x + n.x * arrow * 0.42, back.y + n.y * arrow * 0.42);
-      cairo_line_to(cr, back.x - n.x * arrow * 0.42, back.y - n.y * arrow * 0.42);
-      cairo_close_path(cr);
+      pen.move_to(pr.b.x, pr.b.y);
+      pen.line_to(back.x + n.x * arrow * 0.42, back.y + n.y * arrow * 0.42);
+      pen.line_to(back.x - n.x * arrow * 0.42, back.y - n.y * arrow * 0.42);
+      pen.close_path();
       canvas.set_color(ray_color, solid < shaft_end ? 0.45 : 1);
-      cairo_fill(cr);
+      pen.fill();
     }
     draw_dot(canvas, pr.a.x, pr.a.y, 4.5, ray_color);
   }
@@ -735,26 +735,26 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   }
   if (p) {
     const double sd = 7;
-    cairo_move_to(cr, p->x, p->y - sd);
-    cairo_line_to(cr, p->x + sd, p->y);
-    cairo_line_to(cr, p->x, p->y + sd);
-    cairo_line_to(cr, p->x - sd, p->y);
-    cairo_close_path(cr);
+    pen.move_to(p->x, p->y - sd);
+    pen.line_to(p->x + sd, p->y);
+    pen.line_to(p->x, p->y + sd);
+    pen.line_to(p->x - sd, p->y);
+    pen.close_path();
     canvas.set_color(split_point);
-    cairo_fill_preserve(cr);
+    pen.fill_preserve();
     canvas.set_color(mix(split_point, black, 0.55));
-    cairo_set_line_width(cr, 1.4);
-    cairo_stroke(cr);
+    pen.set_line_width(1.4);
+    pen.stroke();
   }
   // A hit: a target marker at the point.
   if (hit_point) {
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, hit_point->x, hit_point->y, hit_r, 0, 2 * std::numbers::pi);
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-    cairo_fill_preserve(cr);
+    pen.new_sub_path();
+    pen.arc(hit_point->x, hit_point->y, hit_r, 0, 2 * std::numbers::pi);
+    pen.set_color({1, 1, 1}, 0.85);
+    pen.fill_preserve();
     canvas.set_color(hit);
-    cairo_set_line_width(cr, result_shown ? 3.2 : 2.4);
-    cairo_stroke(cr);
+    pen.set_line_width(result_shown ? 3.2 : 2.4);
+    pen.stroke();
     draw_dot(canvas, hit_point->x, hit_point->y, result_shown ? 4.2 : 3.2, mix(hit, black, 0.2));
   }
 
@@ -878,13 +878,13 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   // A point query's point: a ringed dot with its coordinates.
   if (marks.query_point) {
     const double x = v.px(marks.query_point->x), y = v.py(marks.query_point->y);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, x, y, 6.5, 0, 2 * std::numbers::pi);
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
-    cairo_fill_preserve(cr);
+    pen.new_sub_path();
+    pen.arc(x, y, 6.5, 0, 2 * std::numbers::pi);
+    pen.set_color({1, 1, 1}, 0.9);
+    pen.fill_preserve();
     canvas.set_color(ray_color);
-    cairo_set_line_width(cr, 2.4);
-    cairo_stroke(cr);
+    pen.set_line_width(2.4);
+    pen.stroke();
     draw_dot(canvas, x, y, 3, ray_color);
     TextStyle style = tag_style;
     style.size = theme.font_size * 0.9;
@@ -903,7 +903,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     draw_tag(canvas, markup, style, b, ray_color);
   }
 
-  cairo_restore(cr);
+  pen.restore();
 }
 
 }  // namespace scenetree::render::detail

@@ -24,6 +24,19 @@ enum class GraphView {
 };
 
 /// A figure of the graph and its evaluation (made by evaluate(graph)).
+DisplayList draw_scenegraph_figure(const SceneGraph& graph, const Evaluation& evaluation,
+                                   GraphView view, const Theme& theme,
+                                   const TextMeasurer& measurer);
+/// One step of an evaluation trace; throws InputError when `step` is out of range.
+DisplayList draw_evaluation_step(const SceneGraph& graph, const Evaluation& evaluation,
+                                 const EvaluationTrace& trace, int step, const Theme& theme,
+                                 const TextMeasurer& measurer);
+/// Every step, a page each.
+DisplayList draw_evaluation(const SceneGraph& graph, const Evaluation& evaluation,
+                            const EvaluationTrace& trace, const Theme& theme,
+                            const TextMeasurer& measurer);
+
+/// The same as files: SVG, PNG or PDF by the extension.
 void render_scenegraph(const SceneGraph& graph, const Evaluation& evaluation, GraphView view,
                        const Theme& theme, const std::string& path);
 
@@ -55,6 +68,10 @@ struct SceneGraphSheet {
   SceneGraphTask task_kind = SceneGraphTask::build;
   SceneGraph graph;  ///< the reference graph, evaluated by its own semantics
 };
+
+/// The sheet's pages (see render_scenegraph_sheet).
+DisplayList draw_scenegraph_sheet(const SceneGraphSheet& sheet, const Theme& theme,
+                                  const TextMeasurer& measurer);
 
 /// Page 1 the task: the id and title, the task text and the figure without
 /// the answer (build, pointers: the evaluated scene on a coordinate grid;

@@ -73,12 +73,12 @@ const std::string& caption_of(const Theme& theme, const EvaluationCaption& capti
 }
 
 void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
-  cairo_t* cr = canvas.cr();
-  cairo_move_to(cr, x0, y0);
-  cairo_line_to(cr, x1, y1);
-  cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-  cairo_set_line_width(cr, 0.8);
-  cairo_stroke(cr);
+  Drawing& pen = canvas.pen();
+  pen.move_to(x0, y0);
+  pen.line_to(x1, y1);
+  pen.set_color({0.85, 0.85, 0.85});
+  pen.set_line_width(0.8);
+  pen.stroke();
 }
 
 TextStyle text_style(const Theme& theme, double size, bool bold = false) {
@@ -142,60 +142,60 @@ const char* kind_name(const Theme& theme, GraphNodeType type) {
 }
 
 // The outline of a node of this kind in `b`.
-void kind_path(cairo_t* cr, GraphNodeType type, const Box& b) {
+void kind_path(Drawing& pen, GraphNodeType type, const Box& b) {
   const double r = std::min(b.w, b.h) / 2;
   switch (type) {
     case GraphNodeType::group:
     case GraphNodeType::separator:
     case GraphNodeType::use: {
       const double k = std::min(r, b.h * 0.3);
-      cairo_new_sub_path(cr);
-      cairo_arc(cr, b.right() - k, b.y + k, k, -std::numbers::pi / 2, 0);
-      cairo_arc(cr, b.right() - k, b.bottom() - k, k, 0, std::numbers::pi / 2);
-      cairo_arc(cr, b.x + k, b.bottom() - k, k, std::numbers::pi / 2, std::numbers::pi);
-      cairo_arc(cr, b.x + k, b.y + k, k, std::numbers::pi, 1.5 * std::numbers::pi);
-      cairo_close_path(cr);
+      pen.new_sub_path();
+      pen.arc(b.right() - k, b.y + k, k, -std::numbers::pi / 2, 0);
+      pen.arc(b.right() - k, b.bottom() - k, k, 0, std::numbers::pi / 2);
+      pen.arc(b.x + k, b.bottom() - k, k, std::numbers::pi / 2, std::numbers::pi);
+      pen.arc(b.x + k, b.y + k, k, std::numbers::pi, 1.5 * std::numbers::pi);
+      pen.close_path();
       break;
     }
     case GraphNodeType::transform:
-      cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+      pen.rectangle(b.x, b.y, b.w, b.h);
       break;
     case GraphNodeType::property: {  // a hexagon
       const double k = std::min(b.h * 0.4, b.w * 0.25);
-      cairo_move_to(cr, b.x + k, b.y);
-      cairo_line_to(cr, b.right() - k, b.y);
-      cairo_line_to(cr, b.right(), b.cy());
-      cairo_line_to(cr, b.right() - k, b.bottom());
-      cairo_line_to(cr, b.x + k, b.bottom());
-      cairo_line_to(cr, b.x, b.cy());
-      cairo_close_path(cr);
+      pen.move_to(b.x + k, b.y);
+      pen.line_to(b.right() - k, b.y);
+      pen.line_to(b.right(), b.cy());
+      pen.line_to(b.right() - k, b.bottom());
+      pen.line_to(b.x + k, b.bottom());
+      pen.line_to(b.x, b.cy());
+      pen.close_path();
       break;
     }
     case GraphNodeType::shape: {  // an ellipse: the leaves with geometry
-      cairo_save(cr);
-      cairo_translate(cr, b.cx(), b.cy());
-      cairo_scale(cr, b.w / 2, b.h / 2);
-      cairo_new_sub_path(cr);
-      cairo_arc(cr, 0, 0, 1, 0, 2 * std::numbers::pi);
-      cairo_close_path(cr);
-      cairo_restore(cr);
+      pen.save();
+      pen.translate(b.cx(), b.cy());
+      pen.scale(b.w / 2, b.h / 2);
+      pen.new_sub_path();
+      pen.arc(0, 0, 1, 0, 2 * std::numbers::pi);
+      pen.close_path();
+      pen.restore();
       break;
     }
     case GraphNodeType::light: {  // a diamond
-      cairo_move_to(cr, b.cx(), b.y);
-      cairo_line_to(cr, b.right(), b.cy());
-      cairo_line_to(cr, b.cx(), b.bottom());
-      cairo_line_to(cr, b.x, b.cy());
-      cairo_close_path(cr);
+      pen.move_to(b.cx(), b.y);
+      pen.line_to(b.right(), b.cy());
+      pen.line_to(b.cx(), b.bottom());
+      pen.line_to(b.x, b.cy());
+      pen.close_path();
       break;
     }
     case GraphNodeType::camera: {  // a trapezoid, wide side down like a view cone
       const double k = std::min(b.h * 0.35, b.w * 0.2);
-      cairo_move_to(cr, b.x + k, b.y);
-      cairo_line_to(cr, b.right() - k, b.y);
-      cairo_line_to(cr, b.right(), b.bottom());
-      cairo_line_to(cr, b.x, b.bottom());
-      cairo_close_path(cr);
+      pen.move_to(b.x + k, b.y);
+      pen.line_to(b.right() - k, b.y);
+      pen.line_to(b.right(), b.bottom());
+      pen.line_to(b.x, b.bottom());
+      pen.close_path();
       break;
     }
   }
@@ -360,22 +360,22 @@ DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const Sce
   return out;
 }
 
-void arrow_head(cairo_t* cr, double x, double y, double dx, double dy, double size) {
+void arrow_head(Drawing& pen, double x, double y, double dx, double dy, double size) {
   const double len = std::hypot(dx, dy);
   if (len <= 0) return;
   dx /= len;
   dy /= len;
-  cairo_move_to(cr, x, y);
-  cairo_line_to(cr, x - dx * size - dy * size * 0.5, y - dy * size + dx * size * 0.5);
-  cairo_line_to(cr, x - dx * size + dy * size * 0.5, y - dy * size - dx * size * 0.5);
-  cairo_close_path(cr);
-  cairo_fill(cr);
+  pen.move_to(x, y);
+  pen.line_to(x - dx * size - dy * size * 0.5, y - dy * size + dx * size * 0.5);
+  pen.line_to(x - dx * size + dy * size * 0.5, y - dy * size - dx * size * 0.5);
+  pen.close_path();
+  pen.fill();
 }
 
 void draw_legend(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                  const Box& box) {
   if (box.h <= 0) return;
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   std::vector<GraphNodeType> kinds;
   for (GraphNodeType t : {GraphNodeType::group, GraphNodeType::separator, GraphNodeType::transform,
                           GraphNodeType::property, GraphNodeType::shape, GraphNodeType::light,
@@ -398,17 +398,17 @@ void draw_legend(const Canvas& canvas, const Theme& theme, const SceneGraph& gra
     }
     const Box icon{x, y, icon_w, icon_h};
     const KindLook look = look_of(t);
-    kind_path(cr, t, icon);
+    kind_path(pen, t, icon);
     canvas.set_color(look.fill);
-    cairo_fill_preserve(cr);
+    pen.fill_preserve();
     canvas.set_color(look.line);
-    cairo_set_line_width(cr, 1);
+    pen.set_line_width(1);
     if (t == GraphNodeType::use) {
       const double dash[] = {3, 2};
-      cairo_set_dash(cr, dash, 2, 0);
+      pen.set_dash(dash);
     }
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
+    pen.stroke();
+    pen.set_dash({});
     canvas.draw_text(escape_markup(name), style, x + icon_w + 4, y + icon_h / 2, 0, 0.5);
     x += w;
   }
@@ -416,7 +416,7 @@ void draw_legend(const Canvas& canvas, const Theme& theme, const SceneGraph& gra
 
 void draw_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                   const DiagramLayout& layout, const DiagramMarks& marks) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   const int count = graph.size();
   if (count == 0) return;
   const double line_w = std::max(0.5, layout.font / 9);
@@ -435,10 +435,10 @@ void draw_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& gr
       const Box b = box(c);
       const bool active = on_stack(i) && on_stack(c);
       canvas.set_color(active ? parse_color(theme.stack_marker) : parse_color("#8a8a8a"));
-      cairo_set_line_width(cr, active ? line_w * 2.2 : line_w);
-      cairo_move_to(cr, p.cx(), p.bottom());
-      cairo_line_to(cr, b.cx(), b.y);
-      cairo_stroke(cr);
+      pen.set_line_width(active ? line_w * 2.2 : line_w);
+      pen.move_to(p.cx(), p.bottom());
+      pen.line_to(b.cx(), b.y);
+      pen.stroke();
     }
   }
 
@@ -453,15 +453,15 @@ void draw_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& gr
     const bool active = marks.through == i;
     const Rgb colour = look_of(GraphNodeType::use).line;
     canvas.set_color(colour, faded(i) && !active ? 0.45 : 1);
-    cairo_set_line_width(cr, active ? line_w * 2.4 : line_w * 1.3);
+    pen.set_line_width(active ? line_w * 2.4 : line_w * 1.3);
     const double dash[] = {line_w * 5, line_w * 3};
-    cairo_set_dash(cr, dash, 2, 0);
+    pen.set_dash(dash);
     const double ex = t.cx() + (u.cx() < t.cx() ? -t.w * 0.2 : t.w * 0.2);
-    cairo_move_to(cr, u.cx(), u.bottom());
-    cairo_curve_to(cr, u.cx(), low, ex, low, ex, t.bottom() + line_w);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
-    arrow_head(cr, ex, t.bottom(), 0, -1, std::max(4.0, layout.font * 0.7));
+    pen.move_to(u.cx(), u.bottom());
+    pen.curve_to(u.cx(), low, ex, low, ex, t.bottom() + line_w);
+    pen.stroke();
+    pen.set_dash({});
+    arrow_head(pen, ex, t.bottom(), 0, -1, std::max(4.0, layout.font * 0.7));
   }
 
   // The nodes.
@@ -475,27 +475,27 @@ void draw_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& gr
     const bool fade = faded(i) && !current && !stacked;
     if (current) {  // a halo in the theme's "current" colour
       const double grow = layout.font * 0.45;
-      kind_path(cr, n.type, {b.x - grow, b.y - grow, b.w + 2 * grow, b.h + 2 * grow});
+      kind_path(pen, n.type, {b.x - grow, b.y - grow, b.w + 2 * grow, b.h + 2 * grow});
       canvas.set_color(parse_color(theme.cell_current));
-      cairo_fill(cr);
+      pen.fill();
     }
-    kind_path(cr, n.type, b);
+    kind_path(pen, n.type, b);
     canvas.set_color(fade ? mix(look.fill, {1, 1, 1}, 0.55) : look.fill);
-    cairo_fill_preserve(cr);
+    pen.fill_preserve();
     canvas.set_color(stacked ? parse_color(theme.stack_marker) : look.line, fade ? 0.5 : 1);
-    cairo_set_line_width(cr, stacked || current ? line_w * 2.2 : line_w * 1.1);
+    pen.set_line_width(stacked || current ? line_w * 2.2 : line_w * 1.1);
     if (n.type == GraphNodeType::use) {
       const double dash[] = {line_w * 3.5, line_w * 2};
-      cairo_set_dash(cr, dash, 2, 0);
+      pen.set_dash(dash);
     }
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
+    pen.stroke();
+    pen.set_dash({});
     if (n.type == GraphNodeType::separator) {  // a second outline inside
       const double k = std::max(1.5, layout.font * 0.22);
-      kind_path(cr, n.type, {b.x + k, b.y + k, b.w - 2 * k, b.h - 2 * k});
+      kind_path(pen, n.type, {b.x + k, b.y + k, b.w - 2 * k, b.h - 2 * k});
       canvas.set_color(look.line, fade ? 0.5 : 1);
-      cairo_set_line_width(cr, line_w * 0.8);
-      cairo_stroke(cr);
+      pen.set_line_width(line_w * 0.8);
+      pen.stroke();
     }
     if (layout.fits && graph.size() <= 600) {
       TextStyle s = style;
@@ -593,10 +593,8 @@ Affine2 page_from_view(const Rect& view, const Box& b) {
   return {sx, 0, 0, -sy, b.x - view.min.x * sx, b.bottom() + view.min.y * sy};
 }
 
-void set_matrix(cairo_t* cr, const Affine2& m) {
-  cairo_matrix_t cm;
-  cairo_matrix_init(&cm, m.a, m.b, m.c, m.d, m.e, m.f);
-  cairo_transform(cr, &cm);
+void set_matrix(Drawing& pen, const Affine2& m) {
+  pen.transform({m.a, m.b, m.c, m.d, m.e, m.f});
 }
 
 bool invertible(const Affine2& m) {
@@ -604,30 +602,30 @@ bool invertible(const Affine2& m) {
   return std::isfinite(det) && std::abs(det) > 1e-12 && std::isfinite(m.e) && std::isfinite(m.f);
 }
 
-void local_shape_path(cairo_t* cr, const Shape& shape) {
-  std::visit(
-      Overloaded{
-          [&](const Rect& r) { cairo_rectangle(cr, r.min.x, r.min.y, r.width(), r.height()); },
-          [&](const Circle& c) {
-            cairo_new_sub_path(cr);
-            cairo_arc(cr, c.center.x, c.center.y, std::max(0.0, c.radius), 0, 2 * std::numbers::pi);
-            cairo_close_path(cr);
-          },
-          [&](const Polygon& p) {
-            for (std::size_t i = 0; i < p.points.size(); ++i) {
-              if (i == 0)
-                cairo_move_to(cr, p.points[i].x, p.points[i].y);
-              else
-                cairo_line_to(cr, p.points[i].x, p.points[i].y);
-            }
-            if (!p.points.empty()) cairo_close_path(cr);
-          },
-          [&](const Segment& s) {
-            cairo_move_to(cr, s.a.x, s.a.y);
-            cairo_line_to(cr, s.b.x, s.b.y);
-          },
-      },
-      shape);
+void local_shape_path(Drawing& pen, const Shape& shape) {
+  std::visit(Overloaded{
+                 [&](const Rect& r) { pen.rectangle(r.min.x, r.min.y, r.width(), r.height()); },
+                 [&](const Circle& c) {
+                   pen.new_sub_path();
+                   pen.arc(c.center.x, c.center.y, std::max(0.0, c.radius), 0,
+                           2 * std::numbers::pi);
+                   pen.close_path();
+                 },
+                 [&](const Polygon& p) {
+                   for (std::size_t i = 0; i < p.points.size(); ++i) {
+                     if (i == 0)
+                       pen.move_to(p.points[i].x, p.points[i].y);
+                     else
+                       pen.line_to(p.points[i].x, p.points[i].y);
+                   }
+                   if (!p.points.empty()) pen.close_path();
+                 },
+                 [&](const Segment& s) {
+                   pen.move_to(s.a.x, s.a.y);
+                   pen.line_to(s.b.x, s.b.y);
+                 },
+             },
+             shape);
 }
 
 struct SceneMarksSG {
@@ -685,7 +683,7 @@ TextStyle tick_style(const Theme& theme) {
 
 void draw_light(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                 const LightInstance& light, const Affine2& page, const Box& box, int slot) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   const GraphLight& l = graph.node(light.node).light;
   const Rgb sun = parse_color("#e6b800");
   const double r = std::max(3.0, theme.font_size * 0.35);
@@ -696,18 +694,18 @@ void draw_light(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
     const Vec2 p = page.apply(light.matrix.apply(*l.position));
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
     canvas.set_color(sun);
-    cairo_set_line_width(cr, 1.2);
+    pen.set_line_width(1.2);
     for (int k = 0; k < 8; ++k) {
       const double a = k * std::numbers::pi / 4;
-      cairo_move_to(cr, p.x + std::cos(a) * r * 1.4, p.y + std::sin(a) * r * 1.4);
-      cairo_line_to(cr, p.x + std::cos(a) * r * 2.1, p.y + std::sin(a) * r * 2.1);
+      pen.move_to(p.x + std::cos(a) * r * 1.4, p.y + std::sin(a) * r * 1.4);
+      pen.line_to(p.x + std::cos(a) * r * 2.1, p.y + std::sin(a) * r * 2.1);
     }
-    cairo_stroke(cr);
-    cairo_arc(cr, p.x, p.y, r, 0, 2 * std::numbers::pi);
-    cairo_fill_preserve(cr);
+    pen.stroke();
+    pen.arc(p.x, p.y, r, 0, 2 * std::numbers::pi);
+    pen.fill_preserve();
     canvas.set_color(parse_color("#8a6d00"));
-    cairo_set_line_width(cr, 0.8);
-    cairo_stroke(cr);
+    pen.set_line_width(0.8);
+    pen.stroke();
     canvas.draw_text(name, style, p.x + r * 2.3, p.y, 0, 0.5);
     return;
   }
@@ -723,14 +721,14 @@ void draw_light(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   const double x = box.x + theme.font_size * 1.2 + slot * theme.font_size * 5;
   const double y = box.y + theme.font_size * 1.2;
   canvas.set_color(sun);
-  cairo_set_line_width(cr, 1.6);
+  pen.set_line_width(1.6);
   for (int k = 0; k < 3; ++k) {
     const double ox = x + k * r * 1.6 - d.y * 0;
     const double oy = y;
-    cairo_move_to(cr, ox, oy);
-    cairo_line_to(cr, ox + d.x * arrow, oy + d.y * arrow);
-    cairo_stroke(cr);
-    arrow_head(cr, ox + d.x * arrow, oy + d.y * arrow, d.x, d.y, r * 1.3);
+    pen.move_to(ox, oy);
+    pen.line_to(ox + d.x * arrow, oy + d.y * arrow);
+    pen.stroke();
+    arrow_head(pen, ox + d.x * arrow, oy + d.y * arrow, d.x, d.y, r * 1.3);
   }
   canvas.draw_text(name, style, x + r * 4 + std::max(0.0, d.x * arrow) + 2, y, 0, 0.5);
 }
@@ -738,7 +736,7 @@ void draw_light(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
 void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                 const Evaluation& evaluation, const SceneWindow& window, const Box& area,
                 const SceneMarksSG& marks) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   const bool cs = theme.language == "cs";
   const std::optional<WorldGrid> grid = marks.grid ? world_grid(window) : std::nullopt;
   const TextStyle ticks = tick_style(theme);
@@ -755,23 +753,23 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   const Box b = scene_box(window, room);
   const Affine2 page = page_from_view(window.view, b) * window.view_from_world;
   canvas.fill_box(b, parse_color("#fbfbfb"));
-  cairo_save(cr);
-  cairo_rectangle(cr, b.x, b.y, b.w, b.h);
-  cairo_clip(cr);
+  pen.save();
+  pen.rectangle(b.x, b.y, b.w, b.h);
+  pen.clip();
   if (grid) {
     canvas.set_color(parse_color("#e3e3e3"));
-    cairo_set_line_width(cr, 0.7);
+    pen.set_line_width(0.7);
     for (double x : grid->xs) {
       const double px = page.apply({x, 0}).x;
-      cairo_move_to(cr, px, b.y);
-      cairo_line_to(cr, px, b.bottom());
+      pen.move_to(px, b.y);
+      pen.line_to(px, b.bottom());
     }
     for (double y : grid->ys) {
       const double py = page.apply({0, y}).y;
-      cairo_move_to(cr, b.x, py);
-      cairo_line_to(cr, b.right(), py);
+      pen.move_to(b.x, py);
+      pen.line_to(b.right(), py);
     }
-    cairo_stroke(cr);
+    pen.stroke();
   }
 
   const int count = static_cast<int>(evaluation.drawables.size());
@@ -782,52 +780,52 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
     const Drawable& d = evaluation.drawables[static_cast<std::size_t>(i)];
     const GraphNode& node = graph.node(d.node);
     const Affine2 m = page * d.matrix;
-    if (!invertible(m)) continue;  // a shape scaled flat draws nothing (and cairo would fail)
+    if (!invertible(m)) continue;  // a shape scaled flat draws nothing (and the backend would fail)
     const bool segment = std::holds_alternative<Segment>(node.shape);
     const Rgb fill = colour_rgb(d.appearance.fill, default_fill);
     const Rgb stroke = d.appearance.stroke ? colour_rgb(d.appearance.stroke, theme.object_line)
                                            : mix(fill, {0, 0, 0}, 0.45);
-    cairo_save(cr);
-    set_matrix(cr, m);
-    local_shape_path(cr, node.shape);
-    cairo_restore(cr);
+    pen.save();
+    set_matrix(pen, m);
+    local_shape_path(pen, node.shape);
+    pen.restore();
     if (!segment) {
       canvas.set_color(fill, 0.9);
-      cairo_fill_preserve(cr);
+      pen.fill_preserve();
       if (d.appearance.texture) {
         // The texture as grain in the shape's own frame: it turns with the shape.
-        cairo_save(cr);  // the clip
-        cairo_clip(cr);
-        cairo_save(cr);  // the shape's frame, for the path only
-        set_matrix(cr, m);
+        pen.save();  // the clip
+        pen.clip();
+        pen.save();  // the shape's frame, for the path only
+        set_matrix(pen, m);
         const Rect r = bounds(node.shape);
         const double step = std::max(r.height(), 1e-9) / 7;
         for (int k = 0; k < 7; ++k) {  // counted: y += step may not move a huge y
           const double y = r.min.y + step * (k + 0.5);
-          cairo_move_to(cr, r.min.x, y);
-          cairo_curve_to(cr, r.min.x + r.width() / 3, y + step * 0.35, r.min.x + r.width() * 2 / 3,
-                         y - step * 0.35, r.max.x, y);
+          pen.move_to(r.min.x, y);
+          pen.curve_to(r.min.x + r.width() / 3, y + step * 0.35, r.min.x + r.width() * 2 / 3,
+                       y - step * 0.35, r.max.x, y);
         }
-        cairo_restore(cr);
+        pen.restore();
         canvas.set_color(mix(fill, {0, 0, 0}, 0.35), 0.7);
-        cairo_set_line_width(cr, line_w * 0.7);
-        cairo_stroke(cr);
-        cairo_restore(cr);
-        cairo_save(cr);
-        set_matrix(cr, m);
-        local_shape_path(cr, node.shape);
-        cairo_restore(cr);
+        pen.set_line_width(line_w * 0.7);
+        pen.stroke();
+        pen.restore();
+        pen.save();
+        set_matrix(pen, m);
+        local_shape_path(pen, node.shape);
+        pen.restore();
       }
     }
     const bool current = marks.current == i;
     if (current) {
       canvas.set_color(parse_color(theme.cell_current));
-      cairo_set_line_width(cr, line_w * 4.5);
-      cairo_stroke_preserve(cr);
+      pen.set_line_width(line_w * 4.5);
+      pen.stroke_preserve();
     }
     canvas.set_color(stroke);
-    cairo_set_line_width(cr, segment ? line_w * 2 : line_w);
-    cairo_stroke(cr);
+    pen.set_line_width(segment ? line_w * 2 : line_w);
+    pen.stroke();
   }
 
   // Labels after all shapes, so that no shape covers one.
@@ -882,11 +880,11 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
       }
     }
     if (along) {
-      cairo_save(cr);
-      cairo_translate(cr, p.x, p.y);
-      cairo_rotate(cr, -std::numbers::pi / 2);
+      pen.save();
+      pen.translate(p.x, p.y);
+      pen.rotate(-std::numbers::pi / 2);
       canvas.draw_text(markup, s, 0, 0, 0.5, 0.5);
-      cairo_restore(cr);
+      pen.restore();
     } else {
       canvas.draw_text(markup, s, p.x, p.y, 0.5, 0.5);
     }
@@ -901,7 +899,7 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
     draw_light(canvas, theme, graph, l, page, b, slot);
     if (!graph.node(l.node).light.position) ++slot;
   }
-  cairo_restore(cr);
+  pen.restore();
   canvas.stroke_box(b, parse_color(theme.cell_line), 0.8);
   if (grid) {
     for (double x : grid->xs) {
@@ -934,7 +932,7 @@ std::string transform_name(const SceneGraph& graph, int node) {
 double draw_matrix(const Canvas& canvas, const Theme& theme, const std::string& label,
                    const Affine2& m, double x, double y, double size, bool emphasis,
                    double label_w) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   const bool cs = theme.language == "cs";
   TextStyle style = text_style(theme, size, emphasis);
   TextStyle name_style = style;
@@ -951,12 +949,12 @@ double draw_matrix(const Canvas& canvas, const Theme& theme, const std::string& 
   double cx = x + label_w + size * 0.8;
   const double bracket = size * 0.35;
   canvas.set_color(parse_color(theme.text));
-  cairo_set_line_width(cr, 1);
-  cairo_move_to(cr, cx + bracket, y);
-  cairo_line_to(cr, cx, y);
-  cairo_line_to(cr, cx, y + h);
-  cairo_line_to(cr, cx + bracket, y + h);
-  cairo_stroke(cr);
+  pen.set_line_width(1);
+  pen.move_to(cx + bracket, y);
+  pen.line_to(cx, y);
+  pen.line_to(cx, y + h);
+  pen.line_to(cx + bracket, y + h);
+  pen.stroke();
   cx += size * 0.5;
   for (int c = 0; c < 3; ++c) {
     for (int r = 0; r < 2; ++r) {
@@ -966,11 +964,11 @@ double draw_matrix(const Canvas& canvas, const Theme& theme, const std::string& 
   }
   cx -= size * 0.2;
   canvas.set_color(parse_color(theme.text));
-  cairo_move_to(cr, cx - bracket, y);
-  cairo_line_to(cr, cx, y);
-  cairo_line_to(cr, cx, y + h);
-  cairo_line_to(cr, cx - bracket, y + h);
-  cairo_stroke(cr);
+  pen.move_to(cx - bracket, y);
+  pen.line_to(cx, y);
+  pen.line_to(cx, y + h);
+  pen.line_to(cx - bracket, y + h);
+  pen.stroke();
   return h;
 }
 
@@ -1051,7 +1049,6 @@ std::string light_list(const Theme& theme, const SceneGraph& graph, const Evalua
 
 void draw_state_panel(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                       const Evaluation& evaluation, const EvaluationStep& step, const Box& box) {
-  cairo_t* cr = canvas.cr();
   const double title_h = draw_panel_title(canvas, theme, tr(theme, "State", "Stav"), box);
   TextStyle style = text_style(theme, theme.font_size * 0.78);
   style.wrap_width = box.w - theme.font_size * 1.4;
@@ -1062,7 +1059,6 @@ void draw_state_panel(const Canvas& canvas, const Theme& theme, const SceneGraph
   const Rgb fill = colour_rgb(a.fill, theme.object_fill);
   canvas.fill_box({box.x, y + 1, sw, sw}, fill);
   canvas.stroke_box({box.x, y + 1, sw, sw}, colour_rgb(a.stroke, "#333333"), 0.8);
-  (void)cr;
   Box t = canvas.draw_text(escape_markup(appearance_line(theme, a)), style, box.x + sw + 6, y);
   y += std::max(t.h, sw) + 3;
   const std::string saved = std::string(tr(theme, "state stack: ", "zásobník stavů: ")) +
@@ -1239,14 +1235,13 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
             layout.caption.y - 5);
   TextStyle style = text_style(theme, layout.caption_size);
   style.wrap_width = layout.caption.w;
-  cairo_t* cr = canvas.cr();
-  cairo_save(cr);
-  cairo_rectangle(cr, layout.caption.x, layout.caption.y - 2, layout.caption.w,
-                  layout.caption.h + 4);
-  cairo_clip(cr);
+  Drawing& pen = canvas.pen();
+  pen.save();
+  pen.rectangle(layout.caption.x, layout.caption.y - 2, layout.caption.w, layout.caption.h + 4);
+  pen.clip();
   canvas.draw_text(caption_markup(caption_of(theme, step.caption)), style, layout.caption.x,
                    layout.caption.y);
-  cairo_restore(cr);
+  pen.restore();
 }
 
 // ---------------------------------------------------------------------------
@@ -1770,11 +1765,12 @@ std::string colour_hex(const std::string& colour, const std::string& fallback) {
   return fallback;
 }
 
-void render_scenegraph(const SceneGraph& graph, const Evaluation& evaluation, GraphView view,
-                       const Theme& theme, const std::string& path) {
-  const Format format = format_for_path(path);
+DisplayList draw_scenegraph_figure(const SceneGraph& graph, const Evaluation& evaluation,
+                                   GraphView view, const Theme& theme,
+                                   const TextMeasurer& measurer) {
   check_theme(theme);
-  Canvas canvas(format, path, theme.width, theme.height, theme.font);
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
   canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
   const double m = frame_margin(theme);
   const Box header{m, m, theme.width - 2 * m, canvas.measure("X", frame_header_style(theme)).h + 4};
@@ -1805,37 +1801,38 @@ void render_scenegraph(const SceneGraph& graph, const Evaluation& evaluation, Gr
       draw_overview(canvas, theme, graph, evaluation, region);
       break;
   }
-  canvas.finish();
+  return list;
 }
 
-void render_evaluation_step(const SceneGraph& graph, const Evaluation& evaluation,
-                            const EvaluationTrace& trace, int step, const Theme& theme,
-                            const std::string& path) {
-  const Format format = format_for_path(path);
+DisplayList draw_evaluation_step(const SceneGraph& graph, const Evaluation& evaluation,
+                                 const EvaluationTrace& trace, int step, const Theme& theme,
+                                 const TextMeasurer& measurer) {
   check_theme(theme);
   check_trace(trace);
   if (step < 0 || step >= static_cast<int>(trace.steps.size()))
     throw InputError("", "/steps",
                      "step " + std::to_string(step) + " is out of range: the trace has " +
                          std::to_string(trace.steps.size()) + " steps");
-  Canvas canvas(format, path, theme.width, theme.height, theme.font);
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
   const FrameLayout layout = layout_frame(canvas, theme, graph, evaluation, trace);
   draw_frame(canvas, theme, graph, evaluation, trace, layout, step);
-  canvas.finish();
+  return list;
 }
 
-void render_evaluation_pdf(const SceneGraph& graph, const Evaluation& evaluation,
-                           const EvaluationTrace& trace, const Theme& theme,
-                           const std::string& path) {
+DisplayList draw_evaluation(const SceneGraph& graph, const Evaluation& evaluation,
+                            const EvaluationTrace& trace, const Theme& theme,
+                            const TextMeasurer& measurer) {
   check_theme(theme);
   check_trace(trace);
-  Canvas canvas(Format::pdf, path, theme.width, theme.height, theme.font);
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
   const FrameLayout layout = layout_frame(canvas, theme, graph, evaluation, trace);
   for (int i = 0; i < static_cast<int>(trace.steps.size()); ++i) {
     if (i > 0) canvas.next_page();
     draw_frame(canvas, theme, graph, evaluation, trace, layout, i);
   }
-  canvas.finish();
+  return list;
 }
 
 SceneGraphTask scenegraph_task_of(const std::string& kind) {
@@ -1845,51 +1842,33 @@ SceneGraphTask scenegraph_task_of(const std::string& kind) {
   throw InputError("", "/kind", "\"" + kind + "\" is no scene-graph exercise kind");
 }
 
-std::vector<std::string> render_scenegraph_sheet(const SceneGraphSheet& sheet, const Theme& theme,
-                                                 const std::string& path) {
-  const Format format = format_for_path(path);
+DisplayList draw_scenegraph_sheet(const SceneGraphSheet& sheet, const Theme& theme,
+                                  const TextMeasurer& measurer) {
   check_theme(theme);
   const bool order = sheet.task_kind == SceneGraphTask::order;
   EvaluationTrace trace;
   const Evaluation evaluation = order ? evaluate(sheet.graph, trace) : evaluate(sheet.graph);
 
-  std::vector<std::string> written;
-  std::string current = path;
-  auto open = [&](const std::string& out) {
-    auto canvas = std::make_unique<Canvas>(format, out, theme.width, theme.height, theme.font);
-    // The same exercise must give the same file, byte for byte.
-    canvas->set_pdf_creation_date("2000-01-01T00:00:00Z");
-    current = out;
-    return canvas;
-  };
-  std::unique_ptr<Canvas> canvas = open(path);
-  // The table's pages are known before the first solution file is named.
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
   std::vector<std::vector<std::string>> rows;
   OrderPages pages;
   if (order) {
     rows = order_rows(theme, sheet.graph, evaluation, trace);
-    pages = paginate_order(*canvas, theme, rows, table_box(theme, table_top(*canvas, theme)));
+    pages = paginate_order(canvas, theme, rows, table_box(theme, table_top(canvas, theme)));
   }
   const int steps = rows.empty() ? 0 : static_cast<int>(rows.size()) - 1;
   const std::size_t solution_pages = 1 + (order ? pages.ranges.size() : 0);
 
-  draw_task_page(*canvas, theme, sheet, evaluation);
+  draw_task_page(canvas, theme, sheet, evaluation);
   for (std::size_t i = 0; i < solution_pages; ++i) {
-    if (format == Format::pdf) {
-      canvas->next_page();
-    } else {
-      canvas->finish();
-      written.push_back(current);
-      canvas = open(solution_path(path, static_cast<int>(i)));
-    }
+    canvas.next_page();
     if (i == 0)
-      draw_overview_solution(*canvas, theme, sheet, evaluation, steps);
+      draw_overview_solution(canvas, theme, sheet, evaluation, steps);
     else
-      draw_order_page(*canvas, theme, sheet, rows, pages, i - 1);
+      draw_order_page(canvas, theme, sheet, rows, pages, i - 1);
   }
-  canvas->finish();
-  written.push_back(current);
-  return written;
+  return list;
 }
 
 namespace detail {

@@ -270,42 +270,19 @@ std::string solution_path(const std::string& path, int index) {
   return (p.parent_path() / (name + p.extension().string())).string();
 }
 
-std::vector<std::string> render_sheet(const Sheet& sheet, const Theme& theme,
-                                      const std::string& path) {
-  const Format format = format_for_path(path);
+DisplayList draw_sheet(const Sheet& sheet, const Theme& theme, const TextMeasurer& measurer) {
   if (!(std::isfinite(theme.width) && std::isfinite(theme.height) && theme.width > 0 &&
         theme.height > 0 && theme.width <= 10000 && theme.height <= 10000))
     throw InputError("", "/width", "the frame size must be greater than 0 and at most 10000");
-  std::vector<std::string> written;
-  if (format == Format::pdf) {
-    Canvas canvas(format, path, theme.width, theme.height, theme.font);
-    // Variants made from one seed must be the same files, byte for byte.
-    canvas.set_pdf_creation_date("2000-01-01T00:00:00Z");
-    canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
-    draw_task_page(canvas, theme, sheet);
-    for (const SheetSolution& solution : sheet.solutions) {
-      canvas.next_page();
-      draw_solution(canvas, theme, sheet, solution);
-    }
-    canvas.finish();
-    written.push_back(path);
-    return written;
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
+  canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
+  draw_task_page(canvas, theme, sheet);
+  for (const SheetSolution& solution : sheet.solutions) {
+    canvas.next_page();
+    draw_solution(canvas, theme, sheet, solution);
   }
-  {
-    Canvas canvas(format, path, theme.width, theme.height, theme.font);
-    canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
-    draw_task_page(canvas, theme, sheet);
-    canvas.finish();
-    written.push_back(path);
-  }
-  for (std::size_t i = 0; i < sheet.solutions.size(); ++i) {
-    const std::string out = solution_path(path, static_cast<int>(i));
-    Canvas canvas(format, out, theme.width, theme.height, theme.font);
-    draw_solution(canvas, theme, sheet, sheet.solutions[i]);
-    canvas.finish();
-    written.push_back(out);
-  }
-  return written;
+  return list;
 }
 
 }  // namespace scenetree::render

@@ -34,6 +34,9 @@ struct Sheet {
   std::vector<SheetSolution> solutions;
 };
 
+/// The task on page 1, one page per solution after it.
+DisplayList draw_sheet(const Sheet& sheet, const Theme& theme, const TextMeasurer& measurer);
+
 /// PDF: the task on page 1, one page per solution after it. SVG or PNG: the
 /// task to `path`, the solutions to `<stem>-solution.<ext>` (and
 /// `<stem>-solution-2.<ext>`, ... for further parts). Returns the paths

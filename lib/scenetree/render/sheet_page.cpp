@@ -34,12 +34,12 @@ TextStyle sheet_text_style(const Theme& theme, double size) {
 }
 
 void draw_sheet_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
-  cairo_t* cr = canvas.cr();
-  cairo_move_to(cr, x0, y0);
-  cairo_line_to(cr, x1, y1);
-  cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-  cairo_set_line_width(cr, 0.8);
-  cairo_stroke(cr);
+  Drawing& pen = canvas.pen();
+  pen.move_to(x0, y0);
+  pen.line_to(x1, y1);
+  pen.set_color({0.85, 0.85, 0.85});
+  pen.set_line_width(0.8);
+  pen.stroke();
 }
 
 double draw_sheet_heading(const Canvas& canvas, const Theme& theme, const std::string& bold,
@@ -126,10 +126,10 @@ void draw_table_rows(const Canvas& canvas, const Theme& theme,
   const Rgb ink = parse_color(theme.text);
   // A very long trace still fits at the smallest size no more: it is cut
   // at the box rather than drawn over the page's edge.
-  cairo_t* cr = canvas.cr();
-  cairo_save(cr);
-  cairo_rectangle(cr, box.x, box.y, box.w, box.h);
-  cairo_clip(cr);
+  Drawing& pen = canvas.pen();
+  pen.save();
+  pen.rectangle(box.x, box.y, box.w, box.h);
+  pen.clip();
   double y = box.y;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Box line{box.x, y, std::min(layout.width(), box.w), row_h};
@@ -146,7 +146,7 @@ void draw_table_rows(const Canvas& canvas, const Theme& theme,
     }
     y += row_h;
   }
-  cairo_restore(cr);
+  pen.restore();
 }
 
 void draw_table(const Canvas& canvas, const Theme& theme,

@@ -1,39 +1,21 @@
 // Internal to the renderer, free of Cairo and Pango (so that tests can use
-// it): colours, page boxes, and the text helpers shared by the panels.
+// it): colours and the text helpers shared by the panels.
 #pragma once
 
 #include <cstddef>
 #include <string>
 
+#include <scenetree/render/drawing.hpp>
 #include <scenetree/render/render.hpp>
 #include <scenetree/trace/captions.hpp>
 
 namespace scenetree::render::detail {
-
-struct Rgb {
-  double r = 0;
-  double g = 0;
-  double b = 0;
-};
 
 /// "#rrggbb" to RGB in [0, 1]; anything else gives black (themes are
 /// validated when loaded, so this only guards hand-made Theme values).
 Rgb parse_color(const std::string& hex);
 /// Mixes `a` towards `b` by `f` in [0, 1].
 Rgb mix(Rgb a, Rgb b, double f);
-
-/// An axis-aligned box on the page, y down.
-struct Box {
-  double x = 0;
-  double y = 0;
-  double w = 0;
-  double h = 0;
-
-  double right() const { return x + w; }
-  double bottom() const { return y + h; }
-  double cx() const { return x + w / 2; }
-  double cy() const { return y + h / 2; }
-};
 
 /// Escapes text for Pango markup, and writes the lecture's points P_N, P_F,
 /// P_1, ... with real subscripts.

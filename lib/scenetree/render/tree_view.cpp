@@ -60,7 +60,7 @@ std::string stack_positions(const std::vector<int>& stack, int node) {
 
 void draw_badge(const Canvas& canvas, const Theme& theme, const std::string& text, double x,
                 double y, double size) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   TextStyle style;
   style.size = size * 0.62;
   style.bold = true;
@@ -71,10 +71,10 @@ void draw_badge(const Canvas& canvas, const Theme& theme, const std::string& tex
   const Box box{x - w / 2, y - h / 2, w, h};
   canvas.rounded_box_path(box, h / 2);
   canvas.set_color(parse_color(theme.stack_marker));
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_set_line_width(cr, 1.2);
-  cairo_stroke(cr);
+  pen.fill_preserve();
+  pen.set_color({1, 1, 1});
+  pen.set_line_width(1.2);
+  pen.stroke();
   canvas.draw_text(text, style, box.cx(), box.cy(), 0.5, 0.5);
 }
 
@@ -161,15 +161,15 @@ std::vector<double> layout_tree_x(const TreeModel& tree, const std::vector<doubl
 
 void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
                      const TreeMarks& marks, const Box& box) {
-  cairo_t* cr = canvas.cr();
-  cairo_save(cr);
-  cairo_rectangle(cr, box.x, box.y, box.w, box.h);
-  cairo_clip(cr);
+  Drawing& pen = canvas.pen();
+  pen.save();
+  pen.rectangle(box.x, box.y, box.w, box.h);
+  pen.clip();
   const double title_h =
       draw_panel_title(canvas, theme, structure_title(theme, tree.structure), box);
   const int n = static_cast<int>(tree.nodes.size());
   if (n == 0) {
-    cairo_restore(cr);
+    pen.restore();
     return;
   }
 
@@ -231,18 +231,18 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
 
   // Edges first, under the nodes.
   canvas.set_color(parse_color(theme.cell_line));
-  cairo_set_line_width(cr, std::max(0.6, 1.4 * s));
+  pen.set_line_width(std::max(0.6, 1.4 * s));
   for (int id = 0; id < n; ++id) {
     if (depth[id] < 0) continue;
     const Box p = node_box(id);
     for (int c : children_of(tree, id)) {
       if (depth[c] != depth[id] + 1) continue;
       const Box q = node_box(c);
-      cairo_move_to(cr, p.cx(), p.bottom());
-      cairo_line_to(cr, q.cx(), q.y);
+      pen.move_to(p.cx(), p.bottom());
+      pen.line_to(q.cx(), q.y);
     }
   }
-  cairo_stroke(cr);
+  pen.stroke();
 
   const bool show_labels = label_style.size * s >= 4;
   TextStyle scaled_label = label_style;
@@ -262,18 +262,18 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
       canvas.set_color(parse_color(theme.cell_done));
     else
       canvas.set_color(white);
-    cairo_fill_preserve(cr);
+    pen.fill_preserve();
     if (id == marks.result_leaf) {
       canvas.set_color(parse_color(theme.hit));
-      cairo_set_line_width(cr, std::max(1.0, 3.2 * s));
+      pen.set_line_width(std::max(1.0, 3.2 * s));
     } else if (current) {
       canvas.set_color(mix(parse_color(theme.cell_current), black, 0.55));
-      cairo_set_line_width(cr, std::max(1.0, 3.0 * s));
+      pen.set_line_width(std::max(1.0, 3.0 * s));
     } else {
       canvas.set_color(done ? mix(text, white, 0.45) : text);
-      cairo_set_line_width(cr, std::max(0.6, 1.4 * s));
+      pen.set_line_width(std::max(0.6, 1.4 * s));
     }
-    cairo_stroke(cr);
+    pen.stroke();
     if (show_labels) {
       TextStyle style = scaled_label;
       if (done && !current) style.color = mix(text, white, 0.45);
@@ -316,15 +316,15 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
     draw_badge(canvas, theme, pos, b.right() - nh * 0.08 + lift * 0.6, b.y + nh * 0.02 - lift,
                size);
   }
-  cairo_restore(cr);
+  pen.restore();
 }
 
 void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
                       const StackMarks& marks, const Box& box) {
-  cairo_t* cr = canvas.cr();
-  cairo_save(cr);
-  cairo_rectangle(cr, box.x, box.y, box.w, box.h);
-  cairo_clip(cr);
+  Drawing& pen = canvas.pen();
+  pen.save();
+  pen.rectangle(box.x, box.y, box.w, box.h);
+  pen.clip();
   const double title_h = draw_panel_title(canvas, theme, tr(theme, "Stack", "Zásobník"), box);
   const Rgb text = parse_color(theme.text);
   const Rgb marker = parse_color(theme.stack_marker);
@@ -337,7 +337,7 @@ void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel&
     style.italic = true;
     style.color = mix(text, white, 0.35);
     canvas.draw_text(tr(theme, "(empty)", "(prázdný)"), style, area.x + 8, area.y + 4);
-    cairo_restore(cr);
+    pen.restore();
     return;
   }
 
@@ -368,10 +368,10 @@ void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel&
     const Box b{area.x, area.y + k * (box_h + gap), box_w, box_h};
     canvas.rounded_box_path(b, 3);
     canvas.set_color(k == 0 ? mix(marker, white, 0.85) : white);
-    cairo_fill_preserve(cr);
+    pen.fill_preserve();
     canvas.set_color(marker);
-    cairo_set_line_width(cr, k == 0 ? 2.2 : 1.3);
-    cairo_stroke(cr);
+    pen.set_line_width(k == 0 ? 2.2 : 1.3);
+    pen.stroke();
     draw_badge(canvas, theme, std::to_string(index + 1), b.x + box_h * 0.5, b.cy(), box_h * 0.62);
     const bool leaf =
         node >= 0 && node < static_cast<int>(tree.nodes.size()) && tree.nodes[node].is_leaf();
@@ -382,11 +382,11 @@ void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel&
     const double sw = std::max(sh, t.w + 10);
     const Box shape{b.x + box_h + (b.w - box_h - sw) / 2, b.cy() - sh / 2, sw, sh};
     node_path(canvas, leaf, shape);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_fill_preserve(cr);
+    pen.set_color({1, 1, 1});
+    pen.fill_preserve();
     canvas.set_color(text);
-    cairo_set_line_width(cr, 1.1);
-    cairo_stroke(cr);
+    pen.set_line_width(1.1);
+    pen.stroke();
     canvas.draw_text(label, label_style, shape.cx(), shape.cy(), 0.5, 0.5);
 
     std::string note;
@@ -413,7 +413,7 @@ void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel&
     canvas.draw_text(more, style, area.x + box_w / 2, area.y + shown * (box_h + gap) + box_h / 2,
                      0.5, 0.5);
   }
-  cairo_restore(cr);
+  pen.restore();
 }
 
 }  // namespace scenetree::render::detail

@@ -18,6 +18,10 @@ struct VolumeFigure {
   bool single = false;                 ///< one object, large, with its legend
 };
 
+/// The figure as a display list; a scene's page grows taller than
+/// theme.height when its panels and table need the room.
+DisplayList draw_volumes_figure(const VolumeFigure& figure, const Theme& theme,
+                                const TextMeasurer& measurer);
 /// SVG, PNG or PDF (one page) by the extension. A scene's page grows taller
 /// than theme.height when its panels and table need the room.
 void render_volumes(const VolumeFigure& figure, const Theme& theme, const std::string& path);
@@ -47,6 +51,9 @@ struct VolumeCheckFigure {
   std::optional<Vec2> marked;
 };
 
+/// Grading figures, a page each (none for no figure).
+DisplayList draw_volume_pages(const std::vector<VolumeCheckFigure>& pages, const Theme& theme,
+                              const TextMeasurer& measurer);
 void render_volume_check(const VolumeCheckFigure& figure, const Theme& theme,
                          const std::string& path);
 /// Figures as pages: PDF: one file; SVG or PNG: the first to `path`, the

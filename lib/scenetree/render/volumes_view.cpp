@@ -79,58 +79,59 @@ std::string ratio_text(const Theme& theme, const std::optional<double>& value) {
   return value ? number_text(theme, *value) : std::string("\xE2\x80\x93");
 }
 
-void polygon_path(cairo_t* cr, const WorldView& v, const std::vector<Vec2>& points) {
+void polygon_path(Drawing& pen, const WorldView& v, const std::vector<Vec2>& points) {
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i == 0)
-      cairo_move_to(cr, v.px(points[i].x), v.py(points[i].y));
+      pen.move_to(v.px(points[i].x), v.py(points[i].y));
     else
-      cairo_line_to(cr, v.px(points[i].x), v.py(points[i].y));
+      pen.line_to(v.px(points[i].x), v.py(points[i].y));
   }
-  if (points.size() >= 3) cairo_close_path(cr);
+  if (points.size() >= 3) pen.close_path();
 }
 
-void shape_path(cairo_t* cr, const WorldView& v, const Shape& shape) {
+void shape_path(Drawing& pen, const WorldView& v, const Shape& shape) {
   if (const auto* c = std::get_if<Circle>(&shape)) {
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, v.px(c->center.x), v.py(c->center.y), std::max(0.0, c->radius) * v.scale, 0,
-              2 * std::numbers::pi);
-    cairo_close_path(cr);
+    pen.new_sub_path();
+    pen.arc(v.px(c->center.x), v.py(c->center.y), std::max(0.0, c->radius) * v.scale, 0,
+            2 * std::numbers::pi);
+    pen.close_path();
     return;
   }
-  polygon_path(cr, v, outline_points(shape));
+  polygon_path(pen, v, outline_points(shape));
 }
 
-void volume_path(cairo_t* cr, const WorldView& v, const BoundingVolumes& volumes, VolumeKind kind) {
+void volume_path(Drawing& pen, const WorldView& v, const BoundingVolumes& volumes,
+                 VolumeKind kind) {
   switch (kind) {
     case VolumeKind::circle:
-      shape_path(cr, v, volumes.circle);
+      shape_path(pen, v, volumes.circle);
       return;
     case VolumeKind::aabb:
-      polygon_path(cr, v, outline_points(volumes.aabb));
+      polygon_path(pen, v, outline_points(volumes.aabb));
       return;
     case VolumeKind::obb: {
       const auto corners = volumes.obb.corners();
-      polygon_path(cr, v, {corners.begin(), corners.end()});
+      polygon_path(pen, v, {corners.begin(), corners.end()});
       return;
     }
     case VolumeKind::kdop:
-      polygon_path(cr, v, volumes.kdop.polygon());
+      polygon_path(pen, v, volumes.kdop.polygon());
       return;
     case VolumeKind::hull:
-      polygon_path(cr, v, volumes.hull.points);
+      polygon_path(pen, v, volumes.hull.points);
       return;
   }
 }
 
 void stroke_with(const Canvas& canvas, const VolumeLook& look, double scale = 1) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   canvas.set_color(look.color);
-  cairo_set_line_width(cr, look.width * scale);
+  pen.set_line_width(look.width * scale);
   std::vector<double> dash = look.dash;
   for (double& d : dash) d *= scale;
-  cairo_set_dash(cr, dash.data(), static_cast<int>(dash.size()), 0);
-  cairo_stroke(cr);
-  cairo_set_dash(cr, nullptr, 0, 0);
+  pen.set_dash(dash);
+  pen.stroke();
+  pen.set_dash({});
 }
 
 // Everything a panel shows: the shape and its five volumes.
@@ -150,49 +151,49 @@ Rect panel_world(const ObjectVolumes& object) {
 // The shape (grey) with the volumes outlined over it, largest first.
 void draw_object(const Canvas& canvas, const Theme& theme, const ObjectVolumes& object,
                  const Box& box, double line_scale) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   const WorldView v = fit_world(panel_world(object), box);
   if (v.scale <= 0) return;
-  cairo_save(cr);
-  cairo_rectangle(cr, box.x, box.y, box.w, box.h);
-  cairo_clip(cr);
+  pen.save();
+  pen.rectangle(box.x, box.y, box.w, box.h);
+  pen.clip();
   const Rgb shape_line = mix(parse_color(theme.text), {1, 1, 1}, 0.2);
-  shape_path(cr, v, object.shape);
+  shape_path(pen, v, object.shape);
   if (has_no_area(object.shape)) {
     canvas.set_color(shape_line);
-    cairo_set_line_width(cr, 3.2 * line_scale);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    cairo_stroke(cr);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    pen.set_line_width(3.2 * line_scale);
+    pen.set_line_cap(LineCap::round);
+    pen.stroke();
+    pen.set_line_cap(LineCap::butt);
   } else {
     canvas.set_color({0.84, 0.84, 0.84});
-    cairo_fill_preserve(cr);
+    pen.fill_preserve();
     canvas.set_color(shape_line);
-    cairo_set_line_width(cr, 1.4 * line_scale);
-    cairo_stroke(cr);
+    pen.set_line_width(1.4 * line_scale);
+    pen.stroke();
   }
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  pen.set_line_join(LineJoin::round);
   for (const VolumeKind kind : kVolumeKinds) {
-    volume_path(cr, v, object.volumes, kind);
+    volume_path(pen, v, object.volumes, kind);
     stroke_with(canvas, look_of(kind), line_scale);
   }
-  cairo_restore(cr);
+  pen.restore();
 }
 
 // A short line in the volume's colour and dash, as in the drawing.
 void draw_swatch(const Canvas& canvas, VolumeKind kind, double x, double y, double w) {
-  cairo_move_to(canvas.cr(), x, y);
-  cairo_line_to(canvas.cr(), x + w, y);
+  canvas.pen().move_to(x, y);
+  canvas.pen().line_to(x + w, y);
   stroke_with(canvas, look_of(kind));
 }
 
 void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
-  cairo_t* cr = canvas.cr();
-  cairo_move_to(cr, x0, y0);
-  cairo_line_to(cr, x1, y1);
-  cairo_set_source_rgb(cr, 0.8, 0.8, 0.8);
-  cairo_set_line_width(cr, 0.8);
-  cairo_stroke(cr);
+  Drawing& pen = canvas.pen();
+  pen.move_to(x0, y0);
+  pen.line_to(x1, y1);
+  pen.set_color({0.8, 0.8, 0.8});
+  pen.set_line_width(0.8);
+  pen.stroke();
 }
 
 TextStyle text_style(const Theme& theme, double size_factor, bool bold = false) {
@@ -415,8 +416,8 @@ SceneLayout layout_scene(const Theme& theme, const VolumeFigure& figure) {
 
 }  // namespace
 
-void render_volumes(const VolumeFigure& figure, const Theme& theme, const std::string& path) {
-  const Format format = format_for_path(path);
+DisplayList draw_volumes_figure(const VolumeFigure& figure, const Theme& theme,
+                                const TextMeasurer& measurer) {
   check_size(theme);
   if (figure.objects.empty()) throw InputError("", "/objects", "there is no object to draw");
   double height = theme.height;
@@ -425,24 +426,25 @@ void render_volumes(const VolumeFigure& figure, const Theme& theme, const std::s
     layout = layout_scene(theme, figure);
     height = std::min(10000.0, layout.height);
   }
-  Canvas canvas(format, path, theme.width, height, theme.font);
+  DisplayList list(theme.width, height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, height);
   canvas.fill_box({0, 0, theme.width, height}, parse_color(theme.background));
   if (figure.single)
     draw_single(canvas, theme, figure);
   else
     draw_scene(canvas, theme, figure, layout);
-  canvas.finish();
+  return list;
 }
 
 // --- the grading figure -------------------------------------------------------------------
 
 namespace {
 
-void outline_path(cairo_t* cr, const WorldView& v, const VolumeOutline& o) {
+void outline_path(Drawing& pen, const WorldView& v, const VolumeOutline& o) {
   if (o.circle)
-    shape_path(cr, v, *o.circle);
+    shape_path(pen, v, *o.circle);
   else
-    polygon_path(cr, v, o.polygon);
+    polygon_path(pen, v, o.polygon);
 }
 
 Rect check_world(const VolumeCheckFigure& f) {
@@ -472,7 +474,7 @@ std::string grid_number(const Theme& theme, double v) {
 // A grid of whole units (or 2, 5, 10, ...) with numbers, so that corners can
 // be read off the printed page.
 void draw_grid(const Canvas& canvas, const Theme& theme, const WorldView& v) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   const Rect& w = v.world;
   const double span = std::max(w.width(), w.height());
   double step = 1;
@@ -482,17 +484,17 @@ void draw_grid(const Canvas& canvas, const Theme& theme, const WorldView& v) {
   const double y0 = std::ceil(w.min.y / step) * step;
   TextStyle label = text_style(theme, 0.7);
   label.color = mix(label.color, {1, 1, 1}, 0.45);
-  cairo_set_line_width(cr, 0.5);
-  cairo_set_source_rgb(cr, 0.86, 0.88, 0.92);
+  pen.set_line_width(0.5);
+  pen.set_color({0.86, 0.88, 0.92});
   for (double x = x0; x <= w.max.x; x += step) {
-    cairo_move_to(cr, v.px(x), v.py(w.min.y));
-    cairo_line_to(cr, v.px(x), v.py(w.max.y));
+    pen.move_to(v.px(x), v.py(w.min.y));
+    pen.line_to(v.px(x), v.py(w.max.y));
   }
   for (double y = y0; y <= w.max.y; y += step) {
-    cairo_move_to(cr, v.px(w.min.x), v.py(y));
-    cairo_line_to(cr, v.px(w.max.x), v.py(y));
+    pen.move_to(v.px(w.min.x), v.py(y));
+    pen.line_to(v.px(w.max.x), v.py(y));
   }
-  cairo_stroke(cr);
+  pen.stroke();
   const int every = span / step > 15 ? 2 : 1;
   int k = 0;
   for (double x = x0; x <= w.max.x; x += step, ++k)
@@ -507,7 +509,7 @@ void draw_grid(const Canvas& canvas, const Theme& theme, const WorldView& v) {
 }
 
 void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigure& f) {
-  cairo_t* cr = canvas.cr();
+  Drawing& pen = canvas.pen();
   const double W = theme.width, H = theme.height, margin = margin_of(theme);
   const TextStyle title = text_style(theme, 1.15, true);
   const bool cs = theme.language == "cs";
@@ -530,32 +532,32 @@ void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigur
     draw_grid(canvas, theme, v);
     const Rgb shape_line = mix(parse_color(theme.text), {1, 1, 1}, 0.2);
     for (const Shape& shape : f.shapes) {
-      shape_path(cr, v, shape);
+      shape_path(pen, v, shape);
       if (has_no_area(shape)) {
         canvas.set_color(shape_line);
-        cairo_set_line_width(cr, 3.2);
-        cairo_stroke(cr);
+        pen.set_line_width(3.2);
+        pen.stroke();
       } else {
         canvas.set_color({0.84, 0.84, 0.84}, 0.85);
-        cairo_fill_preserve(cr);
+        pen.fill_preserve();
         canvas.set_color(shape_line);
-        cairo_set_line_width(cr, 1.4);
-        cairo_stroke(cr);
+        pen.set_line_width(1.4);
+        pen.stroke();
       }
     }
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    pen.set_line_join(LineJoin::round);
     for (const Rect& c : f.cells) {
-      cairo_rectangle(cr, v.px(c.min.x), v.py(c.max.y), c.width() * v.scale, c.height() * v.scale);
-      cairo_set_source_rgba(cr, 0.45, 0.45, 0.5, 0.6);
-      cairo_set_line_width(cr, 0.7);
-      cairo_stroke(cr);
+      pen.rectangle(v.px(c.min.x), v.py(c.max.y), c.width() * v.scale, c.height() * v.scale);
+      pen.set_color({0.45, 0.45, 0.5}, 0.6);
+      pen.set_line_width(0.7);
+      pen.stroke();
     }
     for (const VolumeOutline& o : f.expected) {
-      outline_path(cr, v, o);
+      outline_path(pen, v, o);
       stroke_with(canvas, look_of(o.kind), 1.1 * o.weight);
     }
     for (const VolumeOutline& o : f.got) {
-      outline_path(cr, v, o);
+      outline_path(pen, v, o);
       VolumeLook red{parse_color("#c0152f"), {6, 3}, 2.6};
       stroke_with(canvas, red, 1);
     }
@@ -610,13 +612,13 @@ void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigur
       canvas.draw_text(text, small, chosen.cx(), chosen.cy(), 0.5, 0.5);
     }
     if (f.marked) {
-      cairo_new_sub_path(cr);
-      cairo_arc(cr, v.px(f.marked->x), v.py(f.marked->y), 7, 0, 2 * std::numbers::pi);
+      pen.new_sub_path();
+      pen.arc(v.px(f.marked->x), v.py(f.marked->y), 7, 0, 2 * std::numbers::pi);
       canvas.set_color(parse_color("#c0152f"));
-      cairo_set_line_width(cr, 2.4);
-      cairo_stroke(cr);
-      cairo_arc(cr, v.px(f.marked->x), v.py(f.marked->y), 2.2, 0, 2 * std::numbers::pi);
-      cairo_fill(cr);
+      pen.set_line_width(2.4);
+      pen.stroke();
+      pen.arc(v.px(f.marked->x), v.py(f.marked->y), 2.2, 0, 2 * std::numbers::pi);
+      pen.fill();
     }
   }
   if (!notes.empty())
@@ -625,38 +627,17 @@ void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigur
 
 }  // namespace
 
-void render_volume_check(const VolumeCheckFigure& figure, const Theme& theme,
-                         const std::string& path) {
-  render_volume_pages({figure}, theme, path);
-}
-
-std::vector<std::string> render_volume_pages(const std::vector<VolumeCheckFigure>& pages,
-                                             const Theme& theme, const std::string& path) {
-  const Format format = format_for_path(path);
+DisplayList draw_volume_pages(const std::vector<VolumeCheckFigure>& pages, const Theme& theme,
+                              const TextMeasurer& measurer) {
   check_size(theme);
-  std::vector<std::string> written;
-  if (pages.empty()) return written;
-  if (format == Format::pdf) {
-    Canvas canvas(format, path, theme.width, theme.height, theme.font);
-    canvas.set_pdf_creation_date("2000-01-01T00:00:00Z");
-    for (std::size_t i = 0; i < pages.size(); ++i) {
-      if (i > 0) canvas.next_page();
-      canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
-      draw_check(canvas, theme, pages[i]);
-    }
-    canvas.finish();
-    written.push_back(path);
-    return written;
-  }
+  DisplayList list(theme.width, theme.height, theme.font, measurer);
+  const Canvas canvas(list, theme.width, theme.height);
   for (std::size_t i = 0; i < pages.size(); ++i) {
-    const std::string out = i == 0 ? path : solution_path(path, static_cast<int>(i) - 1);
-    Canvas canvas(format, out, theme.width, theme.height, theme.font);
+    if (i > 0) canvas.next_page();
     canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
     draw_check(canvas, theme, pages[i]);
-    canvas.finish();
-    written.push_back(out);
   }
-  return written;
+  return list;
 }
 
 }  // namespace scenetree::render

@@ -51,10 +51,10 @@ const char* entry_text(const Theme& theme, GridEntry entry) {
 
 void draw_walk_panel(const Canvas& canvas, const Theme& theme, const Trace& trace, int index,
                      const Box& box) {
-  cairo_t* cr = canvas.cr();
-  cairo_save(cr);
-  cairo_rectangle(cr, box.x, box.y, box.w, box.h);
-  cairo_clip(cr);
+  Drawing& pen = canvas.pen();
+  pen.save();
+  pen.rectangle(box.x, box.y, box.w, box.h);
+  pen.clip();
   const bool cs = theme.language == "cs";
   const double title_h =
       draw_panel_title(canvas, theme, tr(theme, "Grid walk", "Průchod mřížkou"), box);
@@ -129,7 +129,7 @@ void draw_walk_panel(const Canvas& canvas, const Theme& theme, const Trace& trac
     list.wrap_width = box.w - 12;
     canvas.draw_text(visited, list, box.x + 6, y);
   }
-  cairo_restore(cr);
+  pen.restore();
 }
 
 }  // namespace scenetree::render::detail

@@ -1,0 +1,485 @@
+#include <scenetree/render/display_list.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace scenetree::render {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// DejaVu Sans: the average advance of running text and the line height
+// (ascent + descent), in ems.
+constexpr double kAverageAdvance = 0.58;
+constexpr double kBoldWidening = 1.08;
+constexpr double kLineHeight = 1.164;
+
+// The characters of a markup text with their relative sizes (1 or the
+// subscript's 0.7), tags dropped and entities decoded to one character.
+struct Glyph {
+  bool space = false;
+  bool newline = false;
+  double scale = 1;
+};
+
+std::vector<Glyph> glyphs_of(const std::string& markup) {
+  std::vector<Glyph> out;
+  int small = 0;  // depth of <sub> and of spans that shrink
+  std::vector<bool> span_shrinks;
+  for (std::size_t i = 0; i < markup.size();) {
+    const char c = markup[i];
+    if (c == '<') {
+      const std::size_t end = markup.find('>', i);
+      if (end == std::string::npos) break;
+      const std::string tag = markup.substr(i + 1, end - i - 1);
+      if (tag == "sub" || tag == "sup" || tag == "small") {
+        ++small;
+      } else if (tag == "/sub" || tag == "/sup" || tag == "/small") {
+        small = std::max(0, small - 1);
+      } else if (tag.rfind("span", 0) == 0) {
+        const bool shrinks = tag.find("size=\"") != std::string::npos;
+        span_shrinks.push_back(shrinks);
+        small += shrinks;
+      } else if (tag == "/span" && !span_shrinks.empty()) {
+        small -= span_shrinks.back();
+        span_shrinks.pop_back();
+      }
+      i = end + 1;
+      continue;
+    }
+    Glyph g;
+    g.scale = small > 0 ? 0.7 : 1;
+    if (c == '&') {
+      const std::size_t end = markup.find(';', i);
+      i = end == std::string::npos ? i + 1 : end + 1;
+    } else {
+      g.space = c == ' ';
+      g.newline = c == '\n';
+      // One glyph per UTF-8 sequence: skip the continuation bytes.
+      ++i;
+      while (i < markup.size() && (static_cast<unsigned char>(markup[i]) & 0xC0) == 0x80) ++i;
+    }
+    out.push_back(g);
+  }
+  return out;
+}
+
+const char* cap_name(LineCap cap) {
+  return cap == LineCap::butt ? "butt" : cap == LineCap::round ? "round" : "square";
+}
+const char* join_name(LineJoin join) {
+  return join == LineJoin::miter ? "miter" : join == LineJoin::round ? "round" : "bevel";
+}
+
+json color_json(const std::array<double, 6>& v) {
+  return json::array({v[0], v[1], v[2], v[3]});
+}
+
+json segment_json(const PathSegment& s) {
+  json out = json::array({std::string(1, s.verb)});
+  const int count = s.verb == 'M' || s.verb == 'L' ? 2
+                    : s.verb == 'C'                ? 6
+                    : s.verb == 'A'                ? 5
+                    : s.verb == 'R'                ? 4
+                                                   : 0;
+  for (int i = 0; i < count; ++i) out.push_back(s.v[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+json op_json(const DrawOp& op) {
+  json out;
+  auto numbers = [&](const char* name, int count) {
+    json values = json::array();
+    for (int i = 0; i < count; ++i) values.push_back(op.v[static_cast<std::size_t>(i)]);
+    out[name] = values;
+  };
+  switch (op.kind) {
+    case DrawOp::Kind::path: {
+      out["op"] = "path";
+      json d = json::array();
+      for (const PathSegment& s : op.path) d.push_back(segment_json(s));
+      out["d"] = d;
+      break;
+    }
+    case DrawOp::Kind::color:
+      out["op"] = "color";
+      out["rgba"] = color_json(op.v);
+      break;
+    case DrawOp::Kind::line_width:
+      out["op"] = "line_width";
+      out["width"] = op.v[0];
+      break;
+    case DrawOp::Kind::dash:
+      out["op"] = "dash";
+      out["dashes"] = op.dashes;
+      out["offset"] = op.v[0];
+      break;
+    case DrawOp::Kind::line_cap:
+      out["op"] = "line_cap";
+      out["cap"] = cap_name(static_cast<LineCap>(op.v[0]));
+      break;
+    case DrawOp::Kind::line_join:
+      out["op"] = "line_join";
+      out["join"] = join_name(static_cast<LineJoin>(op.v[0]));
+      break;
+    case DrawOp::Kind::translate:
+      out["op"] = "translate";
+      numbers("by", 2);
+      break;
+    case DrawOp::Kind::scale:
+      out["op"] = "scale";
+      numbers("by", 2);
+      break;
+    case DrawOp::Kind::rotate:
+      out["op"] = "rotate";
+      out["radians"] = op.v[0];
+      break;
+    case DrawOp::Kind::transform:
+      out["op"] = "transform";
+      numbers("matrix", 6);
+      break;
+    case DrawOp::Kind::save:
+      out["op"] = "save";
+      break;
+    case DrawOp::Kind::restore:
+      out["op"] = "restore";
+      break;
+    case DrawOp::Kind::fill:
+      out["op"] = "fill";
+      break;
+    case DrawOp::Kind::fill_preserve:
+      out["op"] = "fill";
+      out["preserve"] = true;
+      break;
+    case DrawOp::Kind::stroke:
+      out["op"] = "stroke";
+      break;
+    case DrawOp::Kind::stroke_preserve:
+      out["op"] = "stroke";
+      out["preserve"] = true;
+      break;
+    case DrawOp::Kind::clip:
+      out["op"] = "clip";
+      break;
+    case DrawOp::Kind::text: {
+      out["op"] = "text";
+      out["markup"] = op.text;
+      out["box"] = json::array({op.box.x, op.box.y, op.box.w, op.box.h});
+      out["size"] = op.style.size;
+      if (op.style.bold) out["bold"] = true;
+      if (op.style.italic) out["italic"] = true;
+      out["rgba"] =
+          json::array({op.style.color.r, op.style.color.g, op.style.color.b, op.style.alpha});
+      if (op.style.wrap_width > 0) out["wrap"] = op.style.wrap_width;
+      if (op.style.align != 0) out["align"] = op.style.align == 1 ? "center" : "right";
+      if (op.style.halo) out["halo"] = true;
+      break;
+    }
+    case DrawOp::Kind::begin_group:
+      out["op"] = "group";
+      out["id"] = op.text;
+      break;
+    case DrawOp::Kind::end_group:
+      out["op"] = "end_group";
+      break;
+  }
+  return out;
+}
+
+}  // namespace
+
+Box ApproximateTextMeasurer::measure(const std::string& markup, const TextStyle& style) const {
+  const double size = std::max(1.0, style.size);
+  const double advance = size * kAverageAdvance * (style.bold ? kBoldWidening : 1);
+  const std::vector<Glyph> glyphs = glyphs_of(markup);
+  double widest = 0;
+  double line = 0;
+  int lines = 1;
+  // Greedy wrapping at spaces: a word that does not fit starts a new line.
+  double word = 0;
+  auto end_word = [&] {
+    if (style.wrap_width > 0 && line > 0 && line + word > style.wrap_width) {
+      widest = std::max(widest, line);
+      ++lines;
+      line = 0;
+    }
+    line += word;
+    word = 0;
+  };
+  for (const Glyph& g : glyphs) {
+    if (g.newline) {
+      end_word();
+      widest = std::max(widest, line);
+      ++lines;
+      line = 0;
+      continue;
+    }
+    word += advance * g.scale;
+    if (g.space) end_word();
+  }
+  end_word();
+  widest = std::max(widest, line);
+  const double w = style.wrap_width > 0 ? style.wrap_width : widest;
+  return {0, 0, w, lines * size * kLineHeight};
+}
+
+DisplayList::DisplayList(double width, double height, std::string font,
+                         const TextMeasurer& measurer)
+    : width_(width), height_(height), font_(std::move(font)), measurer_(&measurer) {
+  pages_.emplace_back();
+}
+
+DrawOp& DisplayList::op(DrawOp::Kind kind) {
+  DrawOp& added = pages_.back().ops.emplace_back();
+  added.kind = kind;
+  return added;
+}
+
+void DisplayList::segment(char verb, std::array<double, 6> v) {
+  std::vector<DrawOp>& ops = pages_.back().ops;
+  if (ops.empty() || ops.back().kind != DrawOp::Kind::path) op(DrawOp::Kind::path);
+  ops.back().path.push_back({verb, v});
+}
+
+void DisplayList::next_page() {
+  pages_.emplace_back();
+}
+
+void DisplayList::move_to(double x, double y) {
+  segment('M', {x, y});
+}
+void DisplayList::line_to(double x, double y) {
+  segment('L', {x, y});
+}
+void DisplayList::curve_to(double x1, double y1, double x2, double y2, double x3, double y3) {
+  segment('C', {x1, y1, x2, y2, x3, y3});
+}
+void DisplayList::arc(double cx, double cy, double radius, double a0, double a1) {
+  segment('A', {cx, cy, radius, a0, a1});
+}
+void DisplayList::rectangle(double x, double y, double w, double h) {
+  segment('R', {x, y, w, h});
+}
+void DisplayList::close_path() {
+  segment('Z', {});
+}
+void DisplayList::new_sub_path() {
+  segment('N', {});
+}
+
+void DisplayList::save() {
+  op(DrawOp::Kind::save);
+}
+void DisplayList::restore() {
+  op(DrawOp::Kind::restore);
+}
+void DisplayList::set_color(Rgb color, double alpha) {
+  op(DrawOp::Kind::color).v = {color.r, color.g, color.b, alpha};
+}
+void DisplayList::set_line_width(double width) {
+  op(DrawOp::Kind::line_width).v[0] = width;
+}
+void DisplayList::set_dash(std::span<const double> dashes, double offset) {
+  DrawOp& added = op(DrawOp::Kind::dash);
+  added.dashes.assign(dashes.begin(), dashes.end());
+  added.v[0] = offset;
+}
+void DisplayList::set_line_cap(LineCap cap) {
+  op(DrawOp::Kind::line_cap).v[0] = static_cast<double>(cap);
+}
+void DisplayList::set_line_join(LineJoin join) {
+  op(DrawOp::Kind::line_join).v[0] = static_cast<double>(join);
+}
+void DisplayList::translate(double dx, double dy) {
+  op(DrawOp::Kind::translate).v = {dx, dy};
+}
+void DisplayList::scale(double sx, double sy) {
+  op(DrawOp::Kind::scale).v = {sx, sy};
+}
+void DisplayList::rotate(double radians) {
+  op(DrawOp::Kind::rotate).v[0] = radians;
+}
+void DisplayList::transform(const Matrix& m) {
+  op(DrawOp::Kind::transform).v = {m.xx, m.yx, m.xy, m.yy, m.x0, m.y0};
+}
+
+void DisplayList::fill() {
+  op(DrawOp::Kind::fill);
+}
+void DisplayList::fill_preserve() {
+  op(DrawOp::Kind::fill_preserve);
+}
+void DisplayList::stroke() {
+  op(DrawOp::Kind::stroke);
+}
+void DisplayList::stroke_preserve() {
+  op(DrawOp::Kind::stroke_preserve);
+}
+void DisplayList::clip() {
+  op(DrawOp::Kind::clip);
+}
+
+void DisplayList::text(const std::string& markup, const TextStyle& style, const Box& box) {
+  DrawOp& added = op(DrawOp::Kind::text);
+  added.text = markup;
+  added.style = style;
+  added.box = box;
+}
+void DisplayList::begin_group(const std::string& id) {
+  op(DrawOp::Kind::begin_group).text = id;
+}
+void DisplayList::end_group() {
+  op(DrawOp::Kind::end_group);
+}
+
+void replay(const DisplayList& list, std::size_t page, Drawing& target) {
+  for (const DrawOp& op : list.pages().at(page).ops) {
+    const auto& v = op.v;
+    switch (op.kind) {
+      case DrawOp::Kind::path:
+        for (const PathSegment& s : op.path) {
+          const auto& p = s.v;
+          switch (s.verb) {
+            case 'M':
+              target.move_to(p[0], p[1]);
+              break;
+            case 'L':
+              target.line_to(p[0], p[1]);
+              break;
+            case 'C':
+              target.curve_to(p[0], p[1], p[2], p[3], p[4], p[5]);
+              break;
+            case 'A':
+              target.arc(p[0], p[1], p[2], p[3], p[4]);
+              break;
+            case 'R':
+              target.rectangle(p[0], p[1], p[2], p[3]);
+              break;
+            case 'Z':
+              target.close_path();
+              break;
+            default:
+              target.new_sub_path();
+          }
+        }
+        break;
+      case DrawOp::Kind::color:
+        target.set_color({v[0], v[1], v[2]}, v[3]);
+        break;
+      case DrawOp::Kind::line_width:
+        target.set_line_width(v[0]);
+        break;
+      case DrawOp::Kind::dash:
+        target.set_dash(op.dashes, v[0]);
+        break;
+      case DrawOp::Kind::line_cap:
+        target.set_line_cap(static_cast<LineCap>(v[0]));
+        break;
+      case DrawOp::Kind::line_join:
+        target.set_line_join(static_cast<LineJoin>(v[0]));
+        break;
+      case DrawOp::Kind::translate:
+        target.translate(v[0], v[1]);
+        break;
+      case DrawOp::Kind::scale:
+        target.scale(v[0], v[1]);
+        break;
+      case DrawOp::Kind::rotate:
+        target.rotate(v[0]);
+        break;
+      case DrawOp::Kind::transform:
+        target.transform({v[0], v[1], v[2], v[3], v[4], v[5]});
+        break;
+      case DrawOp::Kind::save:
+        target.save();
+        break;
+      case DrawOp::Kind::restore:
+        target.restore();
+        break;
+      case DrawOp::Kind::fill:
+        target.fill();
+        break;
+      case DrawOp::Kind::fill_preserve:
+        target.fill_preserve();
+        break;
+      case DrawOp::Kind::stroke:
+        target.stroke();
+        break;
+      case DrawOp::Kind::stroke_preserve:
+        target.stroke_preserve();
+        break;
+      case DrawOp::Kind::clip:
+        target.clip();
+        break;
+      case DrawOp::Kind::text:
+        target.text(op.text, op.style, op.box);
+        break;
+      case DrawOp::Kind::begin_group:
+        target.begin_group(op.text);
+        break;
+      case DrawOp::Kind::end_group:
+        target.end_group();
+        break;
+    }
+  }
+}
+
+nlohmann::ordered_json to_json(const DisplayList& list) {
+  json out;
+  out["format"] = kDisplayListFormat;
+  out["width"] = list.width();
+  out["height"] = list.height();
+  out["font"] = list.font();
+  json pages = json::array();
+  for (const DisplayPage& page : list.pages()) {
+    json ops = json::array();
+    for (const DrawOp& op : page.ops) ops.push_back(op_json(op));
+    pages.push_back(ops);
+  }
+  out["pages"] = pages;
+  return out;
+}
+
+std::vector<TextRun> text_runs(const DisplayList& list, std::size_t page) {
+  std::vector<TextRun> runs;
+  std::vector<std::string> groups;
+  std::vector<bool> transformed_at_save;
+  bool transformed = false;
+  for (const DrawOp& op : list.pages().at(page).ops) {
+    switch (op.kind) {
+      case DrawOp::Kind::begin_group:
+        groups.push_back(op.text);
+        break;
+      case DrawOp::Kind::end_group:
+        if (!groups.empty()) groups.pop_back();
+        break;
+      case DrawOp::Kind::save:
+        transformed_at_save.push_back(transformed);
+        break;
+      case DrawOp::Kind::restore:
+        if (!transformed_at_save.empty()) {
+          transformed = transformed_at_save.back();
+          transformed_at_save.pop_back();
+        }
+        break;
+      case DrawOp::Kind::translate:
+      case DrawOp::Kind::scale:
+      case DrawOp::Kind::rotate:
+      case DrawOp::Kind::transform:
+        transformed = true;
+        break;
+      case DrawOp::Kind::text: {
+        TextRun run{op.text, op.style, op.box, {}, transformed};
+        for (const std::string& g : groups) run.group += (run.group.empty() ? "" : "/") + g;
+        runs.push_back(std::move(run));
+        break;
+      }
+      default:
+        break;
+    }
+  }
+  return runs;
+}
+
+}  // namespace scenetree::render
