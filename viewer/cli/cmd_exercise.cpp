@@ -10,6 +10,7 @@
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/grade/grade.hpp>
+#include <scenetree/grade/sheets.hpp>
 #include <scenetree/grade/submission.hpp>
 #include <scenetree/grade/variants.hpp>
 #include <scenetree/grade/volumes_grade.hpp>
@@ -138,63 +139,16 @@ std::vector<render::SheetSolution> solutions_by_params(const io::Exercise& ex) {
   return out;
 }
 
-std::vector<render::SheetSolution> solutions_of(const grade::GradingExercise& gx) {
-  std::vector<render::SheetSolution> out;
-  for (const grade::Part& part : gx.parts) {
-    render::SheetSolution solution;
-    solution.trace = part.reference.trace;
-    solution.tree = part.reference.tree;
-    if (part.kind.ends_with("-point-query")) solution.point = gx.exercise.point;
-    out.push_back(std::move(solution));
-  }
-  return out;
-}
-
-// The task page's figure: the scene, with the ray for a traversal. A tree's
-// cells appear only where the student cannot derive them by a stated rule:
-// the BSP tree's lines (any body edge may be chosen). kD-trees, quadtrees
-// and BVHs follow the rule the task states (KD1: "build the kD-tree"), so
-// their cells would give the answer away (docs/grading.md, "Task sheets").
-render::Sheet sheet_of(const io::Exercise& ex, std::vector<render::SheetSolution> solutions) {
-  render::Sheet sheet;
-  sheet.id = ex.id;
-  sheet.title = ex.title;
-  sheet.task = ex.task;
-  sheet.scene = ex.scene;
-  sheet.scene.rays.clear();
-  const bool traversal = ex.kind.ends_with("-traversal");
-  if (traversal && !ex.scene.rays.empty())
-    sheet.ray = ex.scene.rays.at(static_cast<std::size_t>(ex.ray));
-  sheet.point = ex.point;
-  if (traversal && io::structure_kind_of(ex.kind) == StructureKind::bsp && !solutions.empty() &&
-      solutions[0].trace)
-    sheet.tree = solutions[0].trace->tree;
-  sheet.solutions = std::move(solutions);
-  return sheet;
-}
-
 render::Sheet sheet_for(const io::Exercise& ex) {
   std::vector<render::SheetSolution> solutions;
   try {
-    solutions = solutions_of(grade::prepare(ex));
+    solutions = grade::sheet_solutions(grade::prepare(ex));
   } catch (const InputError&) {
     // Kinds the grader cannot prepare yet still get a sheet; anything really
     // wrong with the exercise fails here again, with its own message.
     solutions = solutions_by_params(ex);
   }
-  return sheet_of(ex, std::move(solutions));
-}
-
-// A scene-graph exercise's sheet: what its task pictures follows its kind.
-render::SceneGraphSheet scenegraph_sheet_of(const io::Exercise& ex) {
-  if (!ex.graph) throw InputError(ex.file, "/graph", "a scene-graph exercise needs its \"graph\"");
-  render::SceneGraphSheet sheet;
-  sheet.id = ex.id;
-  sheet.title = ex.title;
-  sheet.task = ex.task;
-  sheet.task_kind = render::scenegraph_task_of(ex.kind);
-  sheet.graph = *ex.graph;
-  return sheet;
+  return grade::task_sheet(ex, std::move(solutions));
 }
 
 int run_sheet(const ExerciseOptions& options) {
@@ -212,7 +166,7 @@ int run_sheet(const ExerciseOptions& options) {
     // The pictured object (or graph) on the task page, the graph as the solution.
     grade::prepare(ex);  // checks the exercise
     for (const std::string& path :
-         render::render_scenegraph_sheet(scenegraph_sheet_of(ex), theme, options.output))
+         render::render_scenegraph_sheet(grade::scenegraph_sheet(ex), theme, options.output))
       std::cout << path << "\n";
     return 0;
   }
@@ -252,7 +206,7 @@ int run_variants(const ExerciseOptions& options) {
     if (io::is_volume_kind(v.exercise.kind))
       render::render_volume_pages(grade::volume_sheet(v.exercise), theme, stem + "-sheet.pdf");
     else
-      render::render_sheet(sheet_of(v.exercise, solutions_of(v.graded)), theme,
+      render::render_sheet(grade::task_sheet(v.exercise, grade::sheet_solutions(v.graded)), theme,
                            stem + "-sheet.pdf");
     std::cout << stem << ".json\n";
   }

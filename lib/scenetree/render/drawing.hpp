@@ -85,7 +85,8 @@ class Drawing {
 
   virtual const TextMeasurer& measurer() const = 0;
   /// Ends the page; what follows goes on the next one (a PDF's next page, a
-  /// display list's next page). The state starts afresh.
+  /// display list's next page). The state carries over, as in Cairo: the
+  /// views leave it as they found it (save and restore in pairs).
   virtual void next_page() = 0;
 
   // The current path.

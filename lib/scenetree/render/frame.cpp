@@ -200,6 +200,7 @@ void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1)
 // the right end; the left part shrinks when the line is too long.
 void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
                  const std::string& rest, const std::string& right) {
+  const Group group(canvas, "header");
   TextStyle style = frame_header_style(theme);
   TextStyle right_style = style;
   right_style.size = theme.font_size * 0.95;
@@ -308,6 +309,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
   style.size = layout.caption_size;
   style.color = parse_color(theme.text);
   style.wrap_width = layout.caption.w;
+  const Group group(canvas, "caption");
   Drawing& pen = canvas.pen();
   pen.save();
   pen.rectangle(layout.caption.x, layout.caption.y - 2, layout.caption.w, layout.caption.h + 4);

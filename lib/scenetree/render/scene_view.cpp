@@ -322,6 +322,7 @@ Box scene_panel_extent(const Canvas& canvas, const Theme& theme, const Scene& sc
 
 void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& scene,
                       const SceneMarks& marks, const Box& box) {
+  const Group group(canvas, "scene");
   Drawing& pen = canvas.pen();
   const WorldView v = panel_view(canvas, theme, scene, marks, box);
   if (v.scale <= 0) return;

@@ -374,6 +374,7 @@ void arrow_head(Drawing& pen, double x, double y, double dx, double dy, double s
 
 void draw_legend(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                  const Box& box) {
+  const Group group(canvas, "legend");
   if (box.h <= 0) return;
   Drawing& pen = canvas.pen();
   std::vector<GraphNodeType> kinds;
@@ -416,6 +417,7 @@ void draw_legend(const Canvas& canvas, const Theme& theme, const SceneGraph& gra
 
 void draw_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                   const DiagramLayout& layout, const DiagramMarks& marks) {
+  const Group group(canvas, "graph");
   Drawing& pen = canvas.pen();
   const int count = graph.size();
   if (count == 0) return;
@@ -736,6 +738,7 @@ void draw_light(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
 void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                 const Evaluation& evaluation, const SceneWindow& window, const Box& area,
                 const SceneMarksSG& marks) {
+  const Group group(canvas, "scene");
   Drawing& pen = canvas.pen();
   const bool cs = theme.language == "cs";
   const std::optional<WorldGrid> grid = marks.grid ? world_grid(window) : std::nullopt;
@@ -974,6 +977,7 @@ double draw_matrix(const Canvas& canvas, const Theme& theme, const std::string& 
 
 void draw_stack_column(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                        const EvaluationStep& step, int max_entries, const Box& box) {
+  const Group group(canvas, "stack");
   const double title_h =
       draw_panel_title(canvas, theme, tr(theme, "Transform stack", "Zásobník transformací"), box);
   // Sized for the deepest stack of the trace, so the column does not jump.
@@ -1049,6 +1053,7 @@ std::string light_list(const Theme& theme, const SceneGraph& graph, const Evalua
 
 void draw_state_panel(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                       const Evaluation& evaluation, const EvaluationStep& step, const Box& box) {
+  const Group group(canvas, "state");
   const double title_h = draw_panel_title(canvas, theme, tr(theme, "State", "Stav"), box);
   TextStyle style = text_style(theme, theme.font_size * 0.78);
   style.wrap_width = box.w - theme.font_size * 1.4;
@@ -1173,6 +1178,7 @@ std::string semantics_text(const Theme& theme, Semantics s) {
 
 void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
                  const std::string& rest, const std::string& right) {
+  const Group group(canvas, "header");
   TextStyle style = frame_header_style(theme);
   TextStyle right_style = style;
   right_style.size = theme.font_size * 0.95;
@@ -1235,6 +1241,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
             layout.caption.y - 5);
   TextStyle style = text_style(theme, layout.caption_size);
   style.wrap_width = layout.caption.w;
+  const Group group(canvas, "caption");
   Drawing& pen = canvas.pen();
   pen.save();
   pen.rectangle(layout.caption.x, layout.caption.y - 2, layout.caption.w, layout.caption.h + 4);

@@ -44,6 +44,7 @@ void draw_sheet_rule(const Canvas& canvas, double x0, double y0, double x1, doub
 
 double draw_sheet_heading(const Canvas& canvas, const Theme& theme, const std::string& bold,
                           const std::string& rest, const std::string& right) {
+  const Group group(canvas, "heading");
   const double m = sheet_margin(theme);
   const double width = theme.width - 2 * m;
   TextStyle right_style = sheet_text_style(theme, theme.font_size * 0.95);
@@ -80,6 +81,7 @@ std::string bind_short_words(const std::string& text) {
 }
 
 Box draw_task_text(const Canvas& canvas, const Theme& theme, const Caption& task, double top) {
+  const Group group(canvas, "task");
   const double m = sheet_margin(theme);
   TextStyle style = sheet_text_style(theme, theme.font_size * 1.05);
   style.wrap_width = theme.width - 2 * m;
@@ -151,6 +153,7 @@ void draw_table_rows(const Canvas& canvas, const Theme& theme,
 
 void draw_table(const Canvas& canvas, const Theme& theme,
                 const std::vector<std::vector<std::string>>& rows, const Box& box) {
+  const Group group(canvas, "table");
   if (rows.empty()) return;
   // Up to a third larger than the body text: the table is read from afar.
   double size = theme.font_size * 1.35;

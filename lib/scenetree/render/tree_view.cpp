@@ -161,6 +161,7 @@ std::vector<double> layout_tree_x(const TreeModel& tree, const std::vector<doubl
 
 void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
                      const TreeMarks& marks, const Box& box) {
+  const Group group(canvas, "tree");
   Drawing& pen = canvas.pen();
   pen.save();
   pen.rectangle(box.x, box.y, box.w, box.h);
@@ -321,6 +322,7 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
 
 void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
                       const StackMarks& marks, const Box& box) {
+  const Group group(canvas, "stack");
   Drawing& pen = canvas.pen();
   pen.save();
   pen.rectangle(box.x, box.y, box.w, box.h);

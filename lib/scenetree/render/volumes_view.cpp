@@ -248,6 +248,7 @@ double margin_of(const Theme& theme) {
 // --- one object ----------------------------------------------------------------------------
 
 void draw_single(const Canvas& canvas, const Theme& theme, const VolumeFigure& figure) {
+  const Group group(canvas, "figure");
   const ObjectVolumes& object = figure.objects.front();
   const VolumeMeasures& m = object.measures;
   const double W = theme.width, H = theme.height, margin = margin_of(theme);
@@ -320,6 +321,7 @@ struct SceneLayout {
 
 void draw_scene(const Canvas& canvas, const Theme& theme, const VolumeFigure& figure,
                 const SceneLayout& layout) {
+  const Group group(canvas, "figure");
   const double W = theme.width, margin = margin_of(theme);
   const TextStyle title = text_style(theme, 1.15, true);
   const std::string heading =
@@ -509,6 +511,7 @@ void draw_grid(const Canvas& canvas, const Theme& theme, const WorldView& v) {
 }
 
 void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigure& f) {
+  const Group group(canvas, "figure");
   Drawing& pen = canvas.pen();
   const double W = theme.width, H = theme.height, margin = margin_of(theme);
   const TextStyle title = text_style(theme, 1.15, true);

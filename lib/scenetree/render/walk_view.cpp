@@ -51,6 +51,7 @@ const char* entry_text(const Theme& theme, GridEntry entry) {
 
 void draw_walk_panel(const Canvas& canvas, const Theme& theme, const Trace& trace, int index,
                      const Box& box) {
+  const Group group(canvas, "walk");
   Drawing& pen = canvas.pen();
   pen.save();
   pen.rectangle(box.x, box.y, box.w, box.h);
