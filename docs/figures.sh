@@ -51,9 +51,9 @@ workdir en
 
 # README.md, traversal.md: the KD1 walkthrough (the lecture's mode).
 scenetree walkthrough exercises/KD1.json -o kd1 --png >/dev/null
-frame kd1/frames/step-01.png kd1-step-01.png
-frame kd1/frames/step-03.png kd1-step-03.png
-frame kd1/frames/step-05.png kd1-step-05.png
+frame kd1/frames/step-02.png kd1-step-02.png
+frame kd1/frames/step-04.png kd1-step-04.png
+frame kd1/frames/step-06.png kd1-step-06.png
 
 # traversal.md
 scenetree build exercises/scenes/sd1.json --split sah -o sd1-sah.json 2>/dev/null
@@ -62,23 +62,23 @@ made sd1-sah.png
 scenetree render exercises/trees/kd1.json --scene exercises/scenes/sd1.json -o docs/images/kd1-tree.png
 made kd1-tree.png
 scenetree walkthrough exercises/KD1.json --ray 0.5,9,1,-0.1 -o kd1-ray2 --png >/dev/null
-frame kd1-ray2/frames/step-03.png kd1-ray2-step-03.png
+frame kd1-ray2/frames/step-04.png kd1-ray2-step-04.png
 scenetree walkthrough docs/examples/lecture-wrong.json --tree docs/examples/lecture-wrong-tree.json --mode lecture -o lw-lecture --png >/dev/null
-frame lw-lecture/frames/step-02.png lecture-wrong-lecture-step-02.png
+frame lw-lecture/frames/step-03.png lecture-wrong-lecture-step-03.png
 scenetree walkthrough docs/examples/lecture-wrong.json --tree docs/examples/lecture-wrong-tree.json --mode exact -o lw-exact --png >/dev/null
-frame lw-exact/frames/step-03.png lecture-wrong-exact-step-03.png
+frame lw-exact/frames/step-04.png lecture-wrong-exact-step-04.png
 scenetree walkthrough docs/examples/degenerate.json --tree docs/examples/degenerate-tree.json --ray 0 --mode exact -o deg --png >/dev/null
-frame deg/frames/step-01.png degenerate-along-cut-step-01.png
+frame deg/frames/step-02.png degenerate-along-cut-step-02.png
 
 # quadtree.md
 scenetree build exercises/scenes/sd1.json --structure quadtree --max-depth 3 -o qt1.json 2>/dev/null
 scenetree render qt1.json --scene exercises/scenes/sd1.json -o docs/images/qt1-tree.png
 made qt1-tree.png
 scenetree walkthrough exercises/QT1.json -o qt1 --png >/dev/null
-frame qt1/frames/step-01.png qt1-step-01.png
-frame qt1/frames/step-10.png qt1-step-10.png
+frame qt1/frames/step-02.png qt1-step-02.png
+frame qt1/frames/step-11.png qt1-step-11.png
 scenetree walkthrough docs/examples/lecture-wrong.json --structure quadtree --max-depth 1 --ray 1,3,1,0.3 --mode lecture -o qt-lw --png >/dev/null
-frame qt-lw/frames/step-03.png lecture-wrong-quadtree-step-03.png
+frame qt-lw/frames/step-04.png lecture-wrong-quadtree-step-04.png
 
 # bvh.md
 scenetree build exercises/scenes/bv1.json --structure bvh -o bv1.json 2>/dev/null
@@ -88,11 +88,11 @@ scenetree build exercises/scenes/bv1.json --structure bvh --method median -o bv1
 scenetree render bv1-median.json --scene exercises/scenes/bv1.json -o docs/images/bv1-median-tree.png
 made bv1-median-tree.png
 scenetree walkthrough exercises/BT1.json -o bt1 --png >/dev/null
-frame bt1/frames/step-01.png bt1-step-01.png
-frame bt1/frames/step-04.png bt1-step-04.png
-frame bt1/frames/step-06.png bt1-step-06.png
+frame bt1/frames/step-02.png bt1-step-02.png
+frame bt1/frames/step-05.png bt1-step-05.png
+frame bt1/frames/step-07.png bt1-step-07.png
 scenetree walkthrough exercises/scenes/bv1.json --structure bvh --method median --ray 0.5,1.8,1,0 --mode lecture -o bvm --png >/dev/null
-frame bvm/frames/step-04.png bv1-median-lecture-step-04.png
+frame bvm/frames/step-05.png bv1-median-lecture-step-05.png
 scenetree locate exercises/scenes/bv1.json --structure bvh --point 9.5,7.5 --figure docs/images/bv1-locate.png
 made bv1-locate.png
 
@@ -101,13 +101,13 @@ scenetree build exercises/scenes/sd1.json --structure grid -o sd1-grid.json 2>/d
 scenetree render sd1-grid.json --scene exercises/scenes/sd1.json -o docs/images/sd1-grid.png
 made sd1-grid.png
 scenetree walkthrough exercises/scenes/sd1.json --structure grid -o grid --png >/dev/null
-frame grid/frames/step-03.png sd1-grid-step-03.png
+frame grid/frames/step-04.png sd1-grid-step-04.png
 scenetree walkthrough docs/examples/lecture-wrong.json --structure grid --cells 2,1 --mode lecture -o grid-lw --png >/dev/null
-frame grid-lw/frames/step-01.png lecture-wrong-grid-step-01.png
+frame grid-lw/frames/step-02.png lecture-wrong-grid-step-02.png
 
 # beamer.md and cs/beamer.md (the theme draws in Czech)
 scenetree walkthrough exercises/KD1.json --theme docs/examples/theme-slides.json -o kd1-slides --png >/dev/null
-frame kd1-slides/frames/step-03.png theme-slides-step-03.png
+frame kd1-slides/frames/step-04.png theme-slides-step-04.png
 
 # formats.md
 scenetree render docs/examples/lecture-kd.json -o docs/images/lecture-kd-scene.png
@@ -118,7 +118,7 @@ scenetree build exercises/scenes/bsp1.json --structure bsp -o bsp1.json 2>/dev/n
 scenetree render bsp1.json --scene exercises/scenes/bsp1.json -o docs/images/bsp1-tree.png
 made bsp1-tree.png
 scenetree walkthrough exercises/BSP1.json -o bsp1 --png >/dev/null
-frame bsp1/frames/step-03.png bsp1-step-03.png
+frame bsp1/frames/step-04.png bsp1-step-04.png
 
 # volumes.md
 scenetree volumes exercises/scenes/bv-shapes.json -o docs/images/volumes-bv-shapes.png
@@ -150,16 +150,16 @@ scenetree build docs/examples/circle-body.json --structure obbtree -o circle-bod
 scenetree render circle-body-ot.json --scene docs/examples/circle-body.json -o docs/images/circle-body-obbtree.png
 made circle-body-obbtree.png
 scenetree walkthrough docs/examples/circle-body.json --structure circletree -o circle-body --png >/dev/null
-frame circle-body/frames/step-01.png circle-body-step-01.png
-frame circle-body/frames/step-04.png circle-body-step-04.png
+frame circle-body/frames/step-02.png circle-body-step-02.png
+frame circle-body/frames/step-05.png circle-body-step-05.png
 
 # scenegraph.md
 scenetree scenegraph render exercises/scenegraphs/sg4.json -o docs/images/sg4-overview.png
 made sg4-overview.png
 scenetree scenegraph render exercises/scenegraphs/lecture-pointer.json -o docs/images/lecture-pointer.png
 made lecture-pointer.png
-scenetree scenegraph render exercises/scenegraphs/sg4.json --step 22 -o docs/images/sg4-step-22.png
-made sg4-step-22.png
+scenetree scenegraph render exercises/scenegraphs/sg4.json --step 23 -o docs/images/sg4-step-23.png
+made sg4-step-23.png
 scenetree scenegraph render exercises/scenegraphs/lecture-wood.json --view scene -o docs/images/lecture-wood-scene.png
 made lecture-wood-scene.png
 
@@ -173,27 +173,27 @@ made cs/sd1-sah.png
 scenetree render exercises/trees/kd1.json --scene exercises/scenes/sd1.json --lang cs -o docs/images/cs/kd1-tree.png
 made cs/kd1-tree.png
 scenetree walkthrough exercises/KD1.json --lang cs -o kd1 --png >/dev/null
-frame kd1/frames/step-01.png cs/kd1-step-01.png
-frame kd1/frames/step-03.png cs/kd1-step-03.png
-frame kd1/frames/step-05.png cs/kd1-step-05.png
+frame kd1/frames/step-02.png cs/kd1-step-02.png
+frame kd1/frames/step-04.png cs/kd1-step-04.png
+frame kd1/frames/step-06.png cs/kd1-step-06.png
 scenetree walkthrough exercises/KD1.json --ray 0.5,9,1,-0.1 --lang cs -o kd1-ray2 --png >/dev/null
-frame kd1-ray2/frames/step-03.png cs/kd1-ray2-step-03.png
+frame kd1-ray2/frames/step-04.png cs/kd1-ray2-step-04.png
 scenetree walkthrough docs/examples/lecture-wrong.json --tree docs/examples/lecture-wrong-tree.json --mode lecture --lang cs -o lw-lecture --png >/dev/null
-frame lw-lecture/frames/step-02.png cs/lecture-wrong-lecture-step-02.png
+frame lw-lecture/frames/step-03.png cs/lecture-wrong-lecture-step-03.png
 scenetree walkthrough docs/examples/lecture-wrong.json --tree docs/examples/lecture-wrong-tree.json --mode exact --lang cs -o lw-exact --png >/dev/null
-frame lw-exact/frames/step-03.png cs/lecture-wrong-exact-step-03.png
+frame lw-exact/frames/step-04.png cs/lecture-wrong-exact-step-04.png
 scenetree walkthrough docs/examples/degenerate.json --tree docs/examples/degenerate-tree.json --ray 0 --mode exact --lang cs -o deg --png >/dev/null
-frame deg/frames/step-01.png cs/degenerate-along-cut-step-01.png
+frame deg/frames/step-02.png cs/degenerate-along-cut-step-02.png
 
 # cs/quadtree.md
 scenetree build exercises/scenes/sd1.json --structure quadtree --max-depth 3 -o qt1.json 2>/dev/null
 scenetree render qt1.json --scene exercises/scenes/sd1.json --lang cs -o docs/images/cs/qt1-tree.png
 made cs/qt1-tree.png
 scenetree walkthrough exercises/QT1.json --lang cs -o qt1 --png >/dev/null
-frame qt1/frames/step-01.png cs/qt1-step-01.png
-frame qt1/frames/step-10.png cs/qt1-step-10.png
+frame qt1/frames/step-02.png cs/qt1-step-02.png
+frame qt1/frames/step-11.png cs/qt1-step-11.png
 scenetree walkthrough docs/examples/lecture-wrong.json --structure quadtree --max-depth 1 --ray 1,3,1,0.3 --mode lecture --lang cs -o qt-lw --png >/dev/null
-frame qt-lw/frames/step-03.png cs/lecture-wrong-quadtree-step-03.png
+frame qt-lw/frames/step-04.png cs/lecture-wrong-quadtree-step-04.png
 
 # cs/bvh.md
 scenetree build exercises/scenes/bv1.json --structure bvh -o bv1.json 2>/dev/null
@@ -203,11 +203,11 @@ scenetree build exercises/scenes/bv1.json --structure bvh --method median -o bv1
 scenetree render bv1-median.json --scene exercises/scenes/bv1.json --lang cs -o docs/images/cs/bv1-median-tree.png
 made cs/bv1-median-tree.png
 scenetree walkthrough exercises/BT1.json --lang cs -o bt1 --png >/dev/null
-frame bt1/frames/step-01.png cs/bt1-step-01.png
-frame bt1/frames/step-04.png cs/bt1-step-04.png
-frame bt1/frames/step-06.png cs/bt1-step-06.png
+frame bt1/frames/step-02.png cs/bt1-step-02.png
+frame bt1/frames/step-05.png cs/bt1-step-05.png
+frame bt1/frames/step-07.png cs/bt1-step-07.png
 scenetree walkthrough exercises/scenes/bv1.json --structure bvh --method median --ray 0.5,1.8,1,0 --mode lecture --lang cs -o bvm --png >/dev/null
-frame bvm/frames/step-04.png cs/bv1-median-lecture-step-04.png
+frame bvm/frames/step-05.png cs/bv1-median-lecture-step-05.png
 scenetree locate exercises/scenes/bv1.json --structure bvh --point 9.5,7.5 --lang cs --figure docs/images/cs/bv1-locate.png
 made cs/bv1-locate.png
 
@@ -216,13 +216,13 @@ scenetree build exercises/scenes/sd1.json --structure grid -o sd1-grid.json 2>/d
 scenetree render sd1-grid.json --scene exercises/scenes/sd1.json --lang cs -o docs/images/cs/sd1-grid.png
 made cs/sd1-grid.png
 scenetree walkthrough exercises/scenes/sd1.json --structure grid --lang cs -o grid --png >/dev/null
-frame grid/frames/step-03.png cs/sd1-grid-step-03.png
+frame grid/frames/step-04.png cs/sd1-grid-step-04.png
 scenetree walkthrough docs/examples/lecture-wrong.json --structure grid --cells 2,1 --mode lecture --lang cs -o grid-lw --png >/dev/null
-frame grid-lw/frames/step-01.png cs/lecture-wrong-grid-step-01.png
+frame grid-lw/frames/step-02.png cs/lecture-wrong-grid-step-02.png
 
 # cs/bsp.md
 scenetree walkthrough exercises/BSP1.json -o bsp1 --png --lang cs >/dev/null
-frame bsp1/frames/step-03.png cs/bsp1-step-03.png
+frame bsp1/frames/step-04.png cs/bsp1-step-04.png
 
 # cs/volumes.md
 scenetree volumes exercises/scenes/bv-shapes.json --lang cs -o docs/images/cs/volumes-bv-shapes.png
@@ -246,14 +246,14 @@ scenetree build docs/examples/circle-body.json --structure obbtree -o circle-bod
 scenetree render circle-body-ot.json --scene docs/examples/circle-body.json --lang cs -o docs/images/cs/circle-body-obbtree.png
 made cs/circle-body-obbtree.png
 scenetree walkthrough docs/examples/circle-body.json --structure circletree --lang cs -o circle-body --png >/dev/null
-frame circle-body/frames/step-01.png cs/circle-body-step-01.png
-frame circle-body/frames/step-04.png cs/circle-body-step-04.png
+frame circle-body/frames/step-02.png cs/circle-body-step-02.png
+frame circle-body/frames/step-05.png cs/circle-body-step-05.png
 
 # cs/scenegraph.md
 scenetree scenegraph render exercises/scenegraphs/sg4.json --lang cs -o docs/images/cs/sg4-overview.png
 made cs/sg4-overview.png
-scenetree scenegraph render exercises/scenegraphs/sg4.json --step 22 --lang cs -o docs/images/cs/sg4-step-22.png
-made cs/sg4-step-22.png
+scenetree scenegraph render exercises/scenegraphs/sg4.json --step 23 --lang cs -o docs/images/cs/sg4-step-23.png
+made cs/sg4-step-23.png
 
 # ---------------------------------------------------------------- performance.md
 # The scaling plot, drawn from the 2D ray benchmark's results kept in

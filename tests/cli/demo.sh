@@ -26,13 +26,15 @@ expect_json_value "KD1 result" "$D/trace.json" '[d["result"]["object"], d["resul
 expect_json_value "every step has both captions" "$D/trace.json" \
   'all(s["caption"]["en"] and s["caption"]["cs"] for s in d["steps"])' true
 
-# frames/step-00 ... step-06, SVG and PNG, nothing more
-for i in 00 01 02 03 04 05 06; do
+# frames/step-01 ... step-07 (numbered from 1, as the frames' headers), SVG
+# and PNG, nothing more
+expect_no_file "$D/frames/step-00.svg"
+for i in 01 02 03 04 05 06 07; do
   expect_svg "$D/frames/step-$i.svg"
   expect_png "$D/frames/step-$i.png"
 done
-expect_no_file "$D/frames/step-07.svg"
-expect_no_file "$D/frames/step-07.png"
+expect_no_file "$D/frames/step-08.svg"
+expect_no_file "$D/frames/step-08.png"
 expect_eq "files in frames/" "$(ls "$D/frames" | wc -l)" 14
 
 # index.html: a self-contained page, English by default, with every step's
@@ -71,9 +73,9 @@ expect_json_value "exact mode" "$E/trace.json" 'd["mode"]' "exact"
 expect_json_value "exact: 9 steps" "$E/trace.json" 'len(d["steps"])' 9
 expect_json_value "exact result" "$E/trace.json" 'd["result"]["object"]' "C"
 expect_pdf_pages "$E/walkthrough.pdf" 9
-expect_svg "$E/frames/step-08.svg"
-expect_png "$E/frames/step-08.png"
-expect_no_file "$E/frames/step-09.svg"
+expect_svg "$E/frames/step-09.svg"
+expect_png "$E/frames/step-09.png"
+expect_no_file "$E/frames/step-10.svg"
 expect_player "$E" en
 
 # --- wrong command lines -------------------------------------------------------

@@ -58,13 +58,18 @@ check "--step 2 and --step 3 differ" bash -c '! cmp -s "$1" "$2"' _ "$TMP/x.png"
 expect_exit 0 "$ST" render "$TMP/lecture.json" --step 2 -o "$TMP/x.pdf"
 expect_pdf_pages "$TMP/x.pdf" 1
 pdftotext "$TMP/x.pdf" "$TMP/x.txt" 2>/dev/null
-check "--step 2 is the third step" grep -q 'Step 3 / 7' "$TMP/x.txt"
-expect_exit 0 "$ST" render "$TMP/lecture.json" --step 6 -o "$TMP/last.svg"
+check "--step 2 is \"Step 2 / 7\"" grep -q 'Step 2 / 7' "$TMP/x.txt"
+expect_exit 0 "$ST" render "$TMP/lecture.json" --step 1 -o "$TMP/first.pdf"
+pdftotext "$TMP/first.pdf" "$TMP/first.txt" 2>/dev/null
+check "--step 1 is the start" grep -q 'Step 1 / 7' "$TMP/first.txt"
+expect_exit 0 "$ST" render "$TMP/lecture.json" --step 7 -o "$TMP/last.svg"
 expect_svg "$TMP/last.svg"
 # without --step, an image shows the last step
 expect_exit 0 "$ST" render "$TMP/lecture.json" -o "$TMP/default.svg"
 check "an SVG of a trace is its last step" cmp -s "$TMP/default.svg" "$TMP/last.svg"
-expect_error 2 '--step: .*7 steps' "$ST" render "$TMP/lecture.json" --step 7 -o "$TMP/no.png"
+expect_error 2 '--step: the trace has 7 steps \(1 to 7\), there is no step 8' "$ST" render "$TMP/lecture.json" --step 8 -o "$TMP/no.png"
+expect_no_file "$TMP/no.png"
+expect_error 2 '--step' "$ST" render "$TMP/lecture.json" --step 0 -o "$TMP/no.png"
 expect_no_file "$TMP/no.png"
 expect_error 2 '--step' "$ST" render "$TMP/lecture.json" --step -1 -o "$TMP/no.png"
 expect_error 2 '--step' "$ST" render "$TMP/lecture.json" --step two -o "$TMP/no.png"
@@ -72,13 +77,13 @@ expect_error 2 '--step' "$ST" render "$TMP/lecture.json" --step two -o "$TMP/no.
 # --frames DIR: one file per step
 expect_exit 0 "$ST" render "$TMP/lecture.json" --frames "$TMP/frames"
 expect_eq "--frames writes 7 files" "$(ls "$TMP/frames" | wc -l)" 7
-for i in 00 01 02 03 04 05 06; do expect_svg "$TMP/frames/step-$i.svg"; done
+for i in 01 02 03 04 05 06 07; do expect_svg "$TMP/frames/step-$i.svg"; done
 # (Cairo numbers its surfaces per process: <g id="surfaceN"> may differ)
 same_svg() { cmp -s <(sed 's/surface[0-9]*/surface/g' "$1") <(sed 's/surface[0-9]*/surface/g' "$2"); }
-check "frames/step-06.svg = --step 6" same_svg "$TMP/frames/step-06.svg" "$TMP/last.svg"
+check "frames/step-07.svg = --step 7" same_svg "$TMP/frames/step-07.svg" "$TMP/last.svg"
 expect_exit 0 "$ST" render "$TMP/exact.json" --frames "$TMP/frames-png/deeper" --frame-format png
 expect_eq "--frames (png, exact) writes 9 files" "$(ls "$TMP/frames-png/deeper" | wc -l)" 9
-expect_png "$TMP/frames-png/deeper/step-08.png"
+expect_png "$TMP/frames-png/deeper/step-09.png"
 # --frames and -o together
 expect_exit 0 "$ST" render "$TMP/lecture.json" --frames "$TMP/frames2" -o "$TMP/both.pdf"
 expect_eq "--frames with -o: 7 frames" "$(ls "$TMP/frames2" | wc -l)" 7

@@ -50,7 +50,7 @@ d["order"][3], d["order"][4] = d["order"][4], d["order"][3]
 json.dump(d, open(sys.argv[2], "w"))
 PYEOF
 expect_exit 0 "$ST" grade SG4 "$TMP/swapped.json" -o "$TMP/gs"
-check "the first difference is step 4" grep -q 'Step 4: expected enter grey, got leave grey' "$TMP"/gs/*/feedback.txt
+check "the first difference is step 5 (step 1 is the start)" grep -q 'Step 5: expected enter grey, got leave grey' "$TMP"/gs/*/feedback.txt
 # A pointer to the right, a cycle and a hostile graph: 0 points, the rule named.
 printf '{"format": "scenetree/scenegraph@1", "root": {"type": "group", "children": [{"type": "use", "ref": "s"}, {"type": "shape", "id": "s", "rect": [0,0,1,1]}]}}' >"$TMP/right.json"
 expect_exit 0 "$ST" grade SG3 "$TMP/right.json" -o "$TMP/gr"

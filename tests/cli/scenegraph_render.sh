@@ -36,10 +36,11 @@ check "Czech and English frames differ" bash -c '! cmp -s "$1" "$2"' _ "$TMP/s3c
 mkdir -p "$TMP/frames"
 expect_exit 0 "$ST" scenegraph render "$G" --frames -o "$TMP/frames/f.svg"
 expect_eq "one SVG per step" "$(ls "$TMP/frames" | grep -c '^f-[0-9][0-9]\.svg$')" "$STEPS"
-expect_svg "$TMP/frames/f-00.svg"
-LAST=$((STEPS - 1))
-expect_error 2 "evaluation has $STEPS steps \(0 to $LAST\), there is no step $STEPS" \
-  "$ST" scenegraph render "$G" --step "$STEPS" -o "$TMP/never.svg"
+expect_svg "$TMP/frames/f-01.svg"
+expect_no_file "$TMP/frames/f-00.svg"
+PAST=$((STEPS + 1))
+expect_error 2 "evaluation has $STEPS steps \(1 to $STEPS\), there is no step $PAST" \
+  "$ST" scenegraph render "$G" --step "$PAST" -o "$TMP/never.svg"
 expect_no_file "$TMP/never.svg"
 # The sequential semantics changes what is drawn (the colours leak out of T1).
 expect_exit 0 "$ST" scenegraph render "$G" --view scene --semantics sequential -o "$TMP/seq.svg"

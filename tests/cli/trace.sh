@@ -15,16 +15,18 @@ expect_stdout_match '^step +action +node +t_N +t_F +t_P +case +pushed +stack +te
 # The rows: step, action, node label, then the case and the stack.
 row() { awk -v n="$1" '$1 == n' "$TMP/kd1.txt"; }
 expect_eq "step rows" "$(grep -cE '^[0-9]+ ' "$TMP/kd1.txt")" 7
-expect_eq "step 0" "$(row 0 | awk '{print $2, $9}')" "start [1]"
-expect_eq "step 1: node 1, 6.3 both" "$(row 1 | awk '{print $2, $3, $4, $5, $6, $7}')" "inner 1 0.00 15.50 4.50 both"
-check "step 1: pushes 2 then A, stack [2 A]" bash -c 'grep -qE "^1 .*both +\[2 A\] +\[2 A\]" "$1"' _ "$TMP/kd1.txt"
-expect_eq "step 2: leaf A misses" "$(row 2 | awk '{print $2, $3, $NF}')" "leaf A A:miss"
-expect_eq "step 3: node 2, 6.2 far" "$(row 3 | awk '{print $2, $3, $6, $7}')" "inner 2 4.00 far"
-check "step 3: stack [3]" bash -c 'grep -qE "^3 .*far +\[3\] +\[3\]" "$1"' _ "$TMP/kd1.txt"
-expect_eq "step 4: node 3, 6.3 both" "$(row 4 | awk '{print $2, $3, $6, $7}')" "inner 3 10.50 both"
-check "step 4: stack [4 C]" bash -c 'grep -qE "^4 .*both +\[4 C\] +\[4 C\]" "$1"' _ "$TMP/kd1.txt"
-check "step 5: leaf C hit at 11.40, accepted" bash -c 'grep -qE "^5 +leaf +C .*C@11\.40 +=> accepted C$" "$1"' _ "$TMP/kd1.txt"
-expect_eq "step 6: done" "$(row 6 | awk '{print $2}')" "done"
+# Numbered from 1, as the frames ("Step 1 / 7" is the start).
+expect_eq "step 1" "$(row 1 | awk '{print $2, $9}')" "start [1]"
+expect_eq "step 2: node 1, 6.3 both" "$(row 2 | awk '{print $2, $3, $4, $5, $6, $7}')" "inner 1 0.00 15.50 4.50 both"
+check "step 2: pushes 2 then A, stack [2 A]" bash -c 'grep -qE "^2 .*both +\[2 A\] +\[2 A\]" "$1"' _ "$TMP/kd1.txt"
+expect_eq "step 3: leaf A misses" "$(row 3 | awk '{print $2, $3, $NF}')" "leaf A A:miss"
+expect_eq "step 4: node 2, 6.2 far" "$(row 4 | awk '{print $2, $3, $6, $7}')" "inner 2 4.00 far"
+check "step 4: stack [3]" bash -c 'grep -qE "^4 .*far +\[3\] +\[3\]" "$1"' _ "$TMP/kd1.txt"
+expect_eq "step 5: node 3, 6.3 both" "$(row 5 | awk '{print $2, $3, $6, $7}')" "inner 3 10.50 both"
+check "step 5: stack [4 C]" bash -c 'grep -qE "^5 .*both +\[4 C\] +\[4 C\]" "$1"' _ "$TMP/kd1.txt"
+check "step 6: leaf C hit at 11.40, accepted" bash -c 'grep -qE "^6 +leaf +C .*C@11\.40 +=> accepted C$" "$1"' _ "$TMP/kd1.txt"
+expect_eq "step 7: done" "$(row 7 | awk '{print $2}')" "done"
+expect_eq "no step 0" "$(row 0)" ""
 expect_stdout_match '^result: C t=11\.40 \(11\.90, 2\.30\)$'
 
 expect_exit 0 "$ST" trace "$SCENE" --tree "$TREE" --mode lecture --text --lang cs

@@ -14,11 +14,13 @@ expect_walkthrough() {
   expect_pdf_pages "$dir/walkthrough.pdf" "$steps"
   expect_json "$dir/trace.json"
   expect_json_value "$dir: steps in trace.json" "$dir/trace.json" 'len(d["steps"])' "$steps"
-  for ((i = 0; i < steps; i++)); do
+  # numbered from 1, as the frames' headers ("Step 1 / N") and the PDF's pages
+  for ((i = 1; i <= steps; i++)); do
     expect_svg "$dir/frames/$(printf 'step-%02d' "$i").svg"
     if [ "$png" = yes ]; then expect_png "$dir/frames/$(printf 'step-%02d' "$i").png"; fi
   done
-  last=$(printf 'step-%02d' "$steps")
+  expect_no_file "$dir/frames/step-00.svg"
+  last=$(printf 'step-%02d' $((steps + 1)))
   expect_no_file "$dir/frames/$last.svg"
   if [ "$png" = yes ]; then
     expect_eq "$dir: files in frames/" "$(ls "$dir/frames" | wc -l)" $((2 * steps))

@@ -231,7 +231,8 @@ TEST(SceneGraphGrade, TheOrderIsComparedStepByStep) {
     const GradeResult r = grade_submission(gx, sub);
     EXPECT_LT(r.score, r.max_score) << k;
     ASSERT_TRUE(r.first_mistake);
-    EXPECT_EQ(r.first_mistake->step, static_cast<int>(k) + 1);
+    // Numbered as the frames: step 1 is the start, order[0] is step 2.
+    EXPECT_EQ(r.first_mistake->step, static_cast<int>(k) + 2);
   }
   // A wrong transform stack at one step: the stacks' points only, by one step's share.
   Submission stack = right;

@@ -445,8 +445,8 @@ TEST(RenderFrames, OneFilePerStepNumberedLikeThePages) {
   const Trace trace = lecture_trace();
   const auto paths = render_frames(trace, Theme{}, dir.file("frames"), Format::svg);
   ASSERT_EQ(paths.size(), trace.steps.size());
-  EXPECT_EQ(fs::path(paths.front()).filename(), "step-00.svg");
-  EXPECT_EQ(fs::path(paths.back()).filename(), "step-08.svg");
+  EXPECT_EQ(fs::path(paths.front()).filename(), "step-01.svg");
+  EXPECT_EQ(fs::path(paths.back()).filename(), "step-09.svg");
   for (const auto& path : paths) EXPECT_TRUE(fs::exists(path)) << path;
   // A frame of the set is the same picture as the step rendered alone.
   const auto pngs = render_frames(trace, Theme{}, dir.file("png"), Format::png);

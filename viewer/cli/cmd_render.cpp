@@ -66,26 +66,24 @@ int run_render(const RenderOptions& options) {
     const int count = static_cast<int>(trace.steps.size());
     if (count == 0)
       throw InputError(options.input, "/steps", "a trace has at least one step, this one has none");
-    if (options.step >= count)
+    if (options.step > count)
       throw InputError("--step", "",
-                       "the trace has " + std::to_string(count) + " steps (0 to " +
-                           std::to_string(count - 1) + "), there is no step " +
+                       "the trace has " + std::to_string(count) + " steps (1 to " +
+                           std::to_string(count) + "), there is no step " +
                            std::to_string(options.step));
     if (!options.frames.empty()) {
       create_directories(options.frames);
       for (int i = 0; i < count; ++i) {
-        char name[32];
-        std::snprintf(name, sizeof name, count > 100 ? "step-%03d." : "step-%02d.", i);
-        render::render_step(
-            trace, i, theme,
-            (std::filesystem::path(options.frames) / (name + options.frame_format)).string());
+        const std::string name = render::step_file_stem(i + 1, count) + "." + options.frame_format;
+        render::render_step(trace, i, theme,
+                            (std::filesystem::path(options.frames) / name).string());
       }
     }
     if (!options.output.empty()) {
       if (render::format_for_path(options.output) == render::Format::pdf && options.step < 0) {
         render::render_trace_pdf(trace, theme, options.output);
       } else {
-        const int step = options.step < 0 ? count - 1 : options.step;
+        const int step = options.step < 0 ? count - 1 : options.step - 1;
         render::render_step(trace, step, theme, options.output);
       }
     }
@@ -120,8 +118,9 @@ Run register_render(CLI::App& app) {
       ->check(CLI::IsMember({"svg", "png", "pdf"}));
   app.add_option("--scene", options->scene, "The scene of a tree file");
   app.add_option("--step", options->step,
-                 "Draw this step of a trace (default: all pages of a PDF, else the last)")
-      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+                 "Draw step N of a trace, counted from 1 as the frames are (default: all "
+                 "pages of a PDF, else the last)")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   options->theme.add_to(app);
   return [options] { return run_render(*options); };
 }

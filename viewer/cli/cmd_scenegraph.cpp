@@ -123,11 +123,11 @@ Evaluated evaluate_traced(const SceneGraphOptions& options) {
   return out;
 }
 
-// OUT-00.svg, OUT-01.svg, ...: the frames beside OUT (a PDF takes them as pages).
+// OUT-01.svg, OUT-02.svg, ...: the frames beside OUT, numbered from 1 as
+// their headers are (a PDF takes them as pages).
 std::string frame_path(const std::string& output, int index, int count) {
   const std::filesystem::path out(output);
-  char number[16];
-  std::snprintf(number, sizeof number, count > 100 ? "-%03d" : "-%02d", index);
+  const std::string number = render::step_file_stem(index + 1, count).substr(4);  // "-01"
   return (out.parent_path() / (out.stem().string() + number + out.extension().string())).string();
 }
 
@@ -138,14 +138,14 @@ int run_render(const SceneGraphOptions& options) {
     throw InputError("--frames", "", "give --step N or --frames, not both");
   const Evaluated e = evaluate_traced(options);
   const int count = static_cast<int>(e.trace.steps.size());
-  if (options.step >= count)
+  if (options.step > count)
     throw InputError("--step", "",
-                     "the evaluation has " + std::to_string(count) + " steps (0 to " +
-                         std::to_string(count - 1) + "), there is no step " +
+                     "the evaluation has " + std::to_string(count) + " steps (1 to " +
+                         std::to_string(count) + "), there is no step " +
                          std::to_string(options.step));
   const SceneGraph& graph = e.loaded.graph;
   if (options.step >= 0) {
-    render::render_evaluation_step(graph, e.evaluation, e.trace, options.step, theme,
+    render::render_evaluation_step(graph, e.evaluation, e.trace, options.step - 1, theme,
                                    options.output);
   } else if (options.frames && format == render::Format::pdf) {
     render::render_evaluation_pdf(graph, e.evaluation, e.trace, theme, options.output);
@@ -243,26 +243,24 @@ int render_scenegraph_trace(const io::json& document, const std::string& file,
     throw io::to_input_error(error, file, pointers);
   }
   const int count = static_cast<int>(trace.steps.size());
-  if (step >= count)
+  if (step > count)
     throw InputError("--step", "",
-                     "the trace has " + std::to_string(count) + " steps (0 to " +
-                         std::to_string(count - 1) + "), there is no step " + std::to_string(step));
+                     "the trace has " + std::to_string(count) + " steps (1 to " +
+                         std::to_string(count) + "), there is no step " + std::to_string(step));
   if (!frames_dir.empty()) {
     create_directories(frames_dir);
     for (int i = 0; i < count; ++i) {
-      char name[32];
-      std::snprintf(name, sizeof name, count > 100 ? "step-%03d." : "step-%02d.", i);
-      render::render_evaluation_step(
-          graph, evaluation, trace, i, theme,
-          (std::filesystem::path(frames_dir) / (name + frame_format)).string());
+      const std::string name = render::step_file_stem(i + 1, count) + "." + frame_format;
+      render::render_evaluation_step(graph, evaluation, trace, i, theme,
+                                     (std::filesystem::path(frames_dir) / name).string());
     }
   }
   if (!output.empty()) {
     if (render::format_for_path(output) == render::Format::pdf && step < 0)
       render::render_evaluation_pdf(graph, evaluation, trace, theme, output);
     else
-      render::render_evaluation_step(graph, evaluation, trace, step < 0 ? count - 1 : step, theme,
-                                     output);
+      render::render_evaluation_step(graph, evaluation, trace, step < 0 ? count - 1 : step - 1,
+                                     theme, output);
   }
   return 0;
 }
@@ -292,10 +290,11 @@ Run register_scenegraph(CLI::App& app) {
   draw->add_option("-o,--output", options->output, "OUT.svg, OUT.png or OUT.pdf")
       ->check(non_empty_path())
       ->required();
-  draw->add_option("--step", options->step, "Draw this evaluation step (0 = start)")
-      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  draw->add_option("--step", options->step,
+                   "Draw this evaluation step (1 = the start, as the frames number them)")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   draw->add_flag("--frames", options->frames,
-                 "Every evaluation step: one page each of a PDF, else OUT-00.svg, OUT-01.svg, ...");
+                 "Every evaluation step: one page each of a PDF, else OUT-01.svg, OUT-02.svg, ...");
   draw->add_option("--view", options->view,
                    "Without --step or --frames: overview (diagram and scene), scene or graph")
       ->check(CLI::IsMember({"overview", "scene", "graph"}));

@@ -287,13 +287,9 @@ void write_walkthrough(const Trace& trace, const render::Theme& theme, const std
   const std::filesystem::path root(dir);
   create_directories((root / "frames").string());
   const int count = static_cast<int>(trace.steps.size());
-  const int width = count > 100 ? 3 : 2;
   std::vector<std::string> frames;
   for (int i = 0; i < count; ++i) {
-    std::string number = std::to_string(i);
-    number.insert(0, static_cast<std::size_t>(std::max(0, width - static_cast<int>(number.size()))),
-                  '0');
-    const std::string name = "frames/step-" + number;
+    const std::string name = "frames/" + render::step_file_stem(i + 1, count);
     render::render_step(trace, i, theme, (root / (name + ".svg")).string());
     if (png_frames) render::render_step(trace, i, theme, (root / (name + ".png")).string());
     frames.push_back((root / (name + ".svg")).string());

@@ -588,15 +588,16 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
   const double steps = static_cast<double>(std::max<std::size_t>({ref.size(), got.size(), 1}));
   const double order = rubric.order * static_cast<double>(pairs.size()) / steps;
   std::optional<Mistake> first;
-  // The first place where the orders part.
+  // The first place where the orders part. Steps are numbered as the frames
+  // number them: step 1 is the start, the first node entered step 2.
   for (std::size_t k = 0; k < std::max(ref.size(), got.size()) && !first; ++k) {
     if (k < ref.size() && k < got.size() && ref[k].enter == got[k].enter &&
         ref[k].node == got[k].node)
       continue;
-    const std::string number = std::to_string(k + 1);
+    const std::string number = std::to_string(k + 2);
     if (k >= got.size()) {
       first = Mistake{gx.exercise.id,
-                      static_cast<int>(k) + 1,
+                      static_cast<int>(k) + 2,
                       "/order",
                       json(step_text(ref[k], false)),
                       nullptr,
@@ -604,7 +605,7 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                        "Chybí krok " + number + ": " + step_text(ref[k], true) + "."}};
     } else if (k >= ref.size()) {
       first = Mistake{gx.exercise.id,
-                      static_cast<int>(k) + 1,
+                      static_cast<int>(k) + 2,
                       got[k].where,
                       nullptr,
                       json(step_text(got[k], false)),
@@ -614,7 +615,7 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                            ") následuje po konci vyhodnocení."}};
     } else {
       first = Mistake{gx.exercise.id,
-                      static_cast<int>(k) + 1,
+                      static_cast<int>(k) + 2,
                       got[k].where,
                       json(step_text(ref[k], false)),
                       json(step_text(got[k], false)),
@@ -641,11 +642,11 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     stacks_right += transforms;
     stacks_right += state;
     if (first) continue;
-    const std::string number = std::to_string(j + 1);
+    const std::string number = std::to_string(j + 2);  // as the frames: 1 is the start
     if (!transforms) {
       first = Mistake{
           gx.exercise.id,
-          static_cast<int>(j) + 1,
+          static_cast<int>(j) + 2,
           s.where + "/transforms",
           json(*r.transforms),
           s.transforms ? json(*s.transforms) : json(nullptr),
@@ -662,7 +663,7 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
       if (!r.stroke->empty()) want.stroke = r.stroke;
       if (!r.texture->empty()) want.texture = r.texture;
       first = Mistake{gx.exercise.id,
-                      static_cast<int>(j) + 1,
+                      static_cast<int>(j) + 2,
                       s.where,
                       json(appearance_text(want, false)),
                       nullptr,

@@ -56,15 +56,13 @@ std::vector<std::string> render_frames(const Trace& trace, const Theme& theme,
   std::filesystem::create_directories(dir, error);
   if (error) throw EnvironmentError("cannot write " + dir + ": " + error.message());
   const int count = static_cast<int>(trace.steps.size());
-  const int digits = std::max(2, static_cast<int>(std::to_string(std::max(count - 1, 0)).size()));
   const char* ext = format == Format::svg ? ".svg" : format == Format::png ? ".png" : ".pdf";
   const PangoTextMeasurer measurer(theme.font);
   const DisplayList frames = draw_trace(trace, theme, measurer);
   std::vector<std::string> paths;
   for (int i = 0; i < count; ++i) {
-    std::string number = std::to_string(i);  // the step's index, as in the trace
-    number.insert(0, digits - number.size(), '0');
-    const std::string path = (std::filesystem::path(dir) / ("step-" + number + ext)).string();
+    const std::string path =
+        (std::filesystem::path(dir) / (step_file_stem(i + 1, count) + ext)).string();
     write_page(frames, static_cast<std::size_t>(i), format, path);
     paths.push_back(path);
   }

@@ -55,6 +55,10 @@ Theme theme_from_json(const nlohmann::ordered_json& value, const std::string& fi
 inline constexpr double kPngScale = 2.0;
 
 enum class Format { svg, png, pdf };
+
+/// The file name of step `number` (from 1) of `count` without extension:
+/// "step-01", ..., "step-100" (two digits, more when `count` needs them).
+std::string step_file_stem(int number, int count);
 /// By file extension; throws InputError for an unknown extension.
 Format format_for_path(const std::string& path);
 
@@ -80,10 +84,9 @@ void render_step(const Trace& trace, int step, const Theme& theme, const std::st
 /// (headed "Step N / total"), for Beamer's \includegraphics[page=N].
 void render_trace_pdf(const Trace& trace, const Theme& theme, const std::string& path);
 /// Every step of a trace as its own file in `dir` (created when missing):
-/// step-00.svg, step-01.svg, ... (numbered by the trace's step index, as the
-/// scenetree command names them; step-NN is PDF page NN + 1), zero-padded to
-/// two digits, or more for 100 steps and beyond. Returns the paths written,
-/// in step order.
+/// step-01.svg, step-02.svg, ... (step-NN is "Step NN / total", PDF page NN,
+/// as everywhere a person reads a step number), zero-padded to two digits, or
+/// more for 100 steps and beyond. Returns the paths written, in step order.
 std::vector<std::string> render_frames(const Trace& trace, const Theme& theme,
                                        const std::string& dir, Format format = Format::svg);
 /// A scene alone (objects and rays).

@@ -1638,12 +1638,21 @@ std::vector<std::vector<std::string>> order_rows(const Theme& theme, const Scene
   rows.push_back({tr(theme, "step", "krok"), tr(theme, "node", "uzel"),
                   tr(theme, "transform stack", "zásobník transformací"), tr(theme, "state", "stav"),
                   tr(theme, "drawn", "vykresleno")});
+  // Numbered as the frames are: step 1 is the start (nothing entered yet),
+  // the last the end of the evaluation.
   int number = 0;
   for (const EvaluationStep& s : trace.steps) {
-    if (s.action != EvaluationAction::enter && s.action != EvaluationAction::leave) continue;
+    ++number;
+    if (s.action == EvaluationAction::start || s.action == EvaluationAction::done) {
+      rows.push_back({std::to_string(number),
+                      s.action == EvaluationAction::start ? tr(theme, "start", "začátek")
+                                                          : tr(theme, "done", "konec"),
+                      none, none, none});
+      continue;
+    }
     if (s.node < 0 || s.node >= graph.size()) continue;
     std::vector<std::string> row;
-    row.push_back(std::to_string(++number));
+    row.push_back(std::to_string(number));
     std::string node = s.action == EvaluationAction::enter ? tr(theme, "enter ", "vstup do ")
                                                            : tr(theme, "leave ", "odchod z ");
     node += "<b>" + escape_markup(node_name(graph, s.node)) + "</b>";

@@ -137,6 +137,13 @@ Theme load_theme(const std::string& path) {
   return theme_from_json(document, path);
 }
 
+std::string step_file_stem(int number, int count) {
+  std::string digits = std::to_string(number);
+  const std::size_t width = std::max<std::size_t>(2, std::to_string(count).size());
+  if (digits.size() < width) digits.insert(0, width - digits.size(), '0');
+  return "step-" + digits;
+}
+
 Format format_for_path(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   const std::size_t dot = path.find_last_of('.');

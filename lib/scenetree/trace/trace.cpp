@@ -857,7 +857,7 @@ std::string format_trace_table(const Trace& trace, const std::string& lang) {
              : "step  action node   t_N     t_F     t_P     case    pushed    stack       "
                "tested\n");
   for (const TraceStep& s : trace.steps) {
-    out << pad(std::to_string(s.index), 5) << pad(action_word(s.action), 6)
+    out << pad(std::to_string(s.index + 1), 5) << pad(action_word(s.action), 6)
         << pad(s.node >= 0 ? s.label : "-", 6);
     auto num = [&](const std::optional<double>& v) {
       char b[32];
