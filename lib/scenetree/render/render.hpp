@@ -54,6 +54,18 @@ Theme theme_from_json(const nlohmann::ordered_json& value, const std::string& fi
 /// crisp on a projector and on high-density screens; SVG and PDF are in points.
 inline constexpr double kPngScale = 2.0;
 
+/// Legible at projector size: a figure shown kProjectorWidth pixels wide (a
+/// lecture room's projector) has no line of text lower than
+/// kMinimumLabelPixels there. A line is kLineHeight times its type size
+/// (DejaVu Sans); minimum_text_size gives the smallest type size in points
+/// on a page `page_width` points wide (9.6 pt on the default 1024-pt frame).
+inline constexpr double kProjectorWidth = 1280;
+inline constexpr double kMinimumLabelPixels = 14;
+inline constexpr double kLineHeight = 1.164;
+inline constexpr double minimum_text_size(double page_width) {
+  return kMinimumLabelPixels / kLineHeight * page_width / kProjectorWidth;
+}
+
 enum class Format { svg, png, pdf };
 
 /// The file name of step `number` (from 1) of `count` without extension:

@@ -94,7 +94,7 @@ struct TickMargins {
 TickMargins tick_margins(const Canvas& canvas, const Theme& theme, const Rect& frame) {
   if (!theme.show_grid_labels) return {};
   TextStyle style;
-  style.size = theme.font_size * 0.72;
+  style.size = legible_size(theme, 0.72);
   double widest = 0;
   const auto ys = ticks(frame.min.y, frame.max.y);
   const double step = ys.size() > 1 ? ys[1] - ys[0] : 1;
@@ -349,7 +349,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   if (theme.show_grid_labels && finite_rect(frame)) {
     const bool cs = theme.language == "cs";
     TextStyle style;
-    style.size = theme.font_size * 0.72;
+    style.size = legible_size(theme, 0.72);
     style.color = mix(text, {1, 1, 1}, 0.35);
     const Box fb = page_box_of(v, frame);
     pen.set_line_width(0.8);
@@ -599,7 +599,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   // Each cut is named by its node, in a small box like the diagram's inner
   // nodes: at the top end of an x cut, at the left end of a y cut.
   TextStyle cut_style;
-  cut_style.size = theme.font_size * 0.72;
+  cut_style.size = legible_size(theme, 0.72);
   cut_style.bold = true;
   cut_style.color = mix(cell_line, black, 0.3);
   const bool boxes = tree != nullptr && structure_facts(tree->structure).bounding_volumes;

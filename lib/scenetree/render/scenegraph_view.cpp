@@ -385,7 +385,7 @@ void draw_legend(const Canvas& canvas, const Theme& theme, const SceneGraph& gra
     for (const GraphNode& n : graph.nodes()) present = present || n.type == t;
     if (present) kinds.push_back(t);
   }
-  TextStyle style = text_style(theme, theme.font_size * 0.72);
+  TextStyle style = text_style(theme, legible_size(theme, 0.72));
   const double icon_h = style.size * 1.3;
   const double icon_w = icon_h * 1.6;
   double x = box.x;
@@ -678,7 +678,7 @@ std::optional<WorldGrid> world_grid(const SceneWindow& w) {
 }
 
 TextStyle tick_style(const Theme& theme) {
-  TextStyle style = text_style(theme, theme.font_size * 0.72);
+  TextStyle style = text_style(theme, legible_size(theme, 0.72));
   style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.35);
   return style;
 }
@@ -689,7 +689,7 @@ void draw_light(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   const GraphLight& l = graph.node(light.node).light;
   const Rgb sun = parse_color("#e6b800");
   const double r = std::max(3.0, theme.font_size * 0.35);
-  TextStyle style = text_style(theme, theme.font_size * 0.7);
+  TextStyle style = text_style(theme, legible_size(theme, 0.7));
   style.halo = true;
   const std::string name = escape_markup(diagram_label(graph, light.node));
   if (l.position) {
@@ -832,7 +832,7 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   }
 
   // Labels after all shapes, so that no shape covers one.
-  TextStyle style = text_style(theme, theme.font_size * 0.72);
+  TextStyle style = text_style(theme, legible_size(theme, 0.72));
   style.halo = true;
   for (int i = 0; i < shown; ++i) {
     const Drawable& d = evaluation.drawables[static_cast<std::size_t>(i)];
@@ -915,7 +915,7 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
     }
   }
   if (window.camera) {
-    TextStyle note = text_style(theme, theme.font_size * 0.68);
+    TextStyle note = text_style(theme, legible_size(theme, 0.68));
     note.color = mix(parse_color(theme.text), {1, 1, 1}, 0.35);
     const CameraInstance* cam = evaluation.camera();
     canvas.draw_text(escape_markup(std::string(tr(theme, "through camera ", "pohled kamery ")) +
@@ -982,9 +982,11 @@ void draw_stack_column(const Canvas& canvas, const Theme& theme, const SceneGrap
       draw_panel_title(canvas, theme, tr(theme, "Transform stack", "Zásobník transformací"), box);
   // Sized for the deepest stack of the trace, so the column does not jump.
   const int rows = std::max(1, max_entries) + 1;
-  double size = theme.font_size * 0.85;
+  // Never below the legible size: notes are 0.85 of it.
+  const double smallest = minimum_text_size(theme.width) / 0.85;
+  double size = std::max(theme.font_size * 0.85, smallest);
   const double room = box.h - title_h - theme.font_size;
-  while (size > 5 && rows * size * 3.4 > room) size -= 0.5;
+  while (size - 0.5 >= smallest && rows * size * 3.4 > room) size -= 0.5;
   double label_w = canvas.measure("<b>T·T =</b>", text_style(theme, size, true)).w;
   for (const TransformEntry& t : step.transforms)
     label_w = std::max(label_w,
@@ -1055,7 +1057,7 @@ void draw_state_panel(const Canvas& canvas, const Theme& theme, const SceneGraph
                       const Evaluation& evaluation, const EvaluationStep& step, const Box& box) {
   const Group group(canvas, "state");
   const double title_h = draw_panel_title(canvas, theme, tr(theme, "State", "Stav"), box);
-  TextStyle style = text_style(theme, theme.font_size * 0.78);
+  TextStyle style = text_style(theme, legible_size(theme, 0.78));
   style.wrap_width = box.w - theme.font_size * 1.4;
   double y = box.y + title_h + 2;
   const Appearance& a = step.state.appearance;

@@ -2,6 +2,7 @@
 // it): colours and the text helpers shared by the panels.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 
@@ -24,6 +25,12 @@ std::string caption_markup(const std::string& text);
 std::string escape_markup(const std::string& text);
 /// Replaces invalid UTF-8 so that Pango never complains.
 std::string valid_utf8(const std::string& text);
+
+/// A label's type size: `factor` times the theme's base size, but never below
+/// the size legible at projector width (render::minimum_text_size).
+inline double legible_size(const Theme& theme, double factor) {
+  return std::max(theme.font_size * factor, minimum_text_size(theme.width));
+}
 
 /// The English or the Czech string, by the theme's language.
 inline const char* tr(const Theme& theme, const char* en, const char* cs) {

@@ -186,7 +186,7 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
   label_style.bold = true;
   label_style.color = text;
   TextStyle tag_style;
-  tag_style.size = theme.font_size * 0.72;
+  tag_style.size = legible_size(theme, 0.72);
   tag_style.italic = true;
   const double node_h = theme.font_size * 2.0;
   std::vector<double> widths(n, node_h);

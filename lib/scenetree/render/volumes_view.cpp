@@ -198,7 +198,7 @@ void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1)
 
 TextStyle text_style(const Theme& theme, double size_factor, bool bold = false) {
   TextStyle style;
-  style.size = theme.font_size * size_factor;
+  style.size = legible_size(theme, size_factor);
   style.bold = bold;
   style.color = parse_color(theme.text);
   return style;
