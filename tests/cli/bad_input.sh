@@ -278,7 +278,17 @@ expect_no_file "$TMP/never.pdf"
 # ==== exercises =========================================================================
 mkdir -p "$D/ex"
 sed 's#"scenes/sd1.json"#"scenes/none.json"#' "$SRC/exercises/KD1.json" >"$D/ex/no-scene.json"
-bad "an exercise whose scene file is missing" 'none\.json: ' "$ST" walkthrough "$D/ex/no-scene.json" -o "$TMP/never"
+bad "an exercise whose scene file is missing" 'no-scene\.json: /scene: .*none\.json: ' "$ST" walkthrough "$D/ex/no-scene.json" -o "$TMP/never"
+# A device is refused before it is read (it would never end): the exercise
+# and its member are named.
+sed 's#"scenes/sd1.json"#"/dev/zero"#' "$SRC/exercises/KD1.json" >"$D/ex/zero-scene.json"
+bad "an exercise whose scene is /dev/zero" 'zero-scene\.json: /scene: /dev/zero: cannot read file: not a regular file$' "$ST" walkthrough "$D/ex/zero-scene.json" -o "$TMP/never"
+bad "a scene that is /dev/zero" '^scenetree: error: /dev/zero: cannot read file: not a regular file$' "$ST" render /dev/zero -o "$TMP/never.svg"
+CASE="a submission that is /dev/zero scores 0, and says why"
+expect_exit 0 "$ST" grade KD1 /dev/zero -o "$TMP/zero-graded"
+expect_stdout_match '^zero	0/10	\(not read\)$'
+check "the feedback says it is no regular file" grep -q 'not a regular file' "$TMP/zero-graded/zero/feedback.txt"
+CASE=""
 mkdir -p "$D/ex/scenes" "$D/ex/trees"
 cp "$D/duplicate-id.json" "$D/ex/scenes/sd1.json"
 cp "$TREE" "$D/ex/trees/kd1.json"

@@ -314,9 +314,8 @@ TEST(JsonIoScene, ShapeValuesAreChecked) {
   EXPECT_EQ(scene_error(j),
             "scene.json: /objects/2/polygon: a polygon needs at least 3 points, got 2");
   j["objects"][2]["polygon"] = json::parse("[[0, 0], [1, 1], [2]]");
-  EXPECT_EQ(
-      scene_error(j),
-      "scene.json: /objects/2/polygon/2: expected a point [x, y], got an array of 1 element");
+  EXPECT_EQ(scene_error(j),
+            "scene.json: /objects/2/polygon/2: expected a point [x, y], got an array of 1 element");
 
   j = lecture_scene_json();
   j["objects"][3]["segment"] = json::parse("[[0, 0]]");
@@ -930,6 +929,13 @@ TEST(JsonIoFile, MissingFileIsAnInputError) {
             path + ": cannot read file: No such file or directory");
   const std::string dir = temp_path("");
   EXPECT_EQ(error_of([&] { read_json_file(dir); }), dir + ": cannot read file: Is a directory");
+}
+
+TEST(JsonIoFile, ADeviceIsRefusedBeforeItIsRead) {
+  EXPECT_EQ(error_of([] { read_json_file("/dev/zero"); }),
+            "/dev/zero: cannot read file: not a regular file");
+  EXPECT_EQ(error_of([] { read_json_file("/dev/null"); }),
+            "/dev/null: cannot read file: not a regular file");
 }
 
 TEST(JsonIoFile, BrokenFileNamesItsPath) {

@@ -32,7 +32,14 @@ Embedded resolve(const Reader& r, const std::string& base_dir) {
     const std::string& relative = r.string();
     if (relative.empty()) r.fail("must be a path or an embedded document");
     const std::filesystem::path path = std::filesystem::path(base_dir) / relative;
-    return {read_json_file(path.string()), path.string(), ""};
+    try {
+      return {read_json_file(path.string()), path.string(), ""};
+    } catch (const InputError& e) {
+      // A file that cannot be read is the exercise's mistake: name its member.
+      // (What is wrong inside a file that was read names that file.)
+      if (e.where().empty()) r.fail(e.message());
+      throw;
+    }
   }
   if (!r.value().is_object())
     r.fail("must be a path or an embedded document, got " + describe(r.value()));
@@ -43,10 +50,9 @@ Embedded resolve(const Reader& r, const std::string& base_dir) {
 
 const std::vector<std::string>& exercise_kinds() {
   static const std::vector<std::string> kinds = {
-      "kdtree-build",       "quadtree-build", "bvh-build",       "kdtree-traversal",
-      "quadtree-traversal", "bvh-traversal",  "bvh-point-query", "grid-traversal",
-      "bsp-build",          "bsp-traversal",  "quadtree-point-query", "kdtree-point-query",
-      "bsp-point-query",
+      "kdtree-build", "quadtree-build", "bvh-build", "kdtree-traversal", "quadtree-traversal",
+      "bvh-traversal", "bvh-point-query", "grid-traversal", "bsp-build", "bsp-traversal",
+      "quadtree-point-query", "kdtree-point-query", "bsp-point-query",
       // Scene graphs (the grade layer's scenegraph_grade.cpp).
       "scenegraph-build", "scenegraph-pointers", "scenegraph-order",
       // Bounding volumes (the grade layer's volumes_grade.cpp).
@@ -115,9 +121,9 @@ Exercise exercise_from_json(const json& value, const std::string& file,
   if (ex.kind.ends_with("-point-query") && !ex.point)
     root.fail("a point-query exercise needs its \"point\": [x, y]");
   if (auto p = o.optional("params")) {
-    ObjectReader params(*p, {"max_depth", "max_objects", "split", "mode", "mailbox", "method",
-                             "cells", "after_mistake", "enclose_tolerance", "area_full",
-                             "area_zero", "leaf_edges"});
+    ObjectReader params(
+        *p, {"max_depth", "max_objects", "split", "mode", "mailbox", "method", "cells",
+             "after_mistake", "enclose_tolerance", "area_full", "area_zero", "leaf_edges"});
     const bool volumes = is_volume_kind(ex.kind);
     for (const char* member : {"enclose_tolerance", "area_full", "area_zero", "leaf_edges"})
       if (auto v = params.optional(member); v && !volumes)

@@ -352,6 +352,14 @@ std::string read_text_file(const std::string& path) {
   std::unique_ptr<std::FILE, FileCloser> owned;
   std::FILE* f = stdin;
   if (!use_stdin) {
+    // A device (/dev/zero) or a socket would be read until the size limit,
+    // or forever: refuse it before opening. Pipes are read, within the limit.
+    std::error_code status_error;
+    const auto status = std::filesystem::status(path, status_error);
+    if (!status_error && std::filesystem::exists(status) &&
+        !std::filesystem::is_regular_file(status) && !std::filesystem::is_directory(status) &&
+        !std::filesystem::is_fifo(status))
+      throw InputError(name, "", "cannot read file: not a regular file");
     owned.reset(std::fopen(path.c_str(), "rb"));
     if (!owned) throw InputError(name, "", "cannot read file: " + reason(errno));
     f = owned.get();
@@ -815,7 +823,8 @@ void add_node_with_children(const Reader& at, const ObjectReader& r, TreeNode no
     return;
   }
   const auto objects = r.optional("objects");
-  if (!objects) at.fail(std::string(leaf) + " lists its \"objects\" (or the node has \"children\")");
+  if (!objects)
+    at.fail(std::string(leaf) + " lists its \"objects\" (or the node has \"children\")");
   reading.tree.nodes[static_cast<std::size_t>(id)].objects = read_leaf_objects(*objects, reading);
   reading.given[static_cast<std::size_t>(id)] = true;
 }
