@@ -11,6 +11,10 @@
       speed: 'Speed',
       speed_slow: 'slow (4 s a step)', speed_normal: 'normal (2 s a step)',
       speed_fast: 'fast (1 s a step)', speed_faster: 'very fast (0.5 s a step)',
+      speed_slow_short: '4 s/step', speed_normal_short: '2 s/step',
+      speed_fast_short: '1 s/step', speed_faster_short: '0.5 s/step',
+      enlarge: 'Enlarge the picture', unzoom: 'Close the enlarged picture', zoomed: 'The picture, enlarged',
+      zoom_hint: 'Pinch to zoom, drag to move, tap to close.',
       timeline: 'Timeline: go to step',
       step: 'Step', of: 'of',
       stack: 'Stack (top first)', stack_empty: 'empty', top: 'top',
@@ -42,6 +46,10 @@
       speed: 'Rychlost',
       speed_slow: 'pomalu (4 s na krok)', speed_normal: 'normálně (2 s na krok)',
       speed_fast: 'rychle (1 s na krok)', speed_faster: 'velmi rychle (0,5 s na krok)',
+      speed_slow_short: '4 s/krok', speed_normal_short: '2 s/krok',
+      speed_fast_short: '1 s/krok', speed_faster_short: '0,5 s/krok',
+      enlarge: 'Zvětšit obrázek', unzoom: 'Zavřít zvětšený obrázek', zoomed: 'Zvětšený obrázek',
+      zoom_hint: 'Dvěma prsty přiblížit, tažením posunout, klepnutím zavřít.',
       timeline: 'Časová osa: přejít na krok',
       step: 'Krok', of: 'z',
       stack: 'Zásobník (vrchol první)', stack_empty: 'prázdný', top: 'vrchol',
@@ -345,7 +353,7 @@
     const hash = `#step=${current + 1}`;
     if (location.hash === hash) return;
     try {
-      history.replaceState(null, '', hash);
+      history.replaceState(history.state, '', hash);  // keeps the enlarged picture's entry
     } catch (_) {
       location.replace(hash);
     }
@@ -420,17 +428,194 @@
     }
   }
 
+  // ---- the enlarged picture (phones) ----------------------------------------
+  // Across a phone's screen a slide-shaped frame is drawn at a third of its
+  // size. A tap (or a pinch) on it shows it over the whole screen, at the size
+  // it was drawn for, to be dragged and pinched; a tap, Escape, the close
+  // button or the back gesture closes it. The frames themselves become the
+  // full-screen view (CSS), so stepping while enlarged keeps working.
+  const narrow = window.matchMedia('screen and (max-width: 640px)');
+  const frames = $('frames');
+  const zoom = { open: false, width: 0, pointers: new Map(), gesture: null, last: null, leaving: false, focus: null };
+
+  const currentPicture = () => (figures[current] ? figures[current].querySelector(`.frame-svg[data-lang="${lang}"]`) : null);
+  const drawnWidth = (svg) => (svg.viewBox && svg.viewBox.baseVal && svg.viewBox.baseVal.width) || 1024;
+  const aspect = (svg) => {
+    const box = svg.viewBox && svg.viewBox.baseVal;
+    return box && box.width ? box.height / box.width : 9 / 16;
+  };
+  // The picture's widths: the whole picture on the screen, the size it was
+  // drawn for (or as much as fits the screen's height), and the largest.
+  function zoomWidths(svg) {
+    const fit = Math.min(frames.clientWidth, frames.clientHeight / aspect(svg));
+    const readable = Math.max(fit, Math.min(drawnWidth(svg), frames.clientHeight / aspect(svg)));
+    return { fit, readable, most: 3 * drawnWidth(svg) };
+  }
+  // The picture's point under (x, y) on the screen, as fractions of its size.
+  const pictureAt = (x, y) => {
+    const box = currentPicture().getBoundingClientRect();
+    return { fx: (x - box.left) / box.width, fy: (y - box.top) / box.height };
+  };
+  // The picture `width` px wide, its point (fx, fy) at (x, y) on the screen.
+  function zoomTo(width, fx, fy, x, y) {
+    const svg = currentPicture();
+    if (!svg) return;
+    const { fit, most } = zoomWidths(svg);
+    zoom.width = Math.max(fit, Math.min(most, width));
+    frames.style.setProperty('--zoom-width', `${zoom.width}px`);
+    const box = svg.getBoundingClientRect();
+    frames.scrollLeft += box.left + fx * box.width - x;
+    frames.scrollTop += box.top + fy * box.height - y;
+  }
+
+  function openZoom({ fx = 0.5, fy = 0.5, x, y, width } = {}) {
+    if (zoom.open || !currentPicture()) return;
+    zoom.open = true;
+    zoom.focus = document.activeElement;
+    root.classList.add('zoomed');
+    frames.classList.add('zoomed');
+    frames.setAttribute('role', 'dialog');
+    frames.setAttribute('aria-modal', 'true');
+    frames.setAttribute('aria-label', s().zoomed);
+    // The back gesture closes the picture instead of leaving the page.
+    try { history.pushState({ scenetreeZoom: true }, ''); } catch (_) { /* no entry: back leaves */ }
+    zoomTo(width !== undefined ? width : zoomWidths(currentPicture()).readable, fx, fy,
+      x !== undefined ? x : frames.clientWidth / 2, y !== undefined ? y : frames.clientHeight / 2);
+    $('unzoom').focus({ preventScroll: true });
+  }
+
+  function closeZoom({ fromHistory = false } = {}) {
+    if (!zoom.open) return;
+    zoom.open = false;
+    zoom.pointers.clear();
+    zoom.gesture = null;
+    root.classList.remove('zoomed');
+    frames.classList.remove('zoomed');
+    ['role', 'aria-modal', 'aria-label'].forEach((name) => frames.removeAttribute(name));
+    frames.style.removeProperty('--zoom-width');
+    if (!fromHistory && history.state && history.state.scenetreeZoom) {
+      zoom.leaving = true;
+      history.back();
+    }
+    const focus = zoom.focus;
+    zoom.focus = null;
+    if (focus && focus !== document.body && document.contains(focus)) focus.focus({ preventScroll: true });
+  }
+
+  const distance = (a, b) => Math.max(1, Math.hypot(a.x - b.x, a.y - b.y));
+  const middle = (a, b) => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
+
+  // One finger drags the enlarged picture, two pinch it; two fingers on the
+  // small picture open it and go on pinching.
+  frames.addEventListener('pointerdown', (event) => {
+    const target = event.target instanceof Element ? event.target : null;
+    const onPicture = narrow.matches && event.pointerType === 'touch' && target && target.closest('.frame-svg');
+    if (zoom.open ? target && target.closest('#unzoom') : !onPicture) return;
+    zoom.pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
+    if (zoom.pointers.size === 1) {
+      zoom.gesture = { x: event.clientX, y: event.clientY, moved: false, pinched: false, pinch: null };
+    } else if (zoom.pointers.size === 2 && zoom.gesture) {
+      const [a, b] = zoom.pointers.values();
+      const mid = middle(a, b);
+      const at = pictureAt(mid.x, mid.y);
+      if (!zoom.open) openZoom({ ...at, ...mid, width: currentPicture().getBoundingClientRect().width });
+      zoom.gesture.pinched = true;
+      zoom.gesture.pinch = { distance: distance(a, b), width: zoom.width, ...at };
+    }
+    if (!zoom.open) return;
+    for (const id of zoom.pointers.keys()) {
+      try { frames.setPointerCapture(id); } catch (_) { /* that finger is gone */ }
+    }
+  });
+  frames.addEventListener('pointermove', (event) => {
+    const known = zoom.pointers.get(event.pointerId);
+    const gesture = zoom.gesture;
+    if (!zoom.open || !known || !gesture) return;
+    const dx = event.clientX - known.x;
+    const dy = event.clientY - known.y;
+    known.x = event.clientX;
+    known.y = event.clientY;
+    if (Math.hypot(event.clientX - gesture.x, event.clientY - gesture.y) > 8) gesture.moved = true;
+    if (zoom.pointers.size >= 2 && gesture.pinch) {
+      const [a, b] = zoom.pointers.values();
+      const mid = middle(a, b);
+      const { pinch } = gesture;
+      zoomTo(pinch.width * distance(a, b) / pinch.distance, pinch.fx, pinch.fy, mid.x, mid.y);
+    } else if (zoom.pointers.size === 1) {
+      frames.scrollLeft -= dx;
+      frames.scrollTop -= dy;
+    }
+  });
+  const lift = (event) => {
+    if (!zoom.pointers.delete(event.pointerId)) return;
+    if (zoom.pointers.size === 1 && zoom.gesture) zoom.gesture.pinch = null;  // one finger left: it drags
+    if (zoom.pointers.size === 0) {
+      zoom.last = zoom.gesture;
+      zoom.gesture = null;
+    }
+  };
+  window.addEventListener('pointerup', lift);
+  window.addEventListener('pointercancel', lift);
+
+  // A tap (a click) opens the picture where it lands, or closes it; a drag
+  // or a pinch is no tap.
+  frames.addEventListener('click', (event) => {
+    const target = event.target instanceof Element ? event.target : null;
+    if (!target) return;
+    if (zoom.open) {
+      const gesture = zoom.last;
+      zoom.last = null;
+      if (target.closest('#unzoom') || !gesture || !(gesture.moved || gesture.pinched)) closeZoom();
+      return;
+    }
+    zoom.last = null;
+    if (!narrow.matches) return;
+    if (target.closest('#enlarge')) openZoom();
+    else if (target.closest('.frame-svg')) openZoom({ ...pictureAt(event.clientX, event.clientY), x: event.clientX, y: event.clientY });
+  });
+  window.addEventListener('popstate', () => {
+    const ours = zoom.open || zoom.leaving;
+    zoom.leaving = false;
+    closeZoom({ fromHistory: true });
+    // The entry gone back to may name an older step than the one shown.
+    if (ours) setHash();
+  });
+  window.addEventListener('resize', () => {
+    if (!zoom.open) return;
+    const x = frames.clientWidth / 2;
+    const y = frames.clientHeight / 2;
+    const at = pictureAt(x, y);
+    zoomTo(zoom.width, at.fx, at.fy, x, y);
+  });
+  function zoomKey(event) {
+    const x = frames.clientWidth / 2;
+    const y = frames.clientHeight / 2;
+    const by = { '+': 1.25, '=': 1.25, '-': 0.8 }[event.key];
+    if (event.key === 'Escape') closeZoom();
+    else if (event.key === 'Tab') $('unzoom').focus();  // the focus stays in the view
+    else if (by) zoomTo(zoom.width * by, pictureAt(x, y).fx, pictureAt(x, y).fy, x, y);
+    else return false;
+    return true;
+  }
+
   // ---- language -------------------------------------------------------------
+  function translate() {
+    document.querySelectorAll('[data-i18n]').forEach((node) => {
+      // Phones: short words where the long ones do not fit.
+      const key = narrow.matches && node.dataset.i18nShort ? node.dataset.i18nShort : node.dataset.i18n;
+      const text = s()[key];
+      if (typeof text === 'string') node.textContent = text;
+    });
+  }
+  narrow.addEventListener('change', translate);
+
   function applyLanguage(next, { store = false } = {}) {
     lang = LANGS.includes(next) ? next : 'en';
     root.lang = lang;
     if (store) {
       try { window.localStorage.setItem(STORAGE_KEY, lang); } catch (_) { /* not kept */ }
     }
-    document.querySelectorAll('[data-i18n]').forEach((node) => {
-      const text = s()[node.dataset.i18n];
-      if (typeof text === 'string') node.textContent = text;
-    });
+    translate();
     document.querySelectorAll('[data-i18n-label]').forEach((node) => {
       const text = s()[node.dataset.i18nLabel];
       if (typeof text === 'string') node.setAttribute('aria-label', text);
@@ -476,6 +661,10 @@
 
   document.addEventListener('keydown', (event) => {
     if (event.defaultPrevented || event.altKey || event.ctrlKey || event.metaKey) return;
+    if (zoom.open && zoomKey(event)) {
+      event.preventDefault();
+      return;
+    }
     const target = event.target instanceof Element ? event.target : null;
     // Form fields keep their own keys (the slider moves by arrows itself).
     if (target && target.closest('input, select, textarea, [contenteditable="true"]')) return;
@@ -502,7 +691,7 @@
   };
   window.addEventListener('hashchange', () => {
     const index = stepFromHash();
-    if (index !== null) { pause(); show(index, { updateHash: false }); }
+    if (index !== null && index !== current) { pause(); show(index, { updateHash: false }); }
   });
 
   if (!total) {
