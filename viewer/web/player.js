@@ -504,6 +504,9 @@
 
   const distance = (a, b) => Math.max(1, Math.hypot(a.x - b.x, a.y - b.y));
   const middle = (a, b) => ({ x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 });
+  // A drag scrolls by how far the finger is from where it started (adding up
+  // each move's rounded scroll would drift).
+  const panFrom = (point) => ({ x: point.x, y: point.y, left: frames.scrollLeft, top: frames.scrollTop });
 
   // One finger drags the enlarged picture, two pinch it; two fingers on the
   // small picture open it and go on pinching.
@@ -514,6 +517,7 @@
     zoom.pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
     if (zoom.pointers.size === 1) {
       zoom.gesture = { x: event.clientX, y: event.clientY, moved: false, pinched: false, pinch: null };
+      zoom.gesture.pan = panFrom(zoom.gesture);
     } else if (zoom.pointers.size === 2 && zoom.gesture) {
       const [a, b] = zoom.pointers.values();
       const mid = middle(a, b);
@@ -531,8 +535,6 @@
     const known = zoom.pointers.get(event.pointerId);
     const gesture = zoom.gesture;
     if (!zoom.open || !known || !gesture) return;
-    const dx = event.clientX - known.x;
-    const dy = event.clientY - known.y;
     known.x = event.clientX;
     known.y = event.clientY;
     if (Math.hypot(event.clientX - gesture.x, event.clientY - gesture.y) > 8) gesture.moved = true;
@@ -542,13 +544,17 @@
       const { pinch } = gesture;
       zoomTo(pinch.width * distance(a, b) / pinch.distance, pinch.fx, pinch.fy, mid.x, mid.y);
     } else if (zoom.pointers.size === 1) {
-      frames.scrollLeft -= dx;
-      frames.scrollTop -= dy;
+      const { pan } = gesture;
+      frames.scrollLeft = pan.left - (event.clientX - pan.x);
+      frames.scrollTop = pan.top - (event.clientY - pan.y);
     }
   });
   const lift = (event) => {
     if (!zoom.pointers.delete(event.pointerId)) return;
-    if (zoom.pointers.size === 1 && zoom.gesture) zoom.gesture.pinch = null;  // one finger left: it drags
+    if (zoom.pointers.size === 1 && zoom.gesture) {  // one finger left: it drags
+      zoom.gesture.pinch = null;
+      zoom.gesture.pan = panFrom(zoom.pointers.values().next().value);
+    }
     if (zoom.pointers.size === 0) {
       zoom.last = zoom.gesture;
       zoom.gesture = null;
