@@ -209,6 +209,26 @@ test(`phone: pinching the small picture enlarges it: ${sceneGraph.name}`, async 
   await context.close();
 });
 
+test('a small phone (320 × 640): the controls still fit, side by side, and nothing scrolls sideways', async () => {
+  const { context, page, problems } = await open(walkthroughs[1].url, { ...PHONE, viewport: { width: 320, height: 640 } });
+  assert.ok(await pageWidth(page) <= 320);
+  assert.ok((await picture(page)).width >= 300);
+  const boxes = await page.locator('#controls button, #speed, #timeline').evaluateAll((nodes) => nodes.map((node) => {
+    const { left, right, top, bottom } = node.getBoundingClientRect();
+    return { id: node.id, left, right, top, bottom };
+  }));
+  for (const a of boxes) {
+    assert.ok(a.left >= 0 && a.right <= 320, `${a.id} on the screen`);
+    for (const b of boxes) {
+      const apart = a.right <= b.left || b.right <= a.left || a.bottom <= b.top || b.bottom <= a.top;
+      assert.ok(a === b || apart, `${a.id} and ${b.id} do not overlap`);
+    }
+  }
+  assert.deepEqual(await smallTargets(page, TARGET), []);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('desktop (1280 × 800): the layout of wide screens stays as it was', async () => {
   const { context, page, problems } = await open(`${demo.url}#step=3`, { viewport: { width: 1280, height: 800 } });
   // The controls at the top, with their words; the text beside the picture.
