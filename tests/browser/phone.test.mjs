@@ -173,6 +173,9 @@ test('phone: a tap enlarges the picture, a second tap closes it; so do Escape an
   // The enlarge button, then Escape: the focus goes back to the button.
   await page.locator('#enlarge').tap();
   assert.equal(await zoomed(page), true);
+  const opened = await picture(page);
+  await page.keyboard.press('+');
+  assert.ok(Math.abs((await picture(page)).width / opened.width - 1.25) < 0.01, '+ zooms in');
   await page.keyboard.press('Escape');
   assert.equal(await zoomed(page), false);
   assert.equal(await page.evaluate(() => document.activeElement.id), 'enlarge');

@@ -453,7 +453,9 @@
   }
   // The picture's point under (x, y) on the screen, as fractions of its size.
   const pictureAt = (x, y) => {
-    const box = currentPicture().getBoundingClientRect();
+    const svg = currentPicture();
+    if (!svg) return { fx: 0.5, fy: 0.5 };
+    const box = svg.getBoundingClientRect();
     return { fx: (x - box.left) / box.width, fy: (y - box.top) / box.height };
   };
   // The picture `width` px wide, its point (fx, fy) at (x, y) on the screen.
@@ -593,14 +595,21 @@
     const at = pictureAt(x, y);
     zoomTo(zoom.width, at.fx, at.fy, x, y);
   });
+  // Keys of the enlarged picture; the others (the arrows) go on stepping.
   function zoomKey(event) {
-    const x = frames.clientWidth / 2;
-    const y = frames.clientHeight / 2;
     const by = { '+': 1.25, '=': 1.25, '-': 0.8 }[event.key];
-    if (event.key === 'Escape') closeZoom();
-    else if (event.key === 'Tab') $('unzoom').focus();  // the focus stays in the view
-    else if (by) zoomTo(zoom.width * by, pictureAt(x, y).fx, pictureAt(x, y).fy, x, y);
-    else return false;
+    if (event.key === 'Escape') {
+      closeZoom();
+    } else if (event.key === 'Tab') {
+      $('unzoom').focus();  // the focus stays in the view
+    } else if (by) {
+      const x = frames.clientWidth / 2;
+      const y = frames.clientHeight / 2;
+      const at = pictureAt(x, y);
+      zoomTo(zoom.width * by, at.fx, at.fy, x, y);
+    } else {
+      return false;
+    }
     return true;
   }
 
@@ -695,6 +704,8 @@
     const match = /^#step=(\d+)$/.exec(location.hash);
     return match ? Number(match[1]) - 1 : null;
   };
+  // Closing the enlarged picture goes back to an entry whose step popstate
+  // has already set right: that is no jump.
   window.addEventListener('hashchange', () => {
     const index = stepFromHash();
     if (index !== null && index !== current) { pause(); show(index, { updateHash: false }); }
