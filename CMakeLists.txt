@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.20)
-project(scenetree VERSION 0.1.0 LANGUAGES CXX)
+# One version, in the file VERSION: the command's --version, the package
+# configuration and the CHANGELOG's latest release say the same.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/VERSION SCENETREE_VERSION LIMIT_COUNT 1)
+project(scenetree VERSION ${SCENETREE_VERSION} LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

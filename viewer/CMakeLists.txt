@@ -31,6 +31,7 @@ file(GLOB SCENETREE_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(scenetree ${SCENETREE_CLI_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_files.cpp)
 target_sources(scenetree PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 target_include_directories(scenetree PRIVATE cli)
+target_compile_definitions(scenetree PRIVATE SCENETREE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(scenetree PRIVATE scenetree_grade scenetree_render CLI11::CLI11 scenetree_warnings)
 scenetree_precompile(scenetree <nlohmann/json.hpp> <CLI/CLI.hpp>)
 scenetree_unity(scenetree

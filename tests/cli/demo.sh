@@ -86,4 +86,11 @@ expect_no_file "$TMP/x2"
 expect_error 2 'not expected|--bogus' "$ST" demo --bogus
 expect_error 1 '/proc/scenetree-demo' "$ST" demo -o /proc/scenetree-demo
 
+# --- one version: VERSION, --version and the changelog's latest release ---------
+CASE="--version"
+expect_exit 0 "$ST" --version
+expect_stdout_match "^scenetree $(head -n 1 "$SRC/VERSION")\$"
+check "CHANGELOG.md has the release of VERSION" grep -q "^## \[$(head -n 1 "$SRC/VERSION")\] - " "$SRC/CHANGELOG.md"
+CASE=""
+
 finish

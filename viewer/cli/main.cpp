@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   CLI::App app{"scenetree: scene representation in 2D, step by step (kD-trees and more)",
                "scenetree"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "scenetree 0.1.0");
+  app.set_version_flag("--version", std::string("scenetree ") + SCENETREE_VERSION);
   std::map<CLI::App*, cli::Run> runs;
   auto add = [&](cli::Run (*registrar)(CLI::App&), const char* name, const char* help) {
     CLI::App* sub = app.add_subcommand(name, help);
