@@ -17,13 +17,15 @@ endif()
 option(SCENETREE_BUILD_TESTS "Build the tests" ${SCENETREE_TOP_LEVEL})
 option(SCENETREE_BUILD_BENCH "Build the benchmarks" ${SCENETREE_TOP_LEVEL})
 option(SCENETREE_BUILD_RENDER "Build the renderer and the grader (need Cairo and Pango)" ON)
-option(SCENETREE_BUILD_VIEWER "Build the scenetree command (needs the renderer and CLI11)" ON)
+option(SCENETREE_BUILD_VIEWER "Build the scenetree command (needs the renderer and CLI11)"
+  ${SCENETREE_TOP_LEVEL})
 option(SCENETREE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SCENETREE_BUILD_VIEWER AND NOT SCENETREE_BUILD_RENDER)
   message(FATAL_ERROR "SCENETREE_BUILD_VIEWER needs SCENETREE_BUILD_RENDER")
 endif()
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Release unless told otherwise; as a subproject, the parent's choice stands.
+if(SCENETREE_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -57,10 +59,16 @@ endif()
 
 # Install and export, so that find_package(scenetree) works.
 include(CMakePackageConfigHelpers)
-# Public headers only: the renderer's internal ones need Cairo and Pango.
+# Public headers only: the renderer's and the grader's internal ones stay.
 install(DIRECTORY lib/scenetree DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp"
-  PATTERN "canvas.hpp" EXCLUDE PATTERN "text.hpp" EXCLUDE PATTERN "panels.hpp" EXCLUDE)
-install(EXPORT scenetreeTargets NAMESPACE scenetree:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scenetree)
+  PATTERN "canvas.hpp" EXCLUDE PATTERN "text.hpp" EXCLUDE PATTERN "panels.hpp" EXCLUDE
+  PATTERN "sheet_page.hpp" EXCLUDE PATTERN "grade_internal.hpp" EXCLUDE)
+# One export set per component, so that find_package(scenetree COMPONENTS core)
+# loads core alone and looks up none of the others' dependencies.
+foreach(component ${SCENETREE_COMPONENTS})
+  install(EXPORT scenetree-${component}-targets NAMESPACE scenetree::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scenetree)
+endforeach()
 configure_package_config_file(cmake/scenetreeConfig.cmake.in ${PROJECT_BINARY_DIR}/scenetreeConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scenetree)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/scenetreeConfigVersion.cmake COMPATIBILITY SameMajorVersion)

@@ -78,5 +78,13 @@ if(SCENETREE_BUILD_RENDER)
   list(APPEND SCENETREE_EXPORTED scenetree_grade)
 endif()
 
-install(TARGETS ${SCENETREE_EXPORTED} EXPORT scenetreeTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Every library position-independent, so that a shared library may link it.
+set(SCENETREE_COMPONENTS)
+foreach(target ${SCENETREE_EXPORTED})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  get_target_property(component ${target} EXPORT_NAME)
+  list(APPEND SCENETREE_COMPONENTS ${component})
+  install(TARGETS ${target} EXPORT scenetree-${component}-targets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endforeach()
+set(SCENETREE_COMPONENTS ${SCENETREE_COMPONENTS} PARENT_SCOPE)

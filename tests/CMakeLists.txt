@@ -154,5 +154,5 @@ endif()
 if(NOT SCENETREE_SANITIZE)
   add_test(NAME package.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh
     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(package.find_package PROPERTIES COST 12 LABELS package)
+  set_tests_properties(package.find_package PROPERTIES COST 30 LABELS package)
 endif()

@@ -1,0 +1,15 @@
+# scenetree as a subproject (add_subdirectory): the parent's build type stands,
+# and neither the command nor the tests nor the benchmarks are built.
+cmake_minimum_required(VERSION 3.20)
+project(scenetree_parent LANGUAGES CXX)
+add_subdirectory(${SCENETREE_SOURCE} scenetree)
+foreach(target scenetree scenetree-tests scenetree-bench)
+  if(TARGET ${target})
+    message(FATAL_ERROR "a subproject builds ${target}")
+  endif()
+endforeach()
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  message(FATAL_ERROR "the parent's build type became ${CMAKE_BUILD_TYPE}")
+endif()
+add_executable(consumer ${SCENETREE_SOURCE}/tests/package/core/main.cpp)
+target_link_libraries(consumer PRIVATE scenetree::core)
