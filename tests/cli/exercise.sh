@@ -135,7 +135,7 @@ expect_error 2 '' "$ST" exercise frobnicate
 if command -v pdftotext >/dev/null 2>&1; then
   for lang in en cs; do
     CASE="bodies cut, $lang"
-    word=$([ $lang = cs ] && echo "rozdělená tělesa" || echo "bodies cut")
+    word=$([ $lang = cs ] && echo "protnutá tělesa" || echo "bodies cut")
     expect_exit 0 "$ST" exercise sheet BV1 --lang $lang -o "$TMP/bv1-$lang.pdf"
     check "BV1 (bvh): no \"$word\"" bash -c '! pdftotext "$1" - | grep -q "$2"' _ "$TMP/bv1-$lang.pdf" "$word"
     expect_exit 0 "$ST" exercise sheet SD1 --lang $lang -o "$TMP/sd1-$lang.pdf"

@@ -197,7 +197,7 @@ TEST(TraceRecorder, MailboxMarksTheCachedTest) {
              "těleso A je protnuto v t = 6,90 (testováno dříve: pamatujeme si výsledek)");
   EXPECT_EQ(trace.stats.mailbox_skips, 1);
   EXPECT_HAS(trace.steps[4].caption.en, "saved by the mailbox: 1");
-  EXPECT_HAS(trace.steps[4].caption.cs, "ušetřeno díky pamatování: 1");
+  EXPECT_HAS(trace.steps[4].caption.cs, "ušetřeno díky zapamatování testovaných těles: 1");
 }
 
 // ---------------------------------------------------------------------------

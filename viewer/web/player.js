@@ -68,7 +68,7 @@
       actions: { start: 'začátek', inner: 'vnitřní uzel', leaf: 'list', prune: 'zahozeno', done: 'konec' },
       cases: { near: '6(1): jen bližší potomek', far: '6(2): jen vzdálenější potomek', both: '6(3): vzdálenější, pak bližší potomek' },
       case: 'případ',
-      structures: { kdtree: 'kD-strom', quadtree: 'kvadrantový strom', bvh: 'BVH', grid: 'mřížka', bsp: 'BSP strom', circletree: 'strom kružnic', obbtree: 'strom OBB' },
+      structures: { kdtree: 'kD-strom', quadtree: 'kvadrantový strom', bvh: 'BVH', grid: 'mřížka', bsp: 'strom BSP', circletree: 'strom kružnic', obbtree: 'strom OBB' },
       modes: { lecture: 'algoritmus z přednášky', exact: 'přesný (skutečně nejbližší průsečík)' },
       mailbox: 'pamatování testů',
       steps_count: (n) => `kroků: ${n}`,

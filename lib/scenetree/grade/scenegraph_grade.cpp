@@ -125,7 +125,7 @@ bool same_number(const std::optional<double>& a, const std::optional<double>& b)
 
 std::string appearance_text(const Appearance& a, bool cs) {
   std::vector<std::string> parts;
-  if (a.fill) parts.push_back(std::string(cs ? "výplň " : "fill ") + *a.fill);
+  if (a.fill) parts.push_back(std::string(cs ? "výplň: " : "fill ") + colour_words(*a.fill, cs));
   if (a.stroke) parts.push_back(std::string(cs ? "obrys " : "stroke ") + *a.stroke);
   if (a.texture) parts.push_back(std::string(cs ? "textura " : "texture ") + *a.texture);
   if (a.kd) parts.push_back("kd " + num(*a.kd, cs));
@@ -286,8 +286,8 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
         nullptr,
         {"No drawn shape lies where the reference draws " + name + " (world " + at +
              "): a missing shape, or a wrong transformation above it.",
-         "Žádné vykreslené těleso neleží tam, kde vzorové řešení kreslí " + name + " (ve světě " +
-             at_cs + "): chybí těleso, nebo je nad ním špatná transformace."}};
+         "Žádná vykreslená geometrie neleží tam, kde vzorové řešení kreslí " + name +
+             " (ve světě " + at_cs + "): geometrie chybí, nebo je nad ní špatná transformace."}};
   }
   for (std::size_t j = 0; j < n_have && !first; ++j) {
     if (used[j]) continue;
@@ -302,7 +302,8 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
         nullptr,
         json(name),
         {"Your shape " + name + " is drawn at " + at + ", where the reference draws nothing.",
-         "Vaše těleso " + name + " se vykreslí v " + at_cs + ", kde vzorové řešení nic nekreslí."}};
+         "Vaše geometrie " + name + " se vykreslí v " + at_cs +
+             ", kde vzorové řešení nic nekreslí."}};
   }
   for (std::size_t i = 0; i < n_want && !first; ++i) {
     if (match[i] < 0) continue;
@@ -310,25 +311,25 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
     const Drawable& h = have.drawables[static_cast<std::size_t>(match[i])];
     if (same_appearance(w.appearance, h.appearance)) continue;
     const std::string name = node_name(g, h.node);
-    first =
-        Mistake{gx.exercise.id,
-                static_cast<int>(i) + 1,
-                "/graph",
-                json(appearance_text(w.appearance, false)),
-                json(appearance_text(h.appearance, false)),
-                {"Your shape " + name + " is drawn with " + appearance_text(h.appearance, false) +
-                     "; it should have " + appearance_text(w.appearance, false) +
-                     " (the last value found above it applies).",
-                 "Vaše těleso " + name + " se vykreslí s: " + appearance_text(h.appearance, true) +
-                     "; má mít: " + appearance_text(w.appearance, true) +
-                     " (platí poslední nalezená hodnota nad ním)."}};
+    first = Mistake{
+        gx.exercise.id,
+        static_cast<int>(i) + 1,
+        "/graph",
+        json(appearance_text(w.appearance, false)),
+        json(appearance_text(h.appearance, false)),
+        {"Your shape " + name + " is drawn with " + appearance_text(h.appearance, false) +
+             "; it should have " + appearance_text(w.appearance, false) +
+             " (the last value found above it applies).",
+         "Vaše geometrie " + name + " se vykreslí s: " + appearance_text(h.appearance, true) +
+             "; má mít: " + appearance_text(w.appearance, true) +
+             " (platí poslední nalezená hodnota nad ním)."}};
   }
 
   const std::string counts_en =
       std::to_string(placed) + " of " + std::to_string(n_want) + " shapes in place" +
       (n_have > placed ? ", " + std::to_string(n_have - placed) + " extra" : std::string());
   const std::string counts_cs =
-      "na místě " + std::to_string(placed) + " z " + std::to_string(n_want) + " těles" +
+      "na místě " + std::to_string(placed) + " z " + std::to_string(n_want) + " geometrií" +
       (n_have > placed ? ", navíc " + std::to_string(n_have - placed) : std::string());
   add_test(result, "geometry", geometry, rubric.geometry, {counts_en, counts_cs});
   add_test(result, "appearance", appearance, rubric.appearance,
@@ -390,7 +391,7 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
   } else {
     result.feedback.push_back(
         {"Right: the graph evaluates to the reference's drawn shapes, each with its appearance.",
-         "Správně: graf se vyhodnotí na tatáž tělesa jako vzorové řešení, každé se svým "
+         "Správně: graf se vyhodnotí na tytéž geometrie jako vzorové řešení, každou se svým "
          "vzhledem."});
   }
   result.score = round2(std::clamp(score, 0.0, result.max_score));
@@ -705,17 +706,19 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
           k < got_drawn.size() ? json(got_drawn[k].shape) : json(nullptr),
           {"Drawn shape " + number + " should be " + r.shape + " with " + product + ", fill " +
                (r.fill->empty() ? "default" : *r.fill) + ", lights " + lights + ".",
-           "Vykreslené těleso " + number + " má být " + r.shape + " s " + product + ", výplň " +
-               (r.fill->empty() ? "výchozí" : *r.fill) + ", světla " + lights + "."}};
+           "Vykreslená geometrie " + number + " má být " + r.shape + " s " + product +
+               ", výplň: " + (r.fill->empty() ? "výchozí" : colour_words(*r.fill, true)) +
+               ", světla " + lights + "."}};
     } else {
-      first = Mistake{gx.exercise.id,
-                      static_cast<int>(k) + 1,
-                      got_drawn[k].where,
-                      nullptr,
-                      json(got_drawn[k].shape),
-                      {"Drawn shape " + number + " (" + got_drawn[k].shape +
-                           ") is one more than the evaluation draws.",
-                       "Vykreslené těleso " + number + " (" + got_drawn[k].shape + ") je navíc."}};
+      first =
+          Mistake{gx.exercise.id,
+                  static_cast<int>(k) + 1,
+                  got_drawn[k].where,
+                  nullptr,
+                  json(got_drawn[k].shape),
+                  {"Drawn shape " + number + " (" + got_drawn[k].shape +
+                       ") is one more than the evaluation draws.",
+                   "Vykreslená geometrie " + number + " (" + got_drawn[k].shape + ") je navíc."}};
     }
   }
   const double drawn =
@@ -733,14 +736,15 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
   add_test(result, "drawn", drawn, rubric.drawn,
            {std::to_string(drawn_right) + " of " + std::to_string(ref_drawn.size()) +
                 " drawn shapes right",
-            "správně vykreslených těles: " + std::to_string(drawn_right) + " z " +
+            "správně vykreslených geometrií: " + std::to_string(drawn_right) + " z " +
                 std::to_string(ref_drawn.size())});
   if (first) {
     result.feedback.push_back(first->why);
     result.first_mistake = first;
   } else {
-    result.feedback.push_back({"Right: every step, every stack and every drawn shape.",
-                               "Správně: každý krok, každý zásobník i každé vykreslené těleso."});
+    result.feedback.push_back(
+        {"Right: every step, every stack and every drawn shape.",
+         "Správně: každý krok, každý zásobník i každá vykreslená geometrie."});
   }
   result.score = round2(std::clamp(order + stacks + drawn, 0.0, result.max_score));
 }

@@ -44,7 +44,7 @@ std::string percent(double ratio, bool cs = false) {
 Caption volume_names(VolumeKind kind) {
   switch (kind) {
     case VolumeKind::circle:
-      return {"enclosing circle", "opsaná kružnice"};
+      return {"enclosing circle", "obklopující kružnice"};
     case VolumeKind::aabb:
       return {"AABB", "AABB"};
     case VolumeKind::obb:

@@ -177,7 +177,7 @@ std::string action_text(const Theme& theme, const Trace& trace, const TraceStep&
 
 std::string mode_text(const Theme& theme, const Trace& trace) {
   std::string out = tr(theme, "mode: ", "režim: ");
-  out += trace.options.mode == TraversalMode::lecture ? tr(theme, "lecture", "přednáška")
+  out += trace.options.mode == TraversalMode::lecture ? tr(theme, "lecture", "podle přednášky")
                                                       : tr(theme, "exact", "přesný");
   if (trace.options.mailbox) out += "  \xC2\xB7  mailbox";
   return out;

@@ -1028,8 +1028,10 @@ void draw_stack_column(const Canvas& canvas, const Theme& theme, const SceneGrap
 std::string appearance_line(const Theme& theme, const Appearance& a) {
   const bool cs = theme.language == "cs";
   std::vector<std::string> parts;
-  if (a.fill) parts.push_back(std::string(tr(theme, "fill ", "výplň ")) + *a.fill);
-  if (a.stroke) parts.push_back(std::string(tr(theme, "stroke ", "obrys ")) + *a.stroke);
+  if (a.fill)
+    parts.push_back(std::string(tr(theme, "fill ", "výplň: ")) + colour_words(*a.fill, cs));
+  if (a.stroke)
+    parts.push_back(std::string(tr(theme, "stroke ", "obrys: ")) + colour_words(*a.stroke, cs));
   if (a.texture) parts.push_back(std::string(tr(theme, "texture ", "textura ")) + *a.texture);
   if (a.kd) parts.push_back("kd " + short_number(*a.kd, cs));
   if (a.ks) parts.push_back("ks " + short_number(*a.ks, cs));
@@ -1068,8 +1070,13 @@ void draw_state_panel(const Canvas& canvas, const Theme& theme, const SceneGraph
   canvas.stroke_box({box.x, y + 1, sw, sw}, colour_rgb(a.stroke, "#333333"), 0.8);
   Box t = canvas.draw_text(escape_markup(appearance_line(theme, a)), style, box.x + sw + 6, y);
   y += std::max(t.h, sw) + 3;
+  // "1 uložený", "2 uložené", "5 uložených" (stavy).
+  const std::size_t count = step.saved.size();
+  const char* saved_cs = count == 1                 ? " uložený"
+                         : count >= 2 && count <= 4 ? " uložené"
+                                                    : " uložených";
   const std::string saved = std::string(tr(theme, "state stack: ", "zásobník stavů: ")) +
-                            std::to_string(step.saved.size()) + tr(theme, " saved", " uložených");
+                            std::to_string(count) + tr(theme, " saved", saved_cs);
   t = canvas.draw_text(escape_markup(saved), style, box.x + sw + 6, y);
   y += t.h + 3;
   const std::string lights = std::string(tr(theme, "lights in force: ", "působící světla: ")) +
@@ -1174,7 +1181,7 @@ std::string action_markup(const Theme& theme, const SceneGraph& graph, const Eva
 }
 
 std::string semantics_text(const Theme& theme, Semantics s) {
-  return s == Semantics::scoped ? tr(theme, "scoped semantics", "vymezená sémantika")
+  return s == Semantics::scoped ? tr(theme, "scoped semantics", "sémantika s platností v podstromu")
                                 : tr(theme, "sequential semantics", "sekvenční sémantika");
 }
 

@@ -110,13 +110,14 @@ std::vector<std::vector<std::string>> step_rows(const Theme& theme, const Trace&
     }
     for (const BvhBoxTest& b : s.box_tests) {
       if (!tested.empty()) tested += ", ";
-      tested += escape_markup(node_label(trace.tree, b.node)) + ": " +
-                (b.hit ? "t = " + format_number(b.interval.t_enter, cs) : (cs ? "mine" : "miss"));
+      tested +=
+          escape_markup(node_label(trace.tree, b.node)) + ": " +
+          (b.hit ? "t = " + format_number(b.interval.t_enter, cs) : (cs ? "neprotnuto" : "miss"));
     }
     for (const ObjectTest& t : s.tested) {
       if (!tested.empty()) tested += ", ";
       tested += escape_markup(object_name(trace.scene, t.object)) + ": " +
-                (t.hit ? "t = " + format_number(t.t, cs) : (cs ? "mine" : "miss"));
+                (t.hit ? "t = " + format_number(t.t, cs) : (cs ? "neprotnuto" : "miss"));
     }
     if (s.has_accepted && s.accepted >= 0)
       tested += " \xE2\x87\x92 <b>" + escape_markup(object_name(trace.scene, s.accepted)) + "</b>";
@@ -212,7 +213,7 @@ void draw_tree_solution(const Canvas& canvas, const Theme& theme, const Sheet& s
   const std::string cut =
       structure_facts(tree.structure).bounding_volumes
           ? std::string()
-          : (cs ? ", rozdělená tělesa: " : ", bodies cut: ") + std::to_string(stats.cut_objects);
+          : (cs ? ", protnutá tělesa: " : ", bodies cut: ") + std::to_string(stats.cut_objects);
   const std::string summary =
       query ? (cs ? std::string("navštíveno uzlů: ") : std::string("nodes entered: ")) +
                   node_list(tree, query->nodes_entered) +

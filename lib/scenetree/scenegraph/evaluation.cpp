@@ -26,26 +26,28 @@ std::string appearance_words(const Appearance& a, bool czech) {
     out += (czech ? cs : en);
     out += " " + value;
   };
-  auto number = [](double v) {
+  // Czech writes a decimal comma.
+  auto number = [czech](double v) {
     std::string s = std::to_string(v);
     while (s.size() > 1 && s.back() == '0') s.pop_back();
     if (!s.empty() && s.back() == '.') s.pop_back();
+    if (czech) std::replace(s.begin(), s.end(), '.', ',');
     return s;
   };
   if (a.texture) add("texture", "textura", *a.texture);
-  if (a.fill) add("fill", "barva", *a.fill);
-  if (a.stroke) add("stroke", "obrys", *a.stroke);
+  if (a.fill) add("fill", "barva", colour_words(*a.fill, czech));
+  if (a.stroke) add("stroke", "obrys", colour_words(*a.stroke, czech));
   if (a.kd) add("kd", "kd", number(*a.kd));
   if (a.ks) add("ks", "ks", number(*a.ks));
   return out;
 }
 
-// Czech plural of "vykreslené těleso" for a count.
+// Czech plural of "vykreslená geometrie" (a scene graph's shapes) for a count.
 std::string drawn_words_cs(std::size_t n) {
   const std::string count = std::to_string(n);
-  if (n == 1) return count + " vykreslené těleso";
-  if (n >= 2 && n <= 4) return count + " vykreslená tělesa";
-  return count + " vykreslených těles";
+  if (n == 1) return count + " vykreslená geometrie";
+  if (n >= 2 && n <= 4) return count + " vykreslené geometrie";
+  return count + " vykreslených geometrií";
 }
 
 // The evaluator. Run twice: the first run (no trace, no drawables) only
@@ -318,7 +320,7 @@ class Evaluator {
       const std::size_t n = out_.drawables.size();
       c.en = "Done: " + std::to_string(n) + (n == 1 ? " drawable" : " drawables") +
              ", each with the product of the transformations above it.";
-      c.cs = "Hotovo: " + drawn_words_cs(n) + ", každé se složením transformací nad ním.";
+      c.cs = "Hotovo: " + drawn_words_cs(n) + ", každá se složením transformací nad ní.";
       return c;
     }
     const GraphNode& n = g_.node(s.node);
@@ -407,10 +409,10 @@ class Evaluator {
           const std::string look_en = appearance_words(s.state.appearance, false);
           const std::string look_cs = appearance_words(s.state.appearance, true);
           c.en = "Shape " + name + pointer_en + ": drawn with " + product;
-          c.cs = "Těleso " + name + pointer_cs + ": vykreslíme s " + product;
+          c.cs = "Geometrie " + name + pointer_cs + ": vykreslíme s " + product;
           if (s.transforms.empty()) {
             c.en += " (no transformation above it)";
-            c.cs += " (nad ním není žádná transformace)";
+            c.cs += " (nad ní není žádná transformace)";
           } else {
             c.en += " (the product of the transformations on the stack)";
             c.cs += " (složení transformací na zásobníku)";
@@ -419,14 +421,14 @@ class Evaluator {
           c.cs += look_cs.empty() ? ", výchozí vzhled" : ", " + look_cs;
           if (s.lights.empty()) {
             c.en += "; no light reaches it.";
-            c.cs += "; žádné světlo na něj nedopadá.";
+            c.cs += "; žádné světlo na ni nedopadá.";
           } else {
             c.en += "; lit by " + light_names(s.lights) + ".";
-            c.cs += "; osvětluje ho " + light_names(s.lights) + ".";
+            c.cs += "; osvětluje ji " + light_names(s.lights) + ".";
           }
         } else {
           c.en = "Back from shape " + name + ".";
-          c.cs = "Návrat z tělesa " + name + ".";
+          c.cs = "Návrat z geometrie " + name + ".";
         }
         break;
       case GraphNodeType::light:
@@ -436,11 +438,11 @@ class Evaluator {
           switch (n.light.scope) {
             case LightScope::subtree:
               c.en += "it lights every shape under its parent, before it or after it.";
-              c.cs += "osvětluje všechna tělesa pod svým rodičem, před ním i za ním.";
+              c.cs += "osvětluje všechny geometrie pod svým rodičem, před ním i za ním.";
               break;
             case LightScope::following:
               c.en += "like a property, it lights the shapes that follow it.";
-              c.cs += "jako vlastnost osvětluje tělesa, která za ním následují.";
+              c.cs += "jako vlastnost osvětluje geometrie, které za ním následují.";
               break;
             case LightScope::global:
               c.en += "it lights the whole scene.";

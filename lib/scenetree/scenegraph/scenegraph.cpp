@@ -567,6 +567,21 @@ const std::vector<std::string_view>& colour_names() {
   return names;
 }
 
+std::string colour_words(std::string_view colour, bool czech) {
+  // In the order of colour_names().
+  static constexpr std::string_view kCzech[] = {
+      "černá",   "bílá",         "šedá",        "šedá",       "červená",   "zelená",   "modrá",
+      "žlutá",   "oranžová",     "hnědá",       "fialová",    "růžová",    "azurová",  "purpurová",
+      "olivová", "tmavomodrá",   "modrozelená", "kaštanová",  "limetková", "stříbrná", "zlatá",
+      "béžová",  "světle hnědá", "siena",       "čokoládová", "pšeničná"};
+  if (czech) {
+    const auto& names = colour_names();
+    for (std::size_t i = 0; i < names.size() && i < std::size(kCzech); ++i)
+      if (names[i] == colour) return std::string(kCzech[i]);
+  }
+  return std::string(colour);
+}
+
 bool is_colour(std::string_view text) {
   if (text.starts_with('#')) {
     const std::string_view hex = text.substr(1);

@@ -249,6 +249,9 @@ SceneGraph expand_pointers(const SceneGraph& graph, int max_nodes = kMaxGraphNod
 /// white, red, green, blue, yellow, brown, ...; see colour_names()).
 bool is_colour(std::string_view text);
 const std::vector<std::string_view>& colour_names();
+/// A colour as a caption writes it: a named colour in Czech when `czech`
+/// ("red" -> "červená"), anything else ("#c8965a", English) as given.
+std::string colour_words(std::string_view colour, bool czech);
 
 std::string to_string(GraphNodeType type);
 std::string to_string(Semantics semantics);

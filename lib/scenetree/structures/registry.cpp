@@ -117,8 +117,8 @@ StructureEntry bsp_entry() {
   StructureEntry e;
   e.facts = {.name = "bsp",
              .layout = NodeLayout::lines,
-             .title = {"BSP tree", "BSP strom"},
-             .noun = {"BSP tree", "BSP strom"},
+             .title = {"BSP tree", "strom BSP"},
+             .noun = {"BSP tree", "strom BSP"},
              .child_names = {"back", "front"},
              .near_far = true,
              .traversal_graded = true,

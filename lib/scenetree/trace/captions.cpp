@@ -77,4 +77,8 @@ std::string node_name(const std::string& label, bool leaf, bool czech) {
   return (czech ? "uzel " : "node ") + label;
 }
 
+std::string node_name_instrumental(const std::string& label, bool leaf) {
+  return (leaf ? "listem " : "uzlem ") + label;
+}
+
 }  // namespace scenetree::captions

@@ -30,6 +30,9 @@ inline const char* list_separator(bool czech) {
 }
 /// "node 2" / "uzel 2" for inner nodes, "leaf A" / "list A" for leaves.
 std::string node_name(const std::string& label, bool leaf, bool czech);
+/// The same in the Czech instrumental case: "uzlem 2", "listem A"
+/// ("pokračujeme uzlem 2").
+std::string node_name_instrumental(const std::string& label, bool leaf);
 /// P with the node's label as subscript, written "P_2".
 inline std::string split_point(const std::string& label) {
   return "P_" + label;

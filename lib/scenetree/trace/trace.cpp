@@ -9,6 +9,7 @@ namespace scenetree {
 namespace {
 
 using captions::node_name;
+using captions::node_name_instrumental;
 using captions::number;
 
 /// "cell (2, 3)"; Czech in the nominative or, after "do", the genitive.
@@ -443,8 +444,8 @@ void TraceRecorder::leaf(const LeafEvent& event, std::span<const StackEntry> sta
   std::string next_cs = stack.empty()
                             ? " Zásobník je prázdný."
                             : " Pokračujeme vrcholem zásobníku, " +
-                                  node_name(label(stack.back().node),
-                                            tree_.nodes[stack.back().node].is_leaf(), true) +
+                                  node_name_instrumental(label(stack.back().node),
+                                                         tree_.nodes[stack.back().node].is_leaf()) +
                                   ".";
   if (grid) {
     const GridCell next = step.grid->next;
@@ -658,9 +659,11 @@ void TraceRecorder::bvh_leaf(const BvhLeafEvent& event, std::span<const StackEnt
   if (!best.hit()) {
     en += stack.empty() ? " Nothing is hit and the stack is empty."
                         : " Nothing is hit yet; next comes the top of the stack, " + top_en + ".";
-    cs += stack.empty()
-              ? " Nic není protnuto a zásobník je prázdný."
-              : " Zatím nic není protnuto; pokračujeme vrcholem zásobníku, " + top_cs + ".";
+    cs += stack.empty() ? " Nic není protnuto a zásobník je prázdný."
+                        : " Zatím nic není protnuto; pokračujeme vrcholem zásobníku, " +
+                              node_name_instrumental(label(stack.back().node),
+                                                     tree_.nodes[stack.back().node].is_leaf()) +
+                              ".";
   } else if (exact) {
     const std::string id = object_id(best.object);
     if (event.accepted >= 0) {
@@ -768,13 +771,13 @@ void TraceRecorder::done(const RayHit& result, const TraversalStats& stats) {
       ", object tests: " + std::to_string(stats.object_tests) +
       (options_.mailbox ? ", saved by the mailbox: " + std::to_string(stats.mailbox_skips) : "") +
       ".";
-  step.caption.cs +=
-      " Navštíveno vnitřních uzlů: " + std::to_string(stats.inner_visited) +
-      ", listů: " + std::to_string(stats.leaves_visited) +
-      ", testů těles: " + std::to_string(stats.object_tests) +
-      (options_.mailbox ? ", ušetřeno díky pamatování: " + std::to_string(stats.mailbox_skips)
-                        : "") +
-      ".";
+  step.caption.cs += " Navštíveno vnitřních uzlů: " + std::to_string(stats.inner_visited) +
+                     ", listů: " + std::to_string(stats.leaves_visited) +
+                     ", testů těles: " + std::to_string(stats.object_tests) +
+                     (options_.mailbox ? ", ušetřeno díky zapamatování testovaných těles: " +
+                                             std::to_string(stats.mailbox_skips)
+                                       : "") +
+                     ".";
   steps_.push_back(std::move(step));
 }
 
