@@ -1,4 +1,9 @@
+// The grader's entry points: the exercise prepared (its rubric and parts
+// checked, every part's reference computed), the reference solution as a
+// submission, a submission graded part by part by the grader of its kind of
+// answer, and the grade@1 document and the feedback text.
 #include <scenetree/grade/grade.hpp>
+#include <scenetree/grade/grade_internal.hpp>
 #include <scenetree/grade/scenegraph_grade.hpp>
 #include <scenetree/grade/structures.hpp>
 #include <scenetree/grade/volumes_grade.hpp>
@@ -6,21 +11,2075 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <map>
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/core/point_query.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
-#include <scenetree/structures/kdtree.hpp>
 #include <scenetree/structures/quadtree.hpp>
 #include <scenetree/structures/registry.hpp>
 #include <scenetree/trace/captions.hpp>
 
-namespace scenetree::grade {
+namespace scenetree::grade::detail {
 
-/// A tree in the submission's JSON form (for "expected" in a mistake).
-nlohmann::ordered_json tree_to_json_light(const TreeModel& tree, const Scene& scene);
+// ===========================================================================
+// Shared by every kind
+
+double round2(double v) {
+  return std::round(v * 100) / 100;
+}
+
+std::string num(double v, bool cs) {
+  return captions::full_number(round2(v), cs);
+}
+
+Caption cat(const Caption& a, const Caption& b) {
+  return {a.en + (a.en.empty() || b.en.empty() ? "" : " ") + b.en,
+          a.cs + (a.cs.empty() || b.cs.empty() ? "" : " ") + b.cs};
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string out;
+  for (const std::string& s : v) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+std::string listing(const std::vector<std::string>& v) {
+  return "[" + join(v) + "]";
+}
+
+std::string where_cs(std::string where) {
+  if (where.rfind("line ", 0) == 0) {
+    where.replace(0, 5, "řádek ");
+    const std::size_t column = where.find(", column ");
+    if (column != std::string::npos) where.replace(column, 9, ", sloupec ");
+  }
+  return where;
+}
+
+std::string part_name(const std::string& id, bool czech) {
+  const std::optional<StructureKind> structure = parse_structure(id);
+  if (!structure) return id;
+  if (*structure == StructureKind::bvh) return "BVH";  // short, in either language
+  const Words& noun = structure_facts(*structure).noun;
+  return czech ? noun.cs : noun.en;
+}
+
+json names_json(const std::vector<std::string>& v) {
+  json a = json::array();
+  for (const std::string& s : v) a.push_back(s);
+  return a;
+}
+
+std::vector<std::string> object_ids(const Scene& scene, const std::vector<int>& objects) {
+  std::vector<std::string> out;
+  for (int o : objects) out.push_back(scene.objects[static_cast<std::size_t>(o)].id);
+  return out;
+}
+
+// ===========================================================================
+// Wording: the messages of this file and those every build gives, in
+// English and Czech side by side
+
+Caption tree_mistake(const std::string& part_id, const std::string& where, const Caption& why) {
+  return {"The " + part_name(part_id, false) + " (" + where + "): " + why.en,
+          part_name(part_id, true) + " (" + where_cs(where) + "): " + why.cs};
+}
+
+Caption tree_right(const std::string& part_id) {
+  return {"The " + part_name(part_id, false) + " is right.",
+          part_name(part_id, true) + " je správně."};
+}
+
+Caption rules_broken() {
+  return {"the rules are broken", "pravidla nejsou dodržena"};
+}
+
+namespace {
+
+Caption tree_not_given(const std::string& part_id) {
+  return {"The " + part_name(part_id, false) + " is missing.",
+          "Chybí " + part_name(part_id, true) + "."};
+}
+
+Caption no_tree_of_structure() {
+  return {"The submission has no tree of this structure.",
+          "Odevzdání neobsahuje strom této struktury."};
+}
+
+Caption names_other_exercise(const std::string& named, const std::string& graded_as) {
+  return {
+      "Note: the submission names exercise " + io::quote(named) + ", graded as " + graded_as + ".",
+      "Pozor: odevzdání uvádí úlohu " + io::quote(named) + ", hodnoceno jako " + graded_as + "."};
+}
+
+Caption tree_not_asked_for(StructureKind structure) {
+  return {"A " + to_string(structure) +
+              " tree that the exercise does "
+              "not ask for was not graded.",
+          "Strom " + to_string(structure) + ", který úloha nežádá, nebyl hodnocen."};
+}
+
+Caption not_read(const std::string& message) {
+  return {"The submission could not be read: " + message, "Odevzdání nelze přečíst: " + message};
+}
+
+Caption not_read_output(const std::string& message) {
+  return {"could not be read: " + message, "nelze přečíst: " + message};
+}
+
+}  // namespace
+
+// ===========================================================================
+// Shared by the builds
+
+SubmittedTree submitted_from_model(const TreeModel& tree, const Scene& scene) {
+  SubmittedTree out;
+  out.structure = tree.structure;
+  for (const TreeNode& n : tree.nodes) {
+    SubmittedNode s;
+    s.inner = !n.is_leaf();
+    if (n.split) {
+      s.axis = n.split->axis;
+      s.at = n.split->at;
+    }
+    s.children = n.children;
+    if (structure_facts(tree.structure).layout == NodeLayout::boxes) s.box = n.cell;
+    for (int o : n.objects) s.objects.push_back(scene.objects[static_cast<std::size_t>(o)].id);
+    s.depth = n.depth;
+    out.nodes.push_back(std::move(s));
+  }
+  return out;
+}
+
+json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
+  Submission sub;
+  sub.trees.push_back(submitted_from_model(tree, scene));
+  return submission_to_json(sub)["tree"];
+}
+
+void tree_missing(PartGrade& g, const Part& part, const TreeModel& ref, const Scene& scene,
+                  Figure expected) {
+  g.feedback.push_back(tree_not_given(part.id));
+  g.first_mistake =
+      Mistake{part.id, 0, "", tree_to_json_light(ref, scene), nullptr, no_tree_of_structure()};
+  g.figures.push_back(std::move(expected));
+}
+
+}  // namespace scenetree::grade::detail
+
+namespace scenetree::grade::detail {
+
+// ===========================================================================
+// The steps of traversals and point queries: the expected step, a student's
+// step compared with it, the student's steps aligned with the reference's,
+// and the feedback on steps that every traversal and point query gives.
+
+namespace {
+
+using io::quote;
+
+std::string case_number(const std::string& c) {
+  return c == "near" ? "6.1" : c == "far" ? "6.2" : "6.3";
+}
+std::string case_number_cs(const std::string& c) {
+  return c == "near" ? "6(1)" : c == "far" ? "6(2)" : "6(3)";
+}
+
+// ===========================================================================
+// Wording: why a step is wrong, in English and Czech side by side
+
+Caption start_comes_first() {
+  return {"The start step comes only first: here a node is taken from the stack.",
+          "Počáteční krok je jen první: tady se ze zásobníku bere uzel."};
+}
+
+Caption top_of_stack(const std::string& label, bool leaf, const std::string& given) {
+  return {"The lecture's step 1 takes the node on the top of the stack: " +
+              captions::node_name(label, leaf, false) + ", not " + quote(given) + ".",
+          "Krok 1 algoritmu bere uzel z vrcholu zásobníku: " +
+              captions::node_name(label, leaf, true) + ", ne " + quote(given) + "."};
+}
+
+Caption only_bvh_drops() {
+  return {
+      "Only a BVH drops a node unopened (its box beginning beyond the "
+      "nearest hit); here the node taken from the stack is processed.",
+      "Jen BVH zahazuje uzel bez otevření (jeho obálka začíná za nejbližším "
+      "průsečíkem); tady se uzel vzatý ze zásobníku zpracuje."};
+}
+
+Caption missed_box_not_dropped(const std::string& label) {
+  return {"Node " + label +
+              " is not dropped: the ray misses its box, so "
+              "nothing is pushed or tested, but the node is "
+              "processed, not pruned.",
+          "Uzel " + label +
+              " se nezahazuje: paprsek jeho obálku mine, nic "
+              "se nevkládá ani netestuje, ale uzel se "
+              "zpracuje, nezahodí."};
+}
+
+Caption box_before_hit_not_dropped(const std::string& label,
+                                   const std::optional<RayInterval>& interval,
+                                   const std::optional<double>& best_t) {
+  return {
+      "Node " + label + " is not dropped: its box begins at t = " +
+          (interval ? io::format_number(interval->t_enter) : std::string("?")) +
+          (best_t ? ", before the nearest hit (t = " + io::format_number(*best_t) + ")"
+                  : ", and no hit is known yet") +
+          ", so it may hold a nearer hit.",
+      "Uzel " + label + " se nezahazuje: jeho obálka začíná v t = " +
+          (interval ? captions::full_number(interval->t_enter, true) : std::string("?")) +
+          (best_t
+               ? ", před nejbližším průsečíkem (t = " + captions::full_number(*best_t, true) + ")"
+               : " a žádný průsečík zatím neznáme") +
+          ", takže může obsahovat bližší průsečík."};
+}
+
+Caption dropped_not_opened() {
+  return {"A dropped node is not opened: nothing is pushed or tested.",
+          "Zahozený uzel se neotevírá: nic se nevkládá ani netestuje."};
+}
+
+Caption bvh_has_no_case() {
+  return {
+      "A BVH node has no case 6.1-6.3: it pushes the children whose boxes the "
+      "ray meets, the one it enters first on top.",
+      "Uzel BVH nemá případy 6(1)-6(3): vkládá potomky, jejichž obálky "
+      "paprsek protíná, tu, do které vstoupí nejdřív, navrch."};
+}
+
+Caption case_not_given() {
+  return {"The step does not say which case of step 6 applies.",
+          "Krok neuvádí, který případ kroku 6 nastává."};
+}
+
+Caption other_case(const std::string& want, const std::string& given) {
+  return {"This is case " + case_number(want) + ", not " + case_number(given) + ":",
+          "Nastává případ " + case_number_cs(want) + ", ne " + case_number_cs(given) + ":"};
+}
+
+Caption quadtree_has_no_case() {
+  return {
+      "A quadtree node has no case 6.1-6.3: it pushes the children the ray "
+      "crosses, the first one entered last (on top).",
+      "Uzel kvadrantového stromu nemá případy 6(1)-6(3): vkládá potomky, "
+      "kterými paprsek prochází, ten první naposledy (navrch)."};
+}
+
+Caption pushed_in_wrong_order() {
+  return {
+      "The right children, in the wrong order: the far child is pushed "
+      "first, so that the near child lies on top and is visited first.",
+      "Správní potomci ve špatném pořadí: vzdálenější se vkládá první, "
+      "aby bližší ležel navrchu a přišel na řadu dřív."};
+}
+
+Caption leaf_has_no_case() {
+  return {"A leaf has no case: its bodies are tested (step 2).",
+          "List nemá případ: testují se jeho tělesa (krok 2)."};
+}
+
+Caption leaf_pushes_nothing() {
+  return {"Nothing is pushed at a leaf: its bodies are tested (step 2).",
+          "V listu se nic nevkládá: testují se jeho tělesa (krok 2)."};
+}
+
+Caption leaf_body_untested(const std::string& label, const std::vector<std::string>& missing,
+                           bool mailbox) {
+  return {"Leaf " + label + " holds " + join(missing, ", ") +
+              ", which must be tested: step 2 tests every body of the leaf" +
+              (mailbox ? " not tested before." : "."),
+          "List " + label + " obsahuje " + join(missing, ", ") +
+              ", které je třeba otestovat: krok 2 testuje každé těleso listu" +
+              (mailbox ? ", které ještě testováno nebylo." : ".")};
+}
+
+Caption leaf_body_extra(const std::string& label, const std::vector<std::string>& extra,
+                        bool mailbox) {
+  return {join(extra, ", ") +
+              (mailbox && !extra.empty() ? " was tested before or is not in leaf "
+                                         : " is not in leaf ") +
+              label + ": only the leaf's bodies are tested" +
+              (mailbox ? ", each once (mailboxing)." : "."),
+          join(extra, ", ") + " v listu " + label +
+              (mailbox ? " není nebo už bylo testováno" : " není") +
+              ": testují se jen tělesa listu" + (mailbox ? ", každé jednou (pamatování)." : ".")};
+}
+
+Caption stack_not_given() {
+  return {"The step does not give the stack after it.", "Krok neuvádí stav zásobníku po něm."};
+}
+
+Caption stack_after(const std::vector<std::string>& stack) {
+  return {"After this step the stack is " + listing(stack) + " (bottom first).",
+          "Po tomto kroku je na zásobníku " + listing(stack) + " (dno první)."};
+}
+
+}  // namespace
+
+// ===========================================================================
+// Wording shared by traversals and point queries
+
+Caption steps_right(std::size_t count) {
+  return {
+      count == 1 ? "Step 1 is right." : "Steps 1-" + std::to_string(count) + " are right.",
+      count == 1 ? "Krok 1 je správně." : "Kroky 1-" + std::to_string(count) + " jsou správně."};
+}
+
+Caption step_wrong(std::size_t number, const std::string& where, const Caption& what) {
+  return {"Step " + std::to_string(number) + " (" + where + "): " + what.en,
+          "Krok " + std::to_string(number) + " (" + where_cs(where) + "): " + what.cs};
+}
+
+Caption step_missing(std::size_t number, const Caption& why) {
+  return {"Step " + std::to_string(number) + " is missing. " + why.en,
+          "Krok " + std::to_string(number) + " chybí. " + why.cs};
+}
+
+Caption inner_node_tests_nothing(const std::string& label) {
+  return {"Node " + label + " is an inner node: no bodies are tested there.",
+          "Uzel " + label + " je vnitřní: tělesa se v něm netestují."};
+}
+
+Caption result_output(bool right, bool given, const std::string& want, const std::string& got) {
+  if (right) return {"right: " + want, "správně: " + want};
+  if (given) return {"expected " + want + ", got " + got, "správně " + want + ", uvedeno " + got};
+  return {"missing (expected " + want + ")", "chybí (správně " + want + ")"};
+}
+
+Caption result_right(const std::string& want) {
+  return {"The result is right: " + want + ".", "Výsledek je správně: " + want + "."};
+}
+
+// ===========================================================================
+// The expected step
+
+Expected expected_from(const TraceStep& s) {
+  Expected e;
+  e.action = s.action;
+  e.node = s.node;
+  e.label = s.label;
+  if (s.kd_case) e.kd_case = to_string(*s.kd_case);
+  e.pushed = s.pushed;
+  e.stack = s.stack;
+  for (const ObjectTest& t : s.tested)
+    if (!t.cached) e.tested.push_back(t.object);
+  e.ends = s.has_accepted && s.accepted >= 0;
+  e.interval = s.interval;
+  e.caption = s.caption;
+  e.trace_index = s.index;
+  return e;
+}
+
+std::vector<std::string> labels(const TreeModel& tree, const std::vector<int>& ids) {
+  std::vector<std::string> out;
+  for (int id : ids) out.push_back(tree.nodes[static_cast<std::size_t>(id)].label);
+  return out;
+}
+
+json step_json(const Expected& e, const Trace& trace) {
+  json j = json::object();
+  j["node"] = e.label;
+  if (e.kd_case) j["case"] = *e.kd_case;
+  if (e.action == StepAction::inner) j["pushed"] = names_json(labels(trace.tree, e.pushed));
+  if (e.action == StepAction::leaf) j["tested"] = names_json(object_ids(trace.scene, e.tested));
+  if (e.action == StepAction::prune) j["pruned"] = true;
+  j["stack"] = names_json(labels(trace.tree, e.stack));
+  return j;
+}
+
+json submitted_json(const SubmittedStep& s) {
+  json j = json::object();
+  if (s.start)
+    j["action"] = "start";
+  else
+    j["node"] = s.node;
+  if (s.kd_case) j["case"] = *s.kd_case;
+  if (s.pushed) j["pushed"] = names_json(*s.pushed);
+  if (s.tested) j["tested"] = names_json(*s.tested);
+  if (s.pruned) j["pruned"] = true;
+  if (s.stack) j["stack"] = names_json(*s.stack);
+  return j;
+}
+
+// ===========================================================================
+// Comparing one step
+
+std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, const Trace& trace) {
+  const bool quad = trace.structure == StructureKind::quadtree;
+  const bool bvh = trace.structure == StructureKind::bvh;
+  const std::vector<std::string> stack = labels(trace.tree, e.stack);
+  if (s.start) return Difference{"node", e.label, "start", start_comes_first()};
+  if (s.node != e.label) {
+    return Difference{"node", e.label, s.node,
+                      cat(top_of_stack(e.label, e.action == StepAction::leaf, s.node), e.caption)};
+  }
+  if (e.action == StepAction::prune || s.pruned) {
+    if (e.action != StepAction::prune && trace.structure != StructureKind::bvh)
+      return Difference{"pruned", false, true, cat(only_bvh_drops(), e.caption)};
+    if (e.action != StepAction::prune && !e.interval)
+      return Difference{"pruned", false, true, cat(missed_box_not_dropped(e.label), e.caption)};
+    if (e.action != StepAction::prune)
+      return Difference{"pruned", false, true,
+                        cat(box_before_hit_not_dropped(e.label, e.interval, e.best_t), e.caption)};
+    if (!s.pruned) return Difference{"pruned", true, false, e.caption};
+    if ((s.pushed && !s.pushed->empty()) || (s.tested && !s.tested->empty()))
+      return Difference{s.pushed && !s.pushed->empty() ? "pushed" : "tested", json::array(),
+                        names_json(s.pushed && !s.pushed->empty() ? *s.pushed : *s.tested),
+                        dropped_not_opened()};
+  } else if (e.action == StepAction::inner) {
+    if (s.tested && !s.tested->empty())
+      return Difference{"tested", json::array(), names_json(*s.tested),
+                        inner_node_tests_nothing(e.label)};
+    if (bvh) {
+      if (s.kd_case) return Difference{"case", nullptr, *s.kd_case, bvh_has_no_case()};
+    } else if (!quad) {
+      if (!s.kd_case)
+        return Difference{"case", e.kd_case ? json(*e.kd_case) : json(nullptr), nullptr,
+                          cat(case_not_given(), e.caption)};
+      if (e.kd_case && *s.kd_case != *e.kd_case)
+        return Difference{"case", *e.kd_case, *s.kd_case,
+                          cat(other_case(*e.kd_case, *s.kd_case), e.caption)};
+    } else if (s.kd_case) {
+      return Difference{"case", nullptr, *s.kd_case, quadtree_has_no_case()};
+    }
+    const std::vector<std::string> pushed = labels(trace.tree, e.pushed);
+    if (s.pushed && *s.pushed != pushed) {
+      std::vector<std::string> a = pushed;
+      std::vector<std::string> b = *s.pushed;
+      std::sort(a.begin(), a.end());
+      std::sort(b.begin(), b.end());
+      const Caption order = a == b ? pushed_in_wrong_order() : Caption{};
+      return Difference{"pushed", names_json(pushed), names_json(*s.pushed), cat(order, e.caption)};
+    }
+  } else {
+    if (s.kd_case) return Difference{"case", nullptr, *s.kd_case, leaf_has_no_case()};
+    if (s.pushed && !s.pushed->empty())
+      return Difference{"pushed", json::array(), names_json(*s.pushed), leaf_pushes_nothing()};
+    std::vector<std::string> want = object_ids(trace.scene, e.tested);
+    std::vector<std::string> got = s.tested.value_or(std::vector<std::string>{});
+    std::vector<std::string> a = want, b = got;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a != b) {
+      std::vector<std::string> missing, extra;
+      std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(missing));
+      std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(extra));
+      const Caption why = !missing.empty()
+                              ? leaf_body_untested(e.label, missing, trace.options.mailbox)
+                              : leaf_body_extra(e.label, extra, trace.options.mailbox);
+      return Difference{"tested", names_json(want), names_json(got), why};
+    }
+  }
+  if (!s.stack) return Difference{"stack", names_json(stack), nullptr, stack_not_given()};
+  if (*s.stack != stack)
+    return Difference{"stack", names_json(stack), names_json(*s.stack),
+                      cat(stack_after(stack), e.caption)};
+  return std::nullopt;
+}
+
+// ===========================================================================
+// Aligning the student's steps with the reference's
+
+std::vector<bool> align_in_order(std::size_t given, std::size_t reference,
+                                 const std::function<bool(std::size_t, std::size_t)>& equal) {
+  const std::size_t m = given;
+  const std::size_t n = reference;
+  std::vector<std::vector<bool>> eq(m, std::vector<bool>(n, false));
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = 0; j < n; ++j) eq[i][j] = equal(i, j);
+  // lcs[i][j]: the longest common subsequence of the steps from i and from j.
+  std::vector<std::vector<int>> lcs(m + 1, std::vector<int>(n + 1, 0));
+  for (std::size_t i = m; i-- > 0;)
+    for (std::size_t j = n; j-- > 0;)
+      lcs[i][j] = eq[i][j] ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+  std::vector<bool> credited(m, false);
+  std::size_t i = 0, j = 0;
+  while (i < m && j < n) {
+    if (eq[i][j] && lcs[i][j] == lcs[i + 1][j + 1] + 1) {
+      credited[i] = true;
+      ++i;
+      ++j;
+    } else if (lcs[i + 1][j] >= lcs[i][j + 1]) {
+      ++i;
+    } else {
+      ++j;
+    }
+  }
+  return credited;
+}
+
+}  // namespace scenetree::grade::detail
+
+namespace scenetree::grade::detail {
+
+// ===========================================================================
+// Grading a traversal: the student's steps against the reference trace (and,
+// after the first mistake, against the traversal continued from the
+// student's own stack, or aligned with the reference's steps), the result,
+// the feedback and the figures of the first wrong step.
+
+namespace {
+
+std::string field_cs(const std::string& field) {
+  if (field == "node") return "uzel";
+  if (field == "case") return "případ";
+  if (field == "pushed") return "vloženo";
+  if (field == "tested") return "testováno";
+  if (field == "stack") return "zásobník";
+  if (field == "pruned") return "zahozeno";
+  return field;
+}
+
+// ===========================================================================
+// Wording: the captions of continued steps and the feedback on a traversal,
+// in English and Czech side by side
+
+Caption drop_beyond_hit(const std::string& label, double t_enter, double best_t) {
+  return {"Drop node " + label + ": its box begins at t = " + io::format_number(t_enter) +
+              ", beyond the nearest hit (t = " + io::format_number(best_t) + ").",
+          "Uzel " + label +
+              " zahodíme: jeho obálka začíná v t = " + captions::full_number(t_enter, true) +
+              ", za nejbližším průsečíkem (t = " + captions::full_number(best_t, true) + ")."};
+}
+
+Caption pop_leaf(const std::string& label, bool ended, bool bvh_end) {
+  return {"Pop " + captions::node_name(label, true, false) + " and test its bodies (step 2)" +
+              (!ended    ? "."
+               : bvh_end ? "; the stack is empty: the traversal ends."
+                         : "; a hit ends the traversal."),
+          "Ze zásobníku vezmeme " + captions::node_name(label, true, true) +
+              " a otestujeme jeho tělesa (krok 2)" +
+              (!ended    ? "."
+               : bvh_end ? "; zásobník je prázdný: procházení končí."
+                         : "; zásah procházení ukončí.")};
+}
+
+Caption step_test_missing(const std::string& want) {
+  return {"missing (expected: " + want + ")", "chybí (správně: " + want + ")"};
+}
+Caption step_test_right(const std::string& given) {
+  return {"right: " + given, "správně: " + given};
+}
+Caption step_test_wrong(const std::string& given) {
+  return {"not right: " + given, "chybně: " + given};
+}
+
+Caption extra_and_wrong_steps(std::size_t extra, std::size_t wrong) {
+  return {std::to_string(extra) + " step(s) after the end of the traversal, " +
+              std::to_string(wrong) + " wrong step(s)",
+          std::to_string(extra) + " krok(ů) po konci procházení, " + std::to_string(wrong) +
+              " chybných kroků"};
+}
+
+Caption start_holds_root() {
+  return {"The start: the stack holds the root.", "Začátek: na zásobníku je kořen."};
+}
+
+Caption start_wrong(const Caption& why) {
+  return {"The start is not right. " + why.en, "Začátek není správně. " + why.cs};
+}
+
+// "the case is "far", you wrote "both". " and why.
+Caption field_differs(const Difference& d, const Caption& why) {
+  return {
+      "the " + d.field + " is " + d.expected.dump() + ", you wrote " + d.got.dump() + ". " + why.en,
+      field_cs(d.field) + " má být " + d.expected.dump() + ", uvedeno " + d.got.dump() + ". " +
+          why.cs};
+}
+
+Caption not_finished() {
+  return {"The traversal is not finished: the stack still holds nodes.",
+          "Procházení není u konce: na zásobníku ještě jsou uzly."};
+}
+
+Caption your_step() {
+  return {"Your step:", "Váš krok:"};
+}
+
+Caption continued_from_your_stack(const std::string& counts) {
+  return {
+      "After the first mistake your steps were checked against the traversal continued "
+      "from your own stack: " +
+          counts + " right.",
+      "Po první chybě byly vaše kroky porovnány s procházením pokračujícím z vašeho "
+      "zásobníku: " +
+          counts + " správně."};
+}
+
+Caption resynced_count(const std::string& counts) {
+  return {"After the first mistake your steps that match the reference's, in order, count: " +
+              counts + ".",
+          "Po první chybě se počítají vaše kroky, které odpovídají správným, v pořadí: " + counts +
+              "."};
+}
+
+Caption not_graded_after_stop() {
+  return {"The steps after the first mistake are not graded (rule \"stop\").",
+          "Kroky po první chybě se nehodnotí (pravidlo \"stop\")."};
+}
+
+Caption extra_steps_cost(std::size_t extra, double penalty) {
+  return {
+      std::to_string(extra) + " step(s) after the end of the traversal cost " + num(penalty) +
+          " point(s).",
+      std::to_string(extra) + " krok(ů) po konci procházení stojí " + num(penalty, true) + " b."};
+}
+
+Caption result_wrong(bool given, const std::string& want, const std::string& got) {
+  return {
+      given ? "The result is " + want + ", not " + got + "."
+            : "The result is missing: it is " + want + ".",
+      given ? "Výsledek je " + want + ", ne " + got + "." : "Chybí výsledek: je jím " + want + "."};
+}
+
+// ===========================================================================
+// The lecture's traversal continued from the student's stack
+
+/// Continues the lecture's traversal from any stack: what popping the top
+/// should do. Works on the tree model, so any cell structure with a
+/// from_model() slots in.
+class Continuation {
+ public:
+  Continuation(const Trace& trace, const Part& part) : trace_(trace), part_(part) {}
+
+  struct State {
+    std::vector<int> stack;
+    RayHit best;
+    std::vector<bool> tested;
+    bool ended = false;
+  };
+
+  Expected next(State& state) const {
+    Expected e;
+    const int node = state.stack.back();
+    state.stack.pop_back();
+    const TreeNode& n = trace_.tree.nodes[static_cast<std::size_t>(node)];
+    e.node = node;
+    e.label = n.label;
+    e.action = n.is_leaf() ? StepAction::leaf : StepAction::inner;
+    const bool bvh = trace_.structure == StructureKind::bvh;
+    const auto interval = node_interval(trace_.tree, node, trace_.ray);
+    e.interval = interval;
+    if (state.best.hit()) e.best_t = state.best.t;
+    if (bvh && state.best.hit() && interval && interval->t_enter > state.best.t) {
+      // A box that begins beyond the nearest hit holds nothing nearer.
+      e.action = StepAction::prune;
+      e.caption = drop_beyond_hit(n.label, interval->t_enter, state.best.t);
+      if (part_.params.mode == TraversalMode::exact && state.stack.empty()) state.ended = true;
+    } else if (n.is_leaf()) {
+      leaf(n, state, e);
+    } else {
+      const InnerStep step = inner_step(trace_, node);
+      if (step.kd_case) e.kd_case = to_string(*step.kd_case);
+      e.pushed = step.pushed;
+      e.caption = step.caption;
+      for (int c : e.pushed) state.stack.push_back(c);
+    }
+    e.stack = state.stack;
+    e.ends = state.ended;
+    return e;
+  }
+
+ private:
+  void leaf(const TreeNode& n, State& state, Expected& e) const {
+    const Scene& scene = trace_.scene;
+    if (state.tested.size() != scene.objects.size())
+      state.tested.assign(scene.objects.size(), false);
+    const auto interval = node_interval(trace_.tree, n.id, trace_.ray);
+    RayHit leaf_best;
+    for (int o : n.objects) {
+      const bool cached = part_.params.mailbox && state.tested[static_cast<std::size_t>(o)];
+      if (!cached) e.tested.push_back(o);
+      state.tested[static_cast<std::size_t>(o)] = true;
+      if (auto t = intersect(trace_.ray, scene.objects[static_cast<std::size_t>(o)].shape)) {
+        if (!leaf_best.hit() || *t < leaf_best.t) leaf_best = {o, *t, {}};
+        if (!state.best.hit() || *t < state.best.t) state.best = {o, *t, {}};
+      }
+    }
+    if (part_.params.mode == TraversalMode::lecture) {
+      state.ended = leaf_best.hit();
+    } else if (trace_.structure == StructureKind::bvh) {
+      // Exact: the BVH goes on until its stack is empty (pruning on the way).
+      state.ended = state.stack.empty();
+    } else if (state.best.hit() && interval) {
+      bool blocked = false;
+      for (int s : state.stack)
+        if (auto i = node_interval(trace_.tree, s, trace_.ray))
+          blocked |= i->t_enter < state.best.t;
+      state.ended = state.best.t <= interval->t_exit && !blocked;
+    }
+    const bool bvh_end =
+        trace_.structure == StructureKind::bvh && part_.params.mode == TraversalMode::exact;
+    e.caption = pop_leaf(e.label, state.ended, bvh_end);
+  }
+
+  const Trace& trace_;
+  const Part& part_;
+};
+
+// Resolves the labels of a student's stack to node ids, preferring the
+// nodes the right stack holds (labels of leaves repeat: "C" twice in KD1).
+std::optional<std::vector<int>> resolve_stack(const TreeModel& tree,
+                                              const std::vector<std::string>& stack,
+                                              const std::vector<int>& hint) {
+  std::vector<int> out;
+  std::vector<bool> used(hint.size(), false);
+  for (std::size_t i = 0; i < stack.size(); ++i) {
+    int found = -1;
+    if (i < hint.size() && !used[i] &&
+        tree.nodes[static_cast<std::size_t>(hint[i])].label == stack[i]) {
+      found = hint[i];
+      used[i] = true;
+    }
+    for (std::size_t k = 0; found < 0 && k < hint.size(); ++k) {
+      if (!used[k] && tree.nodes[static_cast<std::size_t>(hint[k])].label == stack[i]) {
+        found = hint[k];
+        used[k] = true;
+      }
+    }
+    for (const TreeNode& n : tree.nodes) {
+      if (found >= 0) break;
+      if (n.label == stack[i]) found = n.id;
+    }
+    if (found < 0) return std::nullopt;
+    out.push_back(found);
+  }
+  return out;
+}
+
+std::string result_label(const Scene& scene, const RayHit& hit) {
+  return hit.hit() ? scene.objects[static_cast<std::size_t>(hit.object)].id : "none";
+}
+
+}  // namespace
+
+// ===========================================================================
+// Grading a part
+
+PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub) {
+  PartGrade g;
+  const Trace trace =
+      part.reference.trace ? *part.reference.trace : reference_trace(gx.exercise, part);
+  std::vector<Expected> ref;
+  for (const TraceStep& s : trace.steps)
+    if (s.action == StepAction::inner || s.action == StepAction::leaf ||
+        s.action == StepAction::prune) {
+      ref.push_back(expected_from(s));
+      if (s.index > 0 && trace.steps[static_cast<std::size_t>(s.index - 1)].best.hit())
+        ref.back().best_t = trace.steps[static_cast<std::size_t>(s.index - 1)].best.t;
+    }
+  const Rubric& rubric = part.rubric;
+  const std::size_t n = ref.size();
+  const double per = n > 0 ? rubric.steps / static_cast<double>(n) : 0;
+  const double extra_cost = rubric.extra_step >= 0 ? rubric.extra_step : per;
+
+  std::vector<SubmittedStep> steps = sub.steps;
+  std::optional<Difference> start_diff;
+  std::string start_where;
+  if (!steps.empty() && steps.front().start) {
+    const std::vector<std::string> want = labels(trace.tree, trace.steps.front().stack);
+    if (!steps.front().stack || *steps.front().stack != want)
+      start_diff =
+          Difference{"stack", names_json(want),
+                     steps.front().stack ? names_json(*steps.front().stack) : json(nullptr),
+                     trace.steps.front().caption};
+    start_where = steps.front().where;
+    steps.erase(steps.begin());
+  }
+
+  // Judge every student step: correct or not, and against what.
+  std::vector<bool> credited(steps.size(), false);
+  std::vector<bool> judged(steps.size(), false);
+  std::optional<std::size_t> first;  // index of the first wrong step
+  std::optional<Difference> first_diff;
+  std::size_t extra = 0;
+  std::size_t correct_after = 0, judged_after = 0;
+  const std::string rule = part.params.after_mistake;
+
+  if (rule == "resync") {
+    // The student's steps that fit the reference in order get credit.
+    const std::size_t m = steps.size();
+    credited = align_in_order(
+        m, n, [&](std::size_t i, std::size_t j) { return !compare(ref[j], steps[i], trace); });
+    for (std::size_t k = 0; k < m && k < n && !first; ++k)
+      if (auto d = compare(ref[k], steps[k], trace)) {
+        first = k;
+        first_diff = d;
+      }
+    if (!first && m < n) first = m;
+    extra = m > n ? m - n : 0;
+    if (first)
+      for (std::size_t k = *first; k < m; ++k) {
+        ++judged_after;
+        correct_after += credited[k] ? 1 : 0;
+      }
+  } else {
+    Continuation cont(trace, part);
+    Continuation::State state;
+    bool continuing = false;
+    bool lost = false;  // the student's stack could not be followed
+    // The state before reference step k: what the right traversal had.
+    auto state_before = [&](std::size_t k) {
+      Continuation::State st;
+      st.stack = k == 0 ? trace.steps.front().stack : ref[k - 1].stack;
+      st.tested.assign(trace.scene.objects.size(), false);
+      for (std::size_t r = 0; r < k && r < n; ++r)
+        for (int o : ref[r].tested) st.tested[static_cast<std::size_t>(o)] = true;
+      const int index = ref[k].trace_index;
+      if (index > 0) st.best = trace.steps[static_cast<std::size_t>(index - 1)].best;
+      return st;
+    };
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      Expected e;
+      Continuation::State saved;
+      if (!continuing) {
+        if (k >= n) {
+          extra = steps.size() - k;
+          break;
+        }
+        e = ref[k];
+      } else {
+        if (lost || state.ended || state.stack.empty()) {
+          extra = steps.size() - k;
+          break;
+        }
+        saved = state;
+        e = cont.next(state);
+      }
+      const auto d = compare(e, steps[k], trace);
+      credited[k] = !d;
+      judged[k] = true;
+      if (continuing) {
+        ++judged_after;
+        correct_after += d ? 0 : 1;
+      }
+      if (!d) continue;
+      if (!first) {
+        first = k;
+        first_diff = d;
+        if (rule == "stop") break;
+        // From here on: the traversal continued from the student's state.
+        state = state_before(k);
+        saved = state;
+        cont.next(state);
+        continuing = true;
+      }
+      // A wrong node popped: its cell was not processed.
+      if (steps[k].node != e.label) state = saved;
+      if (!steps[k].stack) {
+        lost = true;
+        continue;
+      }
+      const auto ids = resolve_stack(trace.tree, *steps[k].stack, e.stack);
+      if (!ids) {
+        lost = true;
+        continue;
+      }
+      state.stack = *ids;
+    }
+    if (!first && steps.size() < n) first = steps.size();
+  }
+
+  // Every wrong step forfeits one step's credit, so that a mistake never
+  // pays (continued steps can outnumber the reference's).
+  std::size_t credited_count = 0, wrong = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (credited[k])
+      ++credited_count;
+    else if (judged[k])
+      ++wrong;
+  }
+  credited_count = std::min(credited_count, wrong < n ? n - wrong : 0);
+  const double penalty = extra_cost * static_cast<double>(extra);
+  double steps_score = per * static_cast<double>(credited_count) - penalty;
+  if (start_diff) steps_score -= extra_cost;
+  steps_score = std::clamp(steps_score, 0.0, rubric.steps);
+
+  // Tests: one per reference step, then extra steps, then the result.
+  for (std::size_t k = 0; k < n; ++k) {
+    TestResult t;
+    t.name = part.id + ": step " + std::to_string(k + 1);
+    t.max_score = round2(per);
+    const bool ok = k < steps.size() && credited[k];
+    t.score = ok ? round2(per) : 0;
+    if (k >= steps.size())
+      t.output = step_test_missing(ref[k].label);
+    else if (ok)
+      t.output = step_test_right(steps[k].node);
+    else
+      t.output = step_test_wrong(steps[k].node);
+    g.tests.push_back(std::move(t));
+  }
+  double listed = 0;
+  for (const TestResult& t : g.tests) listed += t.score;
+  if (std::fabs(listed - steps_score) > 0.005) {
+    // What the per-step lines do not show: extra steps, a wrong start, and
+    // steps beyond the reference's count after a mistake.
+    TestResult t;
+    t.name = part.id + ": extra and wrong steps";
+    t.score = round2(steps_score - listed);
+    t.max_score = 0;
+    t.output = extra_and_wrong_steps(extra, wrong);
+    g.tests.push_back(std::move(t));
+  }
+  const std::string want_result = result_label(trace.scene, trace.result);
+  const std::string got_result =
+      sub.has_result ? (sub.result ? *sub.result : std::string("none")) : std::string("");
+  const bool result_ok = sub.has_result && sub.result_set.size() <= 1 && got_result == want_result;
+  {
+    TestResult t;
+    t.name = part.id + ": result";
+    t.max_score = round2(rubric.result);
+    t.score = result_ok ? round2(rubric.result) : 0;
+    t.output = result_output(result_ok, sub.has_result, want_result, got_result);
+    g.tests.push_back(std::move(t));
+  }
+  g.score = steps_score + (result_ok ? rubric.result : 0);
+
+  // Feedback.
+  const std::size_t right_before = first ? *first : steps.size();
+  if (start_diff) {
+    g.first_mistake = Mistake{part.id,         0,
+                              start_where,     start_diff->expected,
+                              start_diff->got, cat(start_holds_root(), start_diff->why)};
+  }
+  if (right_before > 0) g.feedback.push_back(steps_right(right_before));
+  if (first && !g.first_mistake) {
+    const std::size_t k = *first;
+    const std::size_t ref_index = std::min(k, n - 1);
+    Mistake m;
+    m.part = part.id;
+    m.step = static_cast<int>(k + 1);
+    if (k < steps.size() && first_diff) {
+      m.where = steps[k].where;
+      m.expected = step_json(ref[ref_index], trace);
+      m.got = submitted_json(steps[k]);
+      m.why = first_diff->why;
+      g.feedback.push_back(step_wrong(k + 1, m.where, field_differs(*first_diff, m.why)));
+    } else {
+      m.expected = step_json(ref[ref_index], trace);
+      m.got = nullptr;
+      m.why = not_finished();
+      g.feedback.push_back(step_missing(k + 1, m.why));
+    }
+    g.first_mistake = m;
+    Figure f;
+    f.name = part.id + "-step-" + (ref[ref_index].trace_index < 10 ? "0" : "") +
+             std::to_string(ref[ref_index].trace_index);
+    f.trace = trace;
+    f.step = ref[ref_index].trace_index;
+    // The student's step beside it, as far as it can be drawn: the same node
+    // with the case, the children pushed, the bodies tested and the stack
+    // they wrote (names the tree does not have are left out).
+    if (k < steps.size() && steps[k].node == ref[ref_index].label) {
+      Trace theirs = trace;
+      TraceStep& st = theirs.steps[static_cast<std::size_t>(f.step)];
+      const SubmittedStep& s = steps[k];
+      if (s.stack)
+        if (auto ids = resolve_stack(trace.tree, *s.stack, st.stack)) st.stack = *ids;
+      if (s.kd_case && st.kd_case) {
+        st.kd_case = *s.kd_case == "near"  ? KdCase::near
+                     : *s.kd_case == "far" ? KdCase::far
+                                           : KdCase::both;
+      }
+      if (st.action == StepAction::inner) {
+        const std::vector<int>& children =
+            trace.tree.nodes[static_cast<std::size_t>(st.node)].children;
+        std::vector<int> pushed;
+        for (int id : st.stack)
+          if (std::find(children.begin(), children.end(), id) != children.end())
+            pushed.push_back(id);
+        st.pushed = pushed;
+      }
+      if (st.action == StepAction::leaf && s.tested) {
+        std::vector<ObjectTest> tested;
+        for (const std::string& id : *s.tested)
+          if (const int o = trace.scene.find(id); o >= 0)
+            for (const ObjectTest& t : st.tested)
+              if (t.object == o) tested.push_back(t);
+        st.tested = tested;
+      }
+      st.caption = cat(your_step(), m.why);
+      Figure given;
+      given.name = f.name + "-given";
+      given.trace = std::move(theirs);
+      given.step = f.step;
+      g.figures.push_back(std::move(f));
+      g.figures.push_back(std::move(given));
+    } else if (k < steps.size() && !steps[k].start) {
+      // The student popped another node: draw that node as the current one,
+      // with their stack, beside the right step.
+      int popped = -1;
+      for (const TreeNode& node : trace.tree.nodes)
+        if (node.label == steps[k].node) popped = node.id;
+      if (popped >= 0) {
+        Trace theirs = trace;
+        TraceStep& st = theirs.steps[static_cast<std::size_t>(f.step)];
+        const TreeNode& node = trace.tree.nodes[static_cast<std::size_t>(popped)];
+        st.node = popped;
+        st.label = node.label;
+        st.action = node.is_leaf() ? StepAction::leaf : StepAction::inner;
+        st.kd_case.reset();
+        st.kd_reason.reset();
+        st.t_split.reset();
+        st.near_child = st.far_child = -1;
+        st.pushed.clear();
+        st.crossed.clear();
+        st.box_tests.clear();
+        st.tested.clear();
+        st.grid.reset();
+        // Not the reference's outcome: what was known before this step.
+        st.has_accepted = false;
+        st.accepted = -1;
+        st.best_outside_cell = false;
+        st.stack_blocks = false;
+        st.best = f.step > 0 ? trace.steps[static_cast<std::size_t>(f.step - 1)].best : RayHit{};
+        st.interval = node_interval(trace.tree, popped, trace.ray);
+        if (steps[k].stack) {
+          if (auto ids = resolve_stack(trace.tree, *steps[k].stack, st.stack)) st.stack = *ids;
+        }
+        st.caption = cat(your_step(), m.why);
+        Figure given;
+        given.name = f.name + "-given";
+        given.trace = std::move(theirs);
+        given.step = f.step;
+        g.figures.push_back(std::move(f));
+        g.figures.push_back(std::move(given));
+      } else {
+        g.figures.push_back(std::move(f));
+      }
+    } else {
+      g.figures.push_back(std::move(f));
+    }
+  } else if (g.first_mistake) {
+    Figure f;
+    f.name = part.id + "-step-00";
+    f.trace = trace;
+    f.step = 0;
+    g.figures.push_back(std::move(f));
+    g.feedback.push_back(start_wrong(g.first_mistake->why));
+  }
+  if (first && judged_after > 0) {
+    const std::string counts = std::to_string(correct_after) + "/" + std::to_string(judged_after);
+    if (rule == "continue")
+      g.feedback.push_back(continued_from_your_stack(counts));
+    else if (rule == "resync")
+      g.feedback.push_back(resynced_count(counts));
+  }
+  if (first && rule == "stop" && steps.size() > *first + 1)
+    g.feedback.push_back(not_graded_after_stop());
+  if (extra > 0) g.feedback.push_back(extra_steps_cost(extra, penalty));
+  if (result_ok)
+    g.feedback.push_back(result_right(want_result));
+  else
+    g.feedback.push_back(
+        cat(result_wrong(sub.has_result, want_result, got_result), trace.steps.back().caption));
+  return g;
+}
+
+}  // namespace scenetree::grade::detail
+
+namespace scenetree::grade::detail {
+
+// ===========================================================================
+// Grading the build of a space subdivision (kD-tree, quadtree): the rules
+// first (cuts inside their cells with the axes alternating, the stop rule,
+// every body in every leaf it reaches), then the comparison with the
+// reference, node by node in preorder, or measured against the lecture's
+// answer where many answers are right.
+
+namespace {
+
+std::string cell_text(const Rect& r, bool czech) {
+  auto n = [&](double v) { return captions::full_number(v, czech); };
+  return czech
+             ? "[" + n(r.min.x) + "; " + n(r.max.x) + "] × [" + n(r.min.y) + "; " + n(r.max.y) + "]"
+             : "[" + n(r.min.x) + ", " + n(r.max.x) + "] × [" + n(r.min.y) + ", " + n(r.max.y) +
+                   "]";
+}
+
+// The node as the notation writes it ("x=7.5"); `cs` for a Czech sentence ("x=7,5").
+std::string node_text(const SubmittedTree& t, int i, bool cs = false) {
+  const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
+  if (!n.inner) return n.objects.empty() ? std::string(kEmptyLeafLabel) : join(n.objects, ",");
+  if (t.structure == StructureKind::kdtree)
+    return std::string(n.axis == 0 ? "x=" : "y=") + captions::full_number(n.at, cs);
+  return "split";
+}
+
+// ===========================================================================
+// Wording: the rules a subdivision breaks and how it differs from the
+// reference, in English and Czech side by side
+
+Caption missing_tree_output(const std::string& part_id) {
+  return {"no " + part_name(part_id, false) + " in the submission",
+          "odevzdání neobsahuje " + part_name(part_id, true)};
+}
+
+Caption cut_outside_cell(const std::string& label, const std::string& cut_en,
+                         const std::string& cut_cs, const Rect& cell) {
+  return {"The cut " + cut_en + " of node " + label + " does not lie inside its cell " +
+              cell_text(cell, false) + ": a cut divides the cell B into two parts B_i.",
+          "Řez " + cut_cs + " uzlu " + label + " neleží uvnitř jeho buňky " +
+              cell_text(cell, true) + ": řez dělí buňku B na dvě části B_i."};
+}
+
+Caption axes_alternate(const std::string& label, int depth, const char* axis, const char* want) {
+  return {"Node " + label + " at depth " + std::to_string(depth) + " cuts across " + axis +
+              ": in a kD-tree the orientation of the cuts "
+              "alternates, x at the root, so this one cuts across " +
+              want + ".",
+          "Uzel " + label + " v hloubce " + std::to_string(depth) + " řeže podle " + axis +
+              ": v kD-stromu se orientace řezů střídá, "
+              "v kořeni x, tento tedy řeže podle " +
+              want + "."};
+}
+
+Caption cuts_right() {
+  return {"every cut inside its cell, axes alternating",
+          "každý řez uvnitř své buňky, osy se střídají"};
+}
+
+Caption deep_node_is_leaf(const std::string& label, bool leaf, int depth, int max_depth) {
+  return {"The " + captions::node_name(label, leaf, false) + " has depth " + std::to_string(depth) +
+              " = H_max (" + std::to_string(max_depth) + "): by the stop rule it is a leaf.",
+          "Uzel " + label + " má hloubku " + std::to_string(depth) + " = H_max (" +
+              std::to_string(max_depth) + "): podle pravidla ukončení je to list."};
+}
+
+Caption few_bodies_is_leaf(const std::string& label, bool leaf, int count, int max_objects) {
+  return {"The cell of " + captions::node_name(label, leaf, false) + " holds " +
+              std::to_string(count) + " bod(ies), at most " + std::to_string(max_objects) +
+              ": B holds few bodies, so by the stop rule it is a leaf.",
+          "Buňka uzlu " + label + " obsahuje " + std::to_string(count) + " těles, nejvýše " +
+              std::to_string(max_objects) +
+              ": B obsahuje málo těles, podle pravidla ukončení je to list."};
+}
+
+Caption leaf_must_split(const std::string& label, bool leaf, const std::vector<std::string>& in,
+                        int depth, int max_depth, int max_objects) {
+  const int count = static_cast<int>(in.size());
+  return {"The cell of " + captions::node_name(label, leaf, false) + " holds " +
+              std::to_string(count) + " bodies (" + join(in, ", ") + "), more than " +
+              std::to_string(max_objects) + ", at depth " + std::to_string(depth) + " < " +
+              std::to_string(max_depth) + ": it must be split further.",
+          "Buňka listu " + label + " obsahuje " + std::to_string(count) + " těles (" +
+              join(in, ", ") + "), víc než " + std::to_string(max_objects) + ", v hloubce " +
+              std::to_string(depth) + " < " + std::to_string(max_depth) +
+              ": je třeba ji dál rozdělit."};
+}
+
+Caption stop_rule_kept(int max_depth, int max_objects) {
+  return {"max_depth " + std::to_string(max_depth) + ", max_objects " +
+              std::to_string(max_objects) + " respected",
+          "max_depth " + std::to_string(max_depth) + ", max_objects " +
+              std::to_string(max_objects) + " dodrženo"};
+}
+
+Caption leaf_misses_bodies(const Rect& cell, const std::vector<std::string>& missing) {
+  return {"The leaf with cell " + cell_text(cell, false) + " misses " + join(missing, ", ") +
+              ": every body that at least partly reaches into a cell B_i is referenced there.",
+          "List s buňkou " + cell_text(cell, true) + " neobsahuje " + join(missing, ", ") +
+              ": do každé buňky B_i patří odkazy na tělesa, která do ní aspoň částečně "
+              "zasahují."};
+}
+
+Caption leaf_lists_no_body(const Rect& cell, const std::vector<std::string>& extra) {
+  return {"The leaf with cell " + cell_text(cell, false) + " lists " + join(extra, ", ") +
+              ", which is not a body of the scene.",
+          "List s buňkou " + cell_text(cell, true) + " uvádí " + join(extra, ", ") +
+              ", což není těleso scény."};
+}
+
+Caption leaf_lists_body_outside(const Rect& cell, const std::vector<std::string>& extra) {
+  return {"The leaf with cell " + cell_text(cell, false) + " lists " + join(extra, ", ") +
+              ", which does not reach into the cell.",
+          "List s buňkou " + cell_text(cell, true) + " uvádí " + join(extra, ", ") +
+              ", které do buňky nezasahuje."};
+}
+
+Caption references_right() {
+  return {"every body in every leaf it reaches",
+          "každé těleso v každém listu, "
+          "do kterého zasahuje"};
+}
+
+Caption stats_differ(const TreeStats& want, const TreeStats& got) {
+  return {"The lecture's answer has " + std::to_string(want.leaves) + " leaves, " +
+              std::to_string(want.empty_leaves) + " empty, " + std::to_string(want.cut_objects) +
+              " body(ies) cut; yours " + std::to_string(got.leaves) + ", " +
+              std::to_string(got.empty_leaves) + ", " + std::to_string(got.cut_objects) + ".",
+          "Řešení z přednášky má " + std::to_string(want.leaves) + " listů, " +
+              std::to_string(want.empty_leaves) + " prázdných, " +
+              std::to_string(want.cut_objects) + " rozdělených těles; vaše " +
+              std::to_string(got.leaves) + ", " + std::to_string(got.empty_leaves) + ", " +
+              std::to_string(got.cut_objects) + "."};
+}
+
+// The texts of a node: the reference's and the student's, each in English
+// and Czech (a cut with a decimal comma).
+struct NodeTexts {
+  std::string want_en, got_en, want_cs, got_cs;
+};
+
+Caption other_cut(const std::string& split_rule, const Rect& cell, const NodeTexts& texts) {
+  return {"The " + split_rule + " rule cuts the cell " + cell_text(cell, false) + " at " +
+              texts.want_en + ", not " + texts.got_en + ".",
+          "Pravidlo " + split_rule + " řeže buňku " + cell_text(cell, true) + " v " +
+              texts.want_cs + ", ne " + texts.got_cs + "."};
+}
+
+Caption other_leaf(const Rect& cell, const NodeTexts& texts) {
+  return {"The leaf with cell " + cell_text(cell, false) + " holds " + texts.want_en + ", not " +
+              texts.got_en + ".",
+          "List s buňkou " + cell_text(cell, true) + " obsahuje " + texts.want_cs + ", ne " +
+              texts.got_cs + "."};
+}
+
+Caption leaf_or_split(const Rect& cell, bool leaf, const NodeTexts& texts) {
+  return {"The node with cell " + cell_text(cell, false) + " is " +
+              (leaf ? "a leaf (" + texts.want_en + ")" : "split (" + texts.want_en + ")") +
+              ", not " + texts.got_en + ".",
+          "Uzel s buňkou " + cell_text(cell, true) + " je " +
+              (leaf ? "list (" + texts.want_cs + ")" : "dělen (" + texts.want_cs + ")") + ", ne " +
+              texts.got_cs + "."};
+}
+
+Caption same_tree() {
+  return {"the same tree as the reference", "stejný strom jako řešení"};
+}
+
+// ===========================================================================
+// The student's tree
+
+/// The student's tree in the common model: cells follow the cuts (a cut
+/// outside its cell is clamped to it, so that the tree can be drawn).
+TreeModel model_of(const SubmittedTree& t, const Scene& scene, const Rect& bounds) {
+  TreeModel m;
+  m.structure = t.structure.value_or(StructureKind::kdtree);
+  m.bounds = bounds;
+  m.nodes.resize(t.nodes.size());
+  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+    m.nodes[i].id = static_cast<int>(i);
+    m.nodes[i].children = t.nodes[i].children;
+    m.nodes[i].depth = t.nodes[i].depth;
+    for (const std::string& id : t.nodes[i].objects)
+      if (const int o = scene.find(id); o >= 0) m.nodes[i].objects.push_back(o);
+  }
+  m.nodes[0].cell = bounds;
+  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    const Rect cell = m.nodes[i].cell;
+    for (std::size_t c = 0; c < n.children.size(); ++c) {
+      const auto child = static_cast<std::size_t>(n.children[c]);
+      m.nodes[child].parent = static_cast<int>(i);
+      if (t.structure == StructureKind::kdtree) {
+        const double at = std::clamp(n.at, cell.lo(n.axis), cell.hi(n.axis));
+        m.nodes[i].split = AxisSplit{n.axis, at};
+        m.nodes[child].cell = cell.half(n.axis, at, c == 1);
+      } else {
+        m.nodes[child].cell = quadrant(cell, static_cast<int>(c));
+      }
+    }
+  }
+  assign_labels(m, scene);
+  return m;
+}
+
+}  // namespace
+
+// ===========================================================================
+// Grading a part
+
+PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
+                                  const SubmittedTree* given) {
+  PartGrade g;
+  const io::Exercise& ex = gx.exercise;
+  const Scene& scene = ex.scene;
+  const bool quad = structure_of_kind(part.kind) == StructureKind::quadtree;
+  const TreeModel ref = part.reference.tree ? *part.reference.tree
+                        : part.model_tree   ? *part.model_tree
+                                            : built_tree(ex, part);
+  const Rubric& rubric = part.rubric;
+  auto test = [&](const std::string& name, double max, bool ok, const Caption& out) {
+    g.tests.push_back({part.id + ": " + name, ok ? round2(max) : 0, round2(max), out});
+    if (ok) g.score += max;
+  };
+  Figure expected_figure;
+  expected_figure.name = part.id + "-expected";
+  expected_figure.tree = ref;
+  expected_figure.scene = scene;
+  if (!given) {
+    const Caption missing = missing_tree_output(part.id);
+    if (!quad) test("cuts", rubric.cuts, false, missing);
+    test("stop rule", rubric.stop, false, missing);
+    test("references", rubric.references, false, missing);
+    test("match", rubric.match, false, missing);
+    tree_missing(g, part, ref, scene, std::move(expected_figure));
+    return g;
+  }
+  const SubmittedTree& t = *given;
+  const TreeModel m = model_of(t, scene, ref.bounds);
+
+  // Rule 1: cuts inside their cells, the axes alternating (x at the root).
+  std::optional<Violation> cut;
+  if (!quad) {
+    for (std::size_t i = 0; i < t.nodes.size() && !cut; ++i) {
+      const SubmittedNode& n = t.nodes[i];
+      if (!n.inner) continue;
+      const Rect& cell = m.nodes[i].cell;
+      const char* axis = n.axis == 0 ? "x" : "y";
+      const int me = static_cast<int>(i);
+      if (!(n.at > cell.lo(n.axis) && n.at < cell.hi(n.axis))) {
+        cut = Violation{
+            me, cut_outside_cell(m.nodes[i].label, node_text(t, me), node_text(t, me, true), cell),
+            json::array({io::number_to_json(cell.lo(n.axis)), io::number_to_json(cell.hi(n.axis))}),
+            io::number_to_json(n.at)};
+      } else if (n.axis != n.depth % 2) {
+        const char* want = n.depth % 2 == 0 ? "x" : "y";
+        cut = Violation{me, axes_alternate(m.nodes[i].label, n.depth, axis, want), want, axis};
+      }
+    }
+    test("cuts", rubric.cuts, !cut, cut ? cut->why : cuts_right());
+  }
+
+  // Rule 2: the stop rule.
+  std::optional<Violation> stop;
+  const int max_depth = part.params.max_depth;
+  const int max_objects = part.params.max_objects;
+  auto bodies_in = [&](const Rect& cell) {
+    std::vector<std::string> ids;
+    for (const SceneObject& o : scene.objects)
+      if (overlaps_cell(o.shape, cell)) ids.push_back(o.id);
+    return ids;
+  };
+  for (std::size_t i = 0; i < t.nodes.size() && !stop; ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    const std::vector<std::string> in = bodies_in(m.nodes[i].cell);
+    const int count = static_cast<int>(in.size());
+    const std::string& label = m.nodes[i].label;
+    const int me = static_cast<int>(i);
+    if (n.inner && n.depth >= max_depth)
+      stop = Violation{me, deep_node_is_leaf(label, !n.inner, n.depth, max_depth), "leaf",
+                       node_text(t, me)};
+    else if (n.inner && count <= max_objects)
+      stop = Violation{me, few_bodies_is_leaf(label, !n.inner, count, max_objects), "leaf",
+                       node_text(t, me)};
+    else if (!n.inner && n.depth < max_depth && count > max_objects)
+      stop = Violation{me, leaf_must_split(label, !n.inner, in, n.depth, max_depth, max_objects),
+                       quad ? "split" : "a cut", node_text(t, me)};
+  }
+  test("stop rule", rubric.stop, !stop, stop ? stop->why : stop_rule_kept(max_depth, max_objects));
+
+  // Rule 3: every body referenced by every leaf it reaches into, no other.
+  std::optional<Violation> refs;
+  for (std::size_t i = 0; i < t.nodes.size() && !refs; ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    if (n.inner) continue;
+    const std::vector<std::string> in = bodies_in(m.nodes[i].cell);
+    std::vector<std::string> a = in, b = n.objects;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a == b) continue;
+    std::vector<std::string> missing, extra;
+    std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(missing));
+    std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(extra));
+    const Rect& cell = m.nodes[i].cell;
+    const Caption why = !missing.empty() ? leaf_misses_bodies(cell, missing)
+                        : std::any_of(extra.begin(), extra.end(),
+                                      [&](const std::string& id) { return scene.find(id) < 0; })
+                            ? leaf_lists_no_body(cell, extra)
+                            : leaf_lists_body_outside(cell, extra);
+    refs = Violation{static_cast<int>(i), why, names_json(in), names_json(n.objects)};
+  }
+  test("references", rubric.references, !refs, refs ? refs->why : references_right());
+
+  // Then the comparison with the reference.
+  std::optional<Violation> differ;
+  double match_fraction = 0;
+  if (part.model_tree) {
+    // Many answers are right: measure against the lecture's answer.
+    const TreeStats want = compute_stats(ref, static_cast<int>(scene.objects.size()));
+    const TreeStats got = compute_stats(m, static_cast<int>(scene.objects.size()));
+    int met = 0;
+    met += got.leaves <= want.leaves ? 1 : 0;
+    met += got.empty_leaves <= want.empty_leaves ? 1 : 0;
+    met += got.cut_objects <= want.cut_objects ? 1 : 0;
+    match_fraction = (cut || stop || refs) ? 0 : met / 3.0;
+    if (met < 3)
+      differ = Violation{0,
+                         stats_differ(want, got),
+                         {{"leaves", want.leaves},
+                          {"empty_leaves", want.empty_leaves},
+                          {"cut_objects", want.cut_objects}},
+                         {{"leaves", got.leaves},
+                          {"empty_leaves", got.empty_leaves},
+                          {"cut_objects", got.cut_objects}}};
+  } else {
+    // The answer is unique: walk both trees in preorder.
+    int matched = 0;
+    std::vector<std::pair<int, int>> todo{{0, 0}};
+    while (!todo.empty()) {
+      const auto [r, s] = todo.back();
+      todo.pop_back();
+      const TreeNode& rn = ref.nodes[static_cast<std::size_t>(r)];
+      const SubmittedNode& sn = t.nodes[static_cast<std::size_t>(s)];
+      bool same = rn.is_leaf() != sn.inner;
+      if (same && !rn.is_leaf() && rn.split)
+        same = rn.split->axis == sn.axis &&
+               std::fabs(rn.split->at - sn.at) <= 1e-9 * std::max(1.0, std::fabs(rn.split->at));
+      if (same && rn.is_leaf()) {
+        std::vector<std::string> a = object_ids(scene, rn.objects), b = sn.objects;
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        same = a == b;
+      }
+      if (same) {
+        ++matched;
+        if (!rn.is_leaf())
+          for (std::size_t c = rn.children.size(); c-- > 0;)
+            todo.push_back({rn.children[c], sn.children[c]});
+      } else if (!differ || s < differ->node) {
+        // The English texts go into the report as they are; the Czech
+        // sentence writes the cut with a decimal comma.
+        const auto want_in = [&](bool cs) {
+          return rn.is_leaf() ? rn.label
+                 : rn.split   ? std::string(rn.split->axis == 0 ? "x=" : "y=") +
+                                  captions::full_number(rn.split->at, cs)
+                            : std::string("split");
+        };
+        const NodeTexts texts{want_in(false), node_text(t, s), want_in(true),
+                              node_text(t, s, true)};
+        Caption why;
+        if (!rn.is_leaf() && rn.split && sn.inner)
+          why = other_cut(part.params.split, rn.cell, texts);
+        else if (rn.is_leaf() && !sn.inner)
+          why = other_leaf(rn.cell, texts);
+        else
+          why = leaf_or_split(rn.cell, rn.is_leaf(), texts);
+        differ = Violation{s, why, texts.want_en, texts.got_en};
+      }
+    }
+    const std::size_t total = std::max(ref.nodes.size(), t.nodes.size());
+    match_fraction = total > 0 ? static_cast<double>(matched) / static_cast<double>(total) : 1;
+  }
+  {
+    const bool full = match_fraction >= 1 - 1e-12;
+    g.tests.push_back({part.id + ": match", round2(rubric.match * match_fraction),
+                       round2(rubric.match),
+                       full     ? same_tree()
+                       : differ ? differ->why
+                                : rules_broken()});
+    g.score += rubric.match * match_fraction;
+  }
+
+  const std::optional<Violation>& worst = cut ? cut : stop ? stop : refs ? refs : differ;
+  if (worst) {
+    const SubmittedNode& n = t.nodes[static_cast<std::size_t>(worst->node)];
+    const std::string& where = n.where.empty() ? t.where : n.where;
+    g.first_mistake = Mistake{part.id, worst->node, where, worst->expected, worst->got, worst->why};
+    g.feedback.push_back(tree_mistake(part.id, where, worst->why));
+    Figure given_figure;
+    given_figure.name = part.id + "-given";
+    given_figure.tree = m;
+    given_figure.scene = scene;
+    g.figures.push_back(std::move(expected_figure));
+    g.figures.push_back(std::move(given_figure));
+  } else {
+    g.feedback.push_back(tree_right(part.id));
+  }
+  return g;
+}
+
+}  // namespace scenetree::grade::detail
+
+namespace scenetree::grade::detail {
+
+// ===========================================================================
+// Grading a BVH build. Many groupings are right, so the rules first (every
+// body in one leaf, groups of two or more, boxes tight and covering) and
+// then the quality against the reference: the expected cost of a query by
+// the surface area heuristic.
+
+namespace {
+
+using io::quote;
+
+std::string method_name(const std::string& method) {
+  return method == "bottom-up" ? "bottom-up merging" : method;
+}
+
+std::string rect_text(const Rect& r) {
+  // Appended piece by piece: GCC 12 warns falsely (-Wstringop-overflow) on "[" + string.
+  std::string out(1, '[');
+  for (const double v : {r.min.x, r.min.y, r.max.x, r.max.y}) {
+    if (out.size() > 1) out += ", ";
+    out += io::format_number(round2(v));
+  }
+  out += ']';
+  return out;
+}
+
+// ===========================================================================
+// Wording: the rules a BVH breaks and how it compares with the reference,
+// in English and Czech side by side
+
+Caption missing_bvh_output() {
+  return {"no bvh in the submission", "odevzdání neobsahuje BVH"};
+}
+
+Caption not_a_body(const std::string& id) {
+  return {quote(id) + " is not a body of the scene.", quote(id) + " není těleso scény."};
+}
+
+Caption body_in_two_leaves(const std::string& id) {
+  return {"Body " + id +
+              " lies in two leaves: a BVH puts every body in one "
+              "leaf (it groups bodies, it does not cut space).",
+          "Těleso " + id +
+              " je ve dvou listech: BVH dává každé těleso do "
+              "jednoho listu (seskupuje tělesa, nedělí prostor)."};
+}
+
+Caption body_in_no_leaf(const std::string& id) {
+  return {"Body " + id + " is in no leaf: the hierarchy bounds every body of the scene.",
+          "Těleso " + id + " není v žádném listu: hierarchie obaluje všechna tělesa scény."};
+}
+
+Caption one_leaf_each() {
+  return {"every body in exactly one leaf", "každé těleso právě v jednom listu"};
+}
+
+// `name`: "group (A,B)" or "leaf [A B]"; `grouping`: "(A,B)".
+Caption group_of_one(const std::string& name, const std::string& grouping) {
+  return {"The " + name +
+              " has one member: a group merges two or more "
+              "volumes into a bigger one.",
+          "Skupina " + grouping +
+              " má jediného člena: skupina slučuje "
+              "dvě nebo více obálek do větší."};
+}
+
+Caption empty_leaf() {
+  return {"An empty leaf: every leaf of a BVH bounds bodies.",
+          "Prázdný list: každý list BVH obaluje tělesa."};
+}
+
+Caption leaf_too_full(const std::string& name, const std::vector<std::string>& objects,
+                      int max_objects) {
+  return {"The " + name + " holds " + std::to_string(objects.size()) + " bodies, at most " +
+              std::to_string(max_objects) + ": group them in a node of their own.",
+          "List " + listing(objects) + " obsahuje " + std::to_string(objects.size()) +
+              " těles, nejvýše " + std::to_string(max_objects) + ": seskupte je ve vlastním uzlu."};
+}
+
+Caption leaves_and_groups_kept(int max_objects) {
+  return {"leaves of at most " + std::to_string(max_objects) + " bod(ies), groups of two or more",
+          "listy nejvýše po " + std::to_string(max_objects) + " tělesech, skupiny alespoň po dvou"};
+}
+
+Caption box_not_covering(const Rect& box, const std::string& name, const std::string& grouping,
+                         const Rect& want) {
+  return {"The box " + rect_text(box) + " of the " + name +
+              " does not cover its members, which reach " + rect_text(want) +
+              ": a bounding volume encloses everything below it.",
+          "Obálka " + rect_text(box) + " uzlu " + grouping +
+              " nepokrývá své členy, které sahají do " + rect_text(want) +
+              ": obalové těleso obsahuje vše pod sebou."};
+}
+
+Caption box_not_tight(const Rect& box, const std::string& name, const std::string& grouping,
+                      const Rect& want) {
+  return {"The box " + rect_text(box) + " of the " + name +
+              " is not tight: the min-max box of its members is " + rect_text(want) +
+              "; a looser box covers more empty space (space redundancy).",
+          "Obálka " + rect_text(box) + " uzlu " + grouping +
+              " není těsná: min-max obálka jeho členů je " + rect_text(want) +
+              "; volnější obálka pokrývá víc prázdného prostoru."};
+}
+
+Caption boxes_right(bool written) {
+  if (written)
+    return {"every box written covers its members and is tight",
+            "každá uvedená obálka pokrývá své členy a je těsná"};
+  return {"no boxes written: they follow from the groups", "obálky neuvedeny: plynou ze skupin"};
+}
+
+Caption other_grouping(const std::string& method, double got_cost, double ref_cost, double ratio) {
+  return {"Another grouping than the reference's (" + method_name(method) +
+              "): a query through your hierarchy costs " + num(got_cost) +
+              " tests on average (the surface area heuristic), the reference's " + num(ref_cost) +
+              " (" + num(100 * ratio) + " %)." +
+              (ratio > 1.05 ? " Merging the nearest volumes first keeps the boxes small and "
+                              "the groups few."
+                            : ""),
+          "Jiné seskupení než ve vzorovém řešení (" + method_name(method) +
+              "): dotaz vaší hierarchií stojí v průměru " + num(got_cost, true) +
+              " testů (heuristika SAH), ve vzorové " + num(ref_cost, true) + " (" +
+              num(100 * ratio, true) + " %)." +
+              (ratio > 1.05 ? " Slučování nejbližších obálek napřed drží obálky malé a "
+                              "skupin málo."
+                            : "")};
+}
+
+Caption same_grouping() {
+  return {"the same grouping as the reference", "stejné seskupení jako vzorové řešení"};
+}
+
+// ===========================================================================
+// The student's hierarchy
+
+/// The tight box of every node of a submitted BVH: a leaf's bodies, a
+/// group's members (whatever boxes the student wrote).
+std::vector<Rect> tight_boxes(const SubmittedTree& t, const Scene& scene) {
+  std::vector<Rect> box(t.nodes.size());
+  std::vector<char> set(t.nodes.size(), 0);
+  for (std::size_t i = t.nodes.size(); i-- > 0;) {  // children follow their parent
+    const SubmittedNode& n = t.nodes[i];
+    for (const std::string& id : n.objects)
+      if (const int o = scene.find(id); o >= 0) {
+        const Rect b = bounds(scene.objects[static_cast<std::size_t>(o)].shape);
+        box[i] = set[i] ? box[i].united(b) : b;
+        set[i] = 1;
+      }
+    for (int c : n.children)
+      if (set[static_cast<std::size_t>(c)]) {
+        box[i] = set[i] ? box[i].united(box[static_cast<std::size_t>(c)])
+                        : box[static_cast<std::size_t>(c)];
+        set[i] = 1;
+      }
+  }
+  return box;
+}
+
+/// A grouping written the same way whatever the order of the members.
+std::string canonical(const SubmittedTree& t, int i) {
+  const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
+  std::vector<std::string> parts = n.objects;
+  for (int c : n.children) parts.push_back(canonical(t, c));
+  std::sort(parts.begin(), parts.end());
+  std::string out(1, n.inner ? '(' : '[');  // piece by piece, as in rect_text()
+  out += join(parts, ",");
+  out += n.inner ? ')' : ']';
+  return out;
+}
+
+/// The expected cost of a query that reaches the root (the BVH's surface
+/// area heuristic with areas, as its builder weighs them): opening a group
+/// costs one box test per member, a member is reached with the chance
+/// area(member) / area(group), a leaf costs 1.5 per body.
+double sah_cost(const SubmittedTree& t, const std::vector<Rect>& boxes, int i = 0) {
+  const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
+  if (!n.inner) return 1.5 * static_cast<double>(n.objects.size());
+  const Rect& b = boxes[static_cast<std::size_t>(i)];
+  const double area = b.width() * b.height();
+  double cost = 0;
+  for (int c : n.children) {
+    const Rect& cb = boxes[static_cast<std::size_t>(c)];
+    const double chance = area > 0 ? std::min(1.0, cb.width() * cb.height() / area) : 1.0;
+    cost += 1.0 + chance * sah_cost(t, boxes, c);
+  }
+  return cost;
+}
+
+/// The student's BVH in the node model (boxes: the tight ones), to draw.
+TreeModel bvh_model_of(const SubmittedTree& t, const Scene& scene, const std::vector<Rect>& boxes,
+                       const Rect& bounds) {
+  TreeModel m;
+  m.structure = StructureKind::bvh;
+  m.bounds = bounds;
+  m.nodes.resize(t.nodes.size());
+  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+    m.nodes[i].id = static_cast<int>(i);
+    m.nodes[i].children = t.nodes[i].children;
+    m.nodes[i].depth = t.nodes[i].depth;
+    m.nodes[i].cell = boxes[i];
+    for (const std::string& id : t.nodes[i].objects)
+      if (const int o = scene.find(id); o >= 0) m.nodes[i].objects.push_back(o);
+    for (int c : t.nodes[i].children)
+      m.nodes[static_cast<std::size_t>(c)].parent = static_cast<int>(i);
+  }
+  assign_labels(m, scene);
+  return m;
+}
+
+}  // namespace
+
+// ===========================================================================
+// Grading a part
+
+PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given) {
+  PartGrade g;
+  const Scene& scene = gx.exercise.scene;
+  const TreeModel ref = part.reference.tree ? *part.reference.tree : built_tree(gx.exercise, part);
+  const SubmittedTree ref_sub = submitted_from_model(ref, scene);
+  const Rubric& rubric = part.rubric;
+  auto test = [&](const std::string& name, double max, double fraction, const Caption& out) {
+    g.tests.push_back({part.id + ": " + name, round2(max * fraction), round2(max), out});
+    g.score += max * fraction;
+  };
+  Figure expected_figure;
+  expected_figure.name = part.id + "-expected";
+  expected_figure.tree = ref;
+  expected_figure.scene = scene;
+  if (!given) {
+    const Caption missing = missing_bvh_output();
+    test("boxes", rubric.cuts, 0, missing);
+    test("stop rule", rubric.stop, 0, missing);
+    test("references", rubric.references, 0, missing);
+    test("match", rubric.match, 0, missing);
+    tree_missing(g, part, ref, scene, std::move(expected_figure));
+    return g;
+  }
+  const SubmittedTree& t = *given;
+  const std::vector<Rect> tight = tight_boxes(t, scene);
+  auto where_of = [&](int i) {
+    const std::string& w = t.nodes[static_cast<std::size_t>(i)].where;
+    return w.empty() ? t.where : w;
+  };
+  auto name_of = [&](int i) {
+    const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
+    return n.inner ? "group " + canonical(t, i) : "leaf " + listing(n.objects);
+  };
+
+  // References: every body in exactly one leaf (a BVH partitions the bodies).
+  std::optional<Violation> refs;
+  {
+    std::map<std::string, int> leaf_of;
+    for (std::size_t i = 0; i < t.nodes.size() && !refs; ++i)
+      for (const std::string& id : t.nodes[i].objects) {
+        if (scene.find(id) < 0) {
+          refs = Violation{static_cast<int>(i), not_a_body(id), nullptr, id};
+          break;
+        }
+        if (leaf_of.count(id)) {
+          refs = Violation{static_cast<int>(i), body_in_two_leaves(id), 1, 2};
+          break;
+        }
+        leaf_of[id] = static_cast<int>(i);
+      }
+    for (std::size_t o = 0; o < scene.objects.size() && !refs; ++o)
+      if (!leaf_of.count(scene.objects[o].id))
+        refs = Violation{0, body_in_no_leaf(scene.objects[o].id), scene.objects[o].id, nullptr};
+  }
+  test("references", rubric.references, refs ? 0 : 1, refs ? refs->why : one_leaf_each());
+
+  // The stop rule: leaves of at most max_objects bodies, groups of two or more.
+  std::optional<Violation> stop;
+  const int max_objects = std::max(1, part.params.max_objects);
+  for (std::size_t i = 0; i < t.nodes.size() && !stop; ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    const int me = static_cast<int>(i);
+    if (n.inner && n.children.size() < 2)
+      stop = Violation{me, group_of_one(name_of(me), canonical(t, me)), ">= 2",
+                       static_cast<int>(n.children.size())};
+    else if (!n.inner && n.objects.empty())
+      stop = Violation{me, empty_leaf(), ">= 1", 0};
+    else if (!n.inner && static_cast<int>(n.objects.size()) > max_objects)
+      stop = Violation{me, leaf_too_full(name_of(me), n.objects, max_objects), max_objects,
+                       static_cast<int>(n.objects.size())};
+  }
+  test("stop rule", rubric.stop, stop ? 0 : 1,
+       stop ? stop->why : leaves_and_groups_kept(max_objects));
+
+  // Boxes, where written: covering the members and tight.
+  std::optional<Violation> box;
+  int written = 0;
+  for (std::size_t i = 0; i < t.nodes.size() && !box; ++i) {
+    const SubmittedNode& n = t.nodes[i];
+    if (!n.box) continue;
+    ++written;
+    const Rect& b = *n.box;
+    const Rect& want = tight[i];
+    const double tol = 1e-6 * std::max({1.0, std::fabs(want.min.x), std::fabs(want.max.x),
+                                        std::fabs(want.min.y), std::fabs(want.max.y)});
+    const bool covers = b.min.x <= want.min.x + tol && b.min.y <= want.min.y + tol &&
+                        b.max.x >= want.max.x - tol && b.max.y >= want.max.y - tol;
+    const bool is_tight =
+        std::fabs(b.min.x - want.min.x) <= tol && std::fabs(b.min.y - want.min.y) <= tol &&
+        std::fabs(b.max.x - want.max.x) <= tol && std::fabs(b.max.y - want.max.y) <= tol;
+    const int me = static_cast<int>(i);
+    if (!covers)
+      box = Violation{me, box_not_covering(b, name_of(me), canonical(t, me), want),
+                      io::rect_to_json(want), io::rect_to_json(b)};
+    else if (!is_tight)
+      box = Violation{me, box_not_tight(b, name_of(me), canonical(t, me), want),
+                      io::rect_to_json(want), io::rect_to_json(b)};
+  }
+  test("boxes", rubric.cuts, box ? 0 : 1, box ? box->why : boxes_right(written != 0));
+
+  // The quality against the reference: the same grouping, or the expected
+  // cost of a query (the surface area heuristic) compared with the reference's.
+  std::optional<Violation> differ;
+  double fraction = 0;
+  const double ref_cost = sah_cost(ref_sub, tight_boxes(ref_sub, scene));
+  const double got_cost = sah_cost(t, tight);
+  if (!refs && !stop) {
+    if (canonical(t, 0) == canonical(ref_sub, 0)) {
+      fraction = 1;
+    } else {
+      // Within 5 % of the reference (or better) is full marks, 50 % worse none.
+      const double ratio = ref_cost > 0 ? got_cost / ref_cost : 1.0;
+      fraction = std::clamp((1.5 - ratio) / 0.45, 0.0, 1.0);
+      differ = Violation{
+          0,
+          other_grouping(part.params.method, got_cost, ref_cost, ratio),
+          {{"grouping", canonical(ref_sub, 0)}, {"cost", io::number_to_json(round2(ref_cost))}},
+          {{"grouping", canonical(t, 0)}, {"cost", io::number_to_json(round2(got_cost))}}};
+    }
+  }
+  test("match", rubric.match, fraction,
+       fraction >= 1 - 1e-12 && !differ ? same_grouping()
+       : differ                         ? differ->why
+                                        : rules_broken());
+
+  const std::optional<Violation>& worst = refs ? refs : stop ? stop : box ? box : differ;
+  if (worst) {
+    const std::string w = where_of(worst->node);
+    g.first_mistake = Mistake{part.id, worst->node, w, worst->expected, worst->got, worst->why};
+    g.feedback.push_back(tree_mistake(part.id, w, worst->why));
+    Figure given_figure;
+    given_figure.name = part.id + "-given";
+    given_figure.tree = bvh_model_of(t, scene, tight, ref.bounds);
+    given_figure.scene = scene;
+    g.figures.push_back(std::move(expected_figure));
+    g.figures.push_back(std::move(given_figure));
+  } else {
+    g.feedback.push_back(tree_right(part.id));
+  }
+  return g;
+}
+
+}  // namespace scenetree::grade::detail
+
+namespace scenetree::grade::detail {
+
+// ===========================================================================
+// Grading a point query: the lecture's descent, only into cells (boxes) that
+// hold the point, depth first with the children in order; the bodies of the
+// leaves reached are tested, each once. Then the result: the bodies that
+// hold the point.
+
+namespace {
+
+using io::quote;
+
+// "(2, 4.5)", in Czech "[2; 4,5]".
+std::string point_text(Vec2 p, bool cs = false) {
+  std::string out(1, cs ? '[' : '(');
+  out += captions::full_number(p.x, cs);
+  out += captions::list_separator(cs);
+  out += captions::full_number(p.y, cs);
+  out += cs ? ']' : ')';
+  return out;
+}
+
+// ===========================================================================
+// Wording: the feedback on a point query, in English and Czech side by side.
+// A BVH's node holds the point in its box, the other structures' in its cell.
+
+struct VolumeWords {
+  const char* en;
+  const char* cs;
+};
+
+VolumeWords volume_words(bool bvh) {
+  return bvh ? VolumeWords{"box", "obálka"} : VolumeWords{"cell", "buňka"};
+}
+
+Caption nodes_visited(std::size_t matched, std::size_t n, std::size_t extra) {
+  return {std::to_string(matched) + " of " + std::to_string(n) + " right" +
+              (extra ? ", " + std::to_string(extra) + " too many" : ""),
+          std::to_string(matched) + " z " + std::to_string(n) + " správně" +
+              (extra ? ", " + std::to_string(extra) + " navíc" : "")};
+}
+
+Caption query_over(VolumeWords volume, Vec2 p) {
+  return {"The query is over: every " + std::string(volume.en) + " holding the point " +
+              point_text(p) + " has been visited.",
+          "Dotaz je u konce: všechny uzly, jejichž " + std::string(volume.cs) + " obsahuje bod " +
+              point_text(p, true) + ", jsou navštíveny."};
+}
+
+Caption no_such_node(const std::string& node) {
+  return {"The tree has no node " + quote(node) + ".", "Strom nemá uzel " + quote(node) + "."};
+}
+
+Caption point_not_held(VolumeWords volume, const std::string& node, Vec2 p) {
+  return {"The " + std::string(volume.en) + " of node " + node + " does not hold the point " +
+              point_text(p) +
+              ": the query descends only into volumes that hold it (and skips "
+              "everything below the others).",
+          "Uzel " + node + " bod " + point_text(p, true) + " neobsahuje (" + volume.cs +
+              "): dotaz sestupuje jen do obálek, které bod obsahují (a vše pod "
+              "ostatními přeskočí)."};
+}
+
+Caption depth_first(const std::string& want) {
+  return {"Next comes node " + want +
+              ": the query goes depth first, the children of a node in their order.",
+          "Další je uzel " + want + ": dotaz jde do hloubky, potomky uzlu v jejich pořadí."};
+}
+
+Caption leaf_tests(const std::string& node, const std::vector<std::string>& tested) {
+  return {"In leaf " + node + " the bodies " + listing(tested) +
+              " are tested: each body of a leaf reached, once (a body tested in an "
+              "earlier leaf is not tested again).",
+          "V listu " + node + " se testují tělesa " + listing(tested) +
+              ": každé těleso dosaženého listu, jednou (těleso testované "
+              "v dřívějším listu se znovu netestuje)."};
+}
+
+Caption node_missing(VolumeWords volume, const std::string& want, Vec2 p) {
+  return {
+      "Node " + want + " is missing: its " + volume.en + " holds the point " + point_text(p) + ".",
+      "Chybí uzel " + want + ": jeho " + volume.cs + " obsahuje bod " + point_text(p, true) + "."};
+}
+
+Caption point_lies_in(Vec2 p, const std::string& want, bool given, const std::string& got) {
+  return {"The point " + point_text(p) + " lies in " + want + ", not " +
+              (given ? got : std::string("(missing)")) + ".",
+          "Bod " + point_text(p, true) + " leží v " + want + ", ne " +
+              (given ? got : std::string("(chybí)")) + "."};
+}
+
+}  // namespace
+
+std::vector<PointStep> point_steps(const TreeModel& tree, const Scene& scene,
+                                   const TreePointQuery& q) {
+  std::vector<PointStep> out;
+  std::vector<char> tested(scene.objects.size(), 0);
+  for (int n : q.nodes_entered) {
+    PointStep step;
+    step.node = n;
+    for (int o : tree.nodes[static_cast<std::size_t>(n)].objects)
+      if (!tested[static_cast<std::size_t>(o)]) {
+        tested[static_cast<std::size_t>(o)] = 1;
+        step.tested.push_back(o);
+      }
+    out.push_back(std::move(step));
+  }
+  return out;
+}
+
+// ===========================================================================
+// Grading a part
+
+PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const Submission& sub) {
+  PartGrade g;
+  const io::Exercise& ex = gx.exercise;
+  const Scene& scene = ex.scene;
+  const Vec2 p = *ex.point;
+  const TreeModel tree = part.reference.tree ? *part.reference.tree : query_tree(ex, part);
+  const TreePointQuery q = locate_point(tree, scene, p);
+  const std::vector<PointStep> ref = point_steps(tree, scene, q);
+  const Rubric& rubric = part.rubric;
+  const std::size_t n = ref.size();
+  const std::size_t m = sub.steps.size();
+  const double per = n > 0 ? rubric.steps / static_cast<double>(n) : 0;
+  const double extra_cost = rubric.extra_step >= 0 ? rubric.extra_step : per;
+  const VolumeWords volume = volume_words(tree.structure == StructureKind::bvh);
+
+  auto same = [&](const PointStep& e, const SubmittedStep& s) {
+    if (s.start || s.node != tree.nodes[static_cast<std::size_t>(e.node)].label) return false;
+    std::vector<std::string> a = object_ids(scene, e.tested);
+    std::vector<std::string> b = s.tested.value_or(std::vector<std::string>{});
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    return a == b;
+  };
+  // The student's steps that fit the reference in order earn credit, so one
+  // wrong descent costs only its steps.
+  const std::vector<bool> fits = align_in_order(
+      m, n, [&](std::size_t i, std::size_t j) { return same(ref[j], sub.steps[i]); });
+  const auto matched = static_cast<std::size_t>(std::count(fits.begin(), fits.end(), true));
+  const std::size_t extra = m > n ? m - n : 0;
+  // Steps beyond the reference's count cost, as in a traversal.
+  double steps_score = per * static_cast<double>(matched) - extra_cost * static_cast<double>(extra);
+  steps_score = std::clamp(steps_score, 0.0, rubric.steps);
+  g.tests.push_back({part.id + ": nodes visited", round2(steps_score), round2(rubric.steps),
+                     nodes_visited(matched, n, extra)});
+  g.score += steps_score;
+
+  // The first difference, in order.
+  std::size_t k = 0;
+  while (k < m && k < n && same(ref[k], sub.steps[k])) ++k;
+  if (k > 0) g.feedback.push_back(steps_right(k));
+  auto step_json_of = [&](const PointStep& e) {
+    json j = json::object();
+    j["node"] = tree.nodes[static_cast<std::size_t>(e.node)].label;
+    if (tree.nodes[static_cast<std::size_t>(e.node)].is_leaf())
+      j["tested"] = names_json(object_ids(scene, e.tested));
+    return j;
+  };
+  if (k < std::max(m, n)) {
+    Mistake mistake;
+    mistake.part = part.id;
+    mistake.step = static_cast<int>(k + 1);
+    if (k < n) mistake.expected = step_json_of(ref[k]);
+    if (k < m) {
+      const SubmittedStep& s = sub.steps[k];
+      mistake.where = s.where;
+      mistake.got = submitted_json(s);
+      const int given = [&] {
+        for (const TreeNode& node : tree.nodes)
+          if (node.label == s.node) return node.id;
+        return -1;
+      }();
+      if (k >= n)
+        mistake.why = query_over(volume, p);
+      else if (given < 0)
+        mistake.why = no_such_node(s.node);
+      else if (!node_holds(tree.nodes[static_cast<std::size_t>(given)], p))
+        mistake.why = point_not_held(volume, s.node, p);
+      else if (s.node != tree.nodes[static_cast<std::size_t>(ref[k].node)].label)
+        mistake.why = depth_first(tree.nodes[static_cast<std::size_t>(ref[k].node)].label);
+      else if (!tree.nodes[static_cast<std::size_t>(ref[k].node)].is_leaf())
+        mistake.why = inner_node_tests_nothing(s.node);
+      else
+        mistake.why = leaf_tests(s.node, object_ids(scene, ref[k].tested));
+      g.feedback.push_back(step_wrong(k + 1, s.where, mistake.why));
+    } else {
+      mistake.got = nullptr;
+      mistake.why =
+          node_missing(volume, tree.nodes[static_cast<std::size_t>(ref[k].node)].label, p);
+      g.feedback.push_back(step_missing(k + 1, mistake.why));
+    }
+    g.first_mistake = mistake;
+    Figure f;
+    f.name = part.id + "-expected";
+    f.tree = tree;
+    f.scene = scene;
+    f.point = p;
+    g.figures.push_back(std::move(f));
+  }
+
+  // The result: the bodies holding the point.
+  std::vector<std::string> want = object_ids(scene, q.objects);
+  std::vector<std::string> got = sub.result_set;
+  std::sort(want.begin(), want.end());
+  std::sort(got.begin(), got.end());
+  got.erase(std::unique(got.begin(), got.end()), got.end());
+  const bool result_ok = sub.has_result && want == got;
+  const std::string want_text = want.empty() ? std::string("none") : join(want, " ");
+  const std::string got_text = got.empty() ? std::string("none") : join(got, " ");
+  g.tests.push_back({part.id + ": result", result_ok ? round2(rubric.result) : 0,
+                     round2(rubric.result),
+                     result_output(result_ok, sub.has_result, want_text, got_text)});
+  if (result_ok) g.score += rubric.result;
+  g.feedback.push_back(result_ok ? result_right(want_text)
+                                 : point_lies_in(p, want_text, sub.has_result, got_text));
+  return g;
+}
+
+}  // namespace scenetree::grade::detail
+
+namespace scenetree::grade {
 
 namespace {
 
@@ -39,58 +2098,6 @@ bool is_build(const std::string& kind) {
 }
 bool is_point_query(const std::string& kind) {
   return kind.ends_with("-point-query");
-}
-
-double round2(double v) {
-  return std::round(v * 100) / 100;
-}
-
-std::string num(double v, bool cs = false) {
-  return captions::full_number(round2(v), cs);
-}
-
-Caption cat(const Caption& a, const Caption& b) {
-  return {a.en + (a.en.empty() || b.en.empty() ? "" : " ") + b.en,
-          a.cs + (a.cs.empty() || b.cs.empty() ? "" : " ") + b.cs};
-}
-
-std::string join(const std::vector<std::string>& v, const char* sep = " ") {
-  std::string out;
-  for (const std::string& s : v) out += (out.empty() ? "" : sep) + s;
-  return out;
-}
-
-std::string listing(const std::vector<std::string>& v) {
-  return "[" + join(v) + "]";
-}
-
-// "line 4, column 1" in Czech; JSON pointers stay as they are.
-std::string where_cs(std::string where) {
-  if (where.rfind("line ", 0) == 0) {
-    where.replace(0, 5, "řádek ");
-    const std::size_t column = where.find(", column ");
-    if (column != std::string::npos) where.replace(column, 9, ", sloupec ");
-  }
-  return where;
-}
-
-// A build part's structure in words.
-std::string part_name(const std::string& id, bool czech) {
-  const std::optional<StructureKind> structure = parse_structure(id);
-  if (!structure) return id;
-  if (*structure == StructureKind::bvh) return "BVH";  // short, in either language
-  const Words& noun = structure_facts(*structure).noun;
-  return czech ? noun.cs : noun.en;
-}
-
-std::string method_name(const std::string& method) {
-  return method == "bottom-up" ? "bottom-up merging" : method;
-}
-
-json names_json(const std::vector<std::string>& v) {
-  json a = json::array();
-  for (const std::string& s : v) a.push_back(s);
-  return a;
 }
 
 // ===========================================================================
@@ -195,1703 +2202,6 @@ void check_kind(const Part& part, const std::string& file, const std::string& po
                          "builds of kdtree, quadtree and bvh; point queries can)");
 }
 
-// ===========================================================================
-// References
-
-using detail::built_tree;
-using detail::reference_trace;
-
-SubmittedTree submitted_from_model(const TreeModel& tree, const Scene& scene) {
-  SubmittedTree out;
-  out.structure = tree.structure;
-  for (const TreeNode& n : tree.nodes) {
-    SubmittedNode s;
-    s.inner = !n.is_leaf();
-    if (n.split) {
-      s.axis = n.split->axis;
-      s.at = n.split->at;
-    }
-    s.children = n.children;
-    if (structure_facts(tree.structure).layout == NodeLayout::boxes) s.box = n.cell;
-    for (int o : n.objects) s.objects.push_back(scene.objects[static_cast<std::size_t>(o)].id);
-    s.depth = n.depth;
-    out.nodes.push_back(std::move(s));
-  }
-  return out;
-}
-
-// ===========================================================================
-// Traversal: the expected steps
-
-/// One step as the grader compares it: labels only, as the student writes it.
-struct Expected {
-  StepAction action = StepAction::inner;
-  int node = -1;
-  std::string label;
-  std::optional<std::string> kd_case;
-  std::vector<int> pushed;
-  std::vector<int> stack;
-  std::vector<int> tested;              ///< object indices actually tested (not cached)
-  bool ends = false;                    ///< the traversal ends with this step
-  std::optional<RayInterval> interval;  ///< the part of the ray in the node's cell or box
-  std::optional<double> best_t;         ///< the nearest hit known when the node was popped
-  Caption caption;
-  int trace_index = -1;  ///< the step in the reference trace (-1: continued)
-};
-
-Expected expected_from(const TraceStep& s) {
-  Expected e;
-  e.action = s.action;
-  e.node = s.node;
-  e.label = s.label;
-  if (s.kd_case) e.kd_case = to_string(*s.kd_case);
-  e.pushed = s.pushed;
-  e.stack = s.stack;
-  for (const ObjectTest& t : s.tested)
-    if (!t.cached) e.tested.push_back(t.object);
-  e.ends = s.has_accepted && s.accepted >= 0;
-  e.interval = s.interval;
-  e.caption = s.caption;
-  e.trace_index = s.index;
-  return e;
-}
-
-std::vector<std::string> labels(const TreeModel& tree, const std::vector<int>& ids) {
-  std::vector<std::string> out;
-  for (int id : ids) out.push_back(tree.nodes[static_cast<std::size_t>(id)].label);
-  return out;
-}
-
-std::vector<std::string> object_ids(const Scene& scene, std::vector<int> objects) {
-  std::vector<std::string> out;
-  for (int o : objects) out.push_back(scene.objects[static_cast<std::size_t>(o)].id);
-  return out;
-}
-
-/// Continues the lecture's traversal from any stack: what popping the top
-/// should do. Works on the tree model, so any cell structure with a
-/// from_model() slots in.
-class Continuation {
- public:
-  Continuation(const Trace& trace, const Part& part) : trace_(trace), part_(part) {}
-
-  struct State {
-    std::vector<int> stack;
-    RayHit best;
-    std::vector<bool> tested;
-    bool ended = false;
-  };
-
-  Expected next(State& state) const {
-    Expected e;
-    const int node = state.stack.back();
-    state.stack.pop_back();
-    const TreeNode& n = trace_.tree.nodes[static_cast<std::size_t>(node)];
-    e.node = node;
-    e.label = n.label;
-    e.action = n.is_leaf() ? StepAction::leaf : StepAction::inner;
-    const bool bvh = trace_.structure == StructureKind::bvh;
-    const auto interval = detail::node_interval(trace_.tree, node, trace_.ray);
-    e.interval = interval;
-    if (state.best.hit()) e.best_t = state.best.t;
-    if (bvh && state.best.hit() && interval && interval->t_enter > state.best.t) {
-      // A box that begins beyond the nearest hit holds nothing nearer.
-      e.action = StepAction::prune;
-      e.caption = {"Drop node " + n.label +
-                       ": its box begins at t = " + io::format_number(interval->t_enter) +
-                       ", beyond the nearest hit (t = " + io::format_number(state.best.t) + ").",
-                   "Uzel " + n.label + " zahodíme: jeho obálka začíná v t = " +
-                       captions::full_number(interval->t_enter, true) +
-                       ", za nejbližším průsečíkem (t = " +
-                       captions::full_number(state.best.t, true) + ")."};
-      if (part_.params.mode == TraversalMode::exact && state.stack.empty()) state.ended = true;
-    } else if (n.is_leaf()) {
-      leaf(n, state, e);
-    } else {
-      const detail::InnerStep step = detail::inner_step(trace_, node);
-      if (step.kd_case) e.kd_case = to_string(*step.kd_case);
-      e.pushed = step.pushed;
-      e.caption = step.caption;
-      for (int c : e.pushed) state.stack.push_back(c);
-    }
-    e.stack = state.stack;
-    e.ends = state.ended;
-    return e;
-  }
-
- private:
-  void leaf(const TreeNode& n, State& state, Expected& e) const {
-    const Scene& scene = trace_.scene;
-    if (state.tested.size() != scene.objects.size())
-      state.tested.assign(scene.objects.size(), false);
-    const auto interval = detail::node_interval(trace_.tree, n.id, trace_.ray);
-    RayHit leaf_best;
-    for (int o : n.objects) {
-      const bool cached = part_.params.mailbox && state.tested[static_cast<std::size_t>(o)];
-      if (!cached) e.tested.push_back(o);
-      state.tested[static_cast<std::size_t>(o)] = true;
-      if (auto t = intersect(trace_.ray, scene.objects[static_cast<std::size_t>(o)].shape)) {
-        if (!leaf_best.hit() || *t < leaf_best.t) leaf_best = {o, *t, {}};
-        if (!state.best.hit() || *t < state.best.t) state.best = {o, *t, {}};
-      }
-    }
-    const std::string name_en = captions::node_name(e.label, true, false);
-    const std::string name_cs = captions::node_name(e.label, true, true);
-    if (part_.params.mode == TraversalMode::lecture) {
-      state.ended = leaf_best.hit();
-    } else if (trace_.structure == StructureKind::bvh) {
-      // Exact: the BVH goes on until its stack is empty (pruning on the way).
-      state.ended = state.stack.empty();
-    } else if (state.best.hit() && interval) {
-      bool blocked = false;
-      for (int s : state.stack)
-        if (auto i = detail::node_interval(trace_.tree, s, trace_.ray))
-          blocked |= i->t_enter < state.best.t;
-      state.ended = state.best.t <= interval->t_exit && !blocked;
-    }
-    const bool bvh_end =
-        trace_.structure == StructureKind::bvh && part_.params.mode == TraversalMode::exact;
-    e.caption = {"Pop " + name_en + " and test its bodies (step 2)" +
-                     (!state.ended ? "."
-                      : bvh_end    ? "; the stack is empty: the traversal ends."
-                                   : "; a hit ends the traversal."),
-                 "Ze zásobníku vezmeme " + name_cs + " a otestujeme jeho tělesa (krok 2)" +
-                     (!state.ended ? "."
-                      : bvh_end    ? "; zásobník je prázdný: procházení končí."
-                                   : "; zásah procházení ukončí.")};
-  }
-
-  const Trace& trace_;
-  const Part& part_;
-};
-
-// ===========================================================================
-// Traversal: comparing one step
-
-struct Difference {
-  std::string field;  ///< "node", "case", "pushed", "tested", "stack", "extra"
-  json expected;
-  json got;
-  Caption why;
-};
-
-json step_json(const Expected& e, const Trace& trace) {
-  json j = json::object();
-  j["node"] = e.label;
-  if (e.kd_case) j["case"] = *e.kd_case;
-  if (e.action == StepAction::inner) j["pushed"] = names_json(labels(trace.tree, e.pushed));
-  if (e.action == StepAction::leaf) j["tested"] = names_json(object_ids(trace.scene, e.tested));
-  if (e.action == StepAction::prune) j["pruned"] = true;
-  j["stack"] = names_json(labels(trace.tree, e.stack));
-  return j;
-}
-
-json submitted_json(const SubmittedStep& s) {
-  json j = json::object();
-  if (s.start)
-    j["action"] = "start";
-  else
-    j["node"] = s.node;
-  if (s.kd_case) j["case"] = *s.kd_case;
-  if (s.pushed) j["pushed"] = names_json(*s.pushed);
-  if (s.tested) j["tested"] = names_json(*s.tested);
-  if (s.pruned) j["pruned"] = true;
-  if (s.stack) j["stack"] = names_json(*s.stack);
-  return j;
-}
-
-std::string case_number(const std::string& c) {
-  return c == "near" ? "6.1" : c == "far" ? "6.2" : "6.3";
-}
-std::string case_number_cs(const std::string& c) {
-  return c == "near" ? "6(1)" : c == "far" ? "6(2)" : "6(3)";
-}
-
-std::string field_cs(const std::string& field) {
-  if (field == "node") return "uzel";
-  if (field == "case") return "případ";
-  if (field == "pushed") return "vloženo";
-  if (field == "tested") return "testováno";
-  if (field == "stack") return "zásobník";
-  if (field == "pruned") return "zahozeno";
-  return field;
-}
-
-std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, const Trace& trace) {
-  const bool quad = trace.structure == StructureKind::quadtree;
-  const bool bvh = trace.structure == StructureKind::bvh;
-  const std::vector<std::string> stack = labels(trace.tree, e.stack);
-  if (s.start) {
-    return Difference{"node",
-                      e.label,
-                      "start",
-                      {"The start step comes only first: here a node is taken from the stack.",
-                       "Počáteční krok je jen první: tady se ze zásobníku bere uzel."}};
-  }
-  if (s.node != e.label) {
-    return Difference{"node", e.label, s.node,
-                      cat({"The lecture's step 1 takes the node on the top of the stack: " +
-                               captions::node_name(e.label, e.action == StepAction::leaf, false) +
-                               ", not " + quote(s.node) + ".",
-                           "Krok 1 algoritmu bere uzel z vrcholu zásobníku: " +
-                               captions::node_name(e.label, e.action == StepAction::leaf, true) +
-                               ", ne " + quote(s.node) + "."},
-                          e.caption)};
-  }
-  if (e.action == StepAction::prune || s.pruned) {
-    if (e.action != StepAction::prune && trace.structure != StructureKind::bvh)
-      return Difference{"pruned", false, true,
-                        cat({"Only a BVH drops a node unopened (its box beginning beyond the "
-                             "nearest hit); here the node taken from the stack is processed.",
-                             "Jen BVH zahazuje uzel bez otevření (jeho obálka začíná za nejbližším "
-                             "průsečíkem); tady se uzel vzatý ze zásobníku zpracuje."},
-                            e.caption)};
-    if (e.action != StepAction::prune && !e.interval)
-      return Difference{"pruned", false, true,
-                        cat({"Node " + e.label +
-                                 " is not dropped: the ray misses its box, so "
-                                 "nothing is pushed or tested, but the node is "
-                                 "processed, not pruned.",
-                             "Uzel " + e.label +
-                                 " se nezahazuje: paprsek jeho obálku mine, nic "
-                                 "se nevkládá ani netestuje, ale uzel se "
-                                 "zpracuje, nezahodí."},
-                            e.caption)};
-    if (e.action != StepAction::prune) {
-      const auto& step_interval = e.interval;
-      return Difference{
-          "pruned", false, true,
-          cat({"Node " + e.label + " is not dropped: its box begins at t = " +
-                   (step_interval ? io::format_number(step_interval->t_enter) : std::string("?")) +
-                   (e.best_t ? ", before the nearest hit (t = " + io::format_number(*e.best_t) + ")"
-                             : ", and no hit is known yet") +
-                   ", so it may hold a nearer hit.",
-               "Uzel " + e.label + " se nezahazuje: jeho obálka začíná v t = " +
-                   (step_interval ? captions::full_number(step_interval->t_enter, true)
-                                  : std::string("?")) +
-                   (e.best_t ? ", před nejbližším průsečíkem (t = " +
-                                   captions::full_number(*e.best_t, true) + ")"
-                             : " a žádný průsečík zatím neznáme") +
-                   ", takže může obsahovat bližší průsečík."},
-              e.caption)};
-    }
-    if (!s.pruned) return Difference{"pruned", true, false, e.caption};
-    if ((s.pushed && !s.pushed->empty()) || (s.tested && !s.tested->empty()))
-      return Difference{s.pushed && !s.pushed->empty() ? "pushed" : "tested",
-                        json::array(),
-                        names_json(s.pushed && !s.pushed->empty() ? *s.pushed : *s.tested),
-                        {"A dropped node is not opened: nothing is pushed or tested.",
-                         "Zahozený uzel se neotevírá: nic se nevkládá ani netestuje."}};
-  } else if (e.action == StepAction::inner) {
-    if (s.tested && !s.tested->empty())
-      return Difference{"tested",
-                        json::array(),
-                        names_json(*s.tested),
-                        {"Node " + e.label + " is an inner node: no bodies are tested there.",
-                         "Uzel " + e.label + " je vnitřní: tělesa se v něm netestují."}};
-    if (bvh) {
-      if (s.kd_case)
-        return Difference{"case",
-                          nullptr,
-                          *s.kd_case,
-                          {"A BVH node has no case 6.1-6.3: it pushes the children whose boxes the "
-                           "ray meets, the one it enters first on top.",
-                           "Uzel BVH nemá případy 6(1)-6(3): vkládá potomky, jejichž obálky "
-                           "paprsek protíná, tu, do které vstoupí nejdřív, navrch."}};
-    } else if (!quad) {
-      if (!s.kd_case)
-        return Difference{"case", e.kd_case ? json(*e.kd_case) : json(nullptr), nullptr,
-                          cat({"The step does not say which case of step 6 applies.",
-                               "Krok neuvádí, který případ kroku 6 nastává."},
-                              e.caption)};
-      if (e.kd_case && *s.kd_case != *e.kd_case)
-        return Difference{"case", *e.kd_case, *s.kd_case,
-                          cat({"This is case " + case_number(*e.kd_case) + ", not " +
-                                   case_number(*s.kd_case) + ":",
-                               "Nastává případ " + case_number_cs(*e.kd_case) + ", ne " +
-                                   case_number_cs(*s.kd_case) + ":"},
-                              e.caption)};
-    } else if (s.kd_case) {
-      return Difference{"case",
-                        nullptr,
-                        *s.kd_case,
-                        {"A quadtree node has no case 6.1-6.3: it pushes the children the ray "
-                         "crosses, the first one entered last (on top).",
-                         "Uzel kvadrantového stromu nemá případy 6(1)-6(3): vkládá potomky, "
-                         "kterými paprsek prochází, ten první naposledy (navrch)."}};
-    }
-    const std::vector<std::string> pushed = labels(trace.tree, e.pushed);
-    if (s.pushed && *s.pushed != pushed) {
-      std::vector<std::string> a = pushed;
-      std::vector<std::string> b = *s.pushed;
-      std::sort(a.begin(), a.end());
-      std::sort(b.begin(), b.end());
-      const Caption order =
-          a == b ? Caption{"The right children, in the wrong order: the far child is pushed "
-                           "first, so that the near child lies on top and is visited first.",
-                           "Správní potomci ve špatném pořadí: vzdálenější se vkládá první, "
-                           "aby bližší ležel navrchu a přišel na řadu dřív."}
-                 : Caption{};
-      return Difference{"pushed", names_json(pushed), names_json(*s.pushed), cat(order, e.caption)};
-    }
-  } else {
-    if (s.kd_case)
-      return Difference{"case",
-                        nullptr,
-                        *s.kd_case,
-                        {"A leaf has no case: its bodies are tested (step 2).",
-                         "List nemá případ: testují se jeho tělesa (krok 2)."}};
-    if (s.pushed && !s.pushed->empty())
-      return Difference{"pushed",
-                        json::array(),
-                        names_json(*s.pushed),
-                        {"Nothing is pushed at a leaf: its bodies are tested (step 2).",
-                         "V listu se nic nevkládá: testují se jeho tělesa (krok 2)."}};
-    std::vector<std::string> want = object_ids(trace.scene, e.tested);
-    std::vector<std::string> got = s.tested.value_or(std::vector<std::string>{});
-    std::vector<std::string> a = want, b = got;
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
-    if (a != b) {
-      std::vector<std::string> missing, extra;
-      std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(missing));
-      std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(extra));
-      Caption why;
-      if (!missing.empty())
-        why = {"Leaf " + e.label + " holds " + join(missing, ", ") +
-                   ", which must be tested: step 2 tests every body of the leaf" +
-                   (trace.options.mailbox ? " not tested before." : "."),
-               "List " + e.label + " obsahuje " + join(missing, ", ") +
-                   ", které je třeba otestovat: krok 2 testuje každé těleso listu" +
-                   (trace.options.mailbox ? ", které ještě testováno nebylo." : ".")};
-      else
-        why = {
-            join(extra, ", ") +
-                (trace.options.mailbox && !extra.empty() ? " was tested before or is not in leaf "
-                                                         : " is not in leaf ") +
-                e.label + ": only the leaf's bodies are tested" +
-                (trace.options.mailbox ? ", each once (mailboxing)." : "."),
-            join(extra, ", ") + " v listu " + e.label +
-                (trace.options.mailbox ? " není nebo už bylo testováno" : " není") +
-                ": testují se jen tělesa listu" +
-                (trace.options.mailbox ? ", každé jednou (pamatování)." : ".")};
-      return Difference{"tested", names_json(want), names_json(got), why};
-    }
-  }
-  if (!s.stack)
-    return Difference{
-        "stack",
-        names_json(stack),
-        nullptr,
-        {"The step does not give the stack after it.", "Krok neuvádí stav zásobníku po něm."}};
-  if (*s.stack != stack)
-    return Difference{"stack", names_json(stack), names_json(*s.stack),
-                      cat({"After this step the stack is " + listing(stack) + " (bottom first).",
-                           "Po tomto kroku je na zásobníku " + listing(stack) + " (dno první)."},
-                          e.caption)};
-  return std::nullopt;
-}
-
-// Resolves the labels of a student's stack to node ids, preferring the
-// nodes the right stack holds (labels of leaves repeat: "C" twice in KD1).
-std::optional<std::vector<int>> resolve_stack(const TreeModel& tree,
-                                              const std::vector<std::string>& stack,
-                                              const std::vector<int>& hint) {
-  std::vector<int> out;
-  std::vector<bool> used(hint.size(), false);
-  for (std::size_t i = 0; i < stack.size(); ++i) {
-    int found = -1;
-    if (i < hint.size() && !used[i] &&
-        tree.nodes[static_cast<std::size_t>(hint[i])].label == stack[i]) {
-      found = hint[i];
-      used[i] = true;
-    }
-    for (std::size_t k = 0; found < 0 && k < hint.size(); ++k) {
-      if (!used[k] && tree.nodes[static_cast<std::size_t>(hint[k])].label == stack[i]) {
-        found = hint[k];
-        used[k] = true;
-      }
-    }
-    for (const TreeNode& n : tree.nodes) {
-      if (found >= 0) break;
-      if (n.label == stack[i]) found = n.id;
-    }
-    if (found < 0) return std::nullopt;
-    out.push_back(found);
-  }
-  return out;
-}
-
-// ===========================================================================
-// Traversal: grading a part
-
-struct PartGrade {
-  double score = 0;
-  std::vector<TestResult> tests;
-  std::optional<Mistake> first_mistake;
-  std::vector<Caption> feedback;
-  std::vector<Figure> figures;
-};
-
-std::string result_label(const Scene& scene, const RayHit& hit) {
-  return hit.hit() ? scene.objects[static_cast<std::size_t>(hit.object)].id : "none";
-}
-
-PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub) {
-  PartGrade g;
-  const Trace trace =
-      part.reference.trace ? *part.reference.trace : reference_trace(gx.exercise, part);
-  std::vector<Expected> ref;
-  for (const TraceStep& s : trace.steps)
-    if (s.action == StepAction::inner || s.action == StepAction::leaf ||
-        s.action == StepAction::prune) {
-      ref.push_back(expected_from(s));
-      if (s.index > 0 && trace.steps[static_cast<std::size_t>(s.index - 1)].best.hit())
-        ref.back().best_t = trace.steps[static_cast<std::size_t>(s.index - 1)].best.t;
-    }
-  const Rubric& rubric = part.rubric;
-  const std::size_t n = ref.size();
-  const double per = n > 0 ? rubric.steps / static_cast<double>(n) : 0;
-  const double extra_cost = rubric.extra_step >= 0 ? rubric.extra_step : per;
-
-  std::vector<SubmittedStep> steps = sub.steps;
-  std::optional<Difference> start_diff;
-  std::string start_where;
-  if (!steps.empty() && steps.front().start) {
-    const std::vector<std::string> want = labels(trace.tree, trace.steps.front().stack);
-    if (!steps.front().stack || *steps.front().stack != want)
-      start_diff =
-          Difference{"stack", names_json(want),
-                     steps.front().stack ? names_json(*steps.front().stack) : json(nullptr),
-                     trace.steps.front().caption};
-    start_where = steps.front().where;
-    steps.erase(steps.begin());
-  }
-
-  // Judge every student step: correct or not, and against what.
-  std::vector<bool> credited(steps.size(), false);
-  std::vector<bool> judged(steps.size(), false);
-  std::optional<std::size_t> first;  // index of the first wrong step
-  std::optional<Difference> first_diff;
-  std::size_t extra = 0;
-  std::size_t correct_after = 0, judged_after = 0;
-  const std::string rule = part.params.after_mistake;
-
-  if (rule == "resync") {
-    // Longest common subsequence of equal steps: the student's steps that
-    // fit the reference in order get credit.
-    const std::size_t m = steps.size();
-    std::vector<std::vector<int>> lcs(m + 1, std::vector<int>(n + 1, 0));
-    std::vector<std::vector<bool>> eq(m, std::vector<bool>(n, false));
-    for (std::size_t i = 0; i < m; ++i)
-      for (std::size_t j = 0; j < n; ++j) eq[i][j] = !compare(ref[j], steps[i], trace);
-    for (std::size_t i = m; i-- > 0;)
-      for (std::size_t j = n; j-- > 0;)
-        lcs[i][j] = eq[i][j] ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
-    std::size_t i = 0, j = 0;
-    while (i < m && j < n) {
-      if (eq[i][j] && lcs[i][j] == lcs[i + 1][j + 1] + 1) {
-        credited[i] = true;
-        ++i;
-        ++j;
-      } else if (lcs[i + 1][j] >= lcs[i][j + 1]) {
-        ++i;
-      } else {
-        ++j;
-      }
-    }
-    for (std::size_t k = 0; k < m && k < n && !first; ++k)
-      if (auto d = compare(ref[k], steps[k], trace)) {
-        first = k;
-        first_diff = d;
-      }
-    if (!first && m < n) first = m;
-    extra = m > n ? m - n : 0;
-    if (first)
-      for (std::size_t k = *first; k < m; ++k) {
-        ++judged_after;
-        correct_after += credited[k] ? 1 : 0;
-      }
-  } else {
-    Continuation cont(trace, part);
-    Continuation::State state;
-    bool continuing = false;
-    bool lost = false;  // the student's stack could not be followed
-    // The state before reference step k: what the right traversal had.
-    auto state_before = [&](std::size_t k) {
-      Continuation::State st;
-      st.stack = k == 0 ? trace.steps.front().stack : ref[k - 1].stack;
-      st.tested.assign(trace.scene.objects.size(), false);
-      for (std::size_t r = 0; r < k && r < n; ++r)
-        for (int o : ref[r].tested) st.tested[static_cast<std::size_t>(o)] = true;
-      const int index = ref[k].trace_index;
-      if (index > 0) st.best = trace.steps[static_cast<std::size_t>(index - 1)].best;
-      return st;
-    };
-    for (std::size_t k = 0; k < steps.size(); ++k) {
-      Expected e;
-      Continuation::State saved;
-      if (!continuing) {
-        if (k >= n) {
-          extra = steps.size() - k;
-          break;
-        }
-        e = ref[k];
-      } else {
-        if (lost || state.ended || state.stack.empty()) {
-          extra = steps.size() - k;
-          break;
-        }
-        saved = state;
-        e = cont.next(state);
-      }
-      const auto d = compare(e, steps[k], trace);
-      credited[k] = !d;
-      judged[k] = true;
-      if (continuing) {
-        ++judged_after;
-        correct_after += d ? 0 : 1;
-      }
-      if (!d) continue;
-      if (!first) {
-        first = k;
-        first_diff = d;
-        if (rule == "stop") break;
-        // From here on: the traversal continued from the student's state.
-        state = state_before(k);
-        saved = state;
-        cont.next(state);
-        continuing = true;
-      }
-      // A wrong node popped: its cell was not processed.
-      if (steps[k].node != e.label) state = saved;
-      if (!steps[k].stack) {
-        lost = true;
-        continue;
-      }
-      const auto ids = resolve_stack(trace.tree, *steps[k].stack, e.stack);
-      if (!ids) {
-        lost = true;
-        continue;
-      }
-      state.stack = *ids;
-    }
-    if (!first && steps.size() < n) first = steps.size();
-  }
-
-  // Every wrong step forfeits one step's credit, so that a mistake never
-  // pays (continued steps can outnumber the reference's).
-  std::size_t credited_count = 0, wrong = 0;
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    if (credited[k])
-      ++credited_count;
-    else if (judged[k])
-      ++wrong;
-  }
-  credited_count = std::min(credited_count, wrong < n ? n - wrong : 0);
-  const double penalty = extra_cost * static_cast<double>(extra);
-  double steps_score = per * static_cast<double>(credited_count) - penalty;
-  if (start_diff) steps_score -= extra_cost;
-  steps_score = std::clamp(steps_score, 0.0, rubric.steps);
-
-  // Tests: one per reference step, then extra steps, then the result.
-  for (std::size_t k = 0; k < n; ++k) {
-    TestResult t;
-    t.name = part.id + ": step " + std::to_string(k + 1);
-    t.max_score = round2(per);
-    const bool ok = k < steps.size() && credited[k];
-    t.score = ok ? round2(per) : 0;
-    if (k >= steps.size())
-      t.output = {"missing (expected: " + ref[k].label + ")",
-                  "chybí (správně: " + ref[k].label + ")"};
-    else if (ok)
-      t.output = {"right: " + steps[k].node, "správně: " + steps[k].node};
-    else
-      t.output = {"not right: " + steps[k].node, "chybně: " + steps[k].node};
-    g.tests.push_back(std::move(t));
-  }
-  double listed = 0;
-  for (const TestResult& t : g.tests) listed += t.score;
-  if (std::fabs(listed - steps_score) > 0.005) {
-    // What the per-step lines do not show: extra steps, a wrong start, and
-    // steps beyond the reference's count after a mistake.
-    TestResult t;
-    t.name = part.id + ": extra and wrong steps";
-    t.score = round2(steps_score - listed);
-    t.max_score = 0;
-    t.output = {std::to_string(extra) + " step(s) after the end of the traversal, " +
-                    std::to_string(wrong) + " wrong step(s)",
-                std::to_string(extra) + " krok(ů) po konci procházení, " + std::to_string(wrong) +
-                    " chybných kroků"};
-    g.tests.push_back(std::move(t));
-  }
-  const std::string want_result = result_label(trace.scene, trace.result);
-  const std::string got_result =
-      sub.has_result ? (sub.result ? *sub.result : std::string("none")) : std::string("");
-  const bool result_ok = sub.has_result && sub.result_set.size() <= 1 && got_result == want_result;
-  {
-    TestResult t;
-    t.name = part.id + ": result";
-    t.max_score = round2(rubric.result);
-    t.score = result_ok ? round2(rubric.result) : 0;
-    t.output = result_ok        ? Caption{"right: " + want_result, "správně: " + want_result}
-               : sub.has_result ? Caption{"expected " + want_result + ", got " + got_result,
-                                          "správně " + want_result + ", uvedeno " + got_result}
-                                : Caption{"missing (expected " + want_result + ")",
-                                          "chybí (správně " + want_result + ")"};
-    g.tests.push_back(std::move(t));
-  }
-  g.score = steps_score + (result_ok ? rubric.result : 0);
-
-  // Feedback.
-  const std::size_t right_before = first ? *first : steps.size();
-  if (start_diff) {
-    g.first_mistake =
-        Mistake{part.id,
-                0,
-                start_where,
-                start_diff->expected,
-                start_diff->got,
-                cat({"The start: the stack holds the root.", "Začátek: na zásobníku je kořen."},
-                    start_diff->why)};
-  }
-  if (right_before > 0)
-    g.feedback.push_back(
-        {right_before == 1 ? "Step 1 is right."
-                           : "Steps 1-" + std::to_string(right_before) + " are right.",
-         right_before == 1 ? "Krok 1 je správně."
-                           : "Kroky 1-" + std::to_string(right_before) + " jsou správně."});
-  if (first && !g.first_mistake) {
-    const std::size_t k = *first;
-    const std::size_t ref_index = std::min(k, n - 1);
-    Mistake m;
-    m.part = part.id;
-    m.step = static_cast<int>(k + 1);
-    if (k < steps.size() && first_diff) {
-      m.where = steps[k].where;
-      m.expected = step_json(ref[ref_index], trace);
-      m.got = submitted_json(steps[k]);
-      m.why = first_diff->why;
-      g.feedback.push_back({"Step " + std::to_string(k + 1) + " (" + m.where + "): the " +
-                                first_diff->field + " is " + first_diff->expected.dump() +
-                                ", you wrote " + first_diff->got.dump() + ". " + m.why.en,
-                            "Krok " + std::to_string(k + 1) + " (" + where_cs(m.where) +
-                                "): " + field_cs(first_diff->field) + " má být " +
-                                first_diff->expected.dump() + ", uvedeno " +
-                                first_diff->got.dump() + ". " + m.why.cs});
-    } else {
-      m.expected = step_json(ref[ref_index], trace);
-      m.got = nullptr;
-      m.why = {"The traversal is not finished: the stack still holds nodes.",
-               "Procházení není u konce: na zásobníku ještě jsou uzly."};
-      g.feedback.push_back({"Step " + std::to_string(k + 1) + " is missing. " + m.why.en,
-                            "Krok " + std::to_string(k + 1) + " chybí. " + m.why.cs});
-    }
-    g.first_mistake = m;
-    Figure f;
-    f.name = part.id + "-step-" + (ref[ref_index].trace_index < 10 ? "0" : "") +
-             std::to_string(ref[ref_index].trace_index);
-    f.trace = trace;
-    f.step = ref[ref_index].trace_index;
-    // The student's step beside it, as far as it can be drawn: the same node
-    // with the case, the children pushed, the bodies tested and the stack
-    // they wrote (names the tree does not have are left out).
-    if (k < steps.size() && steps[k].node == ref[ref_index].label) {
-      Trace theirs = trace;
-      TraceStep& st = theirs.steps[static_cast<std::size_t>(f.step)];
-      const SubmittedStep& s = steps[k];
-      if (s.stack)
-        if (auto ids = resolve_stack(trace.tree, *s.stack, st.stack)) st.stack = *ids;
-      if (s.kd_case && st.kd_case) {
-        st.kd_case = *s.kd_case == "near"  ? KdCase::near
-                     : *s.kd_case == "far" ? KdCase::far
-                                           : KdCase::both;
-      }
-      if (st.action == StepAction::inner) {
-        const std::vector<int>& children =
-            trace.tree.nodes[static_cast<std::size_t>(st.node)].children;
-        std::vector<int> pushed;
-        for (int id : st.stack)
-          if (std::find(children.begin(), children.end(), id) != children.end())
-            pushed.push_back(id);
-        st.pushed = pushed;
-      }
-      if (st.action == StepAction::leaf && s.tested) {
-        std::vector<ObjectTest> tested;
-        for (const std::string& id : *s.tested)
-          if (const int o = trace.scene.find(id); o >= 0)
-            for (const ObjectTest& t : st.tested)
-              if (t.object == o) tested.push_back(t);
-        st.tested = tested;
-      }
-      st.caption = cat({"Your step:", "Váš krok:"}, m.why);
-      Figure given;
-      given.name = f.name + "-given";
-      given.trace = std::move(theirs);
-      given.step = f.step;
-      g.figures.push_back(std::move(f));
-      g.figures.push_back(std::move(given));
-    } else if (k < steps.size() && !steps[k].start) {
-      // The student popped another node: draw that node as the current one,
-      // with their stack, beside the right step.
-      int popped = -1;
-      for (const TreeNode& node : trace.tree.nodes)
-        if (node.label == steps[k].node) popped = node.id;
-      if (popped >= 0) {
-        Trace theirs = trace;
-        TraceStep& st = theirs.steps[static_cast<std::size_t>(f.step)];
-        const TreeNode& node = trace.tree.nodes[static_cast<std::size_t>(popped)];
-        st.node = popped;
-        st.label = node.label;
-        st.action = node.is_leaf() ? StepAction::leaf : StepAction::inner;
-        st.kd_case.reset();
-        st.kd_reason.reset();
-        st.t_split.reset();
-        st.near_child = st.far_child = -1;
-        st.pushed.clear();
-        st.crossed.clear();
-        st.box_tests.clear();
-        st.tested.clear();
-        st.grid.reset();
-        // Not the reference's outcome: what was known before this step.
-        st.has_accepted = false;
-        st.accepted = -1;
-        st.best_outside_cell = false;
-        st.stack_blocks = false;
-        st.best = f.step > 0 ? trace.steps[static_cast<std::size_t>(f.step - 1)].best : RayHit{};
-        st.interval = detail::node_interval(trace.tree, popped, trace.ray);
-        if (steps[k].stack) {
-          if (auto ids = resolve_stack(trace.tree, *steps[k].stack, st.stack)) st.stack = *ids;
-        }
-        st.caption = cat({"Your step:", "Váš krok:"}, m.why);
-        Figure given;
-        given.name = f.name + "-given";
-        given.trace = std::move(theirs);
-        given.step = f.step;
-        g.figures.push_back(std::move(f));
-        g.figures.push_back(std::move(given));
-      } else {
-        g.figures.push_back(std::move(f));
-      }
-    } else {
-      g.figures.push_back(std::move(f));
-    }
-  } else if (g.first_mistake) {
-    Figure f;
-    f.name = part.id + "-step-00";
-    f.trace = trace;
-    f.step = 0;
-    g.figures.push_back(std::move(f));
-    g.feedback.push_back({"The start is not right. " + g.first_mistake->why.en,
-                          "Začátek není správně. " + g.first_mistake->why.cs});
-  }
-  if (first && judged_after > 0) {
-    const std::string counts = std::to_string(correct_after) + "/" + std::to_string(judged_after);
-    if (rule == "continue")
-      g.feedback.push_back(
-          {"After the first mistake your steps were checked against the traversal continued "
-           "from your own stack: " +
-               counts + " right.",
-           "Po první chybě byly vaše kroky porovnány s procházením pokračujícím z vašeho "
-           "zásobníku: " +
-               counts + " správně."});
-    else if (rule == "resync")
-      g.feedback.push_back(
-          {"After the first mistake your steps that match the reference's, in order, count: " +
-               counts + ".",
-           "Po první chybě se počítají vaše kroky, které odpovídají správným, v pořadí: " + counts +
-               "."});
-  }
-  if (first && rule == "stop" && steps.size() > *first + 1)
-    g.feedback.push_back({"The steps after the first mistake are not graded (rule \"stop\").",
-                          "Kroky po první chybě se nehodnotí (pravidlo \"stop\")."});
-  if (extra > 0)
-    g.feedback.push_back({std::to_string(extra) + " step(s) after the end of the traversal cost " +
-                              num(penalty) + " point(s).",
-                          std::to_string(extra) + " krok(ů) po konci procházení stojí " +
-                              num(penalty, true) + " b."});
-  if (result_ok) {
-    g.feedback.push_back(
-        {"The result is right: " + want_result + ".", "Výsledek je správně: " + want_result + "."});
-  } else {
-    const Caption& last = trace.steps.back().caption;
-    g.feedback.push_back(
-        cat({sub.has_result ? "The result is " + want_result + ", not " + got_result + "."
-                            : "The result is missing: it is " + want_result + ".",
-             sub.has_result ? "Výsledek je " + want_result + ", ne " + got_result + "."
-                            : "Chybí výsledek: je jím " + want_result + "."},
-            last));
-  }
-  return g;
-}
-
-// ===========================================================================
-// Builds
-
-std::string cell_text(const Rect& r, bool czech) {
-  auto n = [&](double v) { return captions::full_number(v, czech); };
-  return czech
-             ? "[" + n(r.min.x) + "; " + n(r.max.x) + "] × [" + n(r.min.y) + "; " + n(r.max.y) + "]"
-             : "[" + n(r.min.x) + ", " + n(r.max.x) + "] × [" + n(r.min.y) + ", " + n(r.max.y) +
-                   "]";
-}
-
-// The node as the notation writes it ("x=7.5"); `cs` for a Czech sentence ("x=7,5").
-std::string node_text(const SubmittedTree& t, int i, bool cs = false) {
-  const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
-  if (!n.inner) return n.objects.empty() ? std::string(kEmptyLeafLabel) : join(n.objects, ",");
-  if (t.structure == StructureKind::kdtree)
-    return std::string(n.axis == 0 ? "x=" : "y=") + captions::full_number(n.at, cs);
-  return "split";
-}
-
-/// The student's tree in the common model: cells follow the cuts (a cut
-/// outside its cell is clamped to it, so that the tree can be drawn).
-TreeModel model_of(const SubmittedTree& t, const Scene& scene, const Rect& bounds) {
-  TreeModel m;
-  m.structure = t.structure.value_or(StructureKind::kdtree);
-  m.bounds = bounds;
-  m.nodes.resize(t.nodes.size());
-  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
-    m.nodes[i].id = static_cast<int>(i);
-    m.nodes[i].children = t.nodes[i].children;
-    m.nodes[i].depth = t.nodes[i].depth;
-    for (const std::string& id : t.nodes[i].objects)
-      if (const int o = scene.find(id); o >= 0) m.nodes[i].objects.push_back(o);
-  }
-  m.nodes[0].cell = bounds;
-  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
-    const SubmittedNode& n = t.nodes[i];
-    const Rect cell = m.nodes[i].cell;
-    for (std::size_t c = 0; c < n.children.size(); ++c) {
-      const auto child = static_cast<std::size_t>(n.children[c]);
-      m.nodes[child].parent = static_cast<int>(i);
-      if (t.structure == StructureKind::kdtree) {
-        const double at = std::clamp(n.at, cell.lo(n.axis), cell.hi(n.axis));
-        m.nodes[i].split = AxisSplit{n.axis, at};
-        m.nodes[child].cell = cell.half(n.axis, at, c == 1);
-      } else {
-        m.nodes[child].cell = quadrant(cell, static_cast<int>(c));
-      }
-    }
-  }
-  assign_labels(m, scene);
-  return m;
-}
-
-struct Violation {
-  int node = 0;
-  Caption why;
-  json expected;
-  json got;
-};
-
-// A build part the submission has no tree for: the feedback, the first
-// mistake (the reference's tree expected) and the reference's figure.
-void tree_missing(PartGrade& g, const Part& part, const TreeModel& ref, const Scene& scene,
-                  Figure expected) {
-  g.feedback.push_back({"The " + part_name(part.id, false) + " is missing.",
-                        "Chybí " + part_name(part.id, true) + "."});
-  g.first_mistake = Mistake{part.id,
-                            0,
-                            "",
-                            tree_to_json_light(ref, scene),
-                            nullptr,
-                            {"The submission has no tree of this structure.",
-                             "Odevzdání neobsahuje strom této struktury."}};
-  g.figures.push_back(std::move(expected));
-}
-
-// ---------------------------------------------------------------------------
-// BVH builds: many groupings are right, so the rules first (every body in
-// one leaf, groups of two or more, boxes tight and covering) and then the
-// quality against the reference: the total area of the boxes.
-
-/// The tight box of every node of a submitted BVH: a leaf's bodies, a
-/// group's members (whatever boxes the student wrote).
-std::vector<Rect> tight_boxes(const SubmittedTree& t, const Scene& scene) {
-  std::vector<Rect> box(t.nodes.size());
-  std::vector<char> set(t.nodes.size(), 0);
-  for (std::size_t i = t.nodes.size(); i-- > 0;) {  // children follow their parent
-    const SubmittedNode& n = t.nodes[i];
-    for (const std::string& id : n.objects)
-      if (const int o = scene.find(id); o >= 0) {
-        const Rect b = bounds(scene.objects[static_cast<std::size_t>(o)].shape);
-        box[i] = set[i] ? box[i].united(b) : b;
-        set[i] = 1;
-      }
-    for (int c : n.children)
-      if (set[static_cast<std::size_t>(c)]) {
-        box[i] = set[i] ? box[i].united(box[static_cast<std::size_t>(c)])
-                        : box[static_cast<std::size_t>(c)];
-        set[i] = 1;
-      }
-  }
-  return box;
-}
-
-/// A grouping written the same way whatever the order of the members.
-std::string canonical(const SubmittedTree& t, int i) {
-  const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
-  std::vector<std::string> parts = n.objects;
-  for (int c : n.children) parts.push_back(canonical(t, c));
-  std::sort(parts.begin(), parts.end());
-  return (n.inner ? "(" : "[") + join(parts, ",") + (n.inner ? ")" : "]");
-}
-
-std::string rect_text(const Rect& r) {
-  auto f = [](double v) { return io::format_number(round2(v)); };
-  return "[" + f(r.min.x) + ", " + f(r.min.y) + ", " + f(r.max.x) + ", " + f(r.max.y) + "]";
-}
-
-/// The expected cost of a query that reaches the root (the BVH's surface
-/// area heuristic with areas, as its builder weighs them): opening a group
-/// costs one box test per member, a member is reached with the chance
-/// area(member) / area(group), a leaf costs 1.5 per body.
-double sah_cost(const SubmittedTree& t, const std::vector<Rect>& boxes, int i = 0) {
-  const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
-  if (!n.inner) return 1.5 * static_cast<double>(n.objects.size());
-  const Rect& b = boxes[static_cast<std::size_t>(i)];
-  const double area = b.width() * b.height();
-  double cost = 0;
-  for (int c : n.children) {
-    const Rect& cb = boxes[static_cast<std::size_t>(c)];
-    const double chance = area > 0 ? std::min(1.0, cb.width() * cb.height() / area) : 1.0;
-    cost += 1.0 + chance * sah_cost(t, boxes, c);
-  }
-  return cost;
-}
-
-/// The student's BVH in the node model (boxes: the tight ones), to draw.
-TreeModel bvh_model_of(const SubmittedTree& t, const Scene& scene, const std::vector<Rect>& boxes,
-                       const Rect& bounds) {
-  TreeModel m;
-  m.structure = StructureKind::bvh;
-  m.bounds = bounds;
-  m.nodes.resize(t.nodes.size());
-  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
-    m.nodes[i].id = static_cast<int>(i);
-    m.nodes[i].children = t.nodes[i].children;
-    m.nodes[i].depth = t.nodes[i].depth;
-    m.nodes[i].cell = boxes[i];
-    for (const std::string& id : t.nodes[i].objects)
-      if (const int o = scene.find(id); o >= 0) m.nodes[i].objects.push_back(o);
-    for (int c : t.nodes[i].children)
-      m.nodes[static_cast<std::size_t>(c)].parent = static_cast<int>(i);
-  }
-  assign_labels(m, scene);
-  return m;
-}
-
-PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given) {
-  PartGrade g;
-  const Scene& scene = gx.exercise.scene;
-  const TreeModel ref = part.reference.tree ? *part.reference.tree : built_tree(gx.exercise, part);
-  const SubmittedTree ref_sub = submitted_from_model(ref, scene);
-  const Rubric& rubric = part.rubric;
-  auto test = [&](const std::string& name, double max, double fraction, const Caption& out) {
-    g.tests.push_back({part.id + ": " + name, round2(max * fraction), round2(max), out});
-    g.score += max * fraction;
-  };
-  Figure expected_figure;
-  expected_figure.name = part.id + "-expected";
-  expected_figure.tree = ref;
-  expected_figure.scene = scene;
-  if (!given) {
-    const Caption missing{"no bvh in the submission", "odevzdání neobsahuje BVH"};
-    test("boxes", rubric.cuts, 0, missing);
-    test("stop rule", rubric.stop, 0, missing);
-    test("references", rubric.references, 0, missing);
-    test("match", rubric.match, 0, missing);
-    tree_missing(g, part, ref, scene, std::move(expected_figure));
-    return g;
-  }
-  const SubmittedTree& t = *given;
-  const std::vector<Rect> tight = tight_boxes(t, scene);
-  auto where_of = [&](int i) {
-    const std::string& w = t.nodes[static_cast<std::size_t>(i)].where;
-    return w.empty() ? t.where : w;
-  };
-  auto name_of = [&](int i) {
-    const SubmittedNode& n = t.nodes[static_cast<std::size_t>(i)];
-    return n.inner ? "group " + canonical(t, i) : "leaf " + listing(n.objects);
-  };
-
-  // References: every body in exactly one leaf (a BVH partitions the bodies).
-  std::optional<Violation> refs;
-  {
-    std::map<std::string, int> leaf_of;
-    for (std::size_t i = 0; i < t.nodes.size() && !refs; ++i)
-      for (const std::string& id : t.nodes[i].objects) {
-        if (scene.find(id) < 0) {
-          refs = Violation{
-              static_cast<int>(i),
-              {quote(id) + " is not a body of the scene.", quote(id) + " není těleso scény."},
-              nullptr,
-              id};
-          break;
-        }
-        if (leaf_of.count(id)) {
-          refs = Violation{static_cast<int>(i),
-                           {"Body " + id +
-                                " lies in two leaves: a BVH puts every body in one "
-                                "leaf (it groups bodies, it does not cut space).",
-                            "Těleso " + id +
-                                " je ve dvou listech: BVH dává každé těleso do "
-                                "jednoho listu (seskupuje tělesa, nedělí prostor)."},
-                           1,
-                           2};
-          break;
-        }
-        leaf_of[id] = static_cast<int>(i);
-      }
-    for (std::size_t o = 0; o < scene.objects.size() && !refs; ++o)
-      if (!leaf_of.count(scene.objects[o].id))
-        refs = Violation{0,
-                         {"Body " + scene.objects[o].id +
-                              " is in no leaf: the hierarchy bounds every body of the scene.",
-                          "Těleso " + scene.objects[o].id +
-                              " není v žádném listu: hierarchie obaluje všechna tělesa scény."},
-                         scene.objects[o].id,
-                         nullptr};
-  }
-  test("references", rubric.references, refs ? 0 : 1,
-       refs ? refs->why
-            : Caption{"every body in exactly one leaf", "každé těleso právě v jednom listu"});
-
-  // The stop rule: leaves of at most max_objects bodies, groups of two or more.
-  std::optional<Violation> stop;
-  const int max_objects = std::max(1, part.params.max_objects);
-  for (std::size_t i = 0; i < t.nodes.size() && !stop; ++i) {
-    const SubmittedNode& n = t.nodes[i];
-    const int me = static_cast<int>(i);
-    if (n.inner && n.children.size() < 2)
-      stop = Violation{me,
-                       {"The " + name_of(me) +
-                            " has one member: a group merges two or more "
-                            "volumes into a bigger one.",
-                        "Skupina " + canonical(t, me) +
-                            " má jediného člena: skupina slučuje "
-                            "dvě nebo více obálek do větší."},
-                       ">= 2",
-                       static_cast<int>(n.children.size())};
-    else if (!n.inner && n.objects.empty())
-      stop = Violation{me,
-                       {"An empty leaf: every leaf of a BVH bounds bodies.",
-                        "Prázdný list: každý list BVH obaluje tělesa."},
-                       ">= 1",
-                       0};
-    else if (!n.inner && static_cast<int>(n.objects.size()) > max_objects)
-      stop = Violation{me,
-                       {"The " + name_of(me) + " holds " + std::to_string(n.objects.size()) +
-                            " bodies, at most " + std::to_string(max_objects) +
-                            ": group them in a node of their own.",
-                        "List " + listing(n.objects) + " obsahuje " +
-                            std::to_string(n.objects.size()) + " těles, nejvýše " +
-                            std::to_string(max_objects) + ": seskupte je ve vlastním uzlu."},
-                       max_objects,
-                       static_cast<int>(n.objects.size())};
-  }
-  test("stop rule", rubric.stop, stop ? 0 : 1,
-       stop ? stop->why
-            : Caption{"leaves of at most " + std::to_string(max_objects) +
-                          " bod(ies), groups of two or more",
-                      "listy nejvýše po " + std::to_string(max_objects) +
-                          " tělesech, skupiny alespoň po dvou"});
-
-  // Boxes, where written: covering the members and tight.
-  std::optional<Violation> box;
-  int written = 0;
-  for (std::size_t i = 0; i < t.nodes.size() && !box; ++i) {
-    const SubmittedNode& n = t.nodes[i];
-    if (!n.box) continue;
-    ++written;
-    const Rect& b = *n.box;
-    const Rect& want = tight[i];
-    const double tol = 1e-6 * std::max({1.0, std::fabs(want.min.x), std::fabs(want.max.x),
-                                        std::fabs(want.min.y), std::fabs(want.max.y)});
-    const bool covers = b.min.x <= want.min.x + tol && b.min.y <= want.min.y + tol &&
-                        b.max.x >= want.max.x - tol && b.max.y >= want.max.y - tol;
-    const bool is_tight =
-        std::fabs(b.min.x - want.min.x) <= tol && std::fabs(b.min.y - want.min.y) <= tol &&
-        std::fabs(b.max.x - want.max.x) <= tol && std::fabs(b.max.y - want.max.y) <= tol;
-    const int me = static_cast<int>(i);
-    if (!covers)
-      box = Violation{me,
-                      {"The box " + rect_text(b) + " of the " + name_of(me) +
-                           " does not cover its members, which reach " + rect_text(want) +
-                           ": a bounding volume encloses everything below it.",
-                       "Obálka " + rect_text(b) + " uzlu " + canonical(t, me) +
-                           " nepokrývá své členy, které sahají do " + rect_text(want) +
-                           ": obalové těleso obsahuje vše pod sebou."},
-                      io::rect_to_json(want),
-                      io::rect_to_json(b)};
-    else if (!is_tight)
-      box = Violation{me,
-                      {"The box " + rect_text(b) + " of the " + name_of(me) +
-                           " is not tight: the min-max box of its members is " + rect_text(want) +
-                           "; a looser box covers more empty space (space redundancy).",
-                       "Obálka " + rect_text(b) + " uzlu " + canonical(t, me) +
-                           " není těsná: min-max obálka jeho členů je " + rect_text(want) +
-                           "; volnější obálka pokrývá víc prázdného prostoru."},
-                      io::rect_to_json(want),
-                      io::rect_to_json(b)};
-  }
-  test("boxes", rubric.cuts, box ? 0 : 1,
-       box       ? box->why
-       : written ? Caption{"every box written covers its members and is tight",
-                           "každá uvedená obálka pokrývá své členy a je těsná"}
-                 : Caption{"no boxes written: they follow from the groups",
-                           "obálky neuvedeny: plynou ze skupin"});
-
-  // The quality against the reference: the same grouping, or the total area
-  // of the groups' boxes (space redundancy) compared with the reference's.
-  std::optional<Violation> differ;
-  double fraction = 0;
-  const double ref_cost = sah_cost(ref_sub, tight_boxes(ref_sub, scene));
-  const double got_cost = sah_cost(t, tight);
-  if (!refs && !stop) {
-    if (canonical(t, 0) == canonical(ref_sub, 0)) {
-      fraction = 1;
-    } else {
-      // Within 5 % of the reference (or better) is full marks, 50 % worse none.
-      const double ratio = ref_cost > 0 ? got_cost / ref_cost : 1.0;
-      fraction = std::clamp((1.5 - ratio) / 0.45, 0.0, 1.0);
-      differ = Violation{
-          0,
-          {"Another grouping than the reference's (" + method_name(part.params.method) +
-               "): a query through your hierarchy costs " + num(got_cost) +
-               " tests on average (the surface area heuristic), the reference's " + num(ref_cost) +
-               " (" + num(100 * ratio) + " %)." +
-               (ratio > 1.05 ? " Merging the nearest volumes first keeps the boxes small and "
-                               "the groups few."
-                             : ""),
-           "Jiné seskupení než ve vzorovém řešení (" + method_name(part.params.method) +
-               "): dotaz vaší hierarchií stojí v průměru " + num(got_cost, true) +
-               " testů (heuristika SAH), ve vzorové " + num(ref_cost, true) + " (" +
-               num(100 * ratio, true) + " %)." +
-               (ratio > 1.05 ? " Slučování nejbližších obálek napřed drží obálky malé a "
-                               "skupin málo."
-                             : "")},
-          {{"grouping", canonical(ref_sub, 0)}, {"cost", io::number_to_json(round2(ref_cost))}},
-          {{"grouping", canonical(t, 0)}, {"cost", io::number_to_json(round2(got_cost))}}};
-    }
-  }
-  test("match", rubric.match, fraction,
-       fraction >= 1 - 1e-12 && !differ
-           ? Caption{"the same grouping as the reference", "stejné seskupení jako vzorové řešení"}
-       : differ ? differ->why
-                : Caption{"the rules are broken", "pravidla nejsou dodržena"});
-
-  const std::optional<Violation>& worst = refs ? refs : stop ? stop : box ? box : differ;
-  if (worst) {
-    const std::string w = where_of(worst->node);
-    g.first_mistake = Mistake{part.id, worst->node, w, worst->expected, worst->got, worst->why};
-    g.feedback.push_back(
-        {"The BVH (" + w + "): " + worst->why.en, "BVH (" + where_cs(w) + "): " + worst->why.cs});
-    Figure given_figure;
-    given_figure.name = part.id + "-given";
-    given_figure.tree = bvh_model_of(t, scene, tight, ref.bounds);
-    given_figure.scene = scene;
-    g.figures.push_back(std::move(expected_figure));
-    g.figures.push_back(std::move(given_figure));
-  } else {
-    g.feedback.push_back({"The BVH is right.", "BVH je správně."});
-  }
-  return g;
-}
-
-PartGrade grade_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given) {
-  PartGrade g;
-  if (detail::structure_of_kind(part.kind) == StructureKind::bvh)
-    return grade_bvh_build(gx, part, given);
-  const io::Exercise& ex = gx.exercise;
-  const Scene& scene = ex.scene;
-  const bool quad = detail::structure_of_kind(part.kind) == StructureKind::quadtree;
-  const TreeModel ref = part.reference.tree ? *part.reference.tree
-                        : part.model_tree   ? *part.model_tree
-                                            : built_tree(ex, part);
-  const Rubric& rubric = part.rubric;
-  auto test = [&](const std::string& name, double max, bool ok, const Caption& out) {
-    g.tests.push_back({part.id + ": " + name, ok ? round2(max) : 0, round2(max), out});
-    if (ok) g.score += max;
-  };
-  Figure expected_figure;
-  expected_figure.name = part.id + "-expected";
-  expected_figure.tree = ref;
-  expected_figure.scene = scene;
-  if (!given) {
-    const Caption missing{"no " + part_name(part.id, false) + " in the submission",
-                          "odevzdání neobsahuje " + part_name(part.id, true)};
-    if (!quad) test("cuts", rubric.cuts, false, missing);
-    test("stop rule", rubric.stop, false, missing);
-    test("references", rubric.references, false, missing);
-    test("match", rubric.match, false, missing);
-    tree_missing(g, part, ref, scene, std::move(expected_figure));
-    return g;
-  }
-  const SubmittedTree& t = *given;
-  const TreeModel m = model_of(t, scene, ref.bounds);
-
-  // Rule 1: cuts inside their cells, the axes alternating (x at the root).
-  std::optional<Violation> cut;
-  if (!quad) {
-    for (std::size_t i = 0; i < t.nodes.size() && !cut; ++i) {
-      const SubmittedNode& n = t.nodes[i];
-      if (!n.inner) continue;
-      const Rect& cell = m.nodes[i].cell;
-      const char* axis = n.axis == 0 ? "x" : "y";
-      if (!(n.at > cell.lo(n.axis) && n.at < cell.hi(n.axis))) {
-        cut = Violation{
-            static_cast<int>(i),
-            {"The cut " + node_text(t, static_cast<int>(i)) + " of node " + m.nodes[i].label +
-                 " does not lie inside its cell " + cell_text(cell, false) +
-                 ": a cut divides the cell B into two parts B_i.",
-             "Řez " + node_text(t, static_cast<int>(i), true) + " uzlu " + m.nodes[i].label +
-                 " neleží uvnitř jeho buňky " + cell_text(cell, true) +
-                 ": řez dělí buňku B na dvě části B_i."},
-            json::array({io::number_to_json(cell.lo(n.axis)), io::number_to_json(cell.hi(n.axis))}),
-            io::number_to_json(n.at)};
-      } else if (n.axis != n.depth % 2) {
-        const char* want = n.depth % 2 == 0 ? "x" : "y";
-        cut = Violation{static_cast<int>(i),
-                        {"Node " + m.nodes[i].label + " at depth " + std::to_string(n.depth) +
-                             " cuts across " + axis +
-                             ": in a kD-tree the orientation of the cuts "
-                             "alternates, x at the root, so this one cuts across " +
-                             want + ".",
-                         "Uzel " + m.nodes[i].label + " v hloubce " + std::to_string(n.depth) +
-                             " řeže podle " + axis +
-                             ": v kD-stromu se orientace řezů střídá, "
-                             "v kořeni x, tento tedy řeže podle " +
-                             want + "."},
-                        want,
-                        axis};
-      }
-    }
-    test("cuts", rubric.cuts, !cut,
-         cut ? cut->why
-             : Caption{"every cut inside its cell, axes alternating",
-                       "každý řez uvnitř své buňky, osy se střídají"});
-  }
-
-  // Rule 2: the stop rule.
-  std::optional<Violation> stop;
-  const int max_depth = part.params.max_depth;
-  const int max_objects = part.params.max_objects;
-  auto bodies_in = [&](const Rect& cell) {
-    std::vector<std::string> ids;
-    for (const SceneObject& o : scene.objects)
-      if (overlaps_cell(o.shape, cell)) ids.push_back(o.id);
-    return ids;
-  };
-  for (std::size_t i = 0; i < t.nodes.size() && !stop; ++i) {
-    const SubmittedNode& n = t.nodes[i];
-    const std::vector<std::string> in = bodies_in(m.nodes[i].cell);
-    const int count = static_cast<int>(in.size());
-    const std::string name_en = captions::node_name(m.nodes[i].label, !n.inner, false);
-    const std::string name_cs = captions::node_name(m.nodes[i].label, !n.inner, true);
-    if (n.inner && n.depth >= max_depth) {
-      stop = Violation{
-          static_cast<int>(i),
-          {"The " + name_en + " has depth " + std::to_string(n.depth) + " = H_max (" +
-               std::to_string(max_depth) + "): by the stop rule it is a leaf.",
-           "Uzel " + m.nodes[i].label + " má hloubku " + std::to_string(n.depth) + " = H_max (" +
-               std::to_string(max_depth) + "): podle pravidla ukončení je to list."},
-          "leaf",
-          node_text(t, static_cast<int>(i))};
-    } else if (n.inner && count <= max_objects) {
-      stop = Violation{static_cast<int>(i),
-                       {"The cell of " + name_en + " holds " + std::to_string(count) +
-                            " bod(ies), at most " + std::to_string(max_objects) +
-                            ": B holds few bodies, so by the stop rule it is a leaf.",
-                        "Buňka uzlu " + m.nodes[i].label + " obsahuje " + std::to_string(count) +
-                            " těles, nejvýše " + std::to_string(max_objects) +
-                            ": B obsahuje málo těles, podle pravidla ukončení je to list."},
-                       "leaf",
-                       node_text(t, static_cast<int>(i))};
-    } else if (!n.inner && n.depth < max_depth && count > max_objects) {
-      stop = Violation{static_cast<int>(i),
-                       {"The cell of " + name_en + " holds " + std::to_string(count) + " bodies (" +
-                            join(in, ", ") + "), more than " + std::to_string(max_objects) +
-                            ", at depth " + std::to_string(n.depth) + " < " +
-                            std::to_string(max_depth) + ": it must be split further.",
-                        "Buňka listu " + m.nodes[i].label + " obsahuje " + std::to_string(count) +
-                            " těles (" + join(in, ", ") + "), víc než " +
-                            std::to_string(max_objects) + ", v hloubce " + std::to_string(n.depth) +
-                            " < " + std::to_string(max_depth) + ": je třeba ji dál rozdělit."},
-                       quad ? "split" : "a cut",
-                       node_text(t, static_cast<int>(i))};
-    }
-  }
-  test("stop rule", rubric.stop, !stop,
-       stop ? stop->why
-            : Caption{"max_depth " + std::to_string(max_depth) + ", max_objects " +
-                          std::to_string(max_objects) + " respected",
-                      "max_depth " + std::to_string(max_depth) + ", max_objects " +
-                          std::to_string(max_objects) + " dodrženo"});
-
-  // Rule 3: every body referenced by every leaf it reaches into, no other.
-  std::optional<Violation> refs;
-  for (std::size_t i = 0; i < t.nodes.size() && !refs; ++i) {
-    const SubmittedNode& n = t.nodes[i];
-    if (n.inner) continue;
-    const std::vector<std::string> in = bodies_in(m.nodes[i].cell);
-    std::vector<std::string> a = in, b = n.objects;
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
-    if (a == b) continue;
-    std::vector<std::string> missing, extra;
-    std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(missing));
-    std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(extra));
-    Caption why;
-    const std::string cell_en = cell_text(m.nodes[i].cell, false);
-    const std::string cell_cs = cell_text(m.nodes[i].cell, true);
-    if (!missing.empty())
-      why = {"The leaf with cell " + cell_en + " misses " + join(missing, ", ") +
-                 ": every body that at least partly reaches into a cell B_i is referenced there.",
-             "List s buňkou " + cell_cs + " neobsahuje " + join(missing, ", ") +
-                 ": do každé buňky B_i patří odkazy na tělesa, která do ní aspoň částečně "
-                 "zasahují."};
-    else if (std::any_of(extra.begin(), extra.end(),
-                         [&](const std::string& id) { return scene.find(id) < 0; }))
-      why = {
-          "The leaf with cell " + cell_en + " lists " + join(extra, ", ") +
-              ", which is not a body of the scene.",
-          "List s buňkou " + cell_cs + " uvádí " + join(extra, ", ") + ", což není těleso scény."};
-    else
-      why = {"The leaf with cell " + cell_en + " lists " + join(extra, ", ") +
-                 ", which does not reach into the cell.",
-             "List s buňkou " + cell_cs + " uvádí " + join(extra, ", ") +
-                 ", které do buňky nezasahuje."};
-    refs = Violation{static_cast<int>(i), why, names_json(in), names_json(n.objects)};
-  }
-  test("references", rubric.references, !refs,
-       refs ? refs->why
-            : Caption{"every body in every leaf it reaches",
-                      "každé těleso v každém listu, "
-                      "do kterého zasahuje"});
-
-  // Then the comparison with the reference.
-  std::optional<Violation> differ;
-  double match_fraction = 0;
-  if (part.model_tree) {
-    // Many answers are right: measure against the lecture's answer.
-    const TreeStats want = compute_stats(ref, static_cast<int>(scene.objects.size()));
-    const TreeStats got = compute_stats(m, static_cast<int>(scene.objects.size()));
-    int met = 0;
-    met += got.leaves <= want.leaves ? 1 : 0;
-    met += got.empty_leaves <= want.empty_leaves ? 1 : 0;
-    met += got.cut_objects <= want.cut_objects ? 1 : 0;
-    match_fraction = (cut || stop || refs) ? 0 : met / 3.0;
-    if (met < 3)
-      differ = Violation{
-          0,
-          {"The lecture's answer has " + std::to_string(want.leaves) + " leaves, " +
-               std::to_string(want.empty_leaves) + " empty, " + std::to_string(want.cut_objects) +
-               " body(ies) cut; yours " + std::to_string(got.leaves) + ", " +
-               std::to_string(got.empty_leaves) + ", " + std::to_string(got.cut_objects) + ".",
-           "Řešení z přednášky má " + std::to_string(want.leaves) + " listů, " +
-               std::to_string(want.empty_leaves) + " prázdných, " +
-               std::to_string(want.cut_objects) + " rozdělených těles; vaše " +
-               std::to_string(got.leaves) + ", " + std::to_string(got.empty_leaves) + ", " +
-               std::to_string(got.cut_objects) + "."},
-          {{"leaves", want.leaves},
-           {"empty_leaves", want.empty_leaves},
-           {"cut_objects", want.cut_objects}},
-          {{"leaves", got.leaves},
-           {"empty_leaves", got.empty_leaves},
-           {"cut_objects", got.cut_objects}}};
-  } else {
-    // The answer is unique: walk both trees in preorder.
-    int matched = 0;
-    std::vector<std::pair<int, int>> todo{{0, 0}};
-    while (!todo.empty()) {
-      const auto [r, s] = todo.back();
-      todo.pop_back();
-      const TreeNode& rn = ref.nodes[static_cast<std::size_t>(r)];
-      const SubmittedNode& sn = t.nodes[static_cast<std::size_t>(s)];
-      bool same = rn.is_leaf() != sn.inner;
-      if (same && !rn.is_leaf() && rn.split)
-        same = rn.split->axis == sn.axis &&
-               std::fabs(rn.split->at - sn.at) <= 1e-9 * std::max(1.0, std::fabs(rn.split->at));
-      if (same && rn.is_leaf()) {
-        std::vector<std::string> a = object_ids(scene, rn.objects), b = sn.objects;
-        std::sort(a.begin(), a.end());
-        std::sort(b.begin(), b.end());
-        same = a == b;
-      }
-      if (same) {
-        ++matched;
-        if (!rn.is_leaf())
-          for (std::size_t c = rn.children.size(); c-- > 0;)
-            todo.push_back({rn.children[c], sn.children[c]});
-      } else if (!differ || s < differ->node) {
-        // want_text, got_text go into the report as they are; the Czech
-        // sentence writes the cut with a decimal comma.
-        const auto want_in = [&](bool cs) {
-          return rn.is_leaf() ? rn.label
-                 : rn.split   ? std::string(rn.split->axis == 0 ? "x=" : "y=") +
-                                  captions::full_number(rn.split->at, cs)
-                            : std::string("split");
-        };
-        const std::string want_text = want_in(false);
-        const std::string got_text = node_text(t, s);
-        const std::string want_cs = want_in(true);
-        const std::string got_cs = node_text(t, s, true);
-        Caption why;
-        if (!rn.is_leaf() && rn.split && sn.inner)
-          why = {"The " + part.params.split + " rule cuts the cell " + cell_text(rn.cell, false) +
-                     " at " + want_text + ", not " + got_text + ".",
-                 "Pravidlo " + part.params.split + " řeže buňku " + cell_text(rn.cell, true) +
-                     " v " + want_cs + ", ne " + got_cs + "."};
-        else if (rn.is_leaf() && !sn.inner)
-          why = {"The leaf with cell " + cell_text(rn.cell, false) + " holds " + want_text +
-                     ", not " + got_text + ".",
-                 "List s buňkou " + cell_text(rn.cell, true) + " obsahuje " + want_cs + ", ne " +
-                     got_cs + "."};
-        else
-          why = {"The node with cell " + cell_text(rn.cell, false) + " is " +
-                     (rn.is_leaf() ? "a leaf (" + want_text + ")" : "split (" + want_text + ")") +
-                     ", not " + got_text + ".",
-                 "Uzel s buňkou " + cell_text(rn.cell, true) + " je " +
-                     (rn.is_leaf() ? "list (" + want_cs + ")" : "dělen (" + want_cs + ")") +
-                     ", ne " + got_cs + "."};
-        differ = Violation{s, why, want_text, got_text};
-      }
-    }
-    const std::size_t total = std::max(ref.nodes.size(), t.nodes.size());
-    match_fraction = total > 0 ? static_cast<double>(matched) / static_cast<double>(total) : 1;
-  }
-  {
-    const bool full = match_fraction >= 1 - 1e-12;
-    g.tests.push_back({part.id + ": match", round2(rubric.match * match_fraction),
-                       round2(rubric.match),
-                       full ? Caption{"the same tree as the reference", "stejný strom jako řešení"}
-                       : differ ? differ->why
-                                : Caption{"the rules are broken", "pravidla nejsou dodržena"}});
-    g.score += rubric.match * match_fraction;
-  }
-
-  const std::optional<Violation>& worst = cut ? cut : stop ? stop : refs ? refs : differ;
-  if (worst) {
-    const SubmittedNode& n = t.nodes[static_cast<std::size_t>(worst->node)];
-    g.first_mistake = Mistake{part.id,         worst->node, n.where.empty() ? t.where : n.where,
-                              worst->expected, worst->got,  worst->why};
-    g.feedback.push_back({"The " + part_name(part.id, false) + " (" +
-                              (n.where.empty() ? t.where : n.where) + "): " + worst->why.en,
-                          part_name(part.id, true) + " (" +
-                              where_cs(n.where.empty() ? t.where : n.where) +
-                              "): " + worst->why.cs});
-    Figure given_figure;
-    given_figure.name = part.id + "-given";
-    given_figure.tree = m;
-    given_figure.scene = scene;
-    g.figures.push_back(std::move(expected_figure));
-    g.figures.push_back(std::move(given_figure));
-  } else {
-    g.feedback.push_back({"The " + part_name(part.id, false) + " is right.",
-                          part_name(part.id, true) + " je správně."});
-  }
-  return g;
-}
-
-// ===========================================================================
-// Point queries: the lecture's descent, only into cells (boxes) that hold
-// the point, depth first with the children in order; the bodies of the
-// leaves reached are tested, each once.
-
-struct PointStep {
-  int node = -1;
-  std::vector<int> tested;  ///< leaves: the bodies tested here for the first time
-};
-
-std::vector<PointStep> point_steps(const TreeModel& tree, const Scene& scene,
-                                   const TreePointQuery& q) {
-  std::vector<PointStep> out;
-  std::vector<char> tested(scene.objects.size(), 0);
-  for (int n : q.nodes_entered) {
-    PointStep step;
-    step.node = n;
-    for (int o : tree.nodes[static_cast<std::size_t>(n)].objects)
-      if (!tested[static_cast<std::size_t>(o)]) {
-        tested[static_cast<std::size_t>(o)] = 1;
-        step.tested.push_back(o);
-      }
-    out.push_back(std::move(step));
-  }
-  return out;
-}
-
-// "(2, 4.5)", in Czech "[2; 4,5]".
-std::string point_text(Vec2 p, bool cs = false) {
-  std::string out(1, cs ? '[' : '(');
-  out += captions::full_number(p.x, cs);
-  out += captions::list_separator(cs);
-  out += captions::full_number(p.y, cs);
-  out += cs ? ']' : ')';
-  return out;
-}
-
-PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const Submission& sub) {
-  PartGrade g;
-  const io::Exercise& ex = gx.exercise;
-  const Scene& scene = ex.scene;
-  const Vec2 p = *ex.point;
-  const TreeModel tree = part.reference.tree ? *part.reference.tree : detail::query_tree(ex, part);
-  const TreePointQuery q = locate_point(tree, scene, p);
-  const std::vector<PointStep> ref = point_steps(tree, scene, q);
-  const Rubric& rubric = part.rubric;
-  const std::size_t n = ref.size();
-  const std::size_t m = sub.steps.size();
-  const double per = n > 0 ? rubric.steps / static_cast<double>(n) : 0;
-  const double extra_cost = rubric.extra_step >= 0 ? rubric.extra_step : per;
-  const bool bvh = tree.structure == StructureKind::bvh;
-
-  auto same = [&](const PointStep& e, const SubmittedStep& s) {
-    if (s.start || s.node != tree.nodes[static_cast<std::size_t>(e.node)].label) return false;
-    std::vector<std::string> a = object_ids(scene, e.tested);
-    std::vector<std::string> b = s.tested.value_or(std::vector<std::string>{});
-    std::sort(a.begin(), a.end());
-    std::sort(b.begin(), b.end());
-    return a == b;
-  };
-  // The student's steps that fit the reference in order earn credit (the
-  // longest common subsequence), so one wrong descent costs only its steps.
-  std::vector<std::vector<int>> lcs(m + 1, std::vector<int>(n + 1, 0));
-  for (std::size_t i = m; i-- > 0;)
-    for (std::size_t j = n; j-- > 0;)
-      lcs[i][j] = same(ref[j], sub.steps[i]) ? lcs[i + 1][j + 1] + 1
-                                             : std::max(lcs[i + 1][j], lcs[i][j + 1]);
-  const std::size_t matched = static_cast<std::size_t>(lcs[0][0]);
-  const std::size_t extra = m > n ? m - n : 0;
-  // Steps beyond the reference's count cost, as in a traversal.
-  double steps_score = per * static_cast<double>(matched) - extra_cost * static_cast<double>(extra);
-  steps_score = std::clamp(steps_score, 0.0, rubric.steps);
-  g.tests.push_back({part.id + ": nodes visited",
-                     round2(steps_score),
-                     round2(rubric.steps),
-                     {std::to_string(matched) + " of " + std::to_string(n) + " right" +
-                          (extra ? ", " + std::to_string(extra) + " too many" : ""),
-                      std::to_string(matched) + " z " + std::to_string(n) + " správně" +
-                          (extra ? ", " + std::to_string(extra) + " navíc" : "")}});
-  g.score += steps_score;
-
-  // The first difference, in order.
-  std::size_t k = 0;
-  while (k < m && k < n && same(ref[k], sub.steps[k])) ++k;
-  if (k > 0)
-    g.feedback.push_back(
-        {k == 1 ? "Step 1 is right." : "Steps 1-" + std::to_string(k) + " are right.",
-         k == 1 ? "Krok 1 je správně." : "Kroky 1-" + std::to_string(k) + " jsou správně."});
-  const char* volume_en = bvh ? "box" : "cell";
-  const char* volume_cs = bvh ? "obálka" : "buňka";
-  auto step_json_of = [&](const PointStep& e) {
-    json j = json::object();
-    j["node"] = tree.nodes[static_cast<std::size_t>(e.node)].label;
-    if (tree.nodes[static_cast<std::size_t>(e.node)].is_leaf())
-      j["tested"] = names_json(object_ids(scene, e.tested));
-    return j;
-  };
-  if (k < std::max(m, n)) {
-    Mistake mistake;
-    mistake.part = part.id;
-    mistake.step = static_cast<int>(k + 1);
-    if (k < n) mistake.expected = step_json_of(ref[k]);
-    if (k < m) {
-      const SubmittedStep& s = sub.steps[k];
-      mistake.where = s.where;
-      mistake.got = submitted_json(s);
-      const int given = [&] {
-        for (const TreeNode& node : tree.nodes)
-          if (node.label == s.node) return node.id;
-        return -1;
-      }();
-      if (k >= n) {
-        mistake.why = {"The query is over: every " + std::string(volume_en) +
-                           " holding the point " + point_text(p) + " has been visited.",
-                       "Dotaz je u konce: všechny uzly, jejichž " + std::string(volume_cs) +
-                           " obsahuje bod " + point_text(p, true) + ", jsou navštíveny."};
-      } else if (given < 0) {
-        mistake.why = {"The tree has no node " + quote(s.node) + ".",
-                       "Strom nemá uzel " + quote(s.node) + "."};
-      } else if (!node_holds(tree.nodes[static_cast<std::size_t>(given)], p)) {
-        mistake.why = {"The " + std::string(volume_en) + " of node " + s.node +
-                           " does not hold the point " + point_text(p) +
-                           ": the query descends only into volumes that hold it (and skips "
-                           "everything below the others).",
-                       "Uzel " + s.node + " bod " + point_text(p, true) + " neobsahuje (" +
-                           volume_cs +
-                           "): dotaz sestupuje jen do obálek, které bod obsahují (a vše pod "
-                           "ostatními přeskočí)."};
-      } else if (s.node != tree.nodes[static_cast<std::size_t>(ref[k].node)].label) {
-        const std::string want = tree.nodes[static_cast<std::size_t>(ref[k].node)].label;
-        mistake.why = {
-            "Next comes node " + want +
-                ": the query goes depth first, the children of a node in their order.",
-            "Další je uzel " + want + ": dotaz jde do hloubky, potomky uzlu v jejich pořadí."};
-      } else if (!tree.nodes[static_cast<std::size_t>(ref[k].node)].is_leaf()) {
-        mistake.why = {"Node " + s.node + " is an inner node: no bodies are tested there.",
-                       "Uzel " + s.node + " je vnitřní: tělesa se v něm netestují."};
-      } else {
-        mistake.why = {"In leaf " + s.node + " the bodies " +
-                           listing(object_ids(scene, ref[k].tested)) +
-                           " are tested: each body of a leaf reached, once (a body tested in an "
-                           "earlier leaf is not tested again).",
-                       "V listu " + s.node + " se testují tělesa " +
-                           listing(object_ids(scene, ref[k].tested)) +
-                           ": každé těleso dosaženého listu, jednou (těleso testované "
-                           "v dřívějším listu se znovu netestuje)."};
-      }
-      g.feedback.push_back(
-          {"Step " + std::to_string(k + 1) + " (" + s.where + "): " + mistake.why.en,
-           "Krok " + std::to_string(k + 1) + " (" + where_cs(s.where) + "): " + mistake.why.cs});
-    } else {
-      mistake.got = nullptr;
-      mistake.why = {"Node " + tree.nodes[static_cast<std::size_t>(ref[k].node)].label +
-                         " is missing: its " + volume_en + " holds the point " + point_text(p) +
-                         ".",
-                     "Chybí uzel " + tree.nodes[static_cast<std::size_t>(ref[k].node)].label +
-                         ": jeho " + volume_cs + " obsahuje bod " + point_text(p, true) + "."};
-      g.feedback.push_back({"Step " + std::to_string(k + 1) + " is missing. " + mistake.why.en,
-                            "Krok " + std::to_string(k + 1) + " chybí. " + mistake.why.cs});
-    }
-    g.first_mistake = mistake;
-    Figure f;
-    f.name = part.id + "-expected";
-    f.tree = tree;
-    f.scene = scene;
-    f.point = p;
-    g.figures.push_back(std::move(f));
-  }
-
-  // The result: the bodies holding the point.
-  std::vector<std::string> want = object_ids(scene, q.objects);
-  std::vector<std::string> got = sub.result_set;
-  std::sort(want.begin(), want.end());
-  std::sort(got.begin(), got.end());
-  got.erase(std::unique(got.begin(), got.end()), got.end());
-  const bool result_ok = sub.has_result && want == got;
-  const std::string want_text = want.empty() ? std::string("none") : join(want, " ");
-  const std::string got_text = got.empty() ? std::string("none") : join(got, " ");
-  g.tests.push_back(
-      {part.id + ": result", result_ok ? round2(rubric.result) : 0, round2(rubric.result),
-       result_ok ? Caption{"right: " + want_text, "správně: " + want_text}
-       : sub.has_result
-           ? Caption{"expected " + want_text + ", got " + got_text,
-                     "správně " + want_text + ", uvedeno " + got_text}
-           : Caption{"missing (expected " + want_text + ")", "chybí (správně " + want_text + ")"}});
-  if (result_ok) g.score += rubric.result;
-  g.feedback.push_back(
-      result_ok ? Caption{"The result is right: " + want_text + ".",
-                          "Výsledek je správně: " + want_text + "."}
-                : Caption{"The point " + point_text(p) + " lies in " + want_text + ", not " +
-                              (sub.has_result ? got_text : std::string("(missing)")) + ".",
-                          "Bod " + point_text(p, true) + " leží v " + want_text + ", ne " +
-                              (sub.has_result ? got_text : std::string("(chybí)")) + "."});
-  return g;
-}
-
 }  // namespace
 
 double GradingExercise::max_score() const {
@@ -1957,11 +2267,11 @@ Reference solve_part(const GradingExercise& gx, const Part& part) {
   if (part.reference.trace || part.reference.tree) return part.reference;
   Reference r;
   if (is_traversal(part.kind))
-    r.trace = reference_trace(gx.exercise, part);
+    r.trace = detail::reference_trace(gx.exercise, part);
   else if (is_point_query(part.kind))
     r.tree = detail::query_tree(gx.exercise, part);
   else
-    r.tree = part.model_tree ? *part.model_tree : built_tree(gx.exercise, part);
+    r.tree = part.model_tree ? *part.model_tree : detail::built_tree(gx.exercise, part);
   return r;
 }
 
@@ -1980,14 +2290,14 @@ Submission solve(const GradingExercise& gx) {
         if (s.action != StepAction::inner && s.action != StepAction::leaf &&
             s.action != StepAction::prune)
           continue;
-        const Expected e = expected_from(s);
+        const detail::Expected e = detail::expected_from(s);
         SubmittedStep step;
         step.node = e.label;
         step.pruned = e.action == StepAction::prune;
         step.kd_case = e.kd_case;
-        if (e.action == StepAction::inner) step.pushed = labels(t.tree, e.pushed);
-        if (e.action == StepAction::leaf) step.tested = object_ids(t.scene, e.tested);
-        step.stack = labels(t.tree, e.stack);
+        if (e.action == StepAction::inner) step.pushed = detail::labels(t.tree, e.pushed);
+        if (e.action == StepAction::leaf) step.tested = detail::object_ids(t.scene, e.tested);
+        step.stack = detail::labels(t.tree, e.stack);
         sub.steps.push_back(std::move(step));
       }
       sub.has_result = true;
@@ -1998,27 +2308,21 @@ Submission solve(const GradingExercise& gx) {
       const Scene& scene = gx.exercise.scene;
       const TreePointQuery q = locate_point(*r.tree, scene, *gx.exercise.point);
       sub.has_steps = true;
-      for (const PointStep& p : point_steps(*r.tree, scene, q)) {
+      for (const detail::PointStep& p : detail::point_steps(*r.tree, scene, q)) {
         SubmittedStep step;
         step.node = r.tree->nodes[static_cast<std::size_t>(p.node)].label;
         if (r.tree->nodes[static_cast<std::size_t>(p.node)].is_leaf())
-          step.tested = object_ids(scene, p.tested);
+          step.tested = detail::object_ids(scene, p.tested);
         sub.steps.push_back(std::move(step));
       }
       sub.has_result = true;
-      sub.result_set = object_ids(scene, q.objects);
+      sub.result_set = detail::object_ids(scene, q.objects);
       if (!sub.result_set.empty()) sub.result = sub.result_set.front();
     } else if (r.tree) {
-      sub.trees.push_back(submitted_from_model(*r.tree, gx.exercise.scene));
+      sub.trees.push_back(detail::submitted_from_model(*r.tree, gx.exercise.scene));
     }
   }
   return sub;
-}
-
-json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
-  Submission sub;
-  sub.trees.push_back(submitted_from_model(tree, scene));
-  return submission_to_json(sub)["tree"];
 }
 
 GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
@@ -2028,20 +2332,17 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
   result.exercise = gx.exercise.id;
   result.student = sub.student;
   result.submission_file = sub.file;
-  result.max_score = round2(gx.max_score());
+  result.max_score = detail::round2(gx.max_score());
   if (!sub.exercise.empty() && sub.exercise != gx.exercise.id)
-    result.feedback.push_back({"Note: the submission names exercise " + quote(sub.exercise) +
-                                   ", graded as " + gx.exercise.id + ".",
-                               "Pozor: odevzdání uvádí úlohu " + quote(sub.exercise) +
-                                   ", hodnoceno jako " + gx.exercise.id + "."});
+    result.feedback.push_back(detail::names_other_exercise(sub.exercise, gx.exercise.id));
   double score = 0;
   std::vector<bool> tree_used(sub.trees.size(), false);
   for (const Part& part : gx.parts) {
-    PartGrade g;
+    detail::PartGrade g;
     if (is_traversal(part.kind)) {
-      g = grade_traversal(gx, part, sub);
+      g = detail::grade_traversal(gx, part, sub);
     } else if (is_point_query(part.kind)) {
-      g = grade_point_query(gx, part, sub);
+      g = detail::grade_point_query(gx, part, sub);
     } else {
       const SubmittedTree* given = nullptr;
       const std::optional<StructureKind> want = detail::structure_of_kind(part.kind);
@@ -2050,7 +2351,8 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
           given = &sub.trees[i];
           tree_used[i] = true;
         }
-      g = grade_build(gx, part, given);
+      g = want == StructureKind::bvh ? detail::grade_bvh_build(gx, part, given)
+                                     : detail::grade_subdivision_build(gx, part, given);
     }
     score += std::clamp(g.score, 0.0, part.points);
     for (TestResult& t : g.tests) result.tests.push_back(std::move(t));
@@ -2061,12 +2363,8 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
   for (std::size_t i = 0; i < sub.trees.size(); ++i)
     if (!tree_used[i])
       result.feedback.push_back(
-          {"A " + to_string(sub.trees[i].structure.value_or(StructureKind::kdtree)) +
-               " tree that the exercise does "
-               "not ask for was not graded.",
-           "Strom " + to_string(sub.trees[i].structure.value_or(StructureKind::kdtree)) +
-               ", který úloha nežádá, nebyl hodnocen."});
-  result.score = round2(std::clamp(score, 0.0, gx.max_score()));
+          detail::tree_not_asked_for(sub.trees[i].structure.value_or(StructureKind::kdtree)));
+  result.score = detail::round2(std::clamp(score, 0.0, gx.max_score()));
   return result;
 }
 
@@ -2083,14 +2381,10 @@ GradeResult grade_file(const GradingExercise& gx, const std::string& path) {
     r.submission_file = path;
     r.read = false;
     r.score = 0;
-    r.max_score = round2(gx.max_score());
+    r.max_score = detail::round2(gx.max_score());
     const std::string message = e.message();
-    r.feedback.push_back(
-        {"The submission could not be read: " + message, "Odevzdání nelze přečíst: " + message});
-    r.tests.push_back({"submission",
-                       0,
-                       r.max_score,
-                       {"could not be read: " + message, "nelze přečíst: " + message}});
+    r.feedback.push_back(detail::not_read(message));
+    r.tests.push_back({"submission", 0, r.max_score, detail::not_read_output(message)});
     return r;
   }
   GradeResult r = grade_submission(gx, *submission);

@@ -1,0 +1,160 @@
+// Internal to the grade layer: what the graders of the kinds of answer
+// (traversals, builds, point queries) share, and the graders themselves;
+// grade.cpp prepares the exercise and hands each part to its grader.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <scenetree/core/point_query.hpp>
+#include <scenetree/core/tree_model.hpp>
+#include <scenetree/grade/grade.hpp>
+#include <scenetree/grade/submission.hpp>
+#include <scenetree/trace/trace.hpp>
+
+namespace scenetree::grade::detail {
+
+using json = nlohmann::ordered_json;
+
+// ===========================================================================
+// Shared by every kind (grade.cpp)
+
+/// Scores and points: two decimals.
+double round2(double v);
+/// A number of the feedback, rounded to two decimals; a decimal comma in Czech.
+std::string num(double v, bool cs = false);
+/// Two captions one after the other, a space between them in each language.
+Caption cat(const Caption& a, const Caption& b);
+std::string join(const std::vector<std::string>& v, const char* sep = " ");
+/// "[A B C]".
+std::string listing(const std::vector<std::string>& v);
+/// "line 4, column 1" in Czech; JSON pointers stay as they are.
+std::string where_cs(std::string where);
+/// A build part's structure in words ("kD-tree", "BVH").
+std::string part_name(const std::string& id, bool czech);
+json names_json(const std::vector<std::string>& v);
+/// The ids of the scene's objects with these indices.
+std::vector<std::string> object_ids(const Scene& scene, const std::vector<int>& objects);
+
+/// What a grader gives for one part; grade_submission() sums the parts.
+struct PartGrade {
+  double score = 0;
+  std::vector<TestResult> tests;
+  std::optional<Mistake> first_mistake;
+  std::vector<Caption> feedback;
+  std::vector<Figure> figures;
+};
+
+// ===========================================================================
+// Builds (grade.cpp): what the subdivisions and the BVH share
+
+/// A tree of the model as a student would write it.
+SubmittedTree submitted_from_model(const TreeModel& tree, const Scene& scene);
+/// A tree in the submission's JSON form (for "expected" in a mistake).
+json tree_to_json_light(const TreeModel& tree, const Scene& scene);
+
+/// A rule a submitted tree breaks, at a node (its preorder index).
+struct Violation {
+  int node = 0;
+  Caption why;
+  json expected;
+  json got;
+};
+
+/// A build part the submission has no tree for: the feedback, the first
+/// mistake (the reference's tree expected) and the reference's figure.
+void tree_missing(PartGrade& g, const Part& part, const TreeModel& ref, const Scene& scene,
+                  Figure expected);
+
+/// The feedback on a build: its first broken rule or difference, or that it is right.
+Caption tree_mistake(const std::string& part_id, const std::string& where, const Caption& why);
+Caption tree_right(const std::string& part_id);
+/// A match test's output when a rule is broken, so nothing was compared.
+Caption rules_broken();
+
+// ===========================================================================
+// Steps of traversals and point queries (grade.cpp)
+
+/// One step as the grader compares it: labels only, as the student writes it.
+struct Expected {
+  StepAction action = StepAction::inner;
+  int node = -1;
+  std::string label;
+  std::optional<std::string> kd_case;
+  std::vector<int> pushed;
+  std::vector<int> stack;
+  std::vector<int> tested;              ///< object indices actually tested (not cached)
+  bool ends = false;                    ///< the traversal ends with this step
+  std::optional<RayInterval> interval;  ///< the part of the ray in the node's cell or box
+  std::optional<double> best_t;         ///< the nearest hit known when the node was popped
+  Caption caption;
+  int trace_index = -1;  ///< the step in the reference trace (-1: continued)
+};
+
+Expected expected_from(const TraceStep& s);
+
+/// The labels of these nodes.
+std::vector<std::string> labels(const TreeModel& tree, const std::vector<int>& ids);
+
+/// The first thing a student's step gets wrong.
+struct Difference {
+  std::string field;  ///< "node", "case", "pushed", "tested", "stack", "extra"
+  json expected;
+  json got;
+  Caption why;
+};
+
+/// The student's step against the expected one; nullopt when it is right.
+std::optional<Difference> compare(const Expected& e, const SubmittedStep& s, const Trace& trace);
+
+/// The expected step and the student's, as a mistake in the report shows them.
+json step_json(const Expected& e, const Trace& trace);
+json submitted_json(const SubmittedStep& s);
+
+/// The student's steps that fit the reference's in order (a longest common
+/// subsequence of equal steps): true for each of the `given` steps that
+/// earns credit. `equal(i, j)`: the student's step i is the reference's step j.
+std::vector<bool> align_in_order(std::size_t given, std::size_t reference,
+                                 const std::function<bool(std::size_t, std::size_t)>& equal);
+
+// The feedback that traversals and point queries share.
+Caption steps_right(std::size_t count);
+Caption step_wrong(std::size_t number, const std::string& where, const Caption& what);
+Caption step_missing(std::size_t number, const Caption& why);
+Caption inner_node_tests_nothing(const std::string& label);
+/// The result test's output.
+Caption result_output(bool right, bool given, const std::string& want, const std::string& got);
+Caption result_right(const std::string& want);
+
+// ===========================================================================
+// The graders of the kinds of answer
+
+/// grade.cpp: step by step against the reference trace, then the result.
+PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub);
+
+/// grade.cpp: a kD-tree or quadtree by its rules, then against
+/// the reference (node by node, or measured against the lecture's answer).
+PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
+                                  const SubmittedTree* given);
+
+/// grade.cpp: by its rules, then the grouping's quality against the reference.
+PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given);
+
+/// One node of a point query's descent.
+struct PointStep {
+  int node = -1;
+  std::vector<int> tested;  ///< leaves: the bodies tested here for the first time
+};
+
+/// grade.cpp: the reference's descent to the point.
+std::vector<PointStep> point_steps(const TreeModel& tree, const Scene& scene,
+                                   const TreePointQuery& q);
+/// grade.cpp: the nodes visited, then the bodies holding the point.
+PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const Submission& sub);
+
+}  // namespace scenetree::grade::detail
