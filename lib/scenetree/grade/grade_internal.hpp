@@ -78,7 +78,7 @@ Caption tree_right(const std::string& part_id);
 Caption rules_broken();
 
 // ===========================================================================
-// Steps of traversals and point queries (grade.cpp)
+// Steps of traversals and point queries (steps.cpp)
 
 /// One step as the grader compares it: labels only, as the student writes it.
 struct Expected {
