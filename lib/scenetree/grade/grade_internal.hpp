@@ -134,7 +134,7 @@ Caption result_right(const std::string& want);
 // ===========================================================================
 // The graders of the kinds of answer
 
-/// grade.cpp: step by step against the reference trace, then the result.
+/// traversal.cpp: step by step against the reference trace, then the result.
 PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub);
 
 /// grade.cpp: a kD-tree or quadtree by its rules, then against
