@@ -137,7 +137,7 @@ Caption result_right(const std::string& want);
 /// traversal.cpp: step by step against the reference trace, then the result.
 PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub);
 
-/// grade.cpp: a kD-tree or quadtree by its rules, then against
+/// subdivision_build.cpp: a kD-tree or quadtree by its rules, then against
 /// the reference (node by node, or measured against the lecture's answer).
 PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
                                   const SubmittedTree* given);
