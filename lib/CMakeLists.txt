@@ -59,8 +59,8 @@ if(SCENETREE_BUILD_RENDER)
     GROUP scenetree/grade/grade.cpp scenetree/grade/report.cpp scenetree/grade/scenegraph_notation.cpp
       scenetree/grade/steps.cpp scenetree/grade/structures.cpp scenetree/grade/traversal.cpp
       scenetree/grade/variants.cpp
-    GROUP scenetree/grade/scenegraph_grade.cpp scenetree/grade/subdivision_build.cpp
-      scenetree/grade/volumes_submission.cpp
+    GROUP scenetree/grade/bvh_build.cpp scenetree/grade/scenegraph_grade.cpp
+      scenetree/grade/subdivision_build.cpp scenetree/grade/volumes_submission.cpp
     GROUP scenetree/grade/submission.cpp scenetree/grade/volumes_grade.cpp)
   list(APPEND SCENETREE_EXPORTED scenetree_grade)
 endif()

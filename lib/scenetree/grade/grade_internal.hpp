@@ -142,7 +142,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
 PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
                                   const SubmittedTree* given);
 
-/// grade.cpp: by its rules, then the grouping's quality against the reference.
+/// bvh_build.cpp: by its rules, then the grouping's quality against the reference.
 PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given);
 
 /// One node of a point query's descent.
