@@ -61,7 +61,8 @@ if(SCENETREE_BUILD_RENDER)
       scenetree/grade/variants.cpp
     GROUP scenetree/grade/bvh_build.cpp scenetree/grade/scenegraph_grade.cpp
       scenetree/grade/subdivision_build.cpp scenetree/grade/volumes_submission.cpp
-    GROUP scenetree/grade/submission.cpp scenetree/grade/volumes_grade.cpp)
+    GROUP scenetree/grade/point_query.cpp scenetree/grade/submission.cpp
+      scenetree/grade/volumes_grade.cpp)
   list(APPEND SCENETREE_EXPORTED scenetree_grade)
 endif()
 

@@ -1,6 +1,7 @@
-// Internal to the grade layer: what the graders of the kinds of answer
-// (traversals, builds, point queries) share, and the graders themselves;
-// grade.cpp prepares the exercise and hands each part to its grader.
+// Internal to the grade layer: what the graders of the kinds of answer share.
+// grade.cpp prepares the exercise and hands each part to its grader
+// (traversal.cpp, subdivision_build.cpp, bvh_build.cpp, point_query.cpp);
+// steps.cpp compares and aligns the steps of traversals and point queries.
 #pragma once
 
 #include <cstddef>
@@ -151,10 +152,10 @@ struct PointStep {
   std::vector<int> tested;  ///< leaves: the bodies tested here for the first time
 };
 
-/// grade.cpp: the reference's descent to the point.
+/// point_query.cpp: the reference's descent to the point.
 std::vector<PointStep> point_steps(const TreeModel& tree, const Scene& scene,
                                    const TreePointQuery& q);
-/// grade.cpp: the nodes visited, then the bodies holding the point.
+/// point_query.cpp: the nodes visited, then the bodies holding the point.
 PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const Submission& sub);
 
 }  // namespace scenetree::grade::detail
