@@ -36,13 +36,13 @@ expect_stdout_match '^broken	0/10	\(not read\)$'
 expect_stdout_match '^none	0/10	\(not read\)$'
 G=$TMP/out/xnovak01/grade.json
 expect_json_value "score" "$G" 'd["score"]' 8.4
-expect_json_value "first mistake: step 3, case" "$G" '[d["first_mistake"]["step"], d["first_mistake"]["expected"]["case"], d["first_mistake"]["got"]["case"]]' '[3, "far", "both"]'
+expect_json_value "first mistake: step 4 (step 1 is the start), case" "$G" '[d["first_mistake"]["step"], d["first_mistake"]["expected"]["case"], d["first_mistake"]["got"]["case"]]' '[4, "far", "both"]'
 expect_json_value "why, in the lecture's words" "$G" '"P_2 lies before P_N" in d["first_mistake"]["why"]["en"] and "6(2)" in d["first_mistake"]["why"]["cs"]' true
-expect_png "$TMP/out/xnovak01/KD1-step-03.png"
-expect_png "$TMP/out/xnovak01/KD1-step-03-given.png"
-expect_pdf_pages "$TMP/out/xnovak01/KD1-step-03.pdf" 1
+expect_png "$TMP/out/xnovak01/KD1-step-04.png"
+expect_png "$TMP/out/xnovak01/KD1-step-04-given.png"
+expect_pdf_pages "$TMP/out/xnovak01/KD1-step-04.pdf" 1
 expect_file "$TMP/out/xnovak01/feedback.txt"
-check "feedback says what was right" grep -q 'Steps 1-2 are right' "$TMP/out/xnovak01/feedback.txt"
+check "feedback says what was right" grep -q 'Steps 1-3 are right' "$TMP/out/xnovak01/feedback.txt"
 B=$TMP/out/broken/grade.json
 expect_json_value "broken: line and column" "$B" '"line 2, column 10" in d["feedback"][0]' true
 check "nothing escapes the output folder" bash -c '[ -z "$(find "$1" -mindepth 1 -maxdepth 1 ! -type d)" ] && [ ! -e "$1/../evil" ]' _ "$TMP/out"
@@ -59,7 +59,7 @@ expect_json_value "PrairieLearn: unreadable is not gradable" "$TMP/pl.json" '[r[
 expect_exit 0 "$ST" grade KD1 "$TMP/novak.txt" --gradescope "$TMP/gs1.json" --prairielearn "$TMP/pl1.json" --lang cs -o "$TMP/cs"
 expect_json_value "Gradescope: one object" "$TMP/gs1.json" '[d["score"], d["max_score"]]' '[8.4, 10]'
 expect_json_value "PrairieLearn: one object" "$TMP/pl1.json" 'd["score"]' 0.84
-check "Czech feedback" grep -q 'Kroky 1-2 jsou správně' "$TMP/cs/xnovak01/feedback.txt"
+check "Czech feedback" grep -q 'Kroky 1-3 jsou správně' "$TMP/cs/xnovak01/feedback.txt"
 
 # A wrong build: a cut outside its cell.
 sed 's/"at": 5}/"at": 17}/' "$TMP/SD1.json" >"$TMP/sd1-cut.json"

@@ -65,7 +65,7 @@ TEST(KD1Grade, WrongCaseIsTheFirstMistakeExplainedBy62) {
                                    "3: both", "D: test D; stack 3\n3: both");
   const GradeResult r = grade_text(load("KD1"), text);
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 3);
+  EXPECT_EQ(r.first_mistake->step, 4);
   EXPECT_EQ(r.first_mistake->expected["case"], "far");
   EXPECT_EQ(r.first_mistake->got["case"], "both");
   EXPECT_NE(r.first_mistake->why.en.find("P_2 lies before P_N"), std::string::npos);
@@ -77,7 +77,7 @@ TEST(KD1Grade, WrongCaseIsTheFirstMistakeExplainedBy62) {
   // The correct frame, and the student's step drawn beside it.
   ASSERT_EQ(r.figures.size(), 2u);
   EXPECT_EQ(r.figures[0].step, 3);
-  EXPECT_EQ(r.figures[1].name, "KD1-step-03-given");
+  EXPECT_EQ(r.figures[1].name, "KD1-step-04-given");
   ASSERT_TRUE(r.figures[1].trace);
   EXPECT_EQ(r.figures[1].trace->steps[3].kd_case, KdCase::both);
   EXPECT_EQ(r.figures[1].trace->steps[3].stack.size(), 2u);
@@ -90,7 +90,7 @@ TEST(KD1Grade, StopRuleGivesOnlyTheStepsBeforeTheMistake) {
   const GradeResult r = grade_text(ex, replace(kKd1, "2: far", "2: near"));
   // Steps 1-2 of 5 (1.6 each) + the result.
   EXPECT_NEAR(r.score, 3.2 + 2, 1e-9);
-  EXPECT_EQ(r.first_mistake->step, 3);
+  EXPECT_EQ(r.first_mistake->step, 4);
   // The steps a mistake brings after it are not extra steps (docs' example).
   const std::string longer = replace(replace(kKd1, "2: far; stack 3", "2: both; stack 3 D"),
                                      "3: both", "D: test D; stack 3\n3: both");
@@ -110,7 +110,7 @@ TEST(KD1Grade, WrongPushOrderSaysFarChildFirst) {
   const GradeResult r =
       grade_text(load("KD1"), replace(kKd1, "1: both; stack 2 A", "1: both; push A 2; stack A 2"));
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 1);
+  EXPECT_EQ(r.first_mistake->step, 2);
   EXPECT_EQ(r.first_mistake->got["pushed"], (io::json{"A", "2"}));
   EXPECT_NE(r.first_mistake->why.en.find("far child is pushed first"), std::string::npos);
   EXPECT_LT(r.score, 10);
@@ -119,7 +119,7 @@ TEST(KD1Grade, WrongPushOrderSaysFarChildFirst) {
 TEST(KD1Grade, MissingBodyInALeaf) {
   const GradeResult r = grade_text(load("KD1"), replace(kKd1, "C: test C", "C: test -"));
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 5);
+  EXPECT_EQ(r.first_mistake->step, 6);
   EXPECT_EQ(r.first_mistake->expected["tested"], (io::json{"C"}));
   EXPECT_NE(r.first_mistake->why.en.find("holds C"), std::string::npos);
   EXPECT_NEAR(r.score, 4 * 1.6 + 2, 1e-9);
@@ -148,7 +148,7 @@ TEST(KD1Grade, UnknownNodeScoresNoStepButDoesNotCrash) {
       grade_text(load("KD1"), "1: both; stack 9 Z\nZ: test Q; stack 9\nresult none\n");
   EXPECT_NEAR(r.score, 0, 1e-9);
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 1);
+  EXPECT_EQ(r.first_mistake->step, 2);
 }
 
 TEST(SD1Grade, CutOutsideItsCell) {

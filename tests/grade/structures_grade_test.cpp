@@ -55,7 +55,7 @@ TEST(Figures, AWrongNodePoppedIsDrawnBesideTheRightStep) {
   // KD1: after leaf A comes node 2; the student pops 2 before A.
   const GradeResult r = grade_text(load("KD1"), "1: both; stack 2 A\n2: far; stack 2\n");
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 2);
+  EXPECT_EQ(r.first_mistake->step, 3);
   ASSERT_EQ(r.figures.size(), 2u);
   ASSERT_TRUE(r.figures[1].trace);
   const TraceStep& theirs = r.figures[1].trace->steps[static_cast<std::size_t>(r.figures[1].step)];
@@ -83,7 +83,7 @@ TEST(BT1Grade, OpeningAPrunedBoxIsTheFirstMistake) {
   text = replaced(text, "C: prune; stack -", "C: test C; stack -");
   const GradeResult r = grade_text(load("BT1"), text);
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 6);
+  EXPECT_EQ(r.first_mistake->step, 7);
   EXPECT_EQ(r.first_mistake->expected["pruned"], true);
   EXPECT_NE(r.first_mistake->why.en.find("beyond the nearest hit"), std::string::npos);
   // 5 of 6 steps (8 * 5/6) and the result.
@@ -95,7 +95,7 @@ TEST(BT1Grade, PruningTooEarlyIsExplained) {
   text = replaced(text, "B: test B; stack C", "B: prune; stack C");
   const GradeResult r = grade_text(load("BT1"), text);
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 5);
+  EXPECT_EQ(r.first_mistake->step, 6);
   EXPECT_EQ(r.first_mistake->got["pruned"], true);
   EXPECT_NE(r.first_mistake->why.en.find("no hit is known yet"), std::string::npos);
 }
@@ -105,12 +105,12 @@ TEST(BT1Grade, WrongPushOrderAndACaseAtABvhNode) {
   text = replaced(text, "4: push C B; stack C B", "4: push B C; stack B C");
   GradeResult r = grade_text(load("BT1"), text);
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 4);
+  EXPECT_EQ(r.first_mistake->step, 5);
   text = kBv2;
   text = replaced(text, "2: push 3", "2: both; push 3");
   r = grade_text(load("BT1"), text);
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 2);
+  EXPECT_EQ(r.first_mistake->step, 3);
   EXPECT_NE(r.first_mistake->why.en.find("A BVH node has no case"), std::string::npos);
 }
 
@@ -118,7 +118,7 @@ TEST(QT1Grade, ChildrenPushedInTheWrongOrder) {
   // The first child the ray enters is pushed last (on top): 3 2 5, not 5 2 3.
   const GradeResult r = grade_text(load("QT1"), "1: push 5 2 3; stack 5 2 3\nresult C\n");
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 1);
+  EXPECT_EQ(r.first_mistake->step, 2);
   EXPECT_EQ(r.first_mistake->expected["pushed"], (nlohmann::ordered_json{"3", "2", "5"}));
   EXPECT_NE(r.first_mistake->why.en.find("wrong order"), std::string::npos);
 }
@@ -149,7 +149,7 @@ TEST(BSP1Grade, ContinuedFromTheStudentsStackThroughANodeTheReferenceNeverOpens)
   const GradingExercise ex = load("BSP1");
   const GradeResult r = grade_text(ex, "1: both; stack 2 4\nresult E\n");
   ASSERT_TRUE(r.first_mistake);
-  EXPECT_EQ(r.first_mistake->step, 1);
+  EXPECT_EQ(r.first_mistake->step, 2);
   EXPECT_EQ(r.first_mistake->expected["stack"], (nlohmann::ordered_json{"4", "2"}));
 }
 

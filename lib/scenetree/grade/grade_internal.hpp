@@ -124,7 +124,13 @@ std::vector<bool> align_in_order(std::size_t given, std::size_t reference,
                                  const std::function<bool(std::size_t, std::size_t)>& equal);
 
 // The feedback that traversals and point queries share.
-Caption steps_right(std::size_t count);
+/// Steps are numbered as the frames number them ("Step N / total"): in a
+/// traversal step 1 is the start, which a submission does not write, so its
+/// first written step is step 2 (kFirstWrittenTraversalStep); a point query
+/// has no start step.
+inline constexpr std::size_t kFirstWrittenTraversalStep = 2;
+/// "Steps 1-`last` are right."
+Caption steps_right(std::size_t last);
 Caption step_wrong(std::size_t number, const std::string& where, const Caption& what);
 Caption step_missing(std::size_t number, const Caption& why);
 Caption inner_node_tests_nothing(const std::string& label);

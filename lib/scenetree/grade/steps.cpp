@@ -159,10 +159,9 @@ Caption stack_after(const std::vector<std::string>& stack) {
 // ===========================================================================
 // Wording shared by traversals and point queries
 
-Caption steps_right(std::size_t count) {
-  return {
-      count == 1 ? "Step 1 is right." : "Steps 1-" + std::to_string(count) + " are right.",
-      count == 1 ? "Krok 1 je správně." : "Kroky 1-" + std::to_string(count) + " jsou správně."};
+Caption steps_right(std::size_t last) {
+  return {last == 1 ? "Step 1 is right." : "Steps 1-" + std::to_string(last) + " are right.",
+          last == 1 ? "Krok 1 je správně." : "Kroky 1-" + std::to_string(last) + " jsou správně."};
 }
 
 Caption step_wrong(std::size_t number, const std::string& where, const Caption& what) {

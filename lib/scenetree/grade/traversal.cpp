@@ -438,29 +438,34 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
                               start_where,     start_diff->expected,
                               start_diff->got, cat(start_holds_root(), start_diff->why)};
   }
-  if (right_before > 0) g.feedback.push_back(steps_right(right_before));
+  // The start (step 1) is right whenever the steps after it are.
+  if (right_before > 0)
+    g.feedback.push_back(steps_right(right_before + kFirstWrittenTraversalStep - 1));
   if (first && !g.first_mistake) {
     const std::size_t k = *first;
     const std::size_t ref_index = std::min(k, n - 1);
     Mistake m;
     m.part = part.id;
-    m.step = static_cast<int>(k + 1);
+    m.step = static_cast<int>(k + kFirstWrittenTraversalStep);
     if (k < steps.size() && first_diff) {
       m.where = steps[k].where;
       m.expected = step_json(ref[ref_index], trace);
       m.got = submitted_json(steps[k]);
       m.why = first_diff->why;
-      g.feedback.push_back(step_wrong(k + 1, m.where, field_differs(*first_diff, m.why)));
+      g.feedback.push_back(
+          step_wrong(k + kFirstWrittenTraversalStep, m.where, field_differs(*first_diff, m.why)));
     } else {
       m.expected = step_json(ref[ref_index], trace);
       m.got = nullptr;
       m.why = not_finished();
-      g.feedback.push_back(step_missing(k + 1, m.why));
+      g.feedback.push_back(step_missing(k + kFirstWrittenTraversalStep, m.why));
     }
     g.first_mistake = m;
     Figure f;
-    f.name = part.id + "-step-" + (ref[ref_index].trace_index < 10 ? "0" : "") +
-             std::to_string(ref[ref_index].trace_index);
+    // Named as the frame's header numbers it: "Step N / total" is -step-NN.
+    f.name = part.id + "-" +
+             render::step_file_stem(ref[ref_index].trace_index + 1,
+                                    static_cast<int>(trace.steps.size()));
     f.trace = trace;
     f.step = ref[ref_index].trace_index;
     // The student's step beside it, as far as it can be drawn: the same node
@@ -548,7 +553,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
     }
   } else if (g.first_mistake) {
     Figure f;
-    f.name = part.id + "-step-00";
+    f.name = part.id + "-" + render::step_file_stem(1, static_cast<int>(trace.steps.size()));
     f.trace = trace;
     f.step = 0;
     g.figures.push_back(std::move(f));
