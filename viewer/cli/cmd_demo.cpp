@@ -45,7 +45,7 @@ Run register_demo(CLI::App& app) {
       ->default_str("scenetree-demo");
   app.add_option("--mode", options->mode, "lecture (default) or exact")
       ->check(CLI::IsMember({"lecture", "exact"}));
-  options->theme.add_to(app);
+  options->theme.add_with_figure_only_to(app);
   return [options] { return run_demo(*options); };
 }
 

@@ -41,6 +41,8 @@ void progress(std::size_t done, std::size_t total) {
 int run_grade(const GradeOptions& options) {
   const grade::GradingExercise ex = grade::prepare(load_exercise(options.exercise));
   render::Theme theme = options.theme.theme();
+  // A student reads a feedback figure on its own, not under a slide's title.
+  theme.figure_only = false;
   const std::string lang = theme.language == "cs" ? "cs" : "en";
   std::vector<grade::GradeResult> results;
   for (std::size_t i = 0; i < options.submissions.size(); ++i) {

@@ -122,7 +122,7 @@ Run register_render(CLI::App& app) {
   app.add_option("--step", options->step,
                  "Draw this step of a trace (default: all pages of a PDF, else the last)")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
-  options->theme.add_to(app);
+  options->theme.add_with_figure_only_to(app);
   return [options] { return run_render(*options); };
 }
 

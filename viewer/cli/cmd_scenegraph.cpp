@@ -302,7 +302,7 @@ Run register_scenegraph(CLI::App& app) {
   draw->add_option("--semantics", options->semantics,
                    "Evaluate with these semantics instead of the file's: scoped or sequential")
       ->check(CLI::IsMember({"scoped", "sequential"}));
-  options->theme.add_to(*draw);
+  options->theme.add_with_figure_only_to(*draw);
 
   CLI::App* walk = app.add_subcommand(
       "walkthrough", "Write a page that steps through the evaluation (frames in en and cs)");
@@ -315,7 +315,7 @@ Run register_scenegraph(CLI::App& app) {
   walk->add_option("--semantics", options->semantics,
                    "Evaluate with these semantics instead of the file's: scoped or sequential")
       ->check(CLI::IsMember({"scoped", "sequential"}));
-  options->theme.add_to(*walk);
+  options->theme.add_with_figure_only_to(*walk);
 
   return [options, check, eval, draw, walk] {
     if (check->parsed()) return run_check(*options);

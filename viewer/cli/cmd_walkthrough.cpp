@@ -88,7 +88,7 @@ Run register_walkthrough(CLI::App& app) {
   app.add_flag("--png", options->png, "Also write each frame as PNG");
   options->structure.add_to(app);
   options->traversal.add_to(app);
-  options->theme.add_to(app);
+  options->theme.add_with_figure_only_to(app);
   return [options] { return run_walkthrough(*options); };
 }
 

@@ -141,9 +141,16 @@ void ThemeArgs::add_to(CLI::App& app) {
   app.add_option("--lang", lang, "Caption language: en or cs")->check(CLI::IsMember({"en", "cs"}));
 }
 
+void ThemeArgs::add_with_figure_only_to(CLI::App& app) {
+  add_to(app);
+  app.add_flag("--figure-only", figure_only,
+               "Step frames without the header and the caption, for a slide with its own title");
+}
+
 render::Theme ThemeArgs::theme() const {
   render::Theme theme = theme_path.empty() ? render::Theme{} : render::load_theme(theme_path);
   if (!lang.empty()) theme.language = lang;
+  if (figure_only) theme.figure_only = true;
   return theme;
 }
 

@@ -54,12 +54,18 @@ struct TraversalArgs {
   TraversalOptions options() const;
 };
 
-/// The look of frames: a theme file and the caption language.
+/// The look of frames: a theme file, the caption language and, for the
+/// commands that draw step frames, --figure-only.
 struct ThemeArgs {
   std::string theme_path;
   std::string lang;
+  bool figure_only = false;
 
+  /// --theme and --lang.
   void add_to(CLI::App& app);
+  /// --theme, --lang and --figure-only (the theme's "figure_only"): for the
+  /// commands that draw the step frames of a traversal or an evaluation.
+  void add_with_figure_only_to(CLI::App& app);
   render::Theme theme() const;
 };
 

@@ -1,7 +1,8 @@
 // A frame is one step of a trace: a header line (step number, action, mode),
 // the scene panel on the left, the tree diagram and the stack on the right,
-// the caption across the bottom. The layout depends on the trace only, not
-// on the step, so that the panels stay put from page to page of a PDF.
+// the caption across the bottom (with theme.figure_only the panels alone).
+// The layout depends on the trace only, not on the step, so that the panels
+// stay put from page to page of a PDF.
 #include <algorithm>
 #include <cmath>
 
@@ -42,22 +43,25 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const Trace& 
   const double m = frame_margin(theme);
   const double W = theme.width, H = theme.height;
 
-  const double header_h = canvas.measure("Krok 1", frame_header_style(theme)).h + 4;
-  f.header = {m, m, W - 2 * m, header_h};
+  double top = m;
+  double bottom = H - m;
+  if (!theme.figure_only) {
+    const double header_h = canvas.measure("Krok 1", frame_header_style(theme)).h + 4;
+    f.header = {m, m, W - 2 * m, header_h};
 
-  // The caption: as tall as the longest one of the trace; smaller type when
-  // that would take more than a quarter of the frame.
-  std::vector<std::string> captions;
-  for (const TraceStep& step : trace.steps)
-    captions.push_back(caption_markup(caption_text(theme, step.caption)));
-  const CaptionFit fit = fit_captions(canvas, captions, std::max(15.0, theme.font_size * 1.15),
-                                      W - 2 * m, H, 0.25, 0.3);
-  const double caption_h = fit.height;
-  f.caption_size = fit.size;
-  f.caption = {m, H - m - caption_h, W - 2 * m, caption_h};
-
-  const double top = f.header.bottom() + 8;
-  const double bottom = f.caption.y - 10;
+    // The caption: as tall as the longest one of the trace; smaller type when
+    // that would take more than a quarter of the frame.
+    std::vector<std::string> captions;
+    for (const TraceStep& step : trace.steps)
+      captions.push_back(caption_markup(caption_text(theme, step.caption)));
+    const CaptionFit fit = fit_captions(canvas, captions, std::max(15.0, theme.font_size * 1.15),
+                                        W - 2 * m, H, 0.25, 0.3);
+    const double caption_h = fit.height;
+    f.caption_size = fit.size;
+    f.caption = {m, H - m - caption_h, W - 2 * m, caption_h};
+    top = f.header.bottom() + 8;
+    bottom = f.caption.y - 10;
+  }
   const Box region{m, top, W - 2 * m, std::max(10.0, bottom - top)};
 
   for (const TraceStep& step : trace.steps) {
@@ -280,12 +284,14 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
       break;
   }
 
-  const std::string number = std::to_string(std::min(index, std::max(0, count - 1)) + 1) + " / " +
-                             std::to_string(std::max(1, count));
-  draw_header(canvas, theme, layout.header, tr(theme, "Step ", "Krok ") + number,
-              action_text(theme, trace, step), mode_text(theme, trace));
-  draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
-            layout.header.bottom() + 3);
+  if (!theme.figure_only) {
+    const std::string number = std::to_string(std::min(index, std::max(0, count - 1)) + 1) + " / " +
+                               std::to_string(std::max(1, count));
+    draw_header(canvas, theme, layout.header, tr(theme, "Step ", "Krok ") + number,
+                action_text(theme, trace, step), mode_text(theme, trace));
+    draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
+              layout.header.bottom() + 3);
+  }
 
   draw_scene_panel(canvas, theme, trace.scene, scene, layout.scene);
   if (layout.stack.x > layout.tree.x) {
@@ -302,6 +308,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
   else
     draw_tree_panel(canvas, theme, trace.tree, tree, layout.tree);
   draw_stack_panel(canvas, theme, trace.tree, stack, layout.stack);
+  if (theme.figure_only) return;  // the slide's own text says what the caption would
 
   draw_rule(canvas, layout.caption.x, layout.caption.y - 5, layout.caption.right(),
             layout.caption.y - 5);

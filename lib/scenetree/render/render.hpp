@@ -39,6 +39,10 @@ struct Theme {
   std::string stack_marker = "#0072b2";
   std::string split_point = "#e69f00";
   bool show_grid_labels = true;
+  /// Step frames (traversals, scene-graph evaluations) without the header
+  /// line and the caption band: a figure for a slide with its own title and
+  /// text. Task sheets and the other figures keep their headings.
+  bool figure_only = false;
 };
 
 /// Reads a theme JSON file ({"language": "cs", "width": 1280, ...}); unknown

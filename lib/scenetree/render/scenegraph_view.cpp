@@ -2,10 +2,11 @@
 // action, semantics), the graph diagram on the left with the current node
 // highlighted, the scene drawn so far with the state below it in the middle,
 // the transform stack as a column of matrices with their product on the
-// right, the caption across the bottom. The layout depends on the graph and
-// the trace only, so the panels stay put from page to page of a PDF. The
-// task sheets of the scene-graph exercises reuse the diagram and the scene
-// (render_scenegraph_sheet, at the end).
+// right, the caption across the bottom (with theme.figure_only the panels
+// alone). The layout depends on the graph and the trace only, so the panels
+// stay put from page to page of a PDF. The task sheets of the scene-graph
+// exercises reuse the diagram and the scene (render_scenegraph_sheet, at the
+// end).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -1096,27 +1097,30 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
   FrameLayout f;
   const double m = frame_margin(theme);
   const double W = theme.width, H = theme.height;
-  const double header_h = canvas.measure("Krok 1", frame_header_style(theme)).h + 4;
-  f.header = {m, m, W - 2 * m, header_h};
+  double top = m;
+  double bottom = H - m;
+  if (!theme.figure_only) {
+    const double header_h = canvas.measure("Krok 1", frame_header_style(theme)).h + 4;
+    f.header = {m, m, W - 2 * m, header_h};
 
-  // Measuring every caption of a long trace would take long: the longest few.
-  std::vector<const EvaluationCaption*> longest;
-  for (const EvaluationStep& s : trace.steps) longest.push_back(&s.caption);
-  std::sort(longest.begin(), longest.end(), [&](const auto* x, const auto* y) {
-    return caption_of(theme, *x).size() > caption_of(theme, *y).size();
-  });
-  if (longest.size() > 8) longest.resize(8);
-  std::vector<std::string> captions;
-  for (const EvaluationCaption* c : longest)
-    captions.push_back(caption_markup(caption_of(theme, *c)));
-  const CaptionFit fit = fit_captions(canvas, captions, std::max(14.0, theme.font_size * 1.1),
-                                      W - 2 * m, H, 0.2, 0.25);
-  const double caption_h = fit.height;
-  f.caption_size = fit.size;
-  f.caption = {m, H - m - caption_h, W - 2 * m, caption_h};
-
-  const double top = f.header.bottom() + 8;
-  const double bottom = f.caption.y - 10;
+    // Measuring every caption of a long trace would take long: the longest few.
+    std::vector<const EvaluationCaption*> longest;
+    for (const EvaluationStep& s : trace.steps) longest.push_back(&s.caption);
+    std::sort(longest.begin(), longest.end(), [&](const auto* x, const auto* y) {
+      return caption_of(theme, *x).size() > caption_of(theme, *y).size();
+    });
+    if (longest.size() > 8) longest.resize(8);
+    std::vector<std::string> captions;
+    for (const EvaluationCaption* c : longest)
+      captions.push_back(caption_markup(caption_of(theme, *c)));
+    const CaptionFit fit = fit_captions(canvas, captions, std::max(14.0, theme.font_size * 1.1),
+                                        W - 2 * m, H, 0.2, 0.25);
+    const double caption_h = fit.height;
+    f.caption_size = fit.size;
+    f.caption = {m, H - m - caption_h, W - 2 * m, caption_h};
+    top = f.header.bottom() + 8;
+    bottom = f.caption.y - 10;
+  }
   const Box region{m, top, W - 2 * m, std::max(10.0, bottom - top)};
   const double gap = 14;
   for (const EvaluationStep& s : trace.steps)
@@ -1210,12 +1214,14 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   }
   if (step.action == EvaluationAction::done) marks.done.assign(marks.done.size(), 0);
 
-  const std::string number = std::to_string(index + 1) + " / " + std::to_string(count);
-  draw_header(canvas, theme, layout.header, tr(theme, "Step ", "Krok ") + number,
-              action_markup(theme, graph, evaluation, step),
-              semantics_text(theme, evaluation.semantics));
-  draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
-            layout.header.bottom() + 3);
+  if (!theme.figure_only) {
+    const std::string number = std::to_string(index + 1) + " / " + std::to_string(count);
+    draw_header(canvas, theme, layout.header, tr(theme, "Step ", "Krok ") + number,
+                action_markup(theme, graph, evaluation, step),
+                semantics_text(theme, evaluation.semantics));
+    draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
+              layout.header.bottom() + 3);
+  }
 
   draw_panel_title(canvas, theme, tr(theme, "Scene graph", "Graf scény"), layout.diagram);
   draw_diagram(canvas, theme, graph, layout.graph, marks);
@@ -1236,6 +1242,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   draw_state_panel(canvas, theme, graph, evaluation, step, layout.state);
   draw_rule(canvas, layout.stack.x - 7, layout.stack.y, layout.stack.x - 7, layout.stack.bottom());
   draw_stack_column(canvas, theme, graph, step, layout.max_entries, layout.stack);
+  if (theme.figure_only) return;  // the slide's own text says what the caption would
 
   draw_rule(canvas, layout.caption.x, layout.caption.y - 5, layout.caption.right(),
             layout.caption.y - 5);

@@ -101,6 +101,8 @@ Theme theme_from_json(const json& value, const std::string& file, const std::str
       theme.font_size = read.number(item, 200);
     } else if (key == "show_grid_labels") {
       theme.show_grid_labels = read.boolean(item);
+    } else if (key == "figure_only") {
+      theme.figure_only = read.boolean(item);
     } else if (key == "background") {
       theme.background = read.color(item);
     } else if (key == "text") {
