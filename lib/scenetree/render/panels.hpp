@@ -72,6 +72,9 @@ std::vector<double> layout_tree_x(const TreeModel& tree, const std::vector<doubl
                                   double gap);
 void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
                      const TreeMarks& marks, const Box& box);
+/// The width the tree diagram takes at full scale: a wider panel draws it no
+/// larger, a narrower one shrinks it.
+double tree_panel_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree);
 
 /// What the stack panel shows.
 struct StackMarks {

@@ -159,6 +159,62 @@ std::vector<double> layout_tree_x(const TreeModel& tree, const std::vector<doubl
   return x;
 }
 
+namespace {
+
+TextStyle node_label_style(const Theme& theme) {
+  TextStyle style;
+  style.size = theme.font_size * 0.95;
+  style.bold = true;
+  style.color = parse_color(theme.text);
+  return style;
+}
+
+// The diagram at full scale: the nodes' labels and widths, their x centres,
+// and the extent of the whole.
+struct FullScaleTree {
+  double node_h = 0;
+  std::vector<std::string> labels;
+  std::vector<double> widths;
+  std::vector<double> x;
+  double min_x = 0;
+  double total_w = 1;
+};
+
+FullScaleTree full_scale_tree(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
+                              const std::vector<int>& depth) {
+  const int n = static_cast<int>(tree.nodes.size());
+  const TextStyle label_style = node_label_style(theme);
+  FullScaleTree out;
+  out.node_h = theme.font_size * 2.0;
+  out.widths.assign(n, out.node_h);
+  out.labels.resize(n);
+  for (int id = 0; id < n; ++id) {
+    out.labels[id] = escape_markup(node_label(tree, id));
+    const double tw = canvas.measure(out.labels[id], label_style).w;
+    out.widths[id] = std::max(out.node_h, tw + (tree.nodes[id].is_leaf() ? 14 : 10));
+  }
+  const double gap = out.node_h * 0.5;
+  out.x = layout_tree_x(tree, out.widths, gap);
+  double max_x = 0;
+  bool any = false;
+  for (int id = 0; id < n; ++id) {
+    if (depth[id] < 0) continue;
+    const double l = out.x[id] - out.widths[id] / 2, r = out.x[id] + out.widths[id] / 2;
+    out.min_x = any ? std::min(out.min_x, l) : l;
+    max_x = any ? std::max(max_x, r) : r;
+    any = true;
+  }
+  out.total_w = std::max(1.0, max_x - out.min_x);
+  return out;
+}
+
+}  // namespace
+
+double tree_panel_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree) {
+  if (tree.nodes.empty()) return 0;
+  return full_scale_tree(canvas, theme, tree, node_depths(tree)).total_w + 8;
+}
+
 void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
                      const TreeMarks& marks, const Box& box) {
   const Group group(canvas, "tree");
@@ -181,33 +237,17 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
   const int levels = 1 + *std::max_element(depth.begin(), depth.end());
 
   // Sizes at full scale, then one factor so that the tree fits the panel.
-  TextStyle label_style;
-  label_style.size = theme.font_size * 0.95;
-  label_style.bold = true;
-  label_style.color = text;
+  const TextStyle label_style = node_label_style(theme);
   TextStyle tag_style;
   tag_style.size = theme.font_size * 0.72;
   tag_style.italic = true;
-  const double node_h = theme.font_size * 2.0;
-  std::vector<double> widths(n, node_h);
-  std::vector<std::string> labels(n);
-  for (int id = 0; id < n; ++id) {
-    labels[id] = escape_markup(node_label(tree, id));
-    const double tw = canvas.measure(labels[id], label_style).w;
-    widths[id] = std::max(node_h, tw + (tree.nodes[id].is_leaf() ? 14 : 10));
-  }
-  const double gap = node_h * 0.5;
-  std::vector<double> x = layout_tree_x(tree, widths, gap);
-  double min_x = 0, max_x = 0;
-  bool any = false;
-  for (int id = 0; id < n; ++id) {
-    if (depth[id] < 0) continue;
-    const double l = x[id] - widths[id] / 2, r = x[id] + widths[id] / 2;
-    min_x = any ? std::min(min_x, l) : l;
-    max_x = any ? std::max(max_x, r) : r;
-    any = true;
-  }
-  const double total_w = std::max(1.0, max_x - min_x);
+  const FullScaleTree full = full_scale_tree(canvas, theme, tree, depth);
+  const double node_h = full.node_h;
+  const std::vector<std::string>& labels = full.labels;
+  const std::vector<double>& widths = full.widths;
+  const std::vector<double>& x = full.x;
+  const double min_x = full.min_x;
+  const double total_w = full.total_w;
 
   const double badge = node_h * 0.62;
   const double tag_h = canvas.measure("far", tag_style).h + 2;
