@@ -86,18 +86,21 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const Trace& 
 
   // Landscape: the scene takes up to 71% of the width, as much as its aspect
   // allows, centred in the height; the tree and the stack share the rest.
-  // A region less wide than that of a 16:9 frame with its header and caption
-  // (4:3, 16:10, a figure alone) leaves a scene bounded by its width room
-  // above and below, and a fixed share would squeeze the diagram or widen
-  // it past its size: there the column is as wide as the diagram at full
-  // size (the stack fits into less), and the scene has the rest.
+  // On a 4:3 or 16:10 page, or without the header and the caption, a scene
+  // bounded by its width leaves room above and below it, and a fixed share
+  // would squeeze the diagram or widen it past its size: there the column
+  // is as wide as the diagram at full size (the stack fits into less), and
+  // the scene has the rest. On a 16:9 page the scene keeps at least the
+  // share it has beside a header and a caption, so that leaving them out
+  // never makes it smaller.
   double scene_share = 0.71;
-  if (region.w < region.h * 1.9) {
+  const bool wide_page = W >= H * 1.7;
+  if (!wide_page || theme.figure_only) {
     const double diagram = structure_facts(trace.structure).cell_walk
                                ? theme.font_size * 18
                                : tree_panel_width(canvas, theme, trace.tree);
     const double column = std::max(diagram, theme.font_size * 12);
-    scene_share = std::clamp((region.w - gap - column) / region.w, 0.55, 0.8);
+    scene_share = std::clamp((region.w - gap - column) / region.w, wide_page ? 0.71 : 0.55, 0.8);
   }
   const Box scene_room{region.x, region.y, region.w * scene_share, region.h};
   const Box used = scene_panel_extent(canvas, theme, trace.scene, base_marks(trace), scene_room);
