@@ -334,7 +334,10 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
     style.color = mix(text, white, 0.2);
     style.halo = true;
     const Box size = canvas.measure(tr(theme, en, cs), style);
-    Box t{b.cx() - size.w / 2, b.bottom() + 1, size.w, size.h};
+    // Centred under the node, but inside the panel ("vzdálenější" under a
+    // node at its edge would be cut).
+    const double x = std::max(box.x, std::min(b.cx() - size.w / 2, box.right() - size.w));
+    Box t{x, b.bottom() + 1, size.w, size.h};
     for (const Box& other : tags) {
       if (t.x < other.right() + 4 && other.x < t.right() + 4 && t.y < other.bottom() &&
           other.y < t.bottom()) {
