@@ -269,6 +269,46 @@ double legend_height(const Theme& theme) {
   return theme.font_size * 1.5;
 }
 
+// The node kinds present in the graph, in the legend's order.
+std::vector<GraphNodeType> legend_kinds(const SceneGraph& graph) {
+  std::vector<GraphNodeType> kinds;
+  for (GraphNodeType t : {GraphNodeType::group, GraphNodeType::separator, GraphNodeType::transform,
+                          GraphNodeType::property, GraphNodeType::shape, GraphNodeType::light,
+                          GraphNodeType::camera, GraphNodeType::use}) {
+    bool present = false;
+    for (const GraphNode& n : graph.nodes()) present = present || n.type == t;
+    if (present) kinds.push_back(t);
+  }
+  return kinds;
+}
+
+TextStyle legend_style(const Theme& theme) {
+  return text_style(theme, theme.font_size * 0.72);
+}
+
+// An entry of the legend: its icon, its name and the space after it.
+double legend_entry_width(const Canvas& canvas, const Theme& theme, GraphNodeType type) {
+  const TextStyle style = legend_style(theme);
+  const double icon_w = style.size * 1.3 * 1.6;
+  return icon_w + 4 + canvas.measure(escape_markup(kind_name(theme, type)), style).w + 12;
+}
+
+// The rows the legend wraps into at `width`; two at least, so that the
+// diagram above it does not move with the graph's kinds.
+int legend_rows(const Canvas& canvas, const Theme& theme, const SceneGraph& graph, double width) {
+  int rows = 1;
+  double x = 0;
+  for (GraphNodeType t : legend_kinds(graph)) {
+    const double w = legend_entry_width(canvas, theme, t);
+    if (x + w > width && x > 0) {
+      ++rows;
+      x = 0;
+    }
+    x += w;
+  }
+  return std::max(2, rows);
+}
+
 // `max_scale` > 1 lets a small graph grow to fill a page of its own.
 DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                              const Box& area, bool with_legend, double max_scale = 1) {
@@ -278,7 +318,7 @@ DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const Sce
   if (count == 0) return out;
   Box box = area;
   if (with_legend) {
-    const double lh = legend_height(theme) * 2;
+    const double lh = legend_height(theme) * legend_rows(canvas, theme, graph, box.w);
     out.legend = {box.x, box.bottom() - lh, box.w, lh};
     box.h = std::max(10.0, box.h - lh - 4);
   }
@@ -378,25 +418,18 @@ void draw_legend(const Canvas& canvas, const Theme& theme, const SceneGraph& gra
   const Group group(canvas, "legend");
   if (box.h <= 0) return;
   Drawing& pen = canvas.pen();
-  std::vector<GraphNodeType> kinds;
-  for (GraphNodeType t : {GraphNodeType::group, GraphNodeType::separator, GraphNodeType::transform,
-                          GraphNodeType::property, GraphNodeType::shape, GraphNodeType::light,
-                          GraphNodeType::camera, GraphNodeType::use}) {
-    bool present = false;
-    for (const GraphNode& n : graph.nodes()) present = present || n.type == t;
-    if (present) kinds.push_back(t);
-  }
-  TextStyle style = text_style(theme, theme.font_size * 0.72);
+  const TextStyle style = legend_style(theme);
   const double icon_h = style.size * 1.3;
   const double icon_w = icon_h * 1.6;
+  const double row_h = legend_height(theme);
   double x = box.x;
-  double y = box.y + (box.h / 2 - icon_h) / 2;
-  for (GraphNodeType t : kinds) {
+  double y = box.y + (row_h - icon_h) / 2;
+  for (GraphNodeType t : legend_kinds(graph)) {
     const std::string name = kind_name(theme, t);
-    const double w = icon_w + 4 + canvas.measure(escape_markup(name), style).w + 12;
+    const double w = legend_entry_width(canvas, theme, t);
     if (x + w > box.right() && x > box.x) {
       x = box.x;
-      y += box.h / 2;
+      y += row_h;
     }
     const Box icon{x, y, icon_w, icon_h};
     const KindLook look = look_of(t);
@@ -1143,6 +1176,7 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
   const double top_y = region.y + std::max(0.0, (region.h - scene_h - state_h - 8) / 3);
   f.scene = {mid_x, top_y, mid_w, scene_h};
   f.state = {mid_x, f.scene.bottom() + 8, mid_w, state_h};
+
   f.graph = layout_diagram(canvas, theme, graph,
                            {f.diagram.x, f.diagram.y + theme.font_size * 1.4, f.diagram.w,
                             f.diagram.h - theme.font_size * 1.4},
