@@ -1177,6 +1177,25 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
   f.scene = {mid_x, top_y, mid_w, scene_h};
   f.state = {mid_x, f.scene.bottom() + 8, mid_w, state_h};
 
+  // A figure alone, or a page less wide than 16:9, has height to spare: the
+  // scene may take the width of the middle and the stack's column together,
+  // the state and the stack side by side under it, when that draws it larger.
+  if (theme.figure_only || W < H * 1.7) {
+    const double right_w = region.right() - mid_x;
+    const int rows = std::max(1, f.max_entries) + 1;
+    const double stack_need = rows * theme.font_size * 0.85 * 3.4 + theme.font_size * 2 + 4;
+    const double band_h = std::min(std::max(state_h, stack_need), region.h * 0.45);
+    const Box wide_room{mid_x, region.y + title_h, right_w,
+                        region.h - band_h - 8 - title_h - theme.font_size * 0.9};
+    const Box wide = scene_box(f.window, wide_room);
+    if (wide.w * wide.h > used.w * used.h * 1.05) {
+      const double wide_h = wide.h + title_h + theme.font_size * 0.9;
+      const double y = region.y + std::max(0.0, (region.h - wide_h - band_h - 8) / 3);
+      f.scene = {mid_x, y, right_w, wide_h};
+      f.stack = {region.right() - stack_w, f.scene.bottom() + 8, stack_w, band_h};
+      f.state = {mid_x, f.stack.y, f.stack.x - gap - mid_x, state_h};
+    }
+  }
   f.graph = layout_diagram(canvas, theme, graph,
                            {f.diagram.x, f.diagram.y + theme.font_size * 1.4, f.diagram.w,
                             f.diagram.h - theme.font_size * 1.4},
