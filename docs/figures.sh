@@ -8,7 +8,9 @@
 # chosen from a walkthrough are copied into docs/images/ (English) and
 # docs/images/cs/ (`--lang cs`). The player's screenshot, docs/images/player.png,
 # is taken by the browser tests (Chromium, Node.js); set SCENETREE_SKIP_PLAYER=1
-# to leave it as it is.
+# to leave it as it is. The pages of the Beamer decks (docs/examples/beamer/,
+# beamer.md) are compiled and drawn when pdflatex with Beamer and pdftoppm
+# are installed, and left as they are otherwise.
 set -euo pipefail
 
 if [ ! -f docs/figures.sh ] || [ ! -d exercises ]; then
@@ -45,6 +47,41 @@ frame() {
   echo "figures: docs/images/$2 <- $1"
 }
 made() { echo "figures: docs/images/$1"; }
+# deck NAME PAGE IMAGE [PAGE IMAGE ...]: compiles docs/examples/beamer/NAME.tex
+# in the current folder with pdfLaTeX (twice: the footline counts the
+# frames), stops on an overfull or underfull box, and draws each PAGE into
+# docs/images/IMAGE (pdftoppm, 60 dpi). scenetree needs no TeX: without
+# pdflatex, Beamer or pdftoppm the images are left as they are.
+deck() {
+  local name=$1
+  shift
+  if ! command -v pdflatex >/dev/null || ! command -v pdftoppm >/dev/null ||
+    ! kpsewhich beamer.cls >/dev/null 2>&1; then
+    while [ $# -gt 1 ]; do
+      echo "figures: docs/images/$2 left as it is (no pdflatex with Beamer, or no pdftoppm)"
+      shift 2
+    done
+    return
+  fi
+  cp "$repo/docs/examples/beamer/$name.tex" .
+  local run
+  for run in 1 2; do
+    if ! pdflatex -interaction=nonstopmode -halt-on-error "$name.tex" >/dev/null; then
+      tail -n 20 "$name.log" >&2
+      echo "figures: pdflatex $name.tex failed" >&2
+      exit 1
+    fi
+  done
+  if grep -E 'Overfull|Underfull' "$name.log" >&2; then
+    echo "figures: $name.tex: a box does not fit (above)" >&2
+    exit 1
+  fi
+  while [ $# -gt 1 ]; do
+    pdftoppm -png -r 60 -f "$1" -l "$1" -singlefile "$name.pdf" "$images/${2%.png}"
+    made "$2"
+    shift 2
+  done
+}
 
 # ---------------------------------------------------------------- English
 workdir en
@@ -108,6 +145,14 @@ frame grid-lw/frames/step-01.png lecture-wrong-grid-step-01.png
 # beamer.md and cs/beamer.md (the theme draws in Czech)
 scenetree walkthrough exercises/KD1.json --theme docs/examples/theme-slides.json -o kd1-slides --png >/dev/null
 frame kd1-slides/frames/step-03.png theme-slides-step-03.png
+
+# beamer.md, "A figure under a frame title": the frames of the two decks
+# (the 16:9 deck's full frame is kd1/ above), the decks, a page each.
+scenetree walkthrough exercises/KD1.json --theme docs/examples/theme-figure-16x9.json -o kd1-figure >/dev/null
+scenetree walkthrough exercises/KD1.json --theme docs/examples/theme-figure-4x3.json -o kd1-4x3 >/dev/null
+scenetree walkthrough exercises/KD1.json --theme docs/examples/theme-figure-16x10.json -o kd1-16x10 >/dev/null
+deck kd1-figure-169 1 beamer-169-title.png 2 beamer-169-plain.png
+deck kd1-figure-43 1 beamer-43-title.png 2 beamer-43-16x10.png
 
 # formats.md
 scenetree render docs/examples/lecture-kd.json -o docs/images/lecture-kd-scene.png
@@ -223,6 +268,13 @@ frame grid-lw/frames/step-01.png cs/lecture-wrong-grid-step-01.png
 # cs/bsp.md
 scenetree walkthrough exercises/BSP1.json -o bsp1 --png --lang cs >/dev/null
 frame bsp1/frames/step-03.png cs/bsp1-step-03.png
+
+# cs/beamer.md, „Obrázek pod titulkem framu“ (the 16:9 deck's full frame is kd1/ above)
+scenetree walkthrough exercises/KD1.json --theme docs/examples/theme-figure-16x9.json --lang cs -o kd1-figure >/dev/null
+scenetree walkthrough exercises/KD1.json --theme docs/examples/theme-figure-4x3.json --lang cs -o kd1-4x3 >/dev/null
+scenetree walkthrough exercises/KD1.json --theme docs/examples/theme-figure-16x10.json --lang cs -o kd1-16x10 >/dev/null
+deck kd1-figure-169-cs 1 cs/beamer-169-title.png 2 cs/beamer-169-plain.png
+deck kd1-figure-43-cs 1 cs/beamer-43-title.png 2 cs/beamer-43-16x10.png
 
 # cs/volumes.md
 scenetree volumes exercises/scenes/bv-shapes.json --lang cs -o docs/images/cs/volumes-bv-shapes.png
