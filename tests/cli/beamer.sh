@@ -98,8 +98,8 @@ for cmd in "walkthrough" "render" "demo" "scenegraph render" "scenegraph walkthr
   check "$cmd --help offers --figure-only" grep -q -- '--figure-only' <("$ST" $cmd --help 2>&1)
 done
 expect_exit 0 "$ST" exercise sheet KD1 -o "$TMP/sheet.pdf"
-run "$ST" exercise sheet KD1 --figure-only -o "$TMP/sheet-figure.pdf"
-check "a task sheet takes no --figure-only (it is a page, not a figure)" test "$RC" -ne 0
+# a task sheet is a page, not a figure: it takes no --figure-only
+expect_error 2 'not expected: --figure-only' "$ST" exercise sheet KD1 --figure-only -o "$TMP/sheet-figure.pdf"
 expect_no_file "$TMP/sheet-figure.pdf"
 
 # --- the key's check -----------------------------------------------------------------
