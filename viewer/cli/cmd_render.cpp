@@ -121,7 +121,7 @@ Run register_render(CLI::App& app) {
                  "Draw step N of a trace, counted from 1 as the frames are (default: all "
                  "pages of a PDF, else the last)")
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
-  options->theme.add_to(app);
+  options->theme.add_with_figure_only_to(app);
   return [options] { return run_render(*options); };
 }
 

@@ -2,10 +2,11 @@
 // action, semantics), the graph diagram on the left with the current node
 // highlighted, the scene drawn so far with the state below it in the middle,
 // the transform stack as a column of matrices with their product on the
-// right, the caption across the bottom. The layout depends on the graph and
-// the trace only, so the panels stay put from page to page of a PDF. The
-// task sheets of the scene-graph exercises reuse the diagram and the scene
-// (render_scenegraph_sheet, at the end).
+// right, the caption across the bottom (with theme.figure_only the panels
+// alone). The layout depends on the graph and the trace only, so the panels
+// stay put from page to page of a PDF. The task sheets of the scene-graph
+// exercises reuse the diagram and the scene (render_scenegraph_sheet, at the
+// end).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -268,6 +269,46 @@ double legend_height(const Theme& theme) {
   return theme.font_size * 1.5;
 }
 
+// The node kinds present in the graph, in the legend's order.
+std::vector<GraphNodeType> legend_kinds(const SceneGraph& graph) {
+  std::vector<GraphNodeType> kinds;
+  for (GraphNodeType t : {GraphNodeType::group, GraphNodeType::separator, GraphNodeType::transform,
+                          GraphNodeType::property, GraphNodeType::shape, GraphNodeType::light,
+                          GraphNodeType::camera, GraphNodeType::use}) {
+    bool present = false;
+    for (const GraphNode& n : graph.nodes()) present = present || n.type == t;
+    if (present) kinds.push_back(t);
+  }
+  return kinds;
+}
+
+TextStyle legend_style(const Theme& theme) {
+  return text_style(theme, legible_size(theme, 0.72));
+}
+
+// An entry of the legend: its icon, its name and the space after it.
+double legend_entry_width(const Canvas& canvas, const Theme& theme, GraphNodeType type) {
+  const TextStyle style = legend_style(theme);
+  const double icon_w = style.size * 1.3 * 1.6;
+  return icon_w + 4 + canvas.measure(escape_markup(kind_name(theme, type)), style).w + 12;
+}
+
+// The rows the legend wraps into at `width`; two at least, so that the
+// diagram above it does not move with the graph's kinds.
+int legend_rows(const Canvas& canvas, const Theme& theme, const SceneGraph& graph, double width) {
+  int rows = 1;
+  double x = 0;
+  for (GraphNodeType t : legend_kinds(graph)) {
+    const double w = legend_entry_width(canvas, theme, t);
+    if (x + w > width && x > 0) {
+      ++rows;
+      x = 0;
+    }
+    x += w;
+  }
+  return std::max(2, rows);
+}
+
 // `max_scale` > 1 lets a small graph grow to fill a page of its own.
 DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                              const Box& area, bool with_legend, double max_scale = 1) {
@@ -277,7 +318,7 @@ DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const Sce
   if (count == 0) return out;
   Box box = area;
   if (with_legend) {
-    const double lh = legend_height(theme) * 2;
+    const double lh = legend_height(theme) * legend_rows(canvas, theme, graph, box.w);
     out.legend = {box.x, box.bottom() - lh, box.w, lh};
     box.h = std::max(10.0, box.h - lh - 4);
   }
@@ -377,25 +418,18 @@ void draw_legend(const Canvas& canvas, const Theme& theme, const SceneGraph& gra
   const Group group(canvas, "legend");
   if (box.h <= 0) return;
   Drawing& pen = canvas.pen();
-  std::vector<GraphNodeType> kinds;
-  for (GraphNodeType t : {GraphNodeType::group, GraphNodeType::separator, GraphNodeType::transform,
-                          GraphNodeType::property, GraphNodeType::shape, GraphNodeType::light,
-                          GraphNodeType::camera, GraphNodeType::use}) {
-    bool present = false;
-    for (const GraphNode& n : graph.nodes()) present = present || n.type == t;
-    if (present) kinds.push_back(t);
-  }
-  TextStyle style = text_style(theme, legible_size(theme, 0.72));
+  const TextStyle style = legend_style(theme);
   const double icon_h = style.size * 1.3;
   const double icon_w = icon_h * 1.6;
+  const double row_h = legend_height(theme);
   double x = box.x;
-  double y = box.y + (box.h / 2 - icon_h) / 2;
-  for (GraphNodeType t : kinds) {
+  double y = box.y + (row_h - icon_h) / 2;
+  for (GraphNodeType t : legend_kinds(graph)) {
     const std::string name = kind_name(theme, t);
-    const double w = icon_w + 4 + canvas.measure(escape_markup(name), style).w + 12;
+    const double w = legend_entry_width(canvas, theme, t);
     if (x + w > box.right() && x > box.x) {
       x = box.x;
-      y += box.h / 2;
+      y += row_h;
     }
     const Box icon{x, y, icon_w, icon_h};
     const KindLook look = look_of(t);
@@ -1105,27 +1139,30 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
   FrameLayout f;
   const double m = frame_margin(theme);
   const double W = theme.width, H = theme.height;
-  const double header_h = canvas.measure("Krok 1", frame_header_style(theme)).h + 4;
-  f.header = {m, m, W - 2 * m, header_h};
+  double top = m;
+  double bottom = H - m;
+  if (!theme.figure_only) {
+    const double header_h = canvas.measure("Krok 1", frame_header_style(theme)).h + 4;
+    f.header = {m, m, W - 2 * m, header_h};
 
-  // Measuring every caption of a long trace would take long: the longest few.
-  std::vector<const EvaluationCaption*> longest;
-  for (const EvaluationStep& s : trace.steps) longest.push_back(&s.caption);
-  std::sort(longest.begin(), longest.end(), [&](const auto* x, const auto* y) {
-    return caption_of(theme, *x).size() > caption_of(theme, *y).size();
-  });
-  if (longest.size() > 8) longest.resize(8);
-  std::vector<std::string> captions;
-  for (const EvaluationCaption* c : longest)
-    captions.push_back(caption_markup(caption_of(theme, *c)));
-  const CaptionFit fit = fit_captions(canvas, captions, std::max(14.0, theme.font_size * 1.1),
-                                      W - 2 * m, H, 0.2, 0.25);
-  const double caption_h = fit.height;
-  f.caption_size = fit.size;
-  f.caption = {m, H - m - caption_h, W - 2 * m, caption_h};
-
-  const double top = f.header.bottom() + 8;
-  const double bottom = f.caption.y - 10;
+    // Measuring every caption of a long trace would take long: the longest few.
+    std::vector<const EvaluationCaption*> longest;
+    for (const EvaluationStep& s : trace.steps) longest.push_back(&s.caption);
+    std::sort(longest.begin(), longest.end(), [&](const auto* x, const auto* y) {
+      return caption_of(theme, *x).size() > caption_of(theme, *y).size();
+    });
+    if (longest.size() > 8) longest.resize(8);
+    std::vector<std::string> captions;
+    for (const EvaluationCaption* c : longest)
+      captions.push_back(caption_markup(caption_of(theme, *c)));
+    const CaptionFit fit = fit_captions(canvas, captions, std::max(14.0, theme.font_size * 1.1),
+                                        W - 2 * m, H, 0.2, 0.25);
+    const double caption_h = fit.height;
+    f.caption_size = fit.size;
+    f.caption = {m, H - m - caption_h, W - 2 * m, caption_h};
+    top = f.header.bottom() + 8;
+    bottom = f.caption.y - 10;
+  }
   const Box region{m, top, W - 2 * m, std::max(10.0, bottom - top)};
   const double gap = 14;
   for (const EvaluationStep& s : trace.steps)
@@ -1148,6 +1185,26 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
   const double top_y = region.y + std::max(0.0, (region.h - scene_h - state_h - 8) / 3);
   f.scene = {mid_x, top_y, mid_w, scene_h};
   f.state = {mid_x, f.scene.bottom() + 8, mid_w, state_h};
+
+  // A figure alone, or a page less wide than 16:9, has height to spare: the
+  // scene may take the width of the middle and the stack's column together,
+  // the state and the stack side by side under it, when that draws it larger.
+  if (theme.figure_only || W < H * 1.7) {
+    const double right_w = region.right() - mid_x;
+    const int rows = std::max(1, f.max_entries) + 1;
+    const double stack_need = rows * theme.font_size * 0.85 * 3.4 + theme.font_size * 2 + 4;
+    const double band_h = std::min(std::max(state_h, stack_need), region.h * 0.45);
+    const Box wide_room{mid_x, region.y + title_h, right_w,
+                        region.h - band_h - 8 - title_h - theme.font_size * 0.9};
+    const Box wide = scene_box(f.window, wide_room);
+    if (wide.w * wide.h > used.w * used.h * 1.05) {
+      const double wide_h = wide.h + title_h + theme.font_size * 0.9;
+      const double y = region.y + std::max(0.0, (region.h - wide_h - band_h - 8) / 3);
+      f.scene = {mid_x, y, right_w, wide_h};
+      f.stack = {region.right() - stack_w, f.scene.bottom() + 8, stack_w, band_h};
+      f.state = {mid_x, f.stack.y, f.stack.x - gap - mid_x, state_h};
+    }
+  }
   f.graph = layout_diagram(canvas, theme, graph,
                            {f.diagram.x, f.diagram.y + theme.font_size * 1.4, f.diagram.w,
                             f.diagram.h - theme.font_size * 1.4},
@@ -1219,12 +1276,14 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   }
   if (step.action == EvaluationAction::done) marks.done.assign(marks.done.size(), 0);
 
-  const std::string number = std::to_string(index + 1) + " / " + std::to_string(count);
-  draw_header(canvas, theme, layout.header, tr(theme, "Step ", "Krok ") + number,
-              action_markup(theme, graph, evaluation, step),
-              semantics_text(theme, evaluation.semantics));
-  draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
-            layout.header.bottom() + 3);
+  if (!theme.figure_only) {
+    const std::string number = std::to_string(index + 1) + " / " + std::to_string(count);
+    draw_header(canvas, theme, layout.header, tr(theme, "Step ", "Krok ") + number,
+                action_markup(theme, graph, evaluation, step),
+                semantics_text(theme, evaluation.semantics));
+    draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
+              layout.header.bottom() + 3);
+  }
 
   draw_panel_title(canvas, theme, tr(theme, "Scene graph", "Graf scény"), layout.diagram);
   draw_diagram(canvas, theme, graph, layout.graph, marks);
@@ -1245,6 +1304,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   draw_state_panel(canvas, theme, graph, evaluation, step, layout.state);
   draw_rule(canvas, layout.stack.x - 7, layout.stack.y, layout.stack.x - 7, layout.stack.bottom());
   draw_stack_column(canvas, theme, graph, step, layout.max_entries, layout.stack);
+  if (theme.figure_only) return;  // the slide's own text says what the caption would
 
   draw_rule(canvas, layout.caption.x, layout.caption.y - 5, layout.caption.right(),
             layout.caption.y - 5);
