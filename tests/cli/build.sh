@@ -138,7 +138,7 @@ expect_error 1 "$TMP" "$ST" build "$SCENE" -o "$TMP"
 # file keeps the full numbers.
 BV1=$SRC/exercises/scenes/bv1.json
 expect_exit 0 "$ST" build "$BV1" --structure bvh --method median -o "$TMP/bv1-median.json"
-expect_stderr_line '^bvh: 13 nodes \(6 inner, 7 leaves, 0 empty\), 7 references, 0 cut objects, depth 3, box area 350\.3, sibling overlap 7\.45 -> '
+expect_stderr_line '^bvh: 13 nodes \(6 inner, 7 leaves, 0 empty\), 7 references, depth 3, box area 350\.3, sibling overlap 7\.45 -> '
 check "no number of more than two decimals in the stats" bash -c '! grep -qE "[0-9]\.[0-9]{3}" "$1"' _ "$ERR"
 expect_json_value "the file keeps the full number" "$TMP/bv1-median.json" 'd["stats"]["total_area"] != round(d["stats"]["total_area"], 2)' true
 for s in circletree obbtree; do

@@ -18,7 +18,7 @@ expect_json_value "quadtree children" "$TMP/quad.json" 'len(d["root"]["children"
 
 CASE="bvh build"
 expect_exit 0 "$ST" build "$BV1" --structure bvh -o "$TMP/bvh.json"
-expect_stderr_line '^bvh: 13 nodes \(6 inner, 7 leaves, 0 empty\), 7 references, 0 cut objects, depth 4, box area 258.75, sibling overlap 0 -> '
+expect_stderr_line '^bvh: 13 nodes \(6 inner, 7 leaves, 0 empty\), 7 references, depth 4, box area 258.75, sibling overlap 0 -> '
 expect_json_value "bvh space redundancy" "$TMP/bvh.json" '[d["stats"]["total_area"], d["stats"]["sibling_overlap"]]' '[258.75, 0]'
 expect_json_value "bvh root box" "$TMP/bvh.json" 'd["root"]["box"]' '[1, 0.8, 15, 9]'
 expect_json_value "bvh root has no cell" "$TMP/bvh.json" '"cell" in d["root"]' false

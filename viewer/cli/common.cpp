@@ -265,8 +265,13 @@ std::string describe_stats(const TreeStats& s, std::optional<StructureKind> stru
       structure ? std::optional(structure_facts(*structure).layout) : std::nullopt;
   return std::to_string(s.nodes) + " nodes (" + std::to_string(s.inner) + " inner, " +
          std::to_string(s.leaves) + " leaves, " + std::to_string(s.empty_leaves) + " empty), " +
-         std::to_string(s.references) + " references, " + std::to_string(s.cut_objects) +
-         " cut objects, depth " + std::to_string(s.depth) +
+         std::to_string(s.references) + " references, " +
+         // A BVH's boxes never cut a body: a count of cuts says nothing there (a
+         // volume tree's counts the bodies whose edges went to several leaves).
+         (layout == NodeLayout::boxes ? std::string()
+                           : std::to_string(s.cut_objects) +
+                                 (s.cut_objects == 1 ? " cut object, " : " cut objects, ")) +
+         "depth " + std::to_string(s.depth) +
          (layout == NodeLayout::boxes ? ", box area " + number(s.total_area) +
                                             ", sibling overlap " + number(s.sibling_overlap)
           : layout == NodeLayout::body_volumes
