@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -144,15 +146,10 @@ TEST_F(CatalogueLabels, NoTextBelowTheMinimumAtProjectorSize) {
 // (leaves in rows). The list may only shrink: a figure that meets the
 // minimum must leave it, and no other may join it.
 const std::set<std::string> kDiagramsStillBelowTheMinimum = {
-    "BT1 sheet (cs)",         "BT1 sheet (en)",         "KD1 sheet (cs)",
-    "KD1 sheet (en)",         "KD2 sheet (cs)",         "KD2 sheet (en)",
-    "KD2 walkthrough (cs)",   "KD2 walkthrough (en)",   "QP1 sheet (cs)",
-    "QP1 sheet (en)",         "QT1 sheet (cs)",         "QT1 sheet (en)",
-    "QT1 walkthrough (cs)",   "QT1 walkthrough (en)",   "SD1 sheet (cs)",
-    "SD1 sheet (en)",         "SG1-3 sheet (cs)",       "SG1-3 sheet (en)",
-    "SG1-3 walkthrough (cs)", "SG1-3 walkthrough (en)", "SG2-2 walkthrough (cs)",
-    "SG2-2 walkthrough (en)", "SG2-3 sheet (cs)",       "SG2-3 sheet (en)",
-    "SG2-3 walkthrough (cs)", "SG2-3 walkthrough (en)",
+    "QT1 walkthrough (cs)",   "QT1 walkthrough (en)",   "SG1-3 sheet (cs)",
+    "SG1-3 sheet (en)",       "SG1-3 walkthrough (cs)", "SG1-3 walkthrough (en)",
+    "SG2-2 walkthrough (cs)", "SG2-2 walkthrough (en)", "SG2-3 sheet (cs)",
+    "SG2-3 sheet (en)",       "SG2-3 walkthrough (cs)", "SG2-3 walkthrough (en)",
 };
 
 TEST_F(CatalogueLabels, DiagramsBelowTheMinimumAreOnlyTheKnownOnes) {
@@ -160,7 +157,11 @@ TEST_F(CatalogueLabels, DiagramsBelowTheMinimumAreOnlyTheKnownOnes) {
   for (const Figure& f : *figures_)
     for (std::size_t page = 0; page < f.list.pages().size(); ++page)
       for (const render::TextRun& run : render::text_runs(f.list, page))
-        if (fitted(run) && too_small(run, f.list.width())) below.insert(f.name);
+        if (fitted(run) && too_small(run, f.list.width())) {
+          if (!kDiagramsStillBelowTheMinimum.contains(f.name) || std::getenv("SCENETREE_LABELS"))
+            std::cerr << f.name << ": " << describe(run) << "\n";
+          below.insert(f.name);
+        }
   for (const std::string& name : below)
     EXPECT_TRUE(kDiagramsStillBelowTheMinimum.contains(name))
         << name << ": a diagram's labels fell below the minimum";

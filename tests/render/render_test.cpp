@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -641,6 +642,118 @@ TEST(TreeLayout, CyclesEnd) {
   tree.nodes[4].children = {0, 4, 5};
   const auto x = detail::layout_tree_x(tree, std::vector<double>(tree.nodes.size(), 10), 5);
   EXPECT_EQ(x.size(), tree.nodes.size());
+}
+
+// A random tree: inner nodes with 2 or 4 children (kD-tree, quadtree),
+// leaves when out of depth or by chance.
+TreeModel random_tree(std::uint32_t seed, int arity) {
+  std::uint32_t state = seed * 2654435761u + 1;
+  const auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  TreeModel tree;
+  tree.nodes.push_back({});
+  std::vector<std::pair<int, int>> todo{{0, 0}};
+  while (!todo.empty()) {
+    const auto [id, depth] = todo.back();
+    todo.pop_back();
+    if (depth >= 4 || (depth > 0 && next() % 3 == 0)) continue;
+    for (int k = 0; k < arity; ++k) {
+      tree.nodes[id].children.push_back(static_cast<int>(tree.nodes.size()));
+      tree.nodes.push_back({});
+      todo.push_back({tree.nodes[id].children.back(), depth + 1});
+    }
+  }
+  return tree;
+}
+
+std::vector<int> depths_of(const TreeModel& tree) {
+  std::vector<int> depth(tree.nodes.size(), 0);
+  for (std::size_t id = 0; id < tree.nodes.size(); ++id)
+    for (int c : tree.nodes[id].children) depth[c] = depth[id] + 1;
+  return depth;
+}
+
+// Over many random trees, with and without leaf rows: nodes of one row keep
+// the gap, siblings stay in order, parents are centred over their children,
+// and an edge never runs through a node it does not join.
+TEST(TreeLayout, TidyOnRandomTrees) {
+  const double gap = 5, node_h = 10, level = 30, lower = 12.5;
+  for (int arity : {2, 4})
+    for (std::uint32_t seed = 0; seed < 150; ++seed)
+      for (bool rows : {false, true}) {
+        const TreeModel tree = random_tree(seed, arity);
+        std::vector<double> widths;
+        for (std::size_t id = 0; id < tree.nodes.size(); ++id) widths.push_back(10 + (id * 7) % 13);
+        const detail::TreeLayout layout = detail::layout_tree(tree, widths, gap, rows);
+        const std::vector<int> depth = depths_of(tree);
+        const auto box = [&](std::size_t id) {
+          return std::array<double, 4>{layout.x[id] - widths[id] / 2,
+                                       depth[id] * level + layout.lower_row[id] * lower,
+                                       layout.x[id] + widths[id] / 2,
+                                       depth[id] * level + layout.lower_row[id] * lower + node_h};
+        };
+        const std::string where = "arity " + std::to_string(arity) + ", seed " +
+                                  std::to_string(seed) + (rows ? ", leaf rows" : "");
+        for (std::size_t a = 0; a < tree.nodes.size(); ++a) {
+          const auto& kids = tree.nodes[a].children;
+          if (!kids.empty()) {
+            EXPECT_NEAR(layout.x[a], (layout.x[kids.front()] + layout.x[kids.back()]) / 2, 1e-9)
+                << where;
+          }
+          for (std::size_t k = 1; k < kids.size(); ++k)
+            EXPECT_LT(layout.x[kids[k - 1]], layout.x[kids[k]]) << where;
+          for (std::size_t b = a + 1; b < tree.nodes.size(); ++b) {
+            const auto p = box(a), q = box(b);
+            if (p[1] != q[1]) continue;  // another row
+            EXPECT_GE(std::max(q[0] - p[2], p[0] - q[2]), gap - 1e-9)
+                << where << ": nodes " << a << " and " << b;
+          }
+          // The edges from `a` to its children, sampled, against every other node.
+          for (int c : kids)
+            for (std::size_t o = 0; o < tree.nodes.size(); ++o) {
+              if (o == a || static_cast<int>(o) == c) continue;
+              const auto q = box(o);
+              for (int i = 1; i < 20; ++i) {
+                const double t = i / 20.0;
+                const double ex = layout.x[a] + t * (layout.x[c] - layout.x[a]);
+                const double ey = box(a)[3] + t * (box(c)[1] - box(a)[3]);
+                EXPECT_FALSE(ex > q[0] + 0.5 && ex < q[2] - 0.5 && ey > q[1] + 0.5 && ey < q[3] - 0.5)
+                    << where << ": edge " << a << "-" << c << " crosses node " << o;
+              }
+            }
+        }
+      }
+}
+
+// A quadtree level of leaves in two rows: the inner two of every four a row
+// down, three widths instead of four.
+TEST(TreeLayout, LeafRowsNarrowAFlatTree) {
+  TreeModel tree;
+  tree.nodes.resize(1);
+  for (int k = 0; k < 4; ++k) {
+    tree.nodes[0].children.push_back(static_cast<int>(tree.nodes.size()));
+    const int inner = static_cast<int>(tree.nodes.size());
+    tree.nodes.push_back({});
+    for (int j = 0; j < 4; ++j) {
+      tree.nodes[inner].children.push_back(static_cast<int>(tree.nodes.size()));
+      tree.nodes.push_back({});
+    }
+  }
+  const std::vector<double> widths(tree.nodes.size(), 20);
+  const auto extent = [&](const detail::TreeLayout& l) {
+    const auto [lo, hi] = std::minmax_element(l.x.begin(), l.x.end());
+    return *hi - *lo + 20;
+  };
+  const detail::TreeLayout flat = detail::layout_tree(tree, widths, 10, false);
+  const detail::TreeLayout rows = detail::layout_tree(tree, widths, 10, true);
+  EXPECT_DOUBLE_EQ(extent(flat), 16 * 20 + 15 * 10);
+  // A group: two half steps (10 + 10) and a full step (20 + 10) between
+  // centres, plus a width; four groups a gap apart.
+  EXPECT_DOUBLE_EQ(extent(rows), 4 * (3 * 20 + 3 * 10) + 3 * 10);
+  for (int inner = 1; inner < 21; inner += 5)
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(rows.lower_row[inner + 1 + j], j == 1 || j == 2);
 }
 
 TEST(CaptionMarkup, SubscriptsAndEscapes) {

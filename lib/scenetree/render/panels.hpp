@@ -65,9 +65,20 @@ struct TreeMarks {
   std::vector<int> highlighted;  ///< point query: the nodes entered, drawn as current
 };
 
-/// x centre of every node (unit: the page, given the nodes' widths): leaves
-/// left to right in order with `gap` between them, every parent centred over
-/// its first and last child. Nodes not reached from the root get x = 0.
+/// Where the tree diagram puts its nodes (unit: the page, given the nodes'
+/// widths): a tidy layout, subtrees side by side as close as their outlines
+/// allow with `gap` between nodes of one row, every parent centred over its
+/// first and last child, the leftmost node's left edge at 0.
+struct TreeLayout {
+  std::vector<double> x;  ///< the centre of every node (0 when not reached)
+  /// With leaf rows, neighbouring leaves of a parent alternate between two
+  /// rows, the second half a row lower (1 = the lower row): a wide flat tree
+  /// (a quadtree's four leaves) takes about half the width.
+  std::vector<char> lower_row;
+};
+TreeLayout layout_tree(const TreeModel& tree, const std::vector<double>& widths, double gap,
+                       bool leaf_rows);
+/// The x centres of layout_tree without leaf rows.
 std::vector<double> layout_tree_x(const TreeModel& tree, const std::vector<double>& widths,
                                   double gap);
 void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,

@@ -83,7 +83,7 @@ std::vector<std::vector<std::string>> step_rows(const Theme& theme, const Trace&
   auto number = [&](const std::optional<double>& v) { return v ? format_number(*v, cs) : none; };
   for (const TraceStep& s : trace.steps) {
     std::vector<std::string> row;
-    row.push_back(std::to_string(s.index));
+    row.push_back(std::to_string(s.index + 1));  // steps count from 1, as the frames do
     std::string node;
     switch (s.action) {
       case StepAction::start:
@@ -179,7 +179,10 @@ void draw_trace_solution(const Canvas& canvas, const Theme& theme, const Sheet& 
   const double left_w = region.w * 0.42;
   // A grid has no tree diagram: its scene takes the whole column.
   const bool diagram = !structure_facts(trace.structure).cell_walk;
-  const Box scene_box{region.x, region.y, left_w, diagram ? region.h * 0.58 : region.h};
+  // The scene as large as the column's width allows in 58 % of the height;
+  // the tree diagram takes what the scene leaves (its labels need the room).
+  Box scene_box{region.x, region.y, left_w, diagram ? region.h * 0.58 : region.h};
+  if (diagram) scene_box.h = scene_panel_extent(canvas, theme, trace.scene, scene, scene_box).h;
   draw_scene_centred(canvas, theme, trace.scene, scene, scene_box);
   if (diagram) {
     const Box tree_box{region.x, scene_box.bottom() + 8, left_w,

@@ -105,17 +105,63 @@ double draw_panel_title(const Canvas& canvas, const Theme& theme, const std::str
   return b.h + 4;
 }
 
-std::vector<double> layout_tree_x(const TreeModel& tree, const std::vector<double>& widths,
-                                  double gap) {
+namespace {
+
+// A subtree's outline: the leftmost and rightmost extent of its nodes in
+// every row from its root's row down, relative to its root's centre. Rows are
+// a depth's nodes, and with leaf rows also the lower row of each depth (its
+// leaves and the edges that cross it to the next depth).
+struct Outline {
+  int first_row = 0;
+  std::vector<double> left, right;
+
+  void add(int row, double l, double r) {
+    const int i = row - first_row;
+    if (i >= static_cast<int>(left.size())) {
+      left.resize(i + 1, 1e300);
+      right.resize(i + 1, -1e300);
+    }
+    left[i] = std::min(left[i], l);
+    right[i] = std::max(right[i], r);
+  }
+  void merge(const Outline& o, double offset) {
+    for (std::size_t i = 0; i < o.left.size(); ++i)
+      if (o.left[i] <= o.right[i])
+        add(o.first_row + static_cast<int>(i), o.left[i] + offset, o.right[i] + offset);
+  }
+  // How far right `o` must go to clear this outline by `gap` in every row
+  // both have.
+  double clearance(const Outline& o, double gap) const {
+    double shift = -1e300;
+    for (std::size_t i = 0; i < o.left.size(); ++i) {
+      const int j = o.first_row + static_cast<int>(i) - first_row;
+      if (j < 0 || j >= static_cast<int>(left.size())) continue;
+      if (o.left[i] > o.right[i] || left[j] > right[j]) continue;
+      shift = std::max(shift, right[j] + gap - o.left[i]);
+    }
+    return shift;
+  }
+};
+
+}  // namespace
+
+TreeLayout layout_tree(const TreeModel& tree, const std::vector<double>& widths, double gap,
+                       bool leaf_rows) {
   const int n = static_cast<int>(tree.nodes.size());
-  std::vector<double> x(n, 0);
-  if (n == 0) return x;
+  TreeLayout out;
+  out.x.assign(n, 0);
+  out.lower_row.assign(n, 0);
+  if (n == 0) return out;
+  const auto width = [&](int id) { return id < static_cast<int>(widths.size()) ? widths[id] : 0; };
+  const int rows_per_depth = leaf_rows ? 2 : 1;
+
+  // Post-order with an explicit stack (a broken tree may be deep or have
+  // cycles: every node is laid out once, under the first parent reaching it).
   std::vector<char> seen(n, 0);
-  std::vector<char> placed(n, 0);
-  double cursor = 0;
-  bool first_leaf = true;
-  // Post-order walk with an explicit stack: leaves get the next slot, a
-  // parent the middle of its first and last child.
+  std::vector<Outline> outline(n);
+  std::vector<double> offset(n, 0);  // a child's centre relative to its parent's
+  std::vector<std::vector<int>> kids(n);
+  std::vector<int> depth(n, 0);
   struct Frame {
     int node;
     std::size_t next;
@@ -130,33 +176,142 @@ std::vector<double> layout_tree_x(const TreeModel& tree, const std::vector<doubl
       const int c = top.children[top.next++];
       if (seen[c]) continue;
       seen[c] = 1;
+      kids[top.node].push_back(c);
+      depth[c] = depth[top.node] + 1;
       todo.push_back({c, 0, children_of(tree, c)});
       continue;
     }
     const int id = top.node;
-    const double w = id < static_cast<int>(widths.size()) ? widths[id] : 0;
-    double lo = 0, hi = 0;
-    bool any = false;
-    for (int c : top.children) {
-      if (!placed[c]) continue;
-      if (!any) lo = x[c];
-      hi = x[c];
-      any = true;
-    }
-    // A placed child belongs to this node only if this walk placed it here;
-    // with the `seen` guard every child is placed once, by its first parent.
-    if (any) {
-      x[id] = (lo + hi) / 2;
-    } else {
-      if (!first_leaf) cursor += gap;
-      first_leaf = false;
-      x[id] = cursor + w / 2;
-      cursor += w;
-    }
-    placed[id] = 1;
     todo.pop_back();
+    const std::vector<int>& children = kids[id];
+    const int row = depth[id] * rows_per_depth;
+    // In a run of neighbouring leaves among the children, the inner ones go
+    // a row down (the outer ones stay up): the edges to the lower leaves then
+    // run steeply between the upper ones, never through them (a quadtree's
+    // four leaves take three widths instead of four).
+    if (leaf_rows) {
+      std::size_t i = 0;
+      while (i < children.size()) {
+        std::size_t j = i;
+        while (j < children.size() && kids[children[j]].empty() &&
+               tree.nodes[children[j]].is_leaf())
+          ++j;
+        for (std::size_t k = i + 1; k + 1 < j; ++k) out.lower_row[children[k]] = 1;
+        if (j - i == 2) out.lower_row[children[i + 1]] = 1;
+        i = std::max(j, i + 1);
+      }
+    }
+    // A lower leaf's outline is its own a row down.
+    const auto outline_of = [&](int c) {
+      if (!out.lower_row[c]) return outline[c];
+      Outline lowered = outline[c];
+      ++lowered.first_row;
+      return lowered;
+    };
+    // The edge to a lower leaf crosses the upper row on its last half (the
+    // levels are at least that far apart): where it passes, relative to the
+    // parent's centre.
+    const auto edge_span = [&](int c) {
+      return std::pair{std::min(offset[c] * 0.5, offset[c]) - 1,
+                       std::max(offset[c] * 0.5, offset[c]) + 1};
+    };
+    // Extra room before a child: where the edge to a lower leaf would run
+    // through an upper sibling, the two move apart.
+    std::vector<double> extra(children.size(), 0.0);
+    double centre = 0;
+    Outline together;
+    for (int attempt = 0;; ++attempt) {
+      together = Outline{};
+      together.first_row = row + rows_per_depth;
+      for (std::size_t i = 0; i < children.size(); ++i) {
+        const int c = children[i];
+        const Outline o = outline_of(c);
+        offset[c] = 0;
+        if (i > 0) {
+          // Clear of the siblings before it in every row they share, and
+          // never left of half a step from the one before (leaves in two
+          // rows share no row with their neighbour, but keep the order).
+          const int before = children[i - 1];
+          const double half_step = (width(before) + width(c)) / 4 + gap;
+          offset[c] =
+              std::max(together.clearance(o, gap), offset[before] + half_step) + extra[i];
+        }
+        together.merge(o, offset[c]);
+      }
+      centre = children.empty() ? 0.0
+                                : (offset[children.front()] + offset[children.back()]) / 2;
+      // The first lower leaf whose edge runs through an upper sibling.
+      std::size_t lower = 0, upper = 0;
+      double overlap = 0;
+      for (std::size_t i = 0; i < children.size() && overlap <= 0; ++i) {
+        const int c = children[i];
+        if (!out.lower_row[c]) continue;
+        // Where its edge crosses the upper row (the parent is not yet at 0).
+        const double half_way = centre + (offset[c] - centre) * 0.5;
+        const double from = std::min(half_way, offset[c]) - 1;
+        const double to = std::max(half_way, offset[c]) + 1;
+        for (std::size_t j = 0; j < children.size() && overlap <= 0; ++j) {
+          const int u = children[j];
+          if (j == i || out.lower_row[u]) continue;
+          const double l = offset[u] - width(u) / 2 - gap / 2, r = offset[u] + width(u) / 2 + gap / 2;
+          if (r <= from || l >= to) continue;
+          lower = i;
+          upper = j;
+          overlap = j < i ? r - from : to - l;
+        }
+      }
+      if (overlap <= 0) break;
+      if (attempt < 16) {
+        // Room between the two: the crossing shrinks by 3/4 of it (the
+        // parent's centre moves half as far).
+        extra[std::max(lower, upper)] += overlap / 0.75 + 0.5;
+      } else {
+        out.lower_row[children[lower]] = 0;  // still in the way: it goes up
+      }
+    }
+    Outline mine;
+    mine.first_row = row;
+    mine.add(row, -width(id) / 2, width(id) / 2);
+    if (!children.empty()) {
+      for (int c : children) offset[c] -= centre;
+      mine.merge(together, -centre);
+      // The edges to the next depth cross the lower row: a neighbour's lower
+      // leaf keeps clear of them.
+      if (leaf_rows) {
+        mine.add(row + 1, std::min(0.0, offset[children.front()]),
+                 std::max(0.0, offset[children.back()]));
+        // And a neighbour's node keeps clear of the edges to lower leaves.
+        for (int c : children)
+          if (out.lower_row[c]) {
+            const auto [lo, hi] = edge_span(c);
+            mine.add(row + 2, lo, hi);
+          }
+      }
+    }
+    outline[id] = std::move(mine);
   }
-  return x;
+
+  // Absolute centres, pre-order; then the leftmost edge to 0.
+  std::vector<int> order{0};
+  while (!order.empty()) {
+    const int id = order.back();
+    order.pop_back();
+    for (int c : kids[id]) {
+      out.x[c] = out.x[id] + offset[c];
+      order.push_back(c);
+    }
+  }
+  double min_left = 1e300;
+  for (std::size_t i = 0; i < outline[0].left.size(); ++i)
+    min_left = std::min(min_left, outline[0].left[i]);
+  for (int id = 0; id < n; ++id)
+    if (seen[id]) out.x[id] -= min_left;
+  return out;
+}
+
+std::vector<double> layout_tree_x(const TreeModel& tree, const std::vector<double>& widths,
+                                  double gap) {
+  return layout_tree(tree, widths, gap, false).x;
 }
 
 namespace {
@@ -176,12 +331,15 @@ struct FullScaleTree {
   std::vector<std::string> labels;
   std::vector<double> widths;
   std::vector<double> x;
+  std::vector<char> lower_row;  ///< leaves set half a row lower (leaf rows)
+  bool leaf_rows = false;
   double min_x = 0;
   double total_w = 1;
 };
 
 FullScaleTree full_scale_tree(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
-                              const std::vector<int>& depth) {
+                              const std::vector<int>& depth, bool leaf_rows = false,
+                              double gap_share = 0.5) {
   const int n = static_cast<int>(tree.nodes.size());
   const TextStyle label_style = node_label_style(theme);
   FullScaleTree out;
@@ -193,8 +351,11 @@ FullScaleTree full_scale_tree(const Canvas& canvas, const Theme& theme, const Tr
     const double tw = canvas.measure(out.labels[id], label_style).w;
     out.widths[id] = std::max(out.node_h, tw + (tree.nodes[id].is_leaf() ? 14 : 10));
   }
-  const double gap = out.node_h * 0.5;
-  out.x = layout_tree_x(tree, out.widths, gap);
+  const double gap = out.node_h * gap_share;
+  TreeLayout layout = layout_tree(tree, out.widths, gap, leaf_rows);
+  out.x = std::move(layout.x);
+  out.lower_row = std::move(layout.lower_row);
+  out.leaf_rows = leaf_rows;
   double max_x = 0;
   bool any = false;
   for (int id = 0; id < n; ++id) {
@@ -241,33 +402,75 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
   TextStyle tag_style;
   tag_style.size = legible_size(theme, 0.72);
   tag_style.italic = true;
-  const FullScaleTree full = full_scale_tree(canvas, theme, tree, depth);
+  const double badge = theme.font_size * 2.0 * 0.62;
+  const double tag_h = canvas.measure("far", tag_style).h + 2;
+  // Room above for the badges, below for two lines of near/far tags.
+  const Box area{box.x + 4, box.y + title_h + badge * 0.5 + 2, box.w - 8,
+                 box.h - title_h - badge * 0.5 - 2 * tag_h - 6};
+  // The lower row of leaf rows sits this many node heights under its depth.
+  constexpr double kLowerRow = 1.25;
+  constexpr double kMinLevelGap = 0.5;
+  constexpr double kMinLevelGapWithRows = 1.3;
+  // The depths with leaves in a lower row: each takes a row more.
+  const auto lowered_depths = [&](const FullScaleTree& t) {
+    std::vector<char> lowered(levels, 0);
+    for (std::size_t id = 0; id < t.lower_row.size(); ++id)
+      if (t.lower_row[id] && depth[id] >= 0) lowered[depth[id]] = 1;
+    return lowered;
+  };
+  const auto fit = [&](const FullScaleTree& t) {
+    const double h = t.node_h;
+    const std::vector<char> lowered = lowered_depths(t);
+    // Leaves in two rows need levels further apart: the edges to the lower
+    // row pass between the upper leaves, steep enough to clear them.
+    const double gap = t.leaf_rows ? kMinLevelGapWithRows : kMinLevelGap;
+    const double need_h = levels * h + (levels - 1) * gap * h +
+                          std::count(lowered.begin(), lowered.end(), 1) * kLowerRow * h;
+    return std::clamp(std::min(area.w / t.total_w, area.h / need_h), 0.05, 1.4);
+  };
+  // A tree too wide for its labels to stay legible sets neighbouring leaves
+  // in two rows when that lets it grow: the layout rule for large diagrams.
+  FullScaleTree full = full_scale_tree(canvas, theme, tree, depth);
+  double s = fit(full);
+  // First the nodes closer together, then the leaves in two rows.
+  if (label_style.size * s < minimum_text_size(theme.width)) {
+    for (const bool rows : {false, true}) {
+      FullScaleTree other = full_scale_tree(canvas, theme, tree, depth, rows, 0.2);
+      const double s_other = fit(other);
+      if (s_other > s * 1.02) {
+        full = std::move(other);
+        s = s_other;
+      }
+      if (label_style.size * s >= minimum_text_size(theme.width)) break;
+    }
+  }
   const double node_h = full.node_h;
   const std::vector<std::string>& labels = full.labels;
   const std::vector<double>& widths = full.widths;
   const std::vector<double>& x = full.x;
   const double min_x = full.min_x;
   const double total_w = full.total_w;
-
-  const double badge = node_h * 0.62;
-  const double tag_h = canvas.measure("far", tag_style).h + 2;
-  // Room above for the badges, below for two lines of near/far tags.
-  const Box area{box.x + 4, box.y + title_h + badge * 0.5 + 2, box.w - 8,
-                 box.h - title_h - badge * 0.5 - 2 * tag_h - 6};
-  const double min_level_gap = node_h * 0.8;
-  const double need_h = levels * node_h + (levels - 1) * min_level_gap;
-  const double s = std::clamp(std::min(area.w / total_w, area.h / need_h), 0.05, 1.4);
   const double nh = node_h * s;
+  const double row_h = kLowerRow * nh;
+  const std::vector<char> lowered = lowered_depths(full);
+  const double lower_rows = static_cast<double>(std::count(lowered.begin(), lowered.end(), 1));
   // A tree squeezed by its width still spreads over the height: levels stay
   // apart even when the nodes are small.
   const double level_h =
-      levels > 1 ? std::min(std::max(nh, node_h) * 2.6, (area.h - nh) / (levels - 1)) : 0.0;
-  const double tree_h = nh + level_h * (levels - 1);
+      levels > 1 ? std::min(std::max(nh, node_h) * (full.leaf_rows ? 3.0 : 2.6),
+                            (area.h - nh - lower_rows * row_h) / (levels - 1))
+                 : 0.0;
+  // The top of every depth's row: a depth with a lower row pushes the rest down.
+  std::vector<double> level_y(levels, 0);
+  for (int d = 1; d < levels; ++d)
+    level_y[d] = level_y[d - 1] + level_h + (lowered[d - 1] ? row_h : 0.0);
+  const double tree_h = level_y[levels - 1] + nh + (lowered[levels - 1] ? row_h : 0.0);
   const double ox = area.x + (area.w - total_w * s) / 2 - min_x * s;
   const double oy = area.y + std::max(0.0, (area.h - tree_h) * 0.3);
   auto node_box = [&](int id) {
     const double w = widths[id] * s;
-    return Box{ox + x[id] * s - w / 2, oy + depth[id] * level_h, w, nh};
+    return Box{ox + x[id] * s - w / 2, oy + level_y[depth[id]] + full.lower_row[id] * row_h, w,
+               nh};
   };
 
   // Edges first, under the nodes.
@@ -390,8 +593,11 @@ void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel&
   // the boxes keep their size from frame to frame.
   const int capacity = std::max<int>({1, marks.max_size, static_cast<int>(marks.stack.size())});
   const double gap = 4;
-  const double box_h = std::clamp((area.h - gap * (capacity - 1)) / capacity, theme.font_size * 1.3,
-                                  theme.font_size * 2.1);
+  // Never so small that the label inside falls below the legible size (a
+  // stack taller than the panel shows its top entries).
+  const double smallest = std::max(theme.font_size * 1.3, minimum_text_size(theme.width) / 0.62);
+  const double box_h = std::clamp((area.h - gap * (capacity - 1)) / capacity, smallest,
+                                  std::max(smallest, theme.font_size * 2.1));
   const int fits = std::max(1, static_cast<int>((area.h + gap) / (box_h + gap)));
   const double box_w = std::min(area.w * 0.45, theme.font_size * 8);
 
