@@ -21,6 +21,7 @@
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/render/cairo_backend.hpp>
 #include <scenetree/render/display_list.hpp>
+#include <scenetree/render/panels.hpp>
 #include <scenetree/render/scenegraph.hpp>
 #include <scenetree/render/sheet.hpp>
 #include <scenetree/render/volumes.hpp>
@@ -184,6 +185,52 @@ TEST_F(CatalogueLabels, NoTwoLabelsOverlap) {
         }
     }
   EXPECT_EQ(collisions, 0);
+}
+
+// Nested volumes tell apart by depth: the solution page of BV1 (boxes) and
+// of CH1 (circles) strokes in the colour of every depth the hierarchy has,
+// and a BVH box's name is written in its box's colour.
+bool strokes_in(const render::DisplayPage& page, render::Rgb colour) {
+  bool current = false;
+  for (const render::DrawOp& op : page.ops) {
+    if (op.kind == render::DrawOp::Kind::color)
+      current = std::abs(op.v[0] - colour.r) < 1e-9 && std::abs(op.v[1] - colour.g) < 1e-9 &&
+                std::abs(op.v[2] - colour.b) < 1e-9;
+    if (op.kind == render::DrawOp::Kind::stroke && current) return true;
+  }
+  return false;
+}
+
+TEST_F(CatalogueLabels, NestedVolumesInTheColoursOfTheirDepth) {
+  const render::Theme theme;
+  for (const char* name : {"BV1 sheet (en)", "CH1 sheet (cs)"}) {
+    const auto f = std::find_if(figures_->begin(), figures_->end(),
+                                [&](const Figure& x) { return x.name == name; });
+    ASSERT_NE(f, figures_->end()) << name;
+    const render::DisplayPage& solution = f->list.pages().back();
+    for (int depth = 0; depth <= 2; ++depth)
+      EXPECT_TRUE(strokes_in(solution, render::detail::level_style(theme, depth).color))
+          << name << ": no volume of depth " << depth << " in its colour";
+  }
+  // The two depth-1 colours differ from the root's and from each other.
+  const render::Rgb a = render::detail::level_style(theme, 0).color;
+  const render::Rgb b = render::detail::level_style(theme, 1).color;
+  const render::Rgb c = render::detail::level_style(theme, 2).color;
+  EXPECT_FALSE(a.r == b.r && a.g == b.g && a.b == b.b);
+  EXPECT_FALSE(b.r == c.r && b.g == c.g && b.b == c.b);
+  // BV1: node 2 (depth 1) is named in purple, node 3 (depth 2) in brown.
+  const auto bv1 = std::find_if(figures_->begin(), figures_->end(),
+                                [](const Figure& x) { return x.name == "BV1 sheet (en)"; });
+  int named = 0;
+  for (const render::TextRun& run : render::text_runs(bv1->list, bv1->list.pages().size() - 1)) {
+    const int depth = run.markup == "2" ? 1 : run.markup == "3" ? 2 : -1;
+    if (depth < 0 || run.group != "scene" || !run.style.bold) continue;  // not a tick
+    const render::Rgb want = render::detail::level_style(theme, depth).color;
+    EXPECT_NEAR(run.style.color.r, want.r, 1e-9) << run.markup;
+    EXPECT_NEAR(run.style.color.g, want.g, 1e-9) << run.markup;
+    ++named;
+  }
+  EXPECT_EQ(named, 2);
 }
 
 }  // namespace

@@ -719,7 +719,8 @@ TEST(TreeLayout, TidyOnRandomTrees) {
                 const double t = i / 20.0;
                 const double ex = layout.x[a] + t * (layout.x[c] - layout.x[a]);
                 const double ey = box(a)[3] + t * (box(c)[1] - box(a)[3]);
-                EXPECT_FALSE(ex > q[0] + 0.5 && ex < q[2] - 0.5 && ey > q[1] + 0.5 && ey < q[3] - 0.5)
+                EXPECT_FALSE(ex > q[0] + 0.5 && ex < q[2] - 0.5 && ey > q[1] + 0.5 &&
+                             ey < q[3] - 0.5)
                     << where << ": edge " << a << "-" << c << " crosses node " << o;
               }
             }

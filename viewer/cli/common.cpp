@@ -268,9 +268,10 @@ std::string describe_stats(const TreeStats& s, std::optional<StructureKind> stru
          std::to_string(s.references) + " references, " +
          // A BVH's boxes never cut a body: a count of cuts says nothing there (a
          // volume tree's counts the bodies whose edges went to several leaves).
-         (layout == NodeLayout::boxes ? std::string()
-                           : std::to_string(s.cut_objects) +
-                                 (s.cut_objects == 1 ? " cut object, " : " cut objects, ")) +
+         (layout == NodeLayout::boxes
+              ? std::string()
+              : std::to_string(s.cut_objects) +
+                    (s.cut_objects == 1 ? " cut object, " : " cut objects, ")) +
          "depth " + std::to_string(s.depth) +
          (layout == NodeLayout::boxes ? ", box area " + number(s.total_area) +
                                             ", sibling overlap " + number(s.sibling_overlap)

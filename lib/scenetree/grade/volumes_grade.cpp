@@ -917,6 +917,7 @@ std::vector<render::VolumeCheckFigure> volume_sheet(const io::Exercise& ex) {
       render::VolumeOutline o = circle_outline(c.circle);
       o.label = path_text(c.path);
       o.weight = std::max(0.35, 1.0 - 0.3 * static_cast<double>(c.path.size()));
+      o.level = static_cast<int>(c.path.size());
       solution.expected.push_back(o);
       solution.cells.push_back(c.box);
       leaves += c.leaf ? 1 : 0;
@@ -933,7 +934,11 @@ std::vector<render::VolumeCheckFigure> volume_sheet(const io::Exercise& ex) {
         {n + " nodes, " + l + " leaves, depth " + d +
              "; a node has 2 to 4 children (the lecture's 2 to 8 counts octants, in 3D)",
          n + " uzlů, " + l + " listů, hloubka " + d +
-             "; uzel má 2 až 4 potomky (2 až 8 z přednášky počítá oktanty ve 3D)"}};
+             "; uzel má 2 až 4 potomky (2 až 8 z přednášky počítá oktanty ve 3D)"},
+        // The colours of render::detail::level_style.
+        {"circles by depth: the root grey, depth 1 purple, depth 2 brown, depth 3 teal",
+         "kružnice podle hloubky: kořen šedě, hloubka 1 fialově, hloubka 2 hnědě, hloubka 3 "
+         "tyrkysově"}};
   }
   return {task, solution};
 }

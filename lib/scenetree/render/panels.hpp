@@ -47,6 +47,23 @@ struct SceneMarks {
   std::optional<Vec2> query_point;    ///< point query: the point, marked and labelled
 };
 
+/// How a hierarchy draws the volumes of one depth: the root in the theme's
+/// cell line, then purple, brown and dark teal, dashed from depth 4 on, a
+/// little thinner with every depth (nested boxes and circles tell apart).
+struct LevelStyle {
+  Rgb color;
+  double width = 1.3;
+  bool dashed = false;
+};
+LevelStyle level_style(const Theme& theme, int depth);
+/// Per node, the height of its subtree (a leaf 0), for a walk that reaches
+/// every node once.
+std::vector<int> subtree_heights(const TreeModel& tree);
+/// `b` grown by `d` on every side.
+inline Box grow(const Box& b, double d) {
+  return {b.x - d, b.y - d, b.w + 2 * d, b.h + 2 * d};
+}
+
 /// The part of `box` the scene panel uses (the fitted world and its tick
 /// labels), so that the neighbours can take the rest.
 Box scene_panel_extent(const Canvas& canvas, const Theme& theme, const Scene& scene,

@@ -2,6 +2,7 @@
 // as their cuts, the objects with their ids, the ray, and the lecture's
 // points P_N, P_F and P of the step being shown.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -311,6 +312,42 @@ WorldView panel_view(const Canvas& canvas, const Theme& theme, const Scene& scen
 
 }  // namespace
 
+LevelStyle level_style(const Theme& theme, int depth) {
+  static const Rgb kLevelColors[] = {{0.42, 0.24, 0.60}, {0.55, 0.34, 0.16}, {0.10, 0.40, 0.42}};
+  LevelStyle out;
+  const int d = std::max(0, depth);
+  out.color = d == 0 ? parse_color(theme.cell_line) : kLevelColors[(d - 1) % 3];
+  out.width = std::max(0.9, 2.0 - 0.25 * d);
+  out.dashed = d >= 4;
+  return out;
+}
+
+std::vector<int> subtree_heights(const TreeModel& tree) {
+  const int n = static_cast<int>(tree.nodes.size());
+  std::vector<int> height(n, 0);
+  if (n == 0) return height;
+  // Post-order with an explicit stack; a node is entered once.
+  std::vector<char> seen(n, 0);
+  std::vector<std::pair<int, std::size_t>> todo{{0, 0}};
+  seen[0] = 1;
+  while (!todo.empty()) {
+    auto& [id, next] = todo.back();
+    const std::vector<int>& children = tree.nodes[id].children;
+    if (next < children.size()) {
+      const int c = children[next++];
+      if (c < 0 || c >= n || seen[c]) continue;
+      seen[c] = 1;
+      todo.push_back({c, 0});
+      continue;
+    }
+    const int done = id;
+    todo.pop_back();
+    if (!todo.empty())
+      height[todo.back().first] = std::max(height[todo.back().first], height[done] + 1);
+  }
+  return height;
+}
+
 Box scene_panel_extent(const Canvas& canvas, const Theme& theme, const Scene& scene,
                        const SceneMarks& marks, const Box& box) {
   const WorldView v = panel_view(canvas, theme, scene, marks, box);
@@ -441,16 +478,41 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
   };
   canvas.set_color(cell_line);
   pen.set_line_width(1.3);
+  const bool hierarchy = tree != nullptr && structure_facts(tree->structure).bounding_volumes;
+  const std::vector<int> heights = hierarchy ? subtree_heights(*tree) : std::vector<int>{};
+  const auto nesting_margin = [&](int id) {
+    return id < static_cast<int>(heights.size()) ? 1.2 * heights[id] : 0.0;
+  };
   for (int id = 0; id < node_count; ++id) {
     const TreeNode& node = tree->nodes[id];
     if ((node.split || node.line) && !node.is_leaf())
       cut_line(node);
-    else if ((id > 0 || structure_facts(tree->structure).bounding_volumes || node.circle ||
-              node.obb || node.kdop) &&
-             !node.split && node.region.empty())
+    else if (!hierarchy && (id > 0 || node.circle || node.obb || node.kdop) && !node.split &&
+             node.region.empty())
       volume_path(node);
   }
   pen.stroke();
+  // A hierarchy's volumes nest and share edges: each depth has its colour
+  // and line (level_style), and a box is drawn a little outside its
+  // children's, so that an edge shared by a parent and its child shows both.
+  if (hierarchy) {
+    for (int id = 0; id < node_count; ++id) {
+      const TreeNode& node = tree->nodes[id];
+      if (node.split || !node.region.empty()) continue;
+      const LevelStyle level = level_style(theme, node.depth);
+      canvas.set_color(level.color);
+      pen.set_line_width(level.width);
+      if (level.dashed) pen.set_dash(std::array{5.0, 3.0});
+      if (node.circle || node.obb || node.kdop) {
+        volume_path(node);
+      } else {
+        const Box b = grow(page_box_of(v, node.cell), nesting_margin(id));
+        pen.rectangle(b.x, b.y, b.w, b.h);
+      }
+      pen.stroke();
+      if (level.dashed) pen.set_dash({});
+    }
+  }
 
   // The scene's frame.
   if (finite_rect(frame)) canvas.stroke_box(page_box_of(v, frame), cell_line, 1.6);
@@ -625,7 +687,7 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
       b = {page.x + step.x - w / 2, page.y + step.y - h / 2, w, h};
     } else if (!node.split) {
       // Nested boxes share corners: the first free corner, inside the box.
-      const Box c = page_box_of(v, node.cell);
+      const Box c = grow(page_box_of(v, node.cell), nesting_margin(id));
       // Along the top edge from the left first, so that the labels of boxes
       // nested in one corner stand in a row, outermost first.
       b = placer.place(w, h,
@@ -643,10 +705,13 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     canvas.rounded_box_path(b, 1.5);
     canvas.set_color(current ? cell_current : Rgb{1, 1, 1});
     pen.fill_preserve();
-    canvas.set_color(cut_style.color);
+    // A hierarchy's badge in the colour of its box's depth.
+    TextStyle badge_style = cut_style;
+    if (boxes) badge_style.color = level_style(theme, node.depth).color;
+    canvas.set_color(badge_style.color);
     pen.set_line_width(current ? 1.6 : 0.9);
     pen.stroke();
-    canvas.draw_text(markup, cut_style, b.cx(), b.cy(), 0.5, 0.5);
+    canvas.draw_text(markup, badge_style, b.cx(), b.cy(), 0.5, 0.5);
     placer.reserve(b);
   }
 

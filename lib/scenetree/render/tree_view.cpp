@@ -233,13 +233,11 @@ TreeLayout layout_tree(const TreeModel& tree, const std::vector<double>& widths,
           // rows share no row with their neighbour, but keep the order).
           const int before = children[i - 1];
           const double half_step = (width(before) + width(c)) / 4 + gap;
-          offset[c] =
-              std::max(together.clearance(o, gap), offset[before] + half_step) + extra[i];
+          offset[c] = std::max(together.clearance(o, gap), offset[before] + half_step) + extra[i];
         }
         together.merge(o, offset[c]);
       }
-      centre = children.empty() ? 0.0
-                                : (offset[children.front()] + offset[children.back()]) / 2;
+      centre = children.empty() ? 0.0 : (offset[children.front()] + offset[children.back()]) / 2;
       // The first lower leaf whose edge runs through an upper sibling.
       std::size_t lower = 0, upper = 0;
       double overlap = 0;
@@ -253,7 +251,8 @@ TreeLayout layout_tree(const TreeModel& tree, const std::vector<double>& widths,
         for (std::size_t j = 0; j < children.size() && overlap <= 0; ++j) {
           const int u = children[j];
           if (j == i || out.lower_row[u]) continue;
-          const double l = offset[u] - width(u) / 2 - gap / 2, r = offset[u] + width(u) / 2 + gap / 2;
+          const double l = offset[u] - width(u) / 2 - gap / 2,
+                       r = offset[u] + width(u) / 2 + gap / 2;
           if (r <= from || l >= to) continue;
           lower = i;
           upper = j;
@@ -456,10 +455,9 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
   const double lower_rows = static_cast<double>(std::count(lowered.begin(), lowered.end(), 1));
   // A tree squeezed by its width still spreads over the height: levels stay
   // apart even when the nodes are small.
-  const double level_h =
-      levels > 1 ? std::min(std::max(nh, node_h) * (full.leaf_rows ? 3.0 : 2.6),
-                            (area.h - nh - lower_rows * row_h) / (levels - 1))
-                 : 0.0;
+  const double level_h = levels > 1 ? std::min(std::max(nh, node_h) * (full.leaf_rows ? 3.0 : 2.6),
+                                               (area.h - nh - lower_rows * row_h) / (levels - 1))
+                                    : 0.0;
   // The top of every depth's row: a depth with a lower row pushes the rest down.
   std::vector<double> level_y(levels, 0);
   for (int d = 1; d < levels; ++d)
@@ -469,8 +467,7 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
   const double oy = area.y + std::max(0.0, (area.h - tree_h) * 0.3);
   auto node_box = [&](int id) {
     const double w = widths[id] * s;
-    return Box{ox + x[id] * s - w / 2, oy + level_y[depth[id]] + full.lower_row[id] * row_h, w,
-               nh};
+    return Box{ox + x[id] * s - w / 2, oy + level_y[depth[id]] + full.lower_row[id] * row_h, w, nh};
   };
 
   // Edges first, under the nodes.

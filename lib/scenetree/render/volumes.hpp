@@ -34,6 +34,9 @@ struct VolumeOutline {
   std::vector<Vec2> polygon;  ///< when there is no circle
   std::string label;          ///< small, at its centre (a hierarchy node's path)
   double weight = 1;          ///< line width factor (deeper hierarchy nodes thinner)
+  /// A hierarchy node's depth (the root 0): drawn in its depth's colour and
+  /// line (as a BVH's boxes are); -1 outside a hierarchy (the kind's colour).
+  int level = -1;
 };
 
 /// The figure of an exercise on bounding volumes: the shapes (grey, with

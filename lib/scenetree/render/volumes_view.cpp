@@ -557,7 +557,14 @@ void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigur
     }
     for (const VolumeOutline& o : f.expected) {
       outline_path(pen, v, o);
-      stroke_with(canvas, look_of(o.kind), 1.1 * o.weight);
+      VolumeLook look = look_of(o.kind);
+      if (o.level >= 0) {
+        // Nested circles tell apart by their depth's colour and line.
+        const detail::LevelStyle level = detail::level_style(theme, o.level);
+        look.color = level.color;
+        if (level.dashed) look.dash = {5, 3};
+      }
+      stroke_with(canvas, look, 1.1 * o.weight);
     }
     for (const VolumeOutline& o : f.got) {
       outline_path(pen, v, o);
@@ -612,7 +619,9 @@ void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigur
         }
       }
       placed.push_back(chosen);
-      canvas.draw_text(text, small, chosen.cx(), chosen.cy(), 0.5, 0.5);
+      TextStyle style = small;
+      if (o->level >= 0) style.color = detail::level_style(theme, o->level).color;
+      canvas.draw_text(text, style, chosen.cx(), chosen.cy(), 0.5, 0.5);
     }
     if (f.marked) {
       pen.new_sub_path();
