@@ -329,15 +329,26 @@ DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const Sce
   TextStyle style = text_style(theme, base);
   const double node_h = base * 1.9;
   const double gap = base * 0.7;
-  const double row = node_h * 2.1;
+  // Depth apart; with leaves in two rows the levels are further apart, so
+  // that the edges to the lower leaves run steeply between the upper ones.
+  const double flat_row = node_h * 2.1;
+  const double rows_row = node_h * 2.3;
+  const double lower = node_h * 1.25;
   // A huge graph is drawn as dots: measuring a million labels takes long.
   const bool labelled = count <= 600;
-  std::vector<double> width(static_cast<std::size_t>(count));
-  std::vector<double> span(static_cast<std::size_t>(count));
-  std::vector<double> left(static_cast<std::size_t>(count), 0);
-  std::vector<double> centre(static_cast<std::size_t>(count), 0);
+  // The graph's tree (its edges to children; a pointer is a node of its own).
+  TreeModel tree;
+  tree.nodes.resize(static_cast<std::size_t>(count));
   int levels = 1;
+  for (int i = 0; i < count; ++i) {
+    tree.nodes[static_cast<std::size_t>(i)].children = graph.node(i).children;
+    levels = std::max(levels, graph.depth(i) + 1);
+  }
+  std::vector<double> width(static_cast<std::size_t>(count));
+  TreeLayout placed;
   double scale = 1, total_w = 1, total_h = 1;
+  std::vector<double> level_y(static_cast<std::size_t>(levels), 0);
+  const double legible = minimum_text_size(theme.width);
   for (const std::size_t max_chars : {std::size_t{14}, std::size_t{9}, std::size_t{6}}) {
     out.max_chars = max_chars;
     for (int i = 0; i < count; ++i) {
@@ -348,45 +359,39 @@ DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const Sce
       const double pad = type == GraphNodeType::light || type == GraphNodeType::shape ? 1.4 : 1.0;
       width[static_cast<std::size_t>(i)] = std::max(node_h * 1.2, text_w * pad + base * 1.2);
     }
-    // Subtree widths bottom-up: preorder reversed visits children first.
-    for (int i = count - 1; i >= 0; --i) {
-      const GraphNode& n = graph.node(i);
-      double children = 0;
-      for (int c : n.children) children += span[static_cast<std::size_t>(c)];
-      if (!n.children.empty()) children += gap * static_cast<double>(n.children.size() - 1);
-      span[static_cast<std::size_t>(i)] = std::max(width[static_cast<std::size_t>(i)], children);
-    }
-    // Left edges top-down, in preorder.
-    for (int i = 0; i < count; ++i) {
-      const GraphNode& n = graph.node(i);
-      double children = 0;
-      for (int c : n.children) children += span[static_cast<std::size_t>(c)];
-      if (!n.children.empty()) children += gap * static_cast<double>(n.children.size() - 1);
-      double x =
-          left[static_cast<std::size_t>(i)] + (span[static_cast<std::size_t>(i)] - children) / 2;
-      for (int c : n.children) {
-        left[static_cast<std::size_t>(c)] = x;
-        x += span[static_cast<std::size_t>(c)] + gap;
+    // Flat first; a diagram whose labels would fall below the legible size
+    // tries its leaves in two rows (the tree diagram's rule).
+    for (const bool rows : {false, true}) {
+      TreeLayout layout = layout_tree(tree, width, gap, rows);
+      const double r = rows ? rows_row : flat_row;
+      std::vector<char> lowered(static_cast<std::size_t>(levels), 0);
+      for (int i = 0; i < count; ++i)
+        if (layout.lower_row[static_cast<std::size_t>(i)])
+          lowered[static_cast<std::size_t>(graph.depth(i))] = 1;
+      std::vector<double> y(static_cast<std::size_t>(levels), 0);
+      for (int d = 1; d < levels; ++d)
+        y[static_cast<std::size_t>(d)] = y[static_cast<std::size_t>(d - 1)] + r +
+                                         (lowered[static_cast<std::size_t>(d - 1)] ? lower : 0);
+      double lo = 0, hi = 0;
+      for (int i = 0; i < count; ++i) {
+        const std::size_t k = static_cast<std::size_t>(i);
+        lo = i == 0 ? layout.x[k] - width[k] / 2 : std::min(lo, layout.x[k] - width[k] / 2);
+        hi = i == 0 ? layout.x[k] + width[k] / 2 : std::max(hi, layout.x[k] + width[k] / 2);
       }
-      levels = std::max(levels, graph.depth(i) + 1);
+      const double w = std::max(1.0, hi - lo);
+      // Room below the last row for the pointers' arcs.
+      const double h = y.back() + (lowered.back() ? lower : 0) + node_h + node_h * 0.9;
+      const double sc = std::min({max_scale, box.w / w, box.h / h});
+      if (rows && sc <= scale * 1.02) break;
+      for (double& x : layout.x) x -= lo;
+      placed = std::move(layout);
+      scale = sc;
+      total_w = w;
+      total_h = h;
+      level_y = std::move(y);
+      if (base * scale >= legible || !labelled) break;
     }
-    // A parent over the middle of its first and last child (bottom-up).
-    for (int i = count - 1; i >= 0; --i) {
-      const GraphNode& n = graph.node(i);
-      const std::size_t k = static_cast<std::size_t>(i);
-      if (n.children.empty()) {
-        centre[k] = left[k] + span[k] / 2;
-      } else {
-        centre[k] = (centre[static_cast<std::size_t>(n.children.front())] +
-                     centre[static_cast<std::size_t>(n.children.back())]) /
-                    2;
-      }
-    }
-    // Room below the last row for the pointers' arcs.
-    total_w = span[0];
-    total_h = (levels - 1) * row + node_h + node_h * 0.9;
-    scale = std::min({max_scale, box.w / total_w, box.h / total_h});
-    if (scale >= 0.8 || !labelled) break;
+    if (base * scale >= legible || !labelled) break;
   }
   out.fits = base * scale >= 5;
   out.font = base * scale;
@@ -396,7 +401,9 @@ DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const Sce
     const std::size_t k = static_cast<std::size_t>(i);
     const double w = width[k] * scale;
     const double h = node_h * scale;
-    out.boxes[k] = {x0 + centre[k] * scale - w / 2, y0 + graph.depth(i) * row * scale, w, h};
+    const double y =
+        level_y[static_cast<std::size_t>(graph.depth(i))] + (placed.lower_row[k] ? lower : 0.0);
+    out.boxes[k] = {x0 + placed.x[k] * scale - w / 2, y0 + y * scale, w, h};
   }
   return out;
 }

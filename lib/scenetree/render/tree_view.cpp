@@ -288,6 +288,9 @@ TreeLayout layout_tree(const TreeModel& tree, const std::vector<double>& widths,
       }
     }
     outline[id] = std::move(mine);
+    // A child's outline lives on in its parent's (a large tree keeps
+    // memory in proportion to its depth, not to its size).
+    for (int c : children) outline[c] = Outline{};
   }
 
   // Absolute centres, pre-order; then the leftmost edge to 0.
