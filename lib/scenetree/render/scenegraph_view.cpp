@@ -309,6 +309,9 @@ int legend_rows(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
   return std::max(2, rows);
 }
 
+// How far a small graph may grow beyond its base size in a frame.
+constexpr double kFrameDiagramScale = 1.6;
+
 // `max_scale` > 1 lets a small graph grow to fill a page of its own.
 DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                              const Box& area, bool with_legend, double max_scale = 1) {
@@ -1212,10 +1215,12 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
       f.state = {mid_x, f.stack.y, f.stack.x - gap - mid_x, state_h};
     }
   }
+  // A small graph grows to fill its panel (SG4's ten nodes at full size
+  // take a third of it), up to the scale of a sheet's diagram.
   f.graph = layout_diagram(canvas, theme, graph,
                            {f.diagram.x, f.diagram.y + theme.font_size * 1.4, f.diagram.w,
                             f.diagram.h - theme.font_size * 1.4},
-                           true);
+                           true, kFrameDiagramScale);
   return f;
 }
 
