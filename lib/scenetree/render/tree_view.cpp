@@ -525,27 +525,50 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
     }
   }
 
-  // Near and far child of the inner step, tagged under the node; when the
-  // two tags would touch (neighbouring leaves), the second goes a line lower.
+  // Near and far child of the inner step, tagged beside the node: under a
+  // leaf (nothing hangs below it), to the right or left of an inner node
+  // (its edges leave from its bottom); the first place that covers no node
+  // and no other tag, inside the panel.
   std::vector<Box> tags;
+  const auto covers = [&](const Box& t, int self) {
+    const auto hit = [&](const Box& o) {
+      return t.x < o.right() + 2 && o.x < t.right() + 2 && t.y < o.bottom() && o.y < t.bottom();
+    };
+    for (const Box& other : tags)
+      if (hit(other)) return true;
+    for (int other = 0; other < n; ++other)
+      if (other != self && depth[other] >= 0 && hit(node_box(other))) return true;
+    return t.x < box.x || t.right() > box.right();
+  };
   for (auto [id, en, cs] : {std::tuple{marks.near_child, "near", "bližší"},
                             std::tuple{marks.far_child, "far", "vzdálenější"}}) {
     if (id < 0 || id >= n || depth[id] < 0) continue;
     const Box b = node_box(id);
     TextStyle style = tag_style;
-    style.size = tag_style.size * std::clamp(s, 0.7, 1.0);
     style.color = mix(text, white, 0.2);
     style.halo = true;
     const Box size = canvas.measure(tr(theme, en, cs), style);
-    // Centred under the node, but inside the panel ("vzdálenější" under a
-    // node at its edge would be cut).
-    const double x = std::max(box.x, std::min(b.cx() - size.w / 2, box.right() - size.w));
-    Box t{x, b.bottom() + 1, size.w, size.h};
-    for (const Box& other : tags) {
-      if (t.x < other.right() + 4 && other.x < t.right() + 4 && t.y < other.bottom() &&
-          other.y < t.bottom()) {
-        t.y = other.bottom();
+    const Box below{std::max(box.x, std::min(b.cx() - size.w / 2, box.right() - size.w)),
+                    b.bottom() + 1, size.w, size.h};
+    const Box right{b.right() + 3, b.cy() - size.h / 2, size.w, size.h};
+    const Box left{b.x - 3 - size.w, b.cy() - size.h / 2, size.w, size.h};
+    const std::vector<Box> places = tree.nodes[id].is_leaf() ? std::vector<Box>{below, right, left}
+                                                             : std::vector<Box>{right, left, below};
+    Box t = places.front();
+    bool free = false;
+    for (const Box& place : places)
+      if (!covers(place, id)) {
+        t = place;
+        free = true;
+        break;
       }
+    // Nowhere free: under the node, a line lower for each tag in the way.
+    if (!free) {
+      t = below;
+      for (const Box& other : tags)
+        if (t.x < other.right() + 4 && other.x < t.right() + 4 && t.y < other.bottom() &&
+            other.y < t.bottom())
+          t.y = other.bottom();
     }
     canvas.draw_text(tr(theme, en, cs), style, t.x, t.y);
     tags.push_back(t);
