@@ -364,8 +364,10 @@ DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const Sce
     }
     // Flat first; a diagram whose labels would fall below the legible size
     // tries its leaves in two rows (the tree diagram's rule).
-    for (const bool rows : {false, true}) {
-      TreeLayout layout = layout_tree(tree, width, gap, rows);
+    // Then the nodes closer together, then the leaves in two rows.
+    for (const auto& [rows, node_gap] :
+         {std::pair{false, gap}, std::pair{false, gap * 0.5}, std::pair{true, gap * 0.5}}) {
+      TreeLayout layout = layout_tree(tree, width, node_gap, rows);
       const double r = rows ? rows_row : flat_row;
       std::vector<char> lowered(static_cast<std::size_t>(levels), 0);
       for (int i = 0; i < count; ++i)
@@ -385,7 +387,7 @@ DiagramLayout layout_diagram(const Canvas& canvas, const Theme& theme, const Sce
       // Room below the last row for the pointers' arcs.
       const double h = y.back() + (lowered.back() ? lower : 0) + node_h + node_h * 0.9;
       const double sc = std::min({max_scale, box.w / w, box.h / h});
-      if (rows && sc <= scale * 1.02) break;
+      if (placed.x.size() == static_cast<std::size_t>(count) && sc <= scale * 1.02) continue;
       for (double& x : layout.x) x -= lo;
       placed = std::move(layout);
       scale = sc;
