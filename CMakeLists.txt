@@ -74,3 +74,52 @@ configure_package_config_file(cmake/scenetreeConfig.cmake.in ${PROJECT_BINARY_DI
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/scenetreeConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/scenetreeConfig.cmake ${PROJECT_BINARY_DIR}/scenetreeConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scenetree)
+
+# pkg-config: scenetree-COMPONENT.pc for each component (each requires the
+# one it builds on and its own libraries), and scenetree.pc for all of them.
+set(_pc_description_core "scenetree core: geometry, the structures, traces, scene graphs (std only)")
+set(_pc_description_io "scenetree io: the JSON files")
+set(_pc_description_draw "scenetree draw: figures as display lists")
+set(_pc_description_render "scenetree render: SVG, PDF and PNG with Cairo and Pango")
+set(_pc_description_grade "scenetree grade: grading the lecture's exercises")
+set(_pc_requires_core "")
+set(_pc_requires_io "scenetree-core nlohmann_json")
+set(_pc_requires_draw "scenetree-io")
+set(_pc_requires_render "scenetree-draw cairo pangocairo")
+set(_pc_requires_grade "scenetree-render")
+# Relocatable: the prefix is found from where the .pc file lies (an install
+# to any --prefix, or the Debian package's /usr).
+file(RELATIVE_PATH PC_PREFIX_FROM_PCDIR "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+string(REGEX REPLACE "/$" "" PC_PREFIX_FROM_PCDIR "${PC_PREFIX_FROM_PCDIR}")
+foreach(component ${SCENETREE_COMPONENTS})
+  set(PC_NAME scenetree-${component})
+  set(PC_DESCRIPTION ${_pc_description_${component}})
+  set(PC_REQUIRES ${_pc_requires_${component}})
+  set(PC_LIBS "-L\${libdir} -lscenetree-${component}")
+  configure_file(cmake/scenetree.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/scenetree-${component}.pc @ONLY)
+  set(_pc_last ${component})
+endforeach()
+set(PC_NAME scenetree)
+set(PC_DESCRIPTION "scenetree: scene representation in 2D, every component")
+set(PC_REQUIRES scenetree-${_pc_last})
+set(PC_LIBS "")
+configure_file(cmake/scenetree.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/scenetree.pc @ONLY)
+install(DIRECTORY ${PROJECT_BINARY_DIR}/pkgconfig/ DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# A Debian package of the command, the libraries, headers, CMake and
+# pkg-config files, the manual page, the completion and the docs:
+# `cpack -G DEB` in the build folder (docs/library.md).
+set(CPACK_PACKAGE_NAME scenetree)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_VENDOR "scenetree")
+set(CPACK_PACKAGE_CONTACT "scenetree maintainers <scenetree@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "Scene representation in 2D, step by step: structures, traversals, figures, grading")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "nlohmann-json3-dev, libcairo2-dev, libpango1.0-dev")
+set(CPACK_GENERATOR DEB)
+include(CPack)

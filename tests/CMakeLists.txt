@@ -154,5 +154,12 @@ endif()
 if(NOT SCENETREE_SANITIZE)
   add_test(NAME package.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh
     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(package.find_package PROPERTIES COST 30 LABELS package)
+  # Both install from the build folder (install_manifest.txt is one file).
+  set_tests_properties(package.find_package PROPERTIES COST 30 LABELS package
+    RESOURCE_LOCK install)
+  if(SCENETREE_BUILD_VIEWER)
+    add_test(NAME package.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb.sh
+      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(package.deb PROPERTIES COST 20 LABELS package RESOURCE_LOCK install)
+  endif()
 endif()

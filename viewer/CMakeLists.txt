@@ -38,9 +38,27 @@ scenetree_unity(scenetree
   GROUP ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp cli/builtin_exercises.cpp cli/cmd_build.cpp
     cli/cmd_demo.cpp cli/cmd_exercise.cpp cli/cmd_grade.cpp cli/cmd_locate.cpp cli/cmd_render.cpp
   GROUP cli/cmd_scenegraph.cpp cli/cmd_trace.cpp cli/cmd_volumes.cpp cli/cmd_walkthrough.cpp
-    cli/common.cpp cli/main.cpp cli/player.cpp)
+    cli/cmd_manual.cpp cli/common.cpp cli/main.cpp cli/player.cpp)
 # The embedded exercises are a string table: nothing for the headers to speed up.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/builtin_files.cpp
   PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 install(TARGETS scenetree RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/exercises DESTINATION ${CMAKE_INSTALL_DATADIR}/scenetree)
+
+# The manual page and the bash completion, made by the command from its own
+# option tree (so they list every subcommand and option it has).
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scenetree.1
+  COMMAND scenetree manual > ${CMAKE_CURRENT_BINARY_DIR}/scenetree.1
+  DEPENDS scenetree VERBATIM)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/scenetree.bash-completion
+  COMMAND scenetree completion bash > ${CMAKE_CURRENT_BINARY_DIR}/scenetree.bash-completion
+  DEPENDS scenetree VERBATIM)
+add_custom_target(scenetree-manual ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/scenetree.1
+  ${CMAKE_CURRENT_BINARY_DIR}/scenetree.bash-completion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scenetree.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scenetree.bash-completion
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME scenetree)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md
+  ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}
+  FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "*.svg" PATTERN "examples" EXCLUDE)

@@ -126,4 +126,29 @@ expect_error 1 '/proc/no/x\.png' "$ST" render "$SCENE" -o /proc/no/x.png
 expect_error 1 '/proc/no/x\.pdf' "$ST" render "$TMP/lecture.json" -o /proc/no/x.pdf
 expect_error 1 '/proc/no/frames' "$ST" render "$TMP/lecture.json" --frames /proc/no/frames
 
+# --- --format and -o - ----------------------------------------------------------------
+# Standard output: SVG unless told; nothing else on stdout.
+expect_exit 0 "$ST" render "$SCENE" -o -
+expect_stderr_empty
+check "-o - writes an SVG document to stdout" grep -q '^<svg' "$OUT"
+check "-o - writes only the SVG" "$PY" -c 'import sys, xml.dom.minidom as m; m.parse(sys.argv[1])' "$OUT"
+expect_exit 0 "$ST" render "$SCENE" -o - --format png
+check "-o - --format png writes a PNG" is_png "$OUT"
+expect_exit 0 "$ST" render "$TMP/lecture.json" -o - --format pdf
+cp "$OUT" "$TMP/stdout.pdf"
+expect_pdf_pages "$TMP/stdout.pdf" 7
+# A name that does not say the format, with --format.
+expect_exit 0 "$ST" render "$SCENE" -o "$TMP/figure" --format pdf
+expect_pdf_pages "$TMP/figure" 1
+check "no temporary file is left beside it" test ! -e "$TMP/figure.pdf"
+expect_exit 0 "$ST" render "$TMP/lecture.json" --step 2 -o "$TMP/step2.img" --format png
+expect_png "$TMP/step2.img"
+expect_exit 0 "$ST" render "$SCENE" -o "$TMP/agree.svg" --format svg
+expect_svg "$TMP/agree.svg"
+# A name and --format that disagree, an unknown format, a name without either.
+expect_error 2 'disagree\.png names a png file, --format says svg' "$ST" render "$SCENE" -o "$TMP/disagree.png" --format svg
+expect_error 2 'format' "$ST" render "$SCENE" -o "$TMP/x" --format gif
+expect_error 2 'no file extension' "$ST" render "$SCENE" -o "$TMP/noext"
+expect_no_file "$TMP/disagree.png"
+
 finish

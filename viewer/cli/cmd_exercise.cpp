@@ -239,9 +239,13 @@ Run register_exercise(CLI::App& app) {
       "variants", "A different scene for each student, with its sheet and solution");
   variants->add_option("EXERCISE", options->exercise, "A built-in exercise (KD1) or a file")
       ->required();
-  variants->add_option("--count", options->count, "How many variants (1 to 99)")->required();
+  // Whole numbers, read by parse_whole (its error names the option and the range).
+  variants->add_option("--count", options->count, "How many variants (1 to 99)")
+      ->required()
+      ->type_name("INT in [1 - 99]");
   variants->add_option("--seed", options->seed, "The same seed gives the same variants")
-      ->required();
+      ->required()
+      ->type_name("INT in [0 - 4294967295]");
   variants->add_option("-o,--output", options->output, "The folder to write them to")
       ->required()
       ->check(non_empty_path());

@@ -1,4 +1,4 @@
-// scenetree render INPUT.json -o OUT.(svg|pdf|png) [--frames DIR]
+// scenetree render INPUT.json -o OUT.(svg|pdf|png) [--format F] [--frames DIR]
 // Draws a scene, a tree (with --scene) or a trace; a trace gives one PDF page
 // per step, or one file per step with --frames.
 #include <cstdio>
@@ -21,6 +21,7 @@ struct RenderOptions {
   std::string output;
   std::string frames;
   std::string frame_format = "svg";
+  std::string format;  ///< --format: when the output's name does not say it
   std::string scene;
   int step = -1;
   ThemeArgs theme;
@@ -32,8 +33,7 @@ int run_render(const RenderOptions& options) {
   const render::Theme theme = options.theme.theme();
   const io::json document = io::read_json_file(options.input);
   const std::string format = io::format_of(document);
-  if (!options.output.empty())
-    render::format_for_path(options.output);  // checks the extension early
+  const FigureOutput output(options.output, options.format);  // checks the name early
   // Everything is checked before anything is written.
   if (format == io::kSceneFormat || format == io::kTreeFormat) {
     if (!options.frames.empty())
@@ -45,7 +45,8 @@ int run_render(const RenderOptions& options) {
 
   if (format == io::kSceneFormat) {
     const Scene scene = io::scene_from_json(document, options.input);
-    render::render_scene(scene, theme, options.output);
+    render::render_scene(scene, theme, output.path());
+    output.commit();
     return 0;
   }
   if (format == io::kTreeFormat) {
@@ -54,13 +55,17 @@ int run_render(const RenderOptions& options) {
                        "a tree file is drawn over its scene: add --scene SCENE.json");
     const Scene scene = load_scene(options.scene);
     const Structure structure = make_structure(scene, options.input, {});
-    render::render_tree(scene, structure.to_model(scene), theme, options.output);
+    render::render_tree(scene, structure.to_model(scene), theme, output.path());
+    output.commit();
     return 0;
   }
   if (format == io::kTraceFormat && document.is_object() && document.contains("structure") &&
-      document["structure"] == "scenegraph")
-    return render_scenegraph_trace(document, options.input, options.output, options.step,
-                                   options.frames, options.frame_format, theme);
+      document["structure"] == "scenegraph") {
+    const int code = render_scenegraph_trace(document, options.input, output.path(), options.step,
+                                             options.frames, options.frame_format, theme);
+    output.commit();
+    return code;
+  }
   if (format == io::kTraceFormat) {
     const Trace trace = io::trace_from_json(document, options.input);
     const int count = static_cast<int>(trace.steps.size());
@@ -79,13 +84,14 @@ int run_render(const RenderOptions& options) {
                             (std::filesystem::path(options.frames) / name).string());
       }
     }
-    if (!options.output.empty()) {
-      if (render::format_for_path(options.output) == render::Format::pdf && options.step < 0) {
-        render::render_trace_pdf(trace, theme, options.output);
+    if (!output.empty()) {
+      if (render::format_for_path(output.path()) == render::Format::pdf && options.step < 0) {
+        render::render_trace_pdf(trace, theme, output.path());
       } else {
         const int step = options.step < 0 ? count - 1 : options.step - 1;
-        render::render_step(trace, step, theme, options.output);
+        render::render_step(trace, step, theme, output.path());
       }
+      output.commit();
     }
     return 0;
   }
@@ -110,11 +116,16 @@ int run_render(const RenderOptions& options) {
 Run register_render(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
   app.add_option("INPUT", options->input, "A scene, tree or trace file")->required();
-  app.add_option("-o,--output", options->output, "OUT.svg, OUT.pdf or OUT.png")
+  app.add_option("-o,--output", options->output,
+                 "OUT.svg, OUT.pdf or OUT.png; any name with --format; - for standard output")
       ->check(non_empty_path());
+  app.add_option("--format", options->format,
+                 "svg, pdf or png, when the output's name does not say it (-o - writes SVG "
+                 "unless told)")
+      ->check(CLI::IsMember(figure_formats()));
   app.add_option("--frames", options->frames,
                  "Write one file per step of a trace into this folder");
-  app.add_option("--frame-format", options->frame_format, "Format of --frames: svg or png")
+  app.add_option("--frame-format", options->frame_format, "Format of --frames: svg, png or pdf")
       ->check(CLI::IsMember({"svg", "png", "pdf"}));
   app.add_option("--scene", options->scene, "The scene of a tree file");
   app.add_option("--step", options->step,

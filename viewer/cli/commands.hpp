@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -21,5 +22,11 @@ Run register_grade(CLI::App& app);
 Run register_exercise(CLI::App& app);
 Run register_scenegraph(CLI::App& app);
 Run register_volumes(CLI::App& app);
+/// `scenetree manual` (hidden): the man page of `root`; `scenetree completion
+/// bash`: its bash completion. Both walk the registered subcommands.
+Run register_manual(CLI::App& app, const CLI::App& root, const std::string& version);
+Run register_completion(CLI::App& app, const CLI::App& root);
+std::string manual_page(const CLI::App& root, const std::string& version);
+std::string bash_completion(const CLI::App& root);
 
 }  // namespace scenetree::cli

@@ -2,11 +2,15 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string_view>
 #include <system_error>
 
+#include <cstdlib>
+#include <iostream>
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
@@ -280,6 +284,54 @@ std::string describe_stats(const TreeStats& s, std::optional<StructureKind> stru
                                                                    : ", box area ") +
                     number(s.total_area)
               : std::string());
+}
+
+const std::vector<std::string>& figure_formats() {
+  static const std::vector<std::string> formats{"svg", "pdf", "png"};
+  return formats;
+}
+
+FigureOutput::FigureOutput(std::string output, std::string format) : output_(std::move(output)) {
+  if (output_.empty()) return;
+  const std::string extension = std::filesystem::path(output_).extension().string();
+  const bool named = extension == ".svg" || extension == ".pdf" || extension == ".png";
+  if (output_ != "-" && format.empty()) {
+    render::format_for_path(output_);  // a name that does not say the format: the error
+    path_ = output_;
+    return;
+  }
+  if (format.empty()) format = "svg";
+  if (output_ != "-" && named && extension != "." + format)
+    throw InputError(
+        "--format", "",
+        output_ + " names a " + extension.substr(1) + " file, --format says " + format);
+  if (output_ != "-" && named) {
+    path_ = output_;
+    return;
+  }
+  // Drawn under a temporary name that says the format, then moved or copied.
+  std::string pattern = (std::filesystem::temp_directory_path() / "scenetree-XXXXXX").string();
+  if (!mkdtemp(pattern.data())) throw EnvironmentError("cannot make a temporary folder");
+  temporary_dir_ = pattern;
+  path_ = (std::filesystem::path(temporary_dir_) / ("figure." + format)).string();
+}
+
+FigureOutput::~FigureOutput() {
+  if (temporary_dir_.empty()) return;
+  std::error_code ignored;
+  std::filesystem::remove_all(temporary_dir_, ignored);
+}
+
+void FigureOutput::commit() const {
+  if (temporary_dir_.empty()) return;
+  std::ifstream in(path_, std::ios::binary);
+  if (!in) throw EnvironmentError("cannot read " + path_);
+  if (output_ == "-") {
+    std::cout << in.rdbuf();
+    return;
+  }
+  std::ofstream out(output_, std::ios::binary | std::ios::trunc);
+  if (!(out << in.rdbuf()) || !out.flush()) throw EnvironmentError("cannot write " + output_);
 }
 
 void create_directories(const std::string& dir) {

@@ -90,6 +90,28 @@ Vec2 parse_point(const std::string& text, const std::string& option);
 /// For a BVH also its space redundancy (box area, sibling overlap).
 std::string describe_stats(const TreeStats& stats, std::optional<StructureKind> structure = {});
 
+/// A figure's output: `-o OUT.svg|pdf|png`, or any name with `--format`, or
+/// `-o -` for standard output (the format from `--format`, else SVG). The
+/// figure is drawn to path(); commit() puts it where it belongs (a file
+/// drawn under a temporary name is moved there, or copied to stdout).
+class FigureOutput {
+ public:
+  FigureOutput(std::string output, std::string format);
+  FigureOutput(const FigureOutput&) = delete;
+  FigureOutput& operator=(const FigureOutput&) = delete;
+  ~FigureOutput();
+  const std::string& path() const { return path_; }
+  bool empty() const { return output_.empty(); }
+  void commit() const;
+
+ private:
+  std::string output_;
+  std::string path_;
+  std::string temporary_dir_;
+};
+/// The values --format takes.
+const std::vector<std::string>& figure_formats();
+
 void create_directories(const std::string& dir);
 void write_text_file(const std::string& path, const std::string& text);
 

@@ -82,6 +82,11 @@ int main(int argc, char** argv) {
   add(cli::register_scenegraph, "scenegraph", "Check or evaluate a scene graph (check, eval)");
   add(cli::register_volumes, "volumes",
       "The five bounding volumes of a scene's objects: a volumes file or a figure");
+  CLI::App* completion =
+      app.add_subcommand("completion", "Print the shell completion script (bash)");
+  runs[completion] = cli::register_completion(*completion, app);
+  CLI::App* manual = app.add_subcommand("manual", "Print the manual page (roff)");
+  runs[manual] = cli::register_manual(*manual, app, SCENETREE_VERSION);
 
   // No command, or a first argument that is neither an option nor a command:
   // CLI11 would only say "A subcommand is required".
