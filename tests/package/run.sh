@@ -31,6 +31,28 @@ out=$("$work/all/consumer" "$work/frame.svg")
 grep -q '<svg' "$work/frame.svg" || { echo "full consumer: no SVG written"; exit 1; }
 echo "package: every component works: $out"
 
+# The examples of docs/library.md, built against the installed copy and run.
+cmake -S "$source_dir/docs/examples/library" -B "$work/examples" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/examples" >/dev/null
+ex=$work/examples
+expect_out() {
+  local want=$1
+  shift
+  local got
+  got=$("$@") || { echo "docs/examples/library: $* failed"; exit 1; }
+  [[ "$got" == *"$want"* ]] || { echo "docs/examples/library: $*: expected '$want', got: $got"; exit 1; }
+}
+expect_out "hit " "$ex/cast_ray"
+expect_out "6.3" "$ex/record_trace"
+expect_out "6.1: " "$ex/count_tracer"
+"$ex/read_scene" "$source_dir/exercises/scenes/sd1.json" "$work/trace.json" &&
+  grep -q '"scenetree/trace@1"' "$work/trace.json" || { echo "read_scene wrote no trace"; exit 1; }
+expect_out "circle r 2.50, aabb 12.00, obb 12.00, 8-dop 7.50, hull 6.00" "$ex/volumes"
+expect_out "steps 4, labels on step 1:" "$ex/draw_frame" "$work/frame1.svg"
+grep -q '<svg' "$work/frame1.svg" || { echo "draw_frame wrote no SVG"; exit 1; }
+expect_out "KD1 reference: 10/10" "$ex/grade_reference" "$work/prefix/share/scenetree/exercises/KD1.json"
+echo "package: the seven examples of docs/library.md build and print what the docs say"
+
 cmake -S "$source_dir/tests/package/subproject" -B "$work/sub" -DCMAKE_BUILD_TYPE=Debug \
   -DSCENETREE_SOURCE="$source_dir" -G Ninja >/dev/null
 cmake --build "$work/sub" --target consumer >/dev/null

@@ -15,3 +15,12 @@ target_link_libraries(count_tracer PRIVATE scenetree::core)
 
 add_executable(read_scene read_scene.cpp)
 target_link_libraries(read_scene PRIVATE scenetree::io)
+
+add_executable(volumes volumes.cpp)
+target_link_libraries(volumes PRIVATE scenetree::core)
+
+add_executable(draw_frame draw_frame.cpp)
+target_link_libraries(draw_frame PRIVATE scenetree::render)
+
+add_executable(grade_reference grade_reference.cpp)
+target_link_libraries(grade_reference PRIVATE scenetree::grade)

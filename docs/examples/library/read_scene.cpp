@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
     const Scene scene = io::scene_from_json(io::read_json_file(argv[1]), argv[1]);
     if (scene.rays.empty()) return 2;
     const KdTree tree = KdTree::build(scene, {.max_depth = 8, .max_objects = 1});
-    const Trace trace = record_trace(tree, "kdtree", scene, scene.rays[0], {});
+    const Trace trace = record_trace(tree, StructureKind::kdtree, scene, scene.rays[0], {});
     io::write_json_file(io::trace_to_json(trace), argv[2]);
   } catch (const InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.message().c_str());
