@@ -105,4 +105,15 @@ expect_no_file "$TMP/never.svg"
 expect_no_file "$TMP/never.html"
 expect_error 1 '/proc/x' "$ST" scenegraph render "$G" -o /proc/x/out.svg
 
+# --format and -o -: one file anywhere, standard output included.
+expect_exit 0 "$ST" scenegraph render "$G" -o -
+check "scenegraph render -o - writes SVG to stdout" grep -q '^<svg' "$OUT"
+expect_exit 0 "$ST" scenegraph render "$G" --frames -o - --format pdf
+cp "$OUT" "$TMP/sg-stdout.pdf"
+check "every step is a page of the PDF on stdout" test "$(pdf_pages "$TMP/sg-stdout.pdf")" -gt 20
+expect_exit 0 "$ST" scenegraph render "$G" --step 3 -o "$TMP/sg-step" --format png
+expect_png "$TMP/sg-step"
+expect_error 2 'frames as svg writes a file per step' "$ST" scenegraph render "$G" --frames -o -
+expect_error 2 'names a png file, --format says pdf' "$ST" scenegraph render "$G" -o "$TMP/a.png" --format pdf
+
 finish

@@ -32,6 +32,7 @@ struct SceneGraphOptions {
   int step = -1;
   bool frames = false;
   std::string view = "overview";
+  std::string format;  ///< render --format: when the output's name does not say it
   ThemeArgs theme;
 };
 
@@ -133,7 +134,15 @@ std::string frame_path(const std::string& output, int index, int count) {
 
 int run_render(const SceneGraphOptions& options) {
   const render::Theme theme = options.theme.theme();
-  const render::Format format = render::format_for_path(options.output);
+  // One file (a figure, a step, every step as PDF pages) may go anywhere,
+  // standard output included; frames as SVG or PNG files are named after -o.
+  const FigureOutput output(options.output, options.format);
+  const render::Format format = render::format_for_path(output.path());
+  if (options.frames && format != render::Format::pdf && output.path() != options.output)
+    throw InputError("-o", "",
+                     "--frames as " + std::string(format == render::Format::png ? "png" : "svg") +
+                         " writes a file per step, named after -o: give OUT.svg or OUT.png "
+                         "(or --format pdf for one file)");
   if (options.frames && options.step >= 0)
     throw InputError("--frames", "", "give --step N or --frames, not both");
   const Evaluated e = evaluate_traced(options);
@@ -146,9 +155,11 @@ int run_render(const SceneGraphOptions& options) {
   const SceneGraph& graph = e.loaded.graph;
   if (options.step >= 0) {
     render::render_evaluation_step(graph, e.evaluation, e.trace, options.step - 1, theme,
-                                   options.output);
+                                   output.path());
+    output.commit();
   } else if (options.frames && format == render::Format::pdf) {
-    render::render_evaluation_pdf(graph, e.evaluation, e.trace, theme, options.output);
+    render::render_evaluation_pdf(graph, e.evaluation, e.trace, theme, output.path());
+    output.commit();
   } else if (options.frames) {
     for (int i = 0; i < count; ++i)
       render::render_evaluation_step(graph, e.evaluation, e.trace, i, theme,
@@ -159,7 +170,8 @@ int run_render(const SceneGraphOptions& options) {
     const render::GraphView view = options.view == "scene"   ? render::GraphView::scene
                                    : options.view == "graph" ? render::GraphView::graph
                                                              : render::GraphView::overview;
-    render::render_scenegraph(graph, e.evaluation, view, theme, options.output);
+    render::render_scenegraph(graph, e.evaluation, view, theme, output.path());
+    output.commit();
   }
   return 0;
 }
@@ -287,9 +299,14 @@ Run register_scenegraph(CLI::App& app) {
   CLI::App* draw = app.add_subcommand(
       "render", "Draw the graph and its evaluated scene, one evaluation step, or all steps");
   draw->add_option("GRAPH", options->graph, "The scene-graph file (- for stdin)")->required();
-  draw->add_option("-o,--output", options->output, "OUT.svg, OUT.png or OUT.pdf")
+  draw->add_option("-o,--output", options->output,
+                   "OUT.svg, OUT.png or OUT.pdf; any name with --format; - for standard output")
       ->check(non_empty_path())
       ->required();
+  draw->add_option("--format", options->format,
+                   "svg, pdf or png, when the output's name does not say it (-o - writes SVG "
+                   "unless told)")
+      ->check(CLI::IsMember(figure_formats()));
   draw->add_option("--step", options->step,
                    "Draw this evaluation step (1 = the start, as the frames number them)")
       ->check(CLI::Range(1, std::numeric_limits<int>::max()));
