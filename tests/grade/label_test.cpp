@@ -147,8 +147,8 @@ TEST_F(CatalogueLabels, NoTextBelowTheMinimumAtProjectorSize) {
 // (leaves in rows). The list may only shrink: a figure that meets the
 // minimum must leave it, and no other may join it.
 const std::set<std::string> kDiagramsStillBelowTheMinimum = {
-    "QT1 walkthrough (cs)",   "QT1 walkthrough (en)",
-    "SG2-2 walkthrough (cs)", "SG2-2 walkthrough (en)",
+    "SG2-2 walkthrough (cs)",
+    "SG2-2 walkthrough (en)",
 };
 
 TEST_F(CatalogueLabels, DiagramsBelowTheMinimumAreOnlyTheKnownOnes) {

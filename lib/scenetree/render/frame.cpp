@@ -102,6 +102,14 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const Trace& 
     const double column = std::max(diagram, theme.font_size * 12);
     scene_share = std::clamp((region.w - gap - column) / region.w, wide_page ? 0.71 : 0.55, 0.8);
   }
+  // A diagram too wide for the column to keep its labels legible takes room
+  // from the scene, down to 58 % of the width (the layout rule's last step).
+  if (wide_page && !theme.figure_only && !structure_facts(trace.structure).cell_walk) {
+    const double legible = tree_legible_width(canvas, theme, trace.tree);
+    const double column = region.w * (1 - scene_share) - gap;
+    if (legible > column)
+      scene_share = std::max(0.58, (region.w - gap - legible) / region.w);
+  }
   const Box scene_room{region.x, region.y, region.w * scene_share, region.h};
   const Box used = scene_panel_extent(canvas, theme, trace.scene, base_marks(trace), scene_room);
   f.scene = {region.x, region.y + (region.h - used.h) / 2, used.w, used.h};

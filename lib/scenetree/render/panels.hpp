@@ -103,6 +103,9 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
 /// The width the tree diagram takes at full scale: a wider panel draws it no
 /// larger, a narrower one shrinks it.
 double tree_panel_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree);
+/// The narrowest width at which the diagram's labels stay legible (with the
+/// layout rule's closer nodes and leaf rows), for a frame to give it room.
+double tree_legible_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree);
 
 /// What the stack panel shows.
 struct StackMarks {

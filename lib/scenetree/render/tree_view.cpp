@@ -61,6 +61,8 @@ std::string stack_positions(const std::vector<int>& stack, int node) {
 void draw_badge(const Canvas& canvas, const Theme& theme, const std::string& text, double x,
                 double y, double size) {
   Drawing& pen = canvas.pen();
+  // Its number legible at projector size, however small the diagram.
+  size = std::max(size, minimum_text_size(theme.width) / 0.62);
   TextStyle style;
   style.size = size * 0.62;
   style.bold = true;
@@ -372,6 +374,17 @@ FullScaleTree full_scale_tree(const Canvas& canvas, const Theme& theme, const Tr
 }
 
 }  // namespace
+
+double tree_legible_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree) {
+  if (tree.nodes.empty()) return 0;
+  const std::vector<int> depth = node_depths(tree);
+  const double shrink =
+      std::min(1.0, minimum_text_size(theme.width) / node_label_style(theme).size);
+  double narrowest = full_scale_tree(canvas, theme, tree, depth).total_w;
+  for (const bool rows : {false, true})
+    narrowest = std::min(narrowest, full_scale_tree(canvas, theme, tree, depth, rows, 0.2).total_w);
+  return narrowest * shrink + 8;
+}
 
 double tree_panel_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree) {
   if (tree.nodes.empty()) return 0;
