@@ -4,23 +4,12 @@ cmake_minimum_required(VERSION 3.20)
 project(scenetree_examples LANGUAGES CXX)
 find_package(scenetree 0.1 REQUIRED)
 
-add_executable(cast_ray cast_ray.cpp)
-target_link_libraries(cast_ray PRIVATE scenetree::core)
-
-add_executable(record_trace record_trace.cpp)
-target_link_libraries(record_trace PRIVATE scenetree::core)
-
-add_executable(count_tracer count_tracer.cpp)
-target_link_libraries(count_tracer PRIVATE scenetree::core)
-
-add_executable(read_scene read_scene.cpp)
-target_link_libraries(read_scene PRIVATE scenetree::io)
-
-add_executable(volumes volumes.cpp)
-target_link_libraries(volumes PRIVATE scenetree::core)
-
-add_executable(draw_frame draw_frame.cpp)
-target_link_libraries(draw_frame PRIVATE scenetree::render)
-
-add_executable(grade_reference grade_reference.cpp)
-target_link_libraries(grade_reference PRIVATE scenetree::grade)
+# Each example with the one component it uses (which brings those it builds on).
+foreach(example cast_ray:core record_trace:core count_tracer:core volumes:core read_scene:io
+    draw_frame:render grade_reference:grade)
+  string(REPLACE ":" ";" pair ${example})
+  list(GET pair 0 name)
+  list(GET pair 1 component)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE scenetree::${component})
+endforeach()
