@@ -155,7 +155,7 @@ if(NOT SCENETREE_SANITIZE)
   add_test(NAME package.find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh
     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   # Both install from the build folder (install_manifest.txt is one file).
-  set_tests_properties(package.find_package PROPERTIES COST 30 LABELS package
+  set_tests_properties(package.find_package PROPERTIES COST 90 LABELS package
     RESOURCE_LOCK install)
   if(SCENETREE_BUILD_VIEWER)
     add_test(NAME package.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb.sh

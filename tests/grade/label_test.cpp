@@ -6,8 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -117,55 +115,25 @@ TEST_F(CatalogueLabels, EveryFigureHasText) {
       EXPECT_FALSE(render::text_runs(f.list, page).empty()) << f.name << ", page " << page + 1;
 }
 
-// The labels of a diagram whose size is fitted to its panel: a tree's
-// nodes, a scene graph's nodes, a traversal's stack.
-bool fitted(const render::TextRun& run) {
-  return run.group == "tree" || run.group == "graph" || run.group == "stack";
-}
-
 bool too_small(const render::TextRun& run, double page_width) {
   const double line = run.style.size * render::kLineHeight * render::kProjectorWidth / page_width;
   return line + 1e-9 < render::kMinimumLabelPixels;
 }
 
+// Every text run: fixed-size labels and the labels of diagrams fitted to
+// their panel alike (trees, scene graphs, stacks: the layout rule keeps them).
 TEST_F(CatalogueLabels, NoTextBelowTheMinimumAtProjectorSize) {
   int small = 0;
   for (const Figure& f : *figures_)
     for (std::size_t page = 0; page < f.list.pages().size(); ++page)
       for (const render::TextRun& run : render::text_runs(f.list, page)) {
-        if (fitted(run) || !too_small(run, f.list.width())) continue;
+        if (!too_small(run, f.list.width())) continue;
         if (++small <= 25)
           ADD_FAILURE() << f.name << ", page " << page + 1 << ": " << describe(run) << " is below "
                         << render::kMinimumLabelPixels << " px at " << render::kProjectorWidth
                         << " px";
       }
   EXPECT_EQ(small, 0);
-}
-
-// The diagrams too large for their panel at the minimum size: their labels
-// shrink with them until the layout rule lays them out over more space
-// (leaves in rows). The list may only shrink: a figure that meets the
-// minimum must leave it, and no other may join it.
-const std::set<std::string> kDiagramsStillBelowTheMinimum = {
-    "SG2-2 walkthrough (cs)",
-    "SG2-2 walkthrough (en)",
-};
-
-TEST_F(CatalogueLabels, DiagramsBelowTheMinimumAreOnlyTheKnownOnes) {
-  std::set<std::string> below;
-  for (const Figure& f : *figures_)
-    for (std::size_t page = 0; page < f.list.pages().size(); ++page)
-      for (const render::TextRun& run : render::text_runs(f.list, page))
-        if (fitted(run) && too_small(run, f.list.width())) {
-          if (!kDiagramsStillBelowTheMinimum.contains(f.name) || std::getenv("SCENETREE_LABELS"))
-            std::cerr << f.name << ": " << describe(run) << "\n";
-          below.insert(f.name);
-        }
-  for (const std::string& name : below)
-    EXPECT_TRUE(kDiagramsStillBelowTheMinimum.contains(name))
-        << name << ": a diagram's labels fell below the minimum";
-  for (const std::string& name : kDiagramsStillBelowTheMinimum)
-    EXPECT_TRUE(below.contains(name)) << name << " meets the minimum now: take it off the list";
 }
 
 TEST_F(CatalogueLabels, NoTwoLabelsOverlap) {

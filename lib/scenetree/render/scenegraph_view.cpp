@@ -1180,7 +1180,32 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
   for (const EvaluationStep& s : trace.steps)
     f.max_entries = std::max(f.max_entries, static_cast<int>(s.transforms.size()));
 
-  const double diagram_w = region.w * 0.40;
+  // The diagram takes 40 % of the width, more (up to 52 %, from the scene)
+  // when its labels would otherwise fall below the legible size or be cut
+  // short: the narrowest share that keeps the labels whole and legible, else
+  // legible with the longest labels.
+  double diagram_w = region.w * 0.40;
+  if (graph.size() <= 600) {
+    const double legible = minimum_text_size(theme.width);
+    double best_w = diagram_w;
+    std::size_t best_chars = 0;
+    bool best_legible = false;
+    for (const double share : {0.40, 0.44, 0.48, 0.52}) {
+      const double w = region.w * share;
+      const DiagramLayout d = layout_diagram(
+          canvas, theme, graph,
+          {region.x, region.y + theme.font_size * 1.4, w, region.h - theme.font_size * 1.4}, true,
+          kFrameDiagramScale);
+      const bool ok = d.font >= legible;
+      if ((ok && !best_legible) || (ok == best_legible && d.max_chars > best_chars)) {
+        best_w = w;
+        best_chars = d.max_chars;
+        best_legible = ok;
+      }
+      if (ok && d.max_chars >= 14) break;
+    }
+    diagram_w = best_w;
+  }
   const double stack_w = std::clamp(theme.font_size * 17, region.w * 0.22, region.w * 0.3);
   f.diagram = {region.x, region.y, diagram_w, region.h};
   f.stack = {region.right() - stack_w, region.y, stack_w, region.h};
