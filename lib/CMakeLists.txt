@@ -44,7 +44,9 @@ scenetree_precompile(scenetree_draw <nlohmann/json.hpp>)
 scenetree_unity(scenetree_draw
   GROUP scenetree/render/canvas.cpp scenetree/render/frame.cpp scenetree/render/scene_view.cpp
     scenetree/render/theme.cpp scenetree/render/tree_view.cpp
-  GROUP scenetree/render/scenegraph_view.cpp scenetree/render/walk_view.cpp)
+  GROUP scenetree/render/scenegraph_view.cpp scenetree/render/walk_view.cpp
+  GROUP scenetree/render/display_list.cpp scenetree/render/sheet.cpp scenetree/render/sheet_page.cpp
+    scenetree/render/volumes_view.cpp)
 
 set(SCENETREE_EXPORTED scenetree_core scenetree_io scenetree_draw)
 
@@ -76,7 +78,7 @@ if(SCENETREE_BUILD_RENDER)
       scenetree/grade/variants.cpp
     GROUP scenetree/grade/bvh_build.cpp scenetree/grade/scenegraph_grade.cpp
       scenetree/grade/subdivision_build.cpp scenetree/grade/volumes_submission.cpp
-    GROUP scenetree/grade/point_query.cpp scenetree/grade/submission.cpp
+    GROUP scenetree/grade/point_query.cpp scenetree/grade/sheets.cpp scenetree/grade/submission.cpp
       scenetree/grade/volumes_grade.cpp)
   list(APPEND SCENETREE_EXPORTED scenetree_grade)
 endif()

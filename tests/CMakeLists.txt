@@ -66,7 +66,9 @@ if(SCENETREE_BUILD_RENDER)
       GTest::gtest_main scenetree_warnings)
     target_compile_definitions(scenetree-render-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     scenetree_precompile(scenetree-render-tests <gtest/gtest.h> <nlohmann/json.hpp> <cairo.h>)
-    scenetree_unity(scenetree-render-tests GROUP render/scenegraph_render_test.cpp render/sheet_test.cpp)
+    scenetree_unity(scenetree-render-tests GROUP render/scenegraph_render_test.cpp render/sheet_test.cpp
+      GROUP render/display_list_test.cpp render/scenegraph_sheet_test.cpp
+      GROUP render/figure_only_test.cpp render/strip_render_test.cpp render/volumes_render_test.cpp)
     scenetree_gtest(scenetree-render-tests)
   endif()
   # Grading (needs the renderer for its figures): tests/grade/.
@@ -79,7 +81,8 @@ if(SCENETREE_BUILD_RENDER)
     scenetree_precompile(scenetree-grade-tests <gtest/gtest.h> <nlohmann/json.hpp>)
     scenetree_unity(scenetree-grade-tests
       GROUP grade/grade_test.cpp grade/scenegraph_grade_test.cpp grade/scenegraph_notation_test.cpp
-      GROUP grade/structures_grade_test.cpp grade/variants_test.cpp grade/volumes_grade_test.cpp)
+      GROUP grade/structures_grade_test.cpp grade/variants_test.cpp grade/volumes_grade_test.cpp
+      GROUP grade/display_list_golden_test.cpp grade/label_test.cpp)
     scenetree_gtest(scenetree-grade-tests)
   endif()
 endif()

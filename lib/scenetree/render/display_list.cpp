@@ -1,4 +1,5 @@
 #include <scenetree/render/display_list.hpp>
+#include <scenetree/render/render.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -9,11 +10,10 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// DejaVu Sans: the average advance of running text and the line height
-// (ascent + descent), in ems.
+// DejaVu Sans: the average advance of running text, in ems (its line
+// height is render::kLineHeight).
 constexpr double kAverageAdvance = 0.58;
 constexpr double kBoldWidening = 1.08;
-constexpr double kLineHeight = 1.164;
 
 // The characters of a markup text with their relative sizes (1 or the
 // subscript's 0.7), tags dropped and entities decoded to one character.
