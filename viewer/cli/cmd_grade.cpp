@@ -1,5 +1,8 @@
-// scenetree grade EXERCISE SUBMISSION... [-o DIR] [--gradescope FILE]
-//                 [--prairielearn FILE] [--csv FILE] [--lang en|cs] [--theme FILE]
+// scenetree grade EXERCISE (SUBMISSION... | --submission-dir DIR) [-o DIR]
+//                 [--gradescope FILE|-] [--prairielearn FILE|-] [--csv FILE|-]
+//                 [--moodle FILE|-] [--moodle-id username|email|idnumber]
+//                 [--visibility V] [--no-images] [--no-csv-bom]
+//                 [--lang en|cs] [--theme FILE]
 // Exit 0 when it graded (an unreadable submission scores 0 and says why);
 // 2 only when the exercise or the command line is wrong.
 #include <unistd.h>
@@ -10,6 +13,7 @@
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/grade/grade.hpp>
+#include <scenetree/grade/lms.hpp>
 #include <scenetree/grade/report.hpp>
 #include <scenetree/io/json_io.hpp>
 
@@ -22,10 +26,16 @@ namespace {
 struct GradeOptions {
   std::string exercise;
   std::vector<std::string> submissions;
+  std::string submission_dir;
   std::string output;
   std::string gradescope;
   std::string prairielearn;
   std::string csv;
+  std::string moodle;
+  std::string moodle_id = "username";
+  std::string visibility = "visible";
+  bool images = true;
+  bool csv_bom = true;
   ThemeArgs theme;
 };
 
@@ -38,6 +48,22 @@ void progress(std::size_t done, std::size_t total) {
             << done << "/" << total << (done == total ? "\n" : "") << std::flush;
 }
 
+void write_text(const std::string& path, const std::string& text) {
+  if (path != "-") return write_text_file(path, text);
+  std::cout << text << std::flush;
+  if (!std::cout) throw EnvironmentError("cannot write standard output");
+}
+
+// The name on a summary line: the student as written, on one line; the
+// folder's name when the name was already one (equal names: "-2", "-3").
+std::string summary_name(const grade::GradeResult& r) {
+  if (grade::safe_file_name(r.student) == r.student) return r.file_name;
+  std::string name = r.student;
+  for (char& c : name)
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
+  return name;
+}
+
 int run_grade(const GradeOptions& options) {
   const grade::GradingExercise ex = grade::prepare(load_exercise(options.exercise));
   render::Theme theme = options.theme.theme();
@@ -45,19 +71,30 @@ int run_grade(const GradeOptions& options) {
   theme.figure_only = false;
   const std::string lang = theme.language == "cs" ? "cs" : "en";
   std::vector<grade::GradeResult> results;
-  for (std::size_t i = 0; i < options.submissions.size(); ++i) {
-    results.push_back(grade::grade_file(ex, options.submissions[i]));
-    progress(i + 1, options.submissions.size());
+  const bool one_folder = !options.submission_dir.empty();
+  if (one_folder) {
+    results.push_back(grade::grade_directory(ex, options.submission_dir));
+  } else {
+    for (std::size_t i = 0; i < options.submissions.size(); ++i) {
+      results.push_back(grade::grade_file(ex, options.submissions[i]));
+      progress(i + 1, options.submissions.size());
+    }
   }
   grade::assign_file_names(results);
-  std::vector<std::vector<std::string>> pngs(results.size());
   if (!options.output.empty()) {
     create_directories(options.output);
-    for (std::size_t i = 0; i < results.size(); ++i)
-      pngs[i] = grade::write_student_files(results[i], options.output, theme);
+    for (const grade::GradeResult& r : results)
+      grade::write_student_files(r, options.output, theme);
   }
+  // The figures in the reports that carry them: at most kReportImageWidth wide.
+  const bool want_images =
+      options.images && (!options.gradescope.empty() || !options.prairielearn.empty());
+  std::vector<std::vector<grade::FigurePng>> images(results.size());
+  if (want_images)
+    for (std::size_t i = 0; i < results.size(); ++i)
+      images[i] = grade::figure_pngs(results[i], theme);
   auto batch = [&](auto one) {
-    if (results.size() == 1) return one(0);
+    if (results.size() == 1 && (one_folder || options.submissions.size() == 1)) return one(0);
     io::json all = io::json::array();
     for (std::size_t i = 0; i < results.size(); ++i) {
       io::json j = one(i);
@@ -67,17 +104,28 @@ int run_grade(const GradeOptions& options) {
     return all;
   };
   if (!options.gradescope.empty())
-    io::write_json_file(
-        batch([&](std::size_t i) { return grade::gradescope_json(results[i], lang); }),
-        options.gradescope);
+    io::write_json_file(batch([&](std::size_t i) {
+                          return grade::gradescope_json(results[i], lang, options.visibility,
+                                                        images[i]);
+                        }),
+                        options.gradescope);
   if (!options.prairielearn.empty())
     io::write_json_file(
-        batch([&](std::size_t i) { return grade::prairielearn_json(results[i], lang, pngs[i]); }),
+        batch([&](std::size_t i) { return grade::prairielearn_json(results[i], lang, images[i]); }),
         options.prairielearn);
-  if (!options.csv.empty()) write_text_file(options.csv, grade::csv_report(results, lang));
+  const std::string bom = options.csv_bom ? grade::kUtf8Bom : "";
+  if (!options.csv.empty()) write_text(options.csv, bom + grade::csv_report(results, lang));
+  if (!options.moodle.empty())
+    write_text(options.moodle, bom + grade::moodle_csv(results, lang, options.moodle_id));
+  // A report on stdout is alone there: the summary goes to stderr.
+  const bool stdout_taken = options.gradescope == "-" || options.prairielearn == "-" ||
+                            options.csv == "-" || options.moodle == "-";
+  std::ostream& summary = stdout_taken ? std::cerr : std::cout;
   for (const grade::GradeResult& r : results)
-    std::cout << r.file_name << "\t" << io::format_number(r.score) << "/"
-              << io::format_number(r.max_score) << (r.read ? "" : "\t(not read)") << "\n";
+    summary << summary_name(r) << "\t" << io::format_number(r.score) << "/"
+            << io::format_number(r.max_score) << (r.read ? "" : "\t(not read)") << "\n";
+  if (one_folder && !results.front().submission_file.empty())
+    summary << "graded: " << results.front().submission_file << "\n";
   return 0;
 }
 
@@ -86,17 +134,41 @@ int run_grade(const GradeOptions& options) {
 Run register_grade(CLI::App& app) {
   auto options = std::make_shared<GradeOptions>();
   app.add_option("EXERCISE", options->exercise, "A built-in exercise (KD1) or a file")->required();
-  app.add_option("SUBMISSION", options->submissions, "Submission files (JSON or text notation)")
-      ->required();
+  auto* files = app.add_option("SUBMISSION", options->submissions,
+                               "Submission files (JSON or text notation)");
+  app.add_option("--submission-dir", options->submission_dir,
+                 "Grade the one submission in this folder (an LMS's submission folder), "
+                 "whatever its files are named")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(files);
   app.add_option("-o,--output", options->output,
                  "Folder for each student's grade.json, feedback.txt and figures")
       ->check(non_empty_path());
-  app.add_option("--gradescope", options->gradescope, "Write Gradescope's results.json")
+  app.add_option("--gradescope", options->gradescope,
+                 "Write Gradescope's results.json (- : stdout)")
       ->check(non_empty_path());
-  app.add_option("--prairielearn", options->prairielearn, "Write PrairieLearn's results.json")
+  app.add_option("--prairielearn", options->prairielearn,
+                 "Write PrairieLearn's results.json (- : stdout)")
       ->check(non_empty_path());
-  app.add_option("--csv", options->csv, "Write one CSV line per student")->check(non_empty_path());
+  app.add_option("--csv", options->csv, "Write one CSV line per student (- : stdout)")
+      ->check(non_empty_path());
+  app.add_option("--moodle", options->moodle,
+                 "Write a CSV for Moodle's Import grades: identifier, grade, feedback")
+      ->check(non_empty_path());
+  app.add_option("--moodle-id", options->moodle_id,
+                 "The identifier column's name for Moodle (what the students' names are)")
+      ->check(CLI::IsMember({"username", "email", "idnumber"}));
+  app.add_option("--visibility", options->visibility, "Gradescope: when students see the results")
+      ->check(CLI::IsMember({"visible", "after_due_date", "after_published", "hidden"}));
+  app.add_flag("!--no-images", options->images,
+               "Leave the figures out of the Gradescope and PrairieLearn reports");
+  app.add_flag("--csv-bom,!--no-csv-bom", options->csv_bom,
+               "Begin the CSV files with a UTF-8 byte order mark (default: yes)");
   options->theme.add_to(app);
+  app.parse_complete_callback([options] {
+    if (options->submissions.empty() && options->submission_dir.empty())
+      throw CLI::ValidationError("SUBMISSION", "give submission files or --submission-dir DIR");
+  });
   return [options] { return run_grade(*options); };
 }
 

@@ -413,7 +413,9 @@ Submission solve(const GradingExercise& gx) {
   return sub;
 }
 
-GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
+namespace {
+
+GradeResult grade_unbalanced(const GradingExercise& gx, const Submission& sub) {
   if (io::is_scenegraph_kind(gx.exercise.kind)) return grade_scenegraph(gx, sub);
   if (io::is_volume_kind(gx.exercise.kind)) return grade_volumes(gx, sub);
   GradeResult result;
@@ -453,6 +455,127 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
       result.feedback.push_back(
           detail::tree_not_asked_for(sub.trees[i].structure.value_or(StructureKind::kdtree)));
   result.score = detail::round2(std::clamp(score, 0.0, gx.max_score()));
+  return result;
+}
+
+using Cents = long long;
+
+Cents to_cents(double v) {
+  return std::llround(v * 100);
+}
+
+// Adds `units` cents (negative: takes them) to v, one per index, in the order
+// of `order`, where allowed(i, next value) says so; returns what is left.
+template <class Allowed>
+Cents distribute(std::vector<Cents>& v, const std::vector<std::size_t>& order, Cents units,
+                 Allowed allowed) {
+  const Cents step = units > 0 ? 1 : -1;
+  bool moved = true;
+  while (units != 0 && moved) {
+    moved = false;
+    for (const std::size_t i : order) {
+      if (units == 0) break;
+      if (!allowed(i, v[i] + step)) continue;
+      v[i] += step;
+      units -= step;
+      moved = true;
+    }
+  }
+  return units;
+}
+
+// The indices by the fraction cut off, largest first (ties: in order).
+std::vector<std::size_t> by_remainder(const std::vector<double>& rem, bool largest_first) {
+  std::vector<std::size_t> order(rem.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return largest_first ? rem[a] > rem[b] + 1e-9 : rem[a] + 1e-9 < rem[b];
+  });
+  return order;
+}
+
+}  // namespace
+
+void balance_tests(GradeResult& r) {
+  std::vector<TestResult>& tests = r.tests;
+  const std::size_t n = tests.size();
+  if (n == 0) return;
+  enum class State { passed, zero, partial };
+  std::vector<State> state(n);
+  std::vector<Cents> max(n), lost(n, 0);
+  std::vector<double> exact_max(n), max_rem(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const TestResult& t = tests[i];
+    exact_max[i] = std::max(0.0, t.max_score) * 100;
+    max[i] = static_cast<Cents>(std::floor(exact_max[i] + 1e-6));
+    max_rem[i] = exact_max[i] - static_cast<double>(max[i]);
+    if (std::fabs(t.score) < 1e-9)
+      state[i] = State::zero;
+    else if (t.max_score > 0 && t.score >= t.max_score - 1e-9)
+      state[i] = State::passed;
+    else
+      state[i] = State::partial;
+  }
+  // The maxima: largest remainder to the maximum.
+  const Cents max_total = to_cents(r.max_score);
+  Cents sum = 0;
+  for (const Cents m : max) sum += m;
+  const Cents max_left = distribute(max, by_remainder(max_rem, max_total > sum), max_total - sum,
+                                    [](std::size_t, Cents next) { return next >= 0; });
+  if (max_left != 0) r.max_score = static_cast<double>(max_total - max_left) / 100;
+
+  // The scores: what a test lost (max - score), a passed test none, a test
+  // with no points all of its maximum; the partial ones by largest remainder.
+  const auto score_sum = [&] {
+    Cents s = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      s += state[i] == State::passed ? max[i] : state[i] == State::zero ? 0 : max[i] - lost[i];
+    return s;
+  };
+  std::vector<double> lost_rem(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (state[i] == State::partial) {
+      const double x = (tests[i].max_score - tests[i].score) * 100;
+      lost[i] = static_cast<Cents>(std::floor(x + 1e-6));
+      lost_rem[i] = x - static_cast<double>(lost[i]);
+    }
+  const Cents target = to_cents(r.score);
+  Cents left = score_sum() - target;  // > 0: the partial tests must lose more
+  std::vector<std::size_t> partial_order = by_remainder(lost_rem, left > 0);
+  std::erase_if(partial_order, [&](std::size_t i) { return state[i] != State::partial; });
+  left = distribute(lost, partial_order, left, [&](std::size_t i, Cents next) {
+    return next >= 0 && (tests[i].score < 0 || next <= max[i]);
+  });
+  // Still off (no partial test to take it): move a rounded cent of a maximum
+  // between a passed test and a test with no points, which shifts the sum by
+  // one and keeps every maximum within a cent of its exact value.
+  for (std::size_t i = 0; i < n && left != 0; ++i) {
+    const State from = left > 0 ? State::passed : State::zero;
+    const State to = left > 0 ? State::zero : State::passed;
+    if (state[i] != from || static_cast<double>(max[i]) <= exact_max[i]) continue;
+    for (std::size_t j = 0; j < n; ++j)
+      if (state[j] == to && static_cast<double>(max[j]) < exact_max[j]) {
+        --max[i];
+        ++max[j];
+        left += left > 0 ? -1 : 1;
+        break;
+      }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Cents c = state[i] == State::passed ? max[i]
+                    : state[i] == State::zero ? 0
+                                              : max[i] - lost[i];
+    tests[i].max_score = static_cast<double>(max[i]) / 100;
+    tests[i].score = static_cast<double>(c) / 100;
+  }
+  // Nothing left to move: the total follows its tests (at most a cent per
+  // test away from the exact score).
+  if (left != 0) r.score = static_cast<double>(score_sum()) / 100;
+}
+
+GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
+  GradeResult result = grade_unbalanced(gx, sub);
+  balance_tests(result);
   return result;
 }
 
@@ -513,8 +636,8 @@ json grade_to_json(const GradeResult& r, const std::string& lang) {
 
 std::string feedback_text(const GradeResult& r, const std::string& lang) {
   const bool cs = lang == "cs";
-  std::string out = r.exercise + " " + r.student + ": " + io::format_number(r.score) + " / " +
-                    io::format_number(r.max_score) + (cs ? " b.\n" : " points\n");
+  std::string out = r.exercise + " " + r.student + ": " + captions::full_number(r.score, cs) +
+                    " / " + captions::full_number(r.max_score, cs) + (cs ? " b.\n" : " points\n");
   for (const Caption& c : r.feedback) out += "- " + (cs ? c.cs : c.en) + "\n";
   return out;
 }

@@ -124,7 +124,13 @@ struct GradeResult {
   std::vector<Figure> figures;
 };
 
+/// Grades a submission; its tests are balanced (balance_tests).
 GradeResult grade_submission(const GradingExercise& exercise, const Submission& submission);
+/// Rounds the tests' scores and maxima to hundredths so that the scores add up
+/// to `score` and the maxima to `max_score` exactly, no score above its own
+/// maximum (largest remainder: a test keeps its exact value to within 0.01; a
+/// test with full points keeps full points, one with none keeps 0).
+void balance_tests(GradeResult& result);
 /// Reads and grades a file; a file that cannot be read scores 0 and its
 /// feedback says why (with the line and column or the JSON pointer).
 GradeResult grade_file(const GradingExercise& exercise, const std::string& path);

@@ -1,5 +1,6 @@
 #include <scenetree/grade/report.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -7,9 +8,12 @@
 #include <set>
 #include <sstream>
 
+#include <stdlib.h>
+
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/render/scenegraph.hpp>
+#include <scenetree/trace/captions.hpp>
 
 namespace scenetree::grade {
 namespace {
@@ -52,6 +56,45 @@ std::string output_of(const GradeResult& r, const std::string& lang) {
   return feedback_text(r, lang);
 }
 
+std::string html_escape(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else if (c == '\n')
+      out += "<br>\n";
+    else
+      out += c;
+  }
+  return out;
+}
+
+// One line of a CSV field: the feedback's lines joined by " | ".
+std::string one_line(const GradeResult& r, const std::string& lang) {
+  std::string feedback;
+  for (const Caption& c : r.feedback) feedback += (feedback.empty() ? "" : " | ") + pick(c, lang);
+  for (char& c : feedback)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  return feedback;
+}
+
+// A test's output, the first mistake's explanation added to its own test.
+std::string test_output(const GradeResult& r, std::size_t i, const std::string& lang) {
+  std::string out = pick(r.tests[i].output, lang);
+  if (r.first_mistake && mistake_test(r) == i)
+    if (const std::optional<Caption> line = mistake_line(r)) {
+      const std::string& why = pick(*line, lang);
+      if (out.find(why) == std::string::npos) out += (out.empty() ? "" : "\n") + why;
+    }
+  return out;
+}
+
 }  // namespace
 
 void assign_file_names(std::vector<GradeResult>& results) {
@@ -63,6 +106,20 @@ void assign_file_names(std::vector<GradeResult>& results) {
     taken.insert(name);
     r.file_name = name;
   }
+}
+
+void render_figure(const Figure& f, const render::Theme& theme, const std::string& path) {
+  if (f.volumes)
+    render::render_volume_check(*f.volumes, theme, path);
+  else if (f.graph && f.evaluation)
+    render::render_scenegraph(*f.graph, *f.evaluation, render::GraphView::overview, theme, path);
+  else if (f.trace)
+    render::render_step(*f.trace, f.step, theme, path);
+  else if (f.tree && f.point)
+    render::render_point_query(f.scene, *f.tree, *f.point, locate_point(*f.tree, f.scene, *f.point),
+                               theme, path);
+  else if (f.tree)
+    render::render_tree(f.scene, *f.tree, theme, path);
 }
 
 std::vector<std::string> write_student_files(const GradeResult& r, const std::string& dir,
@@ -80,62 +137,147 @@ std::vector<std::string> write_student_files(const GradeResult& r, const std::st
     const std::string file = safe_file_name(f.name);
     for (const char* ext : {".png", ".pdf"}) {
       const std::string path = (folder / (file + ext)).string();
-      if (f.volumes)
-        render::render_volume_check(*f.volumes, theme, path);
-      else if (f.graph && f.evaluation)
-        render::render_scenegraph(*f.graph, *f.evaluation, render::GraphView::overview, theme,
-                                  path);
-      else if (f.trace)
-        render::render_step(*f.trace, f.step, theme, path);
-      else if (f.tree && f.point)
-        render::render_point_query(f.scene, *f.tree, *f.point,
-                                   locate_point(*f.tree, f.scene, *f.point), theme, path);
-      else if (f.tree)
-        render::render_tree(f.scene, *f.tree, theme, path);
+      render_figure(f, theme, path);
       if (std::string(ext) == ".png") pngs.push_back(path);
     }
   }
   return pngs;
 }
 
-json gradescope_json(const GradeResult& r, const std::string& lang) {
+render::Theme report_theme(const render::Theme& theme, int max_width) {
+  render::Theme small = theme;
+  const double scale = std::min(1.0, max_width / (render::kPngScale * theme.width));
+  small.width *= scale;
+  small.height *= scale;
+  small.font_size *= scale;
+  return small;
+}
+
+std::vector<FigurePng> figure_pngs(const GradeResult& r, const render::Theme& theme,
+                                   int max_width) {
+  std::vector<FigurePng> out;
+  if (r.figures.empty()) return out;
+  const render::Theme small = report_theme(theme, max_width);
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / "scenetree-figures-XXXXXX").string();
+  if (mkdtemp(pattern.data()) == nullptr)
+    throw EnvironmentError("cannot create a temporary folder in " +
+                           std::filesystem::temp_directory_path().string());
+  const std::filesystem::path folder = pattern;
+  try {
+    for (const Figure& f : r.figures) {
+      const std::filesystem::path path = folder / (safe_file_name(f.name) + ".png");
+      render_figure(f, small, path.string());
+      out.push_back({f.name, read_bytes(path.string())});
+    }
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove_all(folder, ignored);
+    throw;
+  }
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);
+  return out;
+}
+
+std::optional<std::size_t> mistake_test(const GradeResult& r) {
+  if (!r.first_mistake && r.read) return std::nullopt;
+  const auto lost = [](const TestResult& t) { return t.score < t.max_score || t.score < 0; };
+  if (r.first_mistake) {
+    const std::string prefix = r.first_mistake->part + ":";
+    for (std::size_t i = 0; i < r.tests.size(); ++i)
+      if (lost(r.tests[i]) && r.tests[i].name.rfind(prefix, 0) == 0) return i;
+  }
+  for (std::size_t i = 0; i < r.tests.size(); ++i)
+    if (lost(r.tests[i])) return i;
+  return std::nullopt;
+}
+
+std::optional<Caption> mistake_line(const GradeResult& r) {
+  if (!r.first_mistake) {
+    if (!r.read && !r.feedback.empty()) return r.feedback.back();
+    return std::nullopt;
+  }
+  const Mistake& m = *r.first_mistake;
+  if (!m.why.en.empty())
+    for (const Caption& c : r.feedback)
+      if (c.en.find(m.why.en) != std::string::npos) return c;
+  return m.why;
+}
+
+std::string test_status(const TestResult& t) {
+  return t.score >= t.max_score && t.score >= 0 ? "passed" : "failed";
+}
+
+bool is_gradescope_visibility(const std::string& v) {
+  return v == "visible" || v == "after_due_date" || v == "after_published" || v == "hidden";
+}
+
+json gradescope_json(const GradeResult& r, const std::string& lang, const std::string& visibility,
+                     const std::vector<FigurePng>& images) {
   json j = json::object();
   j["score"] = io::number_to_json(r.score);
   j["max_score"] = io::number_to_json(r.max_score);
   j["output"] = output_of(r, lang);
-  j["visibility"] = "visible";
+  j["output_format"] = "text";
+  j["visibility"] = visibility;
+  j["stdout_visibility"] = "hidden";
+  const std::optional<std::size_t> mistake = mistake_test(r);
   json tests = json::array();
-  for (const TestResult& t : r.tests)
-    tests.push_back({{"name", t.name},
-                     {"score", io::number_to_json(t.score)},
-                     {"max_score", io::number_to_json(t.max_score)},
-                     {"output", pick(t.output, lang)},
-                     {"visibility", "visible"}});
+  for (std::size_t i = 0; i < r.tests.size(); ++i) {
+    const TestResult& t = r.tests[i];
+    json test = {{"name", t.name},
+                 {"score", io::number_to_json(t.score)},
+                 {"max_score", io::number_to_json(t.max_score)},
+                 {"status", test_status(t)},
+                 {"output", test_output(r, i, lang)},
+                 {"output_format", "text"},
+                 {"visibility", visibility}};
+    if (mistake == i && !images.empty()) {
+      // Gradescope shows a test's HTML output as it is: the figure inline.
+      std::string html = "<p>" + html_escape(test["output"].get<std::string>()) + "</p>\n";
+      for (const FigurePng& image : images)
+        html += "<p><img alt=\"" + html_escape(image.label) + "\" src=\"data:image/png;base64," +
+                base64(image.png) + "\" style=\"max-width: 100%\"></p>\n";
+      test["output"] = html;
+      test["output_format"] = "html";
+    }
+    tests.push_back(std::move(test));
+  }
   j["tests"] = std::move(tests);
   return j;
 }
 
 json prairielearn_json(const GradeResult& r, const std::string& lang,
-                       const std::vector<std::string>& png_files) {
+                       const std::vector<FigurePng>& images) {
+  const bool cs = lang == "cs";
   json j = json::object();
   j["gradable"] = r.read;
   j["score"] =
       io::number_to_json(r.max_score > 0 ? std::round(r.score / r.max_score * 10000) / 10000 : 0);
-  j["message"] = r.feedback.empty() ? std::string() : pick(r.feedback.front(), lang);
+  std::string message = r.exercise + ": " + captions::full_number(r.score, cs) + " / " +
+                        captions::full_number(r.max_score, cs) + (cs ? " b." : " points.");
+  if (const std::optional<Caption> line = mistake_line(r))
+    message += "\n" + pick(*line, lang);
+  else if (!r.feedback.empty())
+    message += "\n" + pick(r.feedback.front(), lang);
+  j["message"] = message;
   j["output"] = output_of(r, lang);
   json tests = json::array();
-  for (const TestResult& t : r.tests)
+  for (std::size_t i = 0; i < r.tests.size(); ++i) {
+    const TestResult& t = r.tests[i];
+    const std::string out = test_output(r, i, lang);
     tests.push_back({{"name", t.name},
                      {"points", io::number_to_json(t.score)},
                      {"max_points", io::number_to_json(t.max_score)},
-                     {"message", pick(t.output, lang)},
-                     {"output", pick(t.output, lang)}});
+                     {"message", out},
+                     {"output", out}});
+  }
   j["tests"] = std::move(tests);
-  json images = json::array();
-  for (const std::string& png : png_files)
-    images.push_back({{"label", std::filesystem::path(png).stem().string()},
-                      {"url", "data:image/png;base64," + base64(read_bytes(png))}});
-  j["images"] = std::move(images);
+  json list = json::array();
+  for (const FigurePng& image : images)
+    list.push_back({{"label", image.label}, {"url", "data:image/png;base64," + base64(image.png)}});
+  j["images"] = std::move(list);
   return j;
 }
 
@@ -147,14 +289,24 @@ std::string csv_report(const std::vector<GradeResult>& results, const std::strin
     if (r.first_mistake)
       mistake = r.first_mistake->part + " " + std::to_string(r.first_mistake->step) + " " +
                 r.first_mistake->where;
-    std::string feedback;
-    for (const Caption& c : r.feedback) feedback += (feedback.empty() ? "" : " | ") + pick(c, lang);
+    const std::string feedback = one_line(r, lang);
     out += csv_field(r.student) + "," + csv_field(r.file_name) + "," +
            csv_field(r.submission_file) + "," + io::format_number(r.score) + "," +
            io::format_number(r.max_score) + "," + io::format_number(std::round(percent * 10) / 10) +
            "," + (r.read ? "yes" : "no") + "," + csv_field(mistake) + "," + csv_field(feedback) +
            "\n";
   }
+  return out;
+}
+
+std::string moodle_csv(const std::vector<GradeResult>& results, const std::string& lang,
+                       const std::string& id_column) {
+  const std::string exercise = results.empty() ? std::string("grade") : results.front().exercise;
+  std::string out = csv_field(id_column) + "," + csv_field(exercise) + "," +
+                    csv_field(exercise + (lang == "cs" ? " zpětná vazba" : " feedback")) + "\n";
+  for (const GradeResult& r : results)
+    out += csv_field(r.student) + "," + io::format_number(r.score) + "," +
+           csv_field(one_line(r, lang)) + "\n";
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <sstream>
+#include <utility>
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/core/tree_model.hpp>
@@ -564,6 +565,13 @@ Submission TextParser::parse() {
           }
           if (sub_.trees.size() > 16) fail(i, "more than 16 trees");
           in_tree_ = true;
+        } else if (key == "student" && rest.size() > 1) {
+          // A name as people write it: "student Jan Novák".
+          std::string name;
+          for (const Token& t : rest) name += (name.empty() ? "" : " ") + name_token(t);
+          if (name.size() > kMaxNameLength)
+            fail(rest[0].offset, "a name longer than " + std::to_string(kMaxNameLength) + " bytes");
+          sub_.student = name;
         } else if (key == "result" &&
                    (rest.size() > 1 ||
                     (rest.size() == 1 && rest[0].text.find(',') != std::string::npos))) {
@@ -827,12 +835,60 @@ Submission read_submission(const std::string& path) {
   return parse_submission(io::read_text_file(path), path);
 }
 
+namespace {
+
+// Letters with diacritics (Czech, Slovak, German, Polish, ...) as their base
+// letter: "Novák" is the folder "Novak", not "Nov__k".
+const char* ascii_of(std::uint32_t cp) {
+  static const std::pair<const char*, const char*> table[] = {
+      {"áàâäãåą", "a"}, {"ÁÀÂÄÃÅĄ", "A"}, {"čćç", "c"},    {"ČĆÇ", "C"},    {"ď", "d"},
+      {"Ď", "D"},       {"éěèêëę", "e"},  {"ÉĚÈÊËĘ", "E"}, {"íìîï", "i"},   {"ÍÌÎÏ", "I"},
+      {"ľĺł", "l"},     {"ĽĹŁ", "L"},     {"ňńñ", "n"},    {"ŇŃÑ", "N"},    {"óòôöõő", "o"},
+      {"ÓÒÔÖÕŐ", "O"},  {"řŕ", "r"},      {"ŘŔ", "R"},     {"šś", "s"},     {"ŠŚ", "S"},
+      {"ť", "t"},       {"Ť", "T"},       {"úůùûüű", "u"}, {"ÚŮÙÛÜŰ", "U"}, {"ýÿ", "y"},
+      {"Ý", "Y"},       {"žźż", "z"},     {"ŽŹŻ", "Z"},    {"ß", "ss"}};
+  for (const auto& [letters, ascii] : table) {
+    const std::string s = letters;
+    for (std::size_t i = 0; i < s.size();) {
+      const unsigned char c = static_cast<unsigned char>(s[i]);
+      const std::size_t len = c < 0xE0 ? 2 : 3;
+      std::uint32_t v = c & (len == 2 ? 0x1F : 0x0F);
+      for (std::size_t k = 1; k < len; ++k)
+        v = v << 6 | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+      if (v == cp) return ascii;
+      i += len;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
 std::string safe_file_name(const std::string& id) {
   std::string out;
-  for (const char c : id) {
+  for (std::size_t i = 0; i < id.size();) {
+    const unsigned char c = static_cast<unsigned char>(id[i]);
     const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                     c == '.' || c == '-' || c == '_';
-    out += ok ? c : '_';
+    if (c < 0x80) {
+      out += ok ? static_cast<char>(c) : '_';
+      ++i;
+      continue;
+    }
+    // A UTF-8 sequence: one character, one letter or one '_'.
+    std::size_t len = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;
+    std::uint32_t cp = len == 1 ? 0 : c & (0x7F >> len);
+    for (std::size_t k = 1; k < len; ++k) {
+      if (i + k >= id.size() || (static_cast<unsigned char>(id[i + k]) & 0xC0) != 0x80) {
+        len = k;
+        cp = 0;
+        break;
+      }
+      cp = cp << 6 | (static_cast<unsigned char>(id[i + k]) & 0x3F);
+    }
+    const char* ascii = ascii_of(cp);
+    out += ascii ? ascii : "_";
+    i += len;
   }
   while (!out.empty() && out.front() == '.') out.erase(out.begin());
   if (out.size() > 64) out.resize(64);

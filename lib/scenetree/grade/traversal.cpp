@@ -390,13 +390,14 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
   if (start_diff) steps_score -= extra_cost;
   steps_score = std::clamp(steps_score, 0.0, rubric.steps);
 
-  // Tests: one per reference step, then extra steps, then the result.
+  // Tests: one per reference step, then extra steps, then the result; exact
+  // shares (balance_tests rounds them so that they add up).
   for (std::size_t k = 0; k < n; ++k) {
     TestResult t;
-    t.name = part.id + ": step " + std::to_string(k + 1);
-    t.max_score = round2(per);
+    t.name = part.id + ": step " + std::to_string(k + 2);  // step 1 is the start
+    t.max_score = per;
     const bool ok = k < steps.size() && credited[k];
-    t.score = ok ? round2(per) : 0;
+    t.score = ok ? per : 0;
     if (k >= steps.size())
       t.output = step_test_missing(ref[k].label);
     else if (ok)
@@ -407,12 +408,12 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
   }
   double listed = 0;
   for (const TestResult& t : g.tests) listed += t.score;
-  if (std::fabs(listed - steps_score) > 0.005) {
+  if (std::fabs(listed - steps_score) > 1e-9) {
     // What the per-step lines do not show: extra steps, a wrong start, and
     // steps beyond the reference's count after a mistake.
     TestResult t;
     t.name = part.id + ": extra and wrong steps";
-    t.score = round2(steps_score - listed);
+    t.score = steps_score - listed;
     t.max_score = 0;
     t.output = extra_and_wrong_steps(extra, wrong);
     g.tests.push_back(std::move(t));
