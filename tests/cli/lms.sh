@@ -231,8 +231,13 @@ check "the results are small (under 250 KB)" test "$(wc -c <"$J")" -lt 256000
 CASE="prairielearn: without images, Czech"
 R=$(prairielearn_tree noimages KD1 --no-images "--lang cs")
 cp "$TMP/novak.txt" "$R/student/a.txt"
+cp "$TMP/kd1-reference.txt" "$R/student/b.txt"
+touch -d '2026-01-02 10:00' "$R/student/a.txt"
+touch -d '2026-01-01 10:00' "$R/student/b.txt"
 run_prairielearn "$R"
 expect_json_value "no images, Czech" "$R/results/results.json" '[d["images"], d["message"].startswith("KD1: 8,4 / 10 b.")]' '[[], true]'
+expect_json_value "the newest, said in Czech" "$R/results/results.json" \
+  '"Hodnocen soubor „a.txt“, nejnovější ze souborů s odevzdáním (celkem 2; další: b.txt)." in d["output"]' true
 
 CASE="prairielearn: broken, none"
 R=$(prairielearn_tree broken KD1)
@@ -282,6 +287,7 @@ expect_exit 0 "$ST" grade KD1 --submission-dir "$TMP/dir" --prairielearn - --no-
 expect_json_value "PrairieLearn on stdout" "$OUT" '[d["score"], d["images"]]' '[0.84, []]'
 expect_error 2 'excludes' "$ST" grade KD1 "$TMP/novak.txt" --submission-dir "$TMP/dir"
 expect_error 2 'submission' "$ST" grade KD1
+expect_error 2 'only one report can go to standard output' "$ST" grade KD1 "$TMP/novak.txt" --gradescope - --csv -
 expect_error 2 'visibility' "$ST" grade KD1 "$TMP/novak.txt" --visibility soon
 expect_error 2 'submission-dir' "$ST" grade KD1 --submission-dir "$TMP/no-such-dir"
 

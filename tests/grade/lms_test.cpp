@@ -30,7 +30,7 @@ GradeResult balanced(const std::vector<double>& scores, const std::vector<double
   GradeResult r;
   double score = 0, max = 0;
   for (std::size_t i = 0; i < scores.size(); ++i) {
-    r.tests.push_back({"t" + std::to_string(i), scores[i], maxima[i], {}});
+    r.tests.push_back({std::to_string(i), scores[i], maxima[i], {}});
     score += scores[i];
     max += maxima[i];
   }
@@ -41,13 +41,16 @@ GradeResult balanced(const std::vector<double>& scores, const std::vector<double
   long long sum = 0, sum_max = 0;
   for (std::size_t i = 0; i < r.tests.size(); ++i) {
     const TestResult& t = r.tests[i];
-    EXPECT_EQ(std::round(t.score * 100), t.score * 100) << t.name;
+    EXPECT_NEAR(std::round(t.score * 100), t.score * 100, 1e-6) << t.name << ": hundredths";
     EXPECT_LE(cents(t.score), cents(t.max_score)) << t.name;
     EXPECT_LE(std::fabs(t.score - exact[i].score), 0.01 + 1e-9) << t.name;
     EXPECT_LE(std::fabs(t.max_score - exact[i].max_score), 0.01 + 1e-9) << t.name;
-    if (exact[i].score == exact[i].max_score && exact[i].max_score > 0)
+    if (exact[i].score == exact[i].max_score && exact[i].max_score > 0) {
       EXPECT_EQ(t.score, t.max_score) << t.name << ": full points stay full";
-    if (exact[i].score == 0) EXPECT_EQ(t.score, 0) << t.name << ": none stays none";
+    }
+    if (exact[i].score == 0) {
+      EXPECT_EQ(t.score, 0) << t.name << ": none stays none";
+    }
     sum += cents(t.score);
     sum_max += cents(t.max_score);
   }

@@ -168,6 +168,11 @@ Run register_grade(CLI::App& app) {
   app.parse_complete_callback([options] {
     if (options->submissions.empty() && options->submission_dir.empty())
       throw CLI::ValidationError("SUBMISSION", "give submission files or --submission-dir DIR");
+    int to_stdout = 0;
+    for (const std::string* report :
+         {&options->gradescope, &options->prairielearn, &options->csv, &options->moodle})
+      to_stdout += *report == "-";
+    if (to_stdout > 1) throw CLI::ValidationError("-", "only one report can go to standard output");
   });
   return [options] { return run_grade(*options); };
 }

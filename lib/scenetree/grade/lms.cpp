@@ -169,15 +169,17 @@ GradeResult grade_directory(const GradingExercise& ex, const std::string& dir) {
     const std::string what_en =
         chosen.parses ? "the newest of the " + n + " files that hold a submission"
                       : "the newest of the " + n + " text files (none reads as a submission)";
+    // "ze souborů": no number after the preposition (ze 2, z 5).
     const std::string what_cs =
-        chosen.parses
-            ? "nejnovější z " + n + " souborů s odevzdáním"
-            : "nejnovější z " + n + " textových souborů (žádný nelze přečíst jako odevzdání)";
+        chosen.parses ? "nejnovější ze souborů s odevzdáním (celkem " + n + "; další: "
+                      : "nejnovější z textových souborů, žádný nelze přečíst jako odevzdání "
+                        "(celkem " +
+                            n + "; další: ";
     r.feedback.insert(r.feedback.begin(),
                       Caption{"Graded " + quoted(chosen.relative, false) + ", " + what_en +
                                   " (also: " + listing(others) + ").",
                               "Hodnocen soubor " + quoted(chosen.relative, true) + ", " + what_cs +
-                                  " (další: " + listing(others) + ")."});
+                                  listing(others) + ")."});
   }
   return r;
 }
