@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Gradescope runs this once, as root, when it builds the autograder's image
-# (Ubuntu 22.04 or 24.04). It installs scenetree into /usr/local:
+# (Ubuntu 24.04). It installs scenetree into /usr/local:
 #   - source/bin/scenetree (make-autograder.sh --binary): the runtime
 #     libraries (Cairo, Pango, the DejaVu fonts) from apt, then the binary;
 #     used when it runs here;

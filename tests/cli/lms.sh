@@ -287,6 +287,9 @@ expect_exit 0 "$ST" grade KD1 --submission-dir "$TMP/dir" --prairielearn - --no-
 expect_json_value "PrairieLearn on stdout" "$OUT" '[d["score"], d["images"]]' '[0.84, []]'
 expect_error 2 'excludes' "$ST" grade KD1 "$TMP/novak.txt" --submission-dir "$TMP/dir"
 expect_error 2 'submission' "$ST" grade KD1
+mkdir -p "$TMP/empty-dir"
+expect_exit 0 "$ST" grade KD1 --submission-dir "$TMP/empty-dir" --gradescope "$TMP/empty.json"
+expect_stdout_match '^graded: \(no submission found\)$'
 expect_error 2 'only one report can go to standard output' "$ST" grade KD1 "$TMP/novak.txt" --gradescope - --csv -
 expect_error 2 'visibility' "$ST" grade KD1 "$TMP/novak.txt" --visibility soon
 expect_error 2 'submission-dir' "$ST" grade KD1 --submission-dir "$TMP/no-such-dir"

@@ -124,8 +124,10 @@ int run_grade(const GradeOptions& options) {
   for (const grade::GradeResult& r : results)
     summary << summary_name(r) << "\t" << io::format_number(r.score) << "/"
             << io::format_number(r.max_score) << (r.read ? "" : "\t(not read)") << "\n";
-  if (one_folder && !results.front().submission_file.empty())
-    summary << "graded: " << results.front().submission_file << "\n";
+  if (one_folder) {
+    const std::string& file = results.front().submission_file;
+    summary << "graded: " << (file.empty() ? "(no submission found)" : file) << "\n";
+  }
   return 0;
 }
 

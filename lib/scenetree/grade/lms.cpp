@@ -123,7 +123,7 @@ GradeResult grade_directory(const GradingExercise& ex, const std::string& dir) {
     r.exercise = ex.exercise.id;
     r.student = fs::path(dir).filename().string();
     if (r.student.empty()) r.student = "student";
-    r.submission_file = dir;
+    // No file graded: nothing to name.
     r.read = false;
     r.max_score = std::round(ex.max_score() * 100) / 100;
     const Caption why =
