@@ -76,7 +76,7 @@ if(SCENETREE_BUILD_RENDER)
     GROUP scenetree/grade/grade.cpp scenetree/grade/report.cpp scenetree/grade/scenegraph_notation.cpp
       scenetree/grade/steps.cpp scenetree/grade/structures.cpp scenetree/grade/traversal.cpp
       scenetree/grade/variants.cpp
-    GROUP scenetree/grade/bvh_build.cpp scenetree/grade/scenegraph_grade.cpp
+    GROUP scenetree/grade/bvh_build.cpp scenetree/grade/lms.cpp scenetree/grade/scenegraph_grade.cpp
       scenetree/grade/subdivision_build.cpp scenetree/grade/volumes_submission.cpp
     GROUP scenetree/grade/point_query.cpp scenetree/grade/sheets.cpp scenetree/grade/submission.cpp
       scenetree/grade/volumes_grade.cpp)
