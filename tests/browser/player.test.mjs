@@ -192,9 +192,13 @@ for (const [name, dir, trace, lang] of [['demo (lecture)', DEMO, demoTrace, 'en'
       const step = trace.steps[i];
       if (i > 0) await page.keyboard.press('ArrowRight');
       await expectStep(page, trace, i + 1, lang);
-      // The stack, top first.
-      const expected = (step.stack || []).slice().reverse().map((id) => names.get(id));
+      // The stack bottom first, top last, as the notation writes it.
+      const expected = (step.stack || []).map((id) => names.get(id));
       assert.deepEqual(await stackShown(page), expected, `stack of step ${i + 1}`);
+      // The top is the last entry, and only it carries the badge.
+      const badges = await page.locator('#facts .fact-stack li').evaluateAll(
+        (items) => items.map((li) => li.querySelector('.badge') !== null));
+      assert.deepEqual(badges, expected.map((_, k) => k === expected.length - 1), `top of step ${i + 1}`);
       // The node being processed.
       if (step.node !== undefined) {
         const node = await page.locator('#facts .fact-node .node-name').textContent();
@@ -257,7 +261,7 @@ test('the language switch: Czech captions, frames and labels; the choice persist
   assert.deepEqual(await visibleFrameLang(), ['cs']);
   assert.equal(await page.getByRole('button', { name: 'Čeština', exact: true }).getAttribute('aria-pressed'), 'true');
   assert.equal((await page.locator('#forward').textContent()).trim(), 'Vpřed');
-  assert.equal(await page.locator('#facts .fact-stack dt').textContent(), 'Zásobník (vrchol první)');
+  assert.equal(await page.locator('#facts .fact-stack dt').textContent(), 'Zásobník (dno první, vrchol poslední)');
   const list = await page.locator('#step-list .step-link .text').allTextContents();
   assert.deepEqual(list, demoTrace.steps.map((step) => shown(step.caption.cs)));
 

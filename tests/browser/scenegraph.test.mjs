@@ -64,8 +64,8 @@ for (const { page: file, trace: traceFile, lang, name } of pages) {
       assert.equal(await page.locator('.frame.current').getAttribute('data-step'), String(i + 1));
       assert.equal(await page.locator('#caption').textContent(), step.caption[lang], `caption of step ${i + 1}`);
 
-      // The transform stack, top first, each entry with its matrix.
-      const transforms = (step.transforms || []).slice().reverse();
+      // The transform stack bottom first, top last, each entry with its matrix.
+      const transforms = step.transforms || [];
       const expected = transforms.map((entry) => `${entry.id} [${entry.matrix.map((x) => number(x, lang)).join(' ')}]`);
       const items = page.locator('#facts .fact-stack ol.stack-list li');
       const shown = await items.evaluateAll((lis) => lis.map((li) => li.firstChild.textContent));

@@ -17,7 +17,7 @@
       zoom_hint: 'Pinch to zoom, drag to move, tap to close.',
       timeline: 'Timeline: go to step',
       step: 'Step', of: 'of',
-      stack: 'Stack (top first)', stack_empty: 'empty', top: 'top',
+      stack: 'Stack (bottom first, top last)', stack_empty: 'empty', top: 'top',
       node: 'Node being processed', no_node: 'none in this step',
       pushed: 'pushed', nothing_pushed: 'nothing pushed',
       tested: 'Objects tested', tested_none: 'no object tested in this step',
@@ -52,7 +52,7 @@
       zoom_hint: 'Dvěma prsty přiblížit, tažením posunout, klepnutím zavřít.',
       timeline: 'Časová osa: přejít na krok',
       step: 'Krok', of: 'z',
-      stack: 'Zásobník (vrchol první)', stack_empty: 'prázdný', top: 'vrchol',
+      stack: 'Zásobník (dno první, vrchol poslední)', stack_empty: 'prázdný', top: 'vrchol',
       node: 'Zpracovávaný uzel', no_node: 'v tomto kroku žádný',
       pushed: 'vloženo', nothing_pushed: 'nic se nevkládá',
       tested: 'Testovaná tělesa', tested_none: 'v tomto kroku se žádné těleso netestuje',
@@ -177,13 +177,13 @@
   };
 
   // ---- the state of a step, as text ---------------------------------------
-  // A scene graph's evaluation step: the node, the transform stack (top
-  // first) with its product, the state and the lights in force.
+  // A scene graph's evaluation step: the node, the transform stack (bottom
+  // first, as the trace and the notation write it) with its product, the state and the lights in force.
   const SG = {
-    en: { node: 'Node', through: 'through pointer', transforms: 'Transform stack (top first)',
+    en: { node: 'Node', through: 'through pointer', transforms: 'Transform stack (bottom first, top last)',
       identity: 'empty: the identity I', product: 'product', state: 'State',
       state_default: 'the default appearance', lights: 'Lights in force', none: 'none' },
-    cs: { node: 'Uzel', through: 'přes ukazatel', transforms: 'Zásobník transformací (vrchol první)',
+    cs: { node: 'Uzel', through: 'přes ukazatel', transforms: 'Zásobník transformací (dno první, vrchol poslední)',
       identity: 'prázdný: identita I', product: 'složení', state: 'Stav',
       state_default: 'výchozí vzhled', lights: 'Působící světla', none: 'žádná' },
   };
@@ -205,12 +205,12 @@
       }
       add('fact-node', t.node, ...parts);
     }
-    const stack = Array.isArray(step.transforms) ? step.transforms.slice().reverse() : [];
+    const stack = Array.isArray(step.transforms) ? step.transforms : [];
     const items = el('ol', { class: 'stack-list' });
     stack.forEach((entry, k) => {
       const matrix = Array.isArray(entry.matrix) ? ` [${entry.matrix.map((x) => num(x)).join(' ')}]` : '';
       const item = el('li', { text: named(entry) + matrix });
-      if (k === 0) item.append(el('span', { class: 'badge', text: s().top }));
+      if (k === stack.length - 1) item.append(el('span', { class: 'badge', text: s().top }));
       items.append(item);
     });
     add('fact-stack', t.transforms, stack.length ? items : el('span', { class: 'muted', text: t.identity }),
@@ -233,13 +233,14 @@
       list.append(el('div', { class: `fact ${cls}` }, el('dt', { text: term }), el('dd', {}, ...content)));
     };
 
-    // The stack, top first (the trace lists it bottom first).
-    const stack = Array.isArray(step.stack) ? step.stack.slice().reverse() : null;
+    // The stack bottom first, top last: as the trace and the notation write
+    // it ("stack 2 A": A on top), the top marked.
+    const stack = Array.isArray(step.stack) ? step.stack : null;
     if (stack) {
       const items = el('ol', { class: 'stack-list' });
       stack.forEach((entry, k) => {
         const item = el('li', { text: nodeName(entry) });
-        if (k === 0) item.append(el('span', { class: 'badge', text: s().top }));
+        if (k === stack.length - 1) item.append(el('span', { class: 'badge', text: s().top }));
         items.append(item);
       });
       add('fact-stack', s().stack, stack.length ? items : el('span', { class: 'muted', text: s().stack_empty }));

@@ -370,7 +370,8 @@ void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel&
   pen.save();
   pen.rectangle(box.x, box.y, box.w, box.h);
   pen.clip();
-  const double title_h = draw_panel_title(canvas, theme, tr(theme, "Stack", "Zásobník"), box);
+  const double title_h =
+      draw_panel_title(canvas, theme, tr(theme, "Stack (1 = bottom)", "Zásobník (1 = dno)"), box);
   const Rgb text = parse_color(theme.text);
   const Rgb marker = parse_color(theme.stack_marker);
   const Rgb white{1, 1, 1};
