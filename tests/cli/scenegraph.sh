@@ -185,6 +185,23 @@ expect_error 2 'overflow\.json: /root(/children/0)+: the world matrix at transfo
   "$ST" scenegraph eval "$D/overflow.json"
 CASE=""
 
+# --- the text notation that students write --------------------------------------------
+# check, eval and render read it as the grader does; its errors give the line.
+"$ST" exercise solve SG1 --text >"$D/sg1.txt" 2>/dev/null
+check "exercise solve SG1 --text writes the notation" grep -q 'shape' "$D/sg1.txt"
+expect_exit 0 "$ST" scenegraph check "$D/sg1.txt"
+expect_stdout_match 'shape'
+text_summary=$("$ST" scenegraph check "$D/sg1.txt" 2>/dev/null | sed 's/^[^:]*: //')
+json_summary=$("$ST" scenegraph check "$GRAPHS/sg1.json" 2>/dev/null | sed 's/^[^:]*: //')
+check "the text and the JSON check alike" test -n "$text_summary" -a "$text_summary" = "$json_summary"
+expect_exit 0 "$ST" scenegraph eval "$D/sg1.txt" -o "$TMP/sg1-text.json"
+check "the text evaluates" test -s "$TMP/sg1-text.json"
+expect_exit 0 "$ST" scenegraph render "$D/sg1.txt" -o "$TMP/sg1-text.svg"
+printf 'group root\n  shape A rect 0 0 1 1\n  frobnicate B\n' >"$D/bad-notation.txt"
+CASE="text with an unknown node type"
+expect_error 2 'bad-notation\.txt: line 3, column 3: ' "$ST" scenegraph check "$D/bad-notation.txt"
+CASE=""
+
 # --- the command line ---------------------------------------------------------------
 expect_error 2 'scenegraph: a command is required: check, eval, render or walkthrough' "$ST" scenegraph
 expect_error 2 'frob' "$ST" scenegraph frob "$D/contract.json"

@@ -178,8 +178,9 @@ TEST(SD1Grade, MissingBodyInAQuadtreeLeaf) {
   ASSERT_TRUE(r.first_mistake);
   EXPECT_EQ(r.first_mistake->part, "quadtree");
   EXPECT_NE(r.first_mistake->why.en.find("misses B"), std::string::npos);
-  // references (1 point) lost, match 24 of 25 nodes (3 * 24/25).
-  EXPECT_NEAR(r.score, 5 + 1 + 3.0 * 24 / 25, 0.01);
+  // Only references (1 point) lost: the match compares the leaves by their
+  // cells, so the one mistake costs once.
+  EXPECT_NEAR(r.score, 5 + 1 + 3, 0.01);
 }
 
 TEST(SD1Grade, QuadtreeHas19LeavesAnd6Empty) {

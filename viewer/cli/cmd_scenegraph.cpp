@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/grade/scenegraph_notation.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
 #include <scenetree/render/scenegraph.hpp>
@@ -41,10 +42,23 @@ struct LoadedGraph {
   std::vector<std::string> node_pointers;
 };
 
+// A scenegraph@1 file, or the text notation that students write
+// (docs/notation.md, "Scene graphs"): its errors give the line and column.
 LoadedGraph load_graph(const std::string& path) {
   const std::string file = path == "-" ? "<stdin>" : path;
-  const io::json document = io::read_json_file(path);
+  const std::string text = io::read_text_file(path);
   LoadedGraph loaded{file, {}, {}};
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] != '{' && grade::is_scenegraph_text(text)) {
+    const grade::Submission sub = grade::scenegraph_submission_from_text(text, file);
+    if (sub.graph.is_null())
+      throw InputError(file, "line 1, column 1",
+                       "no scene graph: the notation's graph is one node a line "
+                       "(docs/notation.md, \"Scene graphs\")");
+    loaded.graph = io::scenegraph_from_json(sub.graph, file, "", &loaded.node_pointers);
+    return loaded;
+  }
+  const io::json document = io::parse_json(text, file);
   loaded.graph = io::scenegraph_from_json(document, file, "", &loaded.node_pointers);
   return loaded;
 }

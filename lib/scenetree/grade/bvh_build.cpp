@@ -11,6 +11,7 @@
 #include <scenetree/grade/structures.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
+#include <scenetree/trace/captions.hpp>
 
 namespace scenetree::grade::detail {
 
@@ -18,16 +19,19 @@ namespace {
 
 using io::quote;
 
-std::string method_name(const std::string& method) {
-  return method == "bottom-up" ? "bottom-up merging" : method;
+std::string method_name(const std::string& method, bool cs = false) {
+  if (method == "bottom-up") return cs ? "slučování zdola nahoru" : "bottom-up merging";
+  if (method == "median" && cs) return "medián";
+  return method;
 }
 
-std::string rect_text(const Rect& r) {
+// "[1.5, 0.8, 16.5, 3.5]"; Czech "[1,5; 0,8; 16,5; 3,5]".
+std::string rect_text(const Rect& r, bool cs = false) {
   // Appended piece by piece: GCC 12 warns falsely (-Wstringop-overflow) on "[" + string.
   std::string out(1, '[');
   for (const double v : {r.min.x, r.min.y, r.max.x, r.max.y}) {
-    if (out.size() > 1) out += ", ";
-    out += io::format_number(round2(v));
+    if (out.size() > 1) out += cs ? "; " : ", ";
+    out += captions::full_number(round2(v), cs);
   }
   out += ']';
   return out;
@@ -80,15 +84,18 @@ Caption empty_leaf() {
 
 Caption leaf_too_full(const std::string& name, const std::vector<std::string>& objects,
                       int max_objects) {
-  return {"The " + name + " holds " + std::to_string(objects.size()) + " bodies, at most " +
-              std::to_string(max_objects) + ": group them in a node of their own.",
-          "List " + listing(objects) + " obsahuje " + std::to_string(objects.size()) +
-              " těles, nejvýše " + std::to_string(max_objects) + ": seskupte je ve vlastním uzlu."};
+  const Caption bodies = counted(objects.size(), {"body", "bodies", "těleso", "tělesa", "těles"});
+  return {"The " + name + " holds " + bodies.en + ", at most " + std::to_string(max_objects) +
+              ": group them in a node of their own.",
+          "List " + listing(objects) + " obsahuje " + bodies.cs + ", nejvýše " +
+              std::to_string(max_objects) + ": seskupte je ve vlastním uzlu."};
 }
 
 Caption leaves_and_groups_kept(int max_objects) {
-  return {"leaves of at most " + std::to_string(max_objects) + " bod(ies), groups of two or more",
-          "listy nejvýše po " + std::to_string(max_objects) + " tělesech, skupiny alespoň po dvou"};
+  const Caption bodies = counted(static_cast<std::size_t>(std::max(max_objects, 0)),
+                                 {"body", "bodies", "tělese", "tělesech", "tělesech"});
+  return {"leaves of at most " + bodies.en + ", groups of two or more",
+          "listy nejvýše po " + bodies.cs + ", skupiny alespoň po dvou"};
 }
 
 Caption box_not_covering(const Rect& box, const std::string& name, const std::string& grouping,
@@ -96,8 +103,8 @@ Caption box_not_covering(const Rect& box, const std::string& name, const std::st
   return {"The box " + rect_text(box) + " of the " + name +
               " does not cover its members, which reach " + rect_text(want) +
               ": a bounding volume encloses everything below it.",
-          "Obálka " + rect_text(box) + " uzlu " + grouping +
-              " nepokrývá své členy, které sahají do " + rect_text(want) +
+          "Obálka " + rect_text(box, true) + " uzlu " + grouping +
+              " nepokrývá své členy, které sahají do " + rect_text(want, true) +
               ": obalové těleso obsahuje vše pod sebou."};
 }
 
@@ -106,8 +113,8 @@ Caption box_not_tight(const Rect& box, const std::string& name, const std::strin
   return {"The box " + rect_text(box) + " of the " + name +
               " is not tight: the min-max box of its members is " + rect_text(want) +
               "; a looser box covers more empty space (space redundancy).",
-          "Obálka " + rect_text(box) + " uzlu " + grouping +
-              " není těsná: min-max obálka jeho členů je " + rect_text(want) +
+          "Obálka " + rect_text(box, true) + " uzlu " + grouping +
+              " není těsná: min-max obálka jeho členů je " + rect_text(want, true) +
               "; volnější obálka pokrývá víc prázdného prostoru."};
 }
 
@@ -126,7 +133,7 @@ Caption other_grouping(const std::string& method, double got_cost, double ref_co
               (ratio > 1.05 ? " Merging the nearest volumes first keeps the boxes small and "
                               "the groups few."
                             : ""),
-          "Jiné seskupení než ve vzorovém řešení (" + method_name(method) +
+          "Jiné seskupení než ve vzorovém řešení (" + method_name(method, true) +
               "): dotaz vaší hierarchií stojí v průměru " + num(got_cost, true) +
               " testů (heuristika SAH), ve vzorové " + num(ref_cost, true) + " (" +
               num(100 * ratio, true) + " %)." +
@@ -350,7 +357,9 @@ PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const Sub
   if (worst) {
     const std::string w = where_of(worst->node);
     g.first_mistake = Mistake{part.id, worst->node, w, worst->expected, worst->got, worst->why};
+    g.first_mistake_hint = tree_mistake(part.id, w, build_rule_bvh());
     g.feedback.push_back(tree_mistake(part.id, w, worst->why));
+    g.hints.push_back(g.first_mistake_hint);
     Figure given_figure;
     given_figure.name = part.id + "-given";
     given_figure.tree = bvh_model_of(t, scene, tight, ref.bounds);
@@ -359,6 +368,7 @@ PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const Sub
     g.figures.push_back(std::move(given_figure));
   } else {
     g.feedback.push_back(tree_right(part.id));
+    g.hints.push_back(g.feedback.back());
   }
   return g;
 }

@@ -43,6 +43,17 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
   return out;
 }
 
+Caption plural_noun(std::size_t n, const Plural& f) {
+  return {n == 1 ? f.en_one : f.en_many, n == 1               ? f.cs_one
+                                         : (n >= 2 && n <= 4) ? f.cs_few
+                                                              : f.cs_many};
+}
+
+Caption counted(std::size_t n, const Plural& f) {
+  const Caption noun = plural_noun(n, f);
+  return {std::to_string(n) + " " + noun.en, std::to_string(n) + " " + noun.cs};
+}
+
 std::string listing(const std::vector<std::string>& v) {
   return "[" + join(v) + "]";
 }
@@ -61,6 +72,8 @@ std::string part_name(const std::string& id, bool czech) {
   if (!structure) return id;
   if (*structure == StructureKind::bvh) return "BVH";  // short, in either language
   const Words& noun = structure_facts(*structure).noun;
+  // The lecture's word beside the usual one.
+  if (czech && *structure == StructureKind::quadtree) return "kvadrantový (kvadratický) strom";
   return czech ? noun.cs : noun.en;
 }
 
@@ -80,18 +93,81 @@ std::vector<std::string> object_ids(const Scene& scene, const std::vector<int>& 
 // Wording: the messages of this file and those every build gives, in
 // English and Czech side by side
 
+namespace {
+// A sentence begins with a capital ("Kvadrantový strom ..."; "kD-strom" stays).
+std::string sentence_start(std::string s) {
+  if (!s.empty() && s.rfind("kD", 0) != 0 && s[0] >= 'a' && s[0] <= 'z')
+    s[0] = static_cast<char>(s[0] - 'a' + 'A');
+  return s;
+}
+}  // namespace
+
 Caption tree_mistake(const std::string& part_id, const std::string& where, const Caption& why) {
   return {"The " + part_name(part_id, false) + " (" + where + "): " + why.en,
-          part_name(part_id, true) + " (" + where_cs(where) + "): " + why.cs};
+          sentence_start(part_name(part_id, true)) + " (" + where_cs(where) + "): " + why.cs};
 }
 
 Caption tree_right(const std::string& part_id) {
   return {"The " + part_name(part_id, false) + " is right.",
-          part_name(part_id, true) + " je správně."};
+          sentence_start(part_name(part_id, true)) + " je správně."};
 }
 
 Caption rules_broken() {
   return {"the rules are broken", "pravidla nejsou dodržena"};
+}
+
+Caption build_rule_cuts() {
+  return {
+      "this node breaks the cut rule: a cut lies strictly inside its cell, and the axes "
+      "alternate, x at the root.",
+      "tento uzel porušuje pravidlo řezů: řez leží uvnitř své buňky a osy se střídají, v "
+      "kořeni x."};
+}
+
+Caption build_rule_stop() {
+  return {
+      "this node breaks the stop rule: a node at the greatest depth, or whose cell holds "
+      "few bodies, is a leaf; any other cell is split.",
+      "tento uzel porušuje pravidlo ukončení: uzel v největší hloubce nebo s buňkou s málo "
+      "tělesy je list; jinak se buňka dělí."};
+}
+
+Caption build_rule_references() {
+  return {
+      "this leaf breaks the overlap rule: a leaf lists every body that at least partly "
+      "reaches into its cell, and no other.",
+      "tento list porušuje pravidlo překrytí: list uvádí každé těleso, které do jeho buňky "
+      "aspoň částečně zasahuje, a žádné jiné."};
+}
+
+Caption build_rule_match() {
+  return {"the tree differs from the one the rules of the exercise build, from this node on.",
+          "strom se od tohoto uzlu liší od toho, který postaví pravidla úlohy."};
+}
+
+Caption build_rule_bvh() {
+  return {
+      "this node breaks a rule of the BVH: every body in exactly one leaf, groups of two "
+      "or more, each box the tight box of its members.",
+      "tento uzel porušuje pravidlo BVH: každé těleso právě v jednom listu, skupiny aspoň "
+      "o dvou členech, každá obálka těsná kolem svých členů."};
+}
+
+Caption score_only() {
+  return {"Only the score is shown for this exercise.", "U této úlohy se ukazuje jen počet bodů."};
+}
+
+Caption answer_withheld() {
+  return {"Some of this is not right; the right answer is shown after the deadline.",
+          "Něco z toho není správně; správná odpověď se ukáže po termínu."};
+}
+
+Caption test_right() {
+  return {"right", "správně"};
+}
+
+Caption test_wrong() {
+  return {"not right", "chybně"};
 }
 
 namespace {
@@ -119,15 +195,119 @@ Caption tree_not_asked_for(StructureKind structure) {
           "Strom " + to_string(structure) + ", který úloha nežádá, nebyl hodnocen."};
 }
 
-Caption not_read(const std::string& message) {
-  return {"The submission could not be read: " + message, "Odevzdání nelze přečíst: " + message};
+Caption not_read(const Caption& message) {
+  return {"The submission could not be read: " + message.en,
+          "Odevzdání nelze přečíst: " + message.cs};
 }
 
-Caption not_read_output(const std::string& message) {
-  return {"could not be read: " + message, "nelze přečíst: " + message};
+Caption not_read_output(const Caption& message) {
+  return {"could not be read: " + message.en, "nelze přečíst: " + message.cs};
 }
 
 }  // namespace
+
+// What the notation's reader says, in Czech: the sentence's beginning
+// translated, quoted names and numbers kept; a message it does not know
+// stays English.
+std::string parse_message_cs(const std::string& what) {
+  // The longest beginnings first where one begins another.
+  static const std::pair<const char*, const char*> kBeginnings[] = {
+      {"expected one node label before \":\" (like \"1:\" or \"A:\")",
+       "před \":\" má být jedno označení uzlu (jako \"1:\" nebo \"A:\")"},
+      {"only the first step can be the start", "počáteční může být jen první krok"},
+      {"expected \";\" after the case", "za případem má být \";\""},
+      {"expected \";\" after \"prune\"", "za \"prune\" má být \";\""},
+      {"expected a case (near, far, both, or 6.1, 6.2, 6.3), \"push\", \"stack\", \"test\" or "
+       "\"prune\", got ",
+       "má být případ (near, far, both nebo 6.1, 6.2, 6.3), \"push\", \"stack\", \"test\" nebo "
+       "\"prune\", uvedeno "},
+      {"the start step has only a \"stack\"", "počáteční krok má jen \"stack\""},
+      {"expected a node after the position tag", "za označením polohy má být uzel"},
+      {"a second root: indent this node under the node it belongs to",
+       "druhý kořen: odsaďte tento uzel pod uzel, ke kterému patří"},
+      {"the root has no position tag", "kořen nemá označení polohy"},
+      {"a quadtree splits at the centre: write \"split\", not a cut",
+       "kvadrantový strom dělí ve středu: pište \"split\", ne řez"},
+      {"a kD-tree node cuts across an axis: write x=NUMBER or y=NUMBER",
+       "uzel kD-stromu řeže podle osy: pište x=ČÍSLO nebo y=ČÍSLO"},
+      {"expected a cut x=NUMBER or y=NUMBER, got ", "má být řez x=ČÍSLO nebo y=ČÍSLO, uvedeno "},
+      {"expected a number after ", "má být číslo za "},
+      {"expected the group's box as ", "má být obálka skupiny jako "},
+      {"the tree has no nodes: write them on indented lines",
+       "strom nemá uzly: pište je na odsazené řádky"},
+      {"this group has no members: indent its children below it",
+       "tato skupina nemá členy: odsaďte její potomky pod ni"},
+      {"not UTF-8 text", "není to text v UTF-8"},
+      {"a control character in a name", "řídicí znak ve jménu"},
+      {"a control character", "řídicí znak"},
+      {"expected only the structure after \"tree\"", "za \"tree\" má být jen struktura"},
+      {"a second result", "druhý výsledek"},
+      {"expected one word after ", "má být jedno slovo za "},
+      {"expected a step \"LABEL: ...\", or exercise, student, result or tree; got ",
+       "má být krok \"OZNAČENÍ: ...\" nebo exercise, student, result či tree; uvedeno "},
+      {"no steps, result, tree or volumes: the notation is described in docs/notation.md",
+       "žádné kroky, výsledek, strom ani obálky: zápis popisuje docs/cs/notation.md"},
+      {"the submission is larger than 1 MiB", "odevzdání je větší než 1 MiB"},
+      {"must not be empty", "nesmí být prázdné"},
+      {"a fifth child", "pátý potomek"},
+      {"a third child", "třetí potomek"},
+      {"this node has ", "tento uzel má "},
+      {"body ", "těleso "},
+      {"duplicate body ", "těleso uvedené dvakrát: "},
+      {"more than ", "víc než "},
+      {"deeper than ", "hlubší než "},
+      {"expected ", "má být "},
+  };
+  const char* best_en = nullptr;
+  const char* best_cs = nullptr;
+  std::size_t best = 0;
+  for (const auto& [en, cs] : kBeginnings) {
+    const std::size_t n = std::char_traits<char>::length(en);
+    if (n > best && what.compare(0, n, en) == 0) {
+      best = n;
+      best_en = en;
+      best_cs = cs;
+    }
+  }
+  if (!best_en) return what;
+  std::string rest = what.substr(best);
+  // The words inside the rest that every message shares.
+  static const std::pair<const char*, const char*> kWords[] = {
+      {", got ", ", uvedeno "},
+      {" listed twice in one leaf", " uvedeno v listu dvakrát"},
+      {" given twice in one step", " uvedeno v kroku dvakrát"},
+      {" steps", " kroků"},
+      {" nodes", " uzlů"},
+      {" levels", " úrovní"},
+      {" trees", " stromů"},
+      {" or ", " nebo "},
+      {" here (children come in the order ", " na tomto místě (potomci jdou v pořadí "},
+      {" child(ren); ", " potomků; "},
+      {"a quadtree split has 4 (SW, SE, NW, NE)",
+       "dělení kvadrantového stromu má 4 (SW, SE, NW, NE)"},
+      {"a kD-tree cut has 2 (low, high)", "řez kD-stromu má 2 (low, high)"},
+      {" (like x=5 or y=2.5, at most 1e15)", " (jako x=5 nebo y=2.5, nejvýše 1e15)"},
+      {"four numbers ", "čtyři čísla "},
+      {" with min <= max", " s min <= max"},
+  };
+  for (const auto& [en, cs] : kWords) {
+    const std::string e = en;
+    for (std::size_t at = rest.find(e); at != std::string::npos; at = rest.find(e, at)) {
+      rest.replace(at, e.size(), cs);
+      at += std::char_traits<char>::length(cs);
+    }
+  }
+  return best_cs + rest;
+}
+
+Caption input_error_caption(const InputError& e) {
+  const std::string file = e.file().empty() ? "" : e.file() + ": ";
+  const std::string where = e.where().empty() ? "" : e.where() + ": ";
+  const std::string where_cz = e.where().empty() ? "" : where_cs(e.where()) + ": ";
+  return {file + where + e.what(), file + where_cz + parse_message_cs(e.what())};
+}
+
+namespace {}  // namespace
 
 // ===========================================================================
 // Shared by the builds
@@ -160,6 +340,7 @@ json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
 void tree_missing(PartGrade& g, const Part& part, const TreeModel& ref, const Scene& scene,
                   Figure expected) {
   g.feedback.push_back(tree_not_given(part.id));
+  g.hints.push_back(g.feedback.back());
   g.first_mistake =
       Mistake{part.id, 0, "", tree_to_json_light(ref, scene), nullptr, no_tree_of_structure()};
   g.figures.push_back(std::move(expected));
@@ -195,8 +376,8 @@ void read_rubric(const json& value, const std::string& file, const std::string& 
                  Rubric& rubric) {
   if (value.is_null()) return;
   const Reader at(value, file, pointer);
-  const io::ObjectReader r(
-      at, {"steps", "result", "extra_step", "cuts", "stop", "references", "match"});
+  const io::ObjectReader r(at, {"steps", "result", "extra_step", "reversed_stack", "cuts", "stop",
+                                "references", "match"});
   auto take = [&](const char* key, double& out) {
     if (auto v = r.optional(key)) {
       out = v->number_at_least(0);
@@ -206,6 +387,7 @@ void read_rubric(const json& value, const std::string& file, const std::string& 
   take("steps", rubric.steps);
   take("result", rubric.result);
   take("extra_step", rubric.extra_step);
+  take("reversed_stack", rubric.reversed_stack);
   take("cuts", rubric.cuts);
   take("stop", rubric.stop);
   take("references", rubric.references);
@@ -298,7 +480,25 @@ double GradingExercise::max_score() const {
   return total;
 }
 
+namespace {
+Reveal reveal_of(const io::Exercise& exercise) {
+  if (exercise.reveal.empty()) return Reveal::where;
+  if (auto r = parse_reveal(exercise.reveal)) return *r;
+  throw InputError(
+      exercise.file, "/reveal",
+      "expected \"answer\", \"where\" or \"score\", got " + io::quote(exercise.reveal));
+}
+GradingExercise prepare_kind(const io::Exercise& exercise);
+}  // namespace
+
 GradingExercise prepare(const io::Exercise& exercise) {
+  GradingExercise gx = prepare_kind(exercise);
+  gx.reveal = reveal_of(exercise);
+  return gx;
+}
+
+namespace {
+GradingExercise prepare_kind(const io::Exercise& exercise) {
   // Scene graphs: scenegraph_grade.cpp.
   if (io::is_scenegraph_kind(exercise.kind)) return prepare_scenegraph(exercise);
   // Bounding volumes: volumes_grade.cpp.
@@ -350,6 +550,7 @@ GradingExercise prepare(const io::Exercise& exercise) {
   }
   return gx;
 }
+}  // namespace
 
 Reference solve_part(const GradingExercise& gx, const Part& part) {
   if (part.reference.trace || part.reference.tree) return part.reference;
@@ -421,8 +622,10 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
   result.student = sub.student;
   result.submission_file = sub.file;
   result.max_score = detail::round2(gx.max_score());
-  if (!sub.exercise.empty() && sub.exercise != gx.exercise.id)
+  if (!sub.exercise.empty() && sub.exercise != gx.exercise.id) {
     result.feedback.push_back(detail::names_other_exercise(sub.exercise, gx.exercise.id));
+    result.hints.push_back(result.feedback.back());
+  }
   double score = 0;
   std::vector<bool> tree_used(sub.trees.size(), false);
   for (const Part& part : gx.parts) {
@@ -444,9 +647,16 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
     }
     score += std::clamp(g.score, 0.0, part.points);
     for (TestResult& t : g.tests) result.tests.push_back(std::move(t));
+    // The hints line up with the feedback: a part's missing ones are nullopt.
+    result.hints.resize(result.feedback.size());
+    g.hints.resize(g.feedback.size());
+    for (auto& h : g.hints) result.hints.push_back(std::move(h));
     for (Caption& c : g.feedback) result.feedback.push_back(std::move(c));
     for (Figure& f : g.figures) result.figures.push_back(std::move(f));
-    if (!result.first_mistake && g.first_mistake) result.first_mistake = std::move(g.first_mistake);
+    if (!result.first_mistake && g.first_mistake) {
+      result.first_mistake = std::move(g.first_mistake);
+      result.first_mistake_hint = std::move(g.first_mistake_hint);
+    }
   }
   for (std::size_t i = 0; i < sub.trees.size(); ++i)
     if (!tree_used[i])
@@ -454,6 +664,58 @@ GradeResult grade_submission(const GradingExercise& gx, const Submission& sub) {
           detail::tree_not_asked_for(sub.trees[i].structure.value_or(StructureKind::kdtree)));
   result.score = detail::round2(std::clamp(score, 0.0, gx.max_score()));
   return result;
+}
+
+std::optional<Reveal> parse_reveal(std::string_view text) {
+  if (text == "answer") return Reveal::answer;
+  if (text == "where") return Reveal::where;
+  if (text == "score") return Reveal::score;
+  return std::nullopt;
+}
+
+std::string to_string(Reveal reveal) {
+  return reveal == Reveal::answer ? "answer" : reveal == Reveal::where ? "where" : "score";
+}
+
+GradeResult revealed(const GradeResult& full, Reveal reveal) {
+  GradeResult r = full;
+  r.reveal = reveal;
+  if (reveal == Reveal::answer) return r;
+  r.hints.clear();
+  if (reveal == Reveal::score) {
+    r.feedback = {detail::score_only()};
+    for (TestResult& t : r.tests) t.output = {};
+    r.first_mistake.reset();
+    r.figures.clear();
+    return r;
+  }
+  // Where and why: each line's hint, a general line for a line without one
+  // (said once), no expected values, only the student's own figures.
+  std::vector<Caption> lines;
+  bool general = false;
+  for (std::size_t i = 0; i < full.feedback.size(); ++i) {
+    const std::optional<Caption> hint = i < full.hints.size() ? full.hints[i] : std::nullopt;
+    if (hint) {
+      if (!hint->en.empty()) lines.push_back(*hint);
+    } else if (!general) {
+      general = true;
+      lines.push_back(detail::answer_withheld());
+    }
+  }
+  r.feedback = std::move(lines);
+  // A test's output may name the answer ("expected C, got D").
+  for (TestResult& t : r.tests)
+    t.output = t.score >= t.max_score ? detail::test_right() : detail::test_wrong();
+  if (r.first_mistake) {
+    Mistake& m = *r.first_mistake;
+    m.expected = nullptr;
+    m.why = r.first_mistake_hint ? *r.first_mistake_hint : detail::answer_withheld();
+  }
+  std::vector<Figure> figures;
+  for (Figure& f : r.figures)
+    if (f.name.ends_with("-given")) figures.push_back(std::move(f));
+  r.figures = std::move(figures);
+  return r;
 }
 
 GradeResult grade_file(const GradingExercise& gx, const std::string& path) {
@@ -470,7 +732,7 @@ GradeResult grade_file(const GradingExercise& gx, const std::string& path) {
     r.read = false;
     r.score = 0;
     r.max_score = detail::round2(gx.max_score());
-    const std::string message = e.message();
+    const Caption message = detail::input_error_caption(e);
     r.feedback.push_back(detail::not_read(message));
     r.tests.push_back({"submission", 0, r.max_score, detail::not_read_output(message)});
     return r;
@@ -513,8 +775,9 @@ json grade_to_json(const GradeResult& r, const std::string& lang) {
 
 std::string feedback_text(const GradeResult& r, const std::string& lang) {
   const bool cs = lang == "cs";
-  std::string out = r.exercise + " " + r.student + ": " + io::format_number(r.score) + " / " +
-                    io::format_number(r.max_score) + (cs ? " b.\n" : " points\n");
+  // Czech writes decimal commas ("33,66 / 40 b.").
+  std::string out = r.exercise + " " + r.student + ": " + captions::full_number(r.score, cs) +
+                    " / " + captions::full_number(r.max_score, cs) + (cs ? " b.\n" : " points\n");
   for (const Caption& c : r.feedback) out += "- " + (cs ? c.cs : c.en) + "\n";
   return out;
 }

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -27,12 +28,26 @@ namespace scenetree::grade {
 
 inline constexpr const char* kGradeFormat = "scenetree/grade@1";
 
+/// How much the feedback shows a student (docs/grading.md, "What a student
+/// may see"): a student who may resubmit must not read the answers off it.
+enum class Reveal {
+  answer,  ///< the right answer beside each mistake (a run after the deadline)
+  where,   ///< where each mistake is and which rule the student's step breaks
+  score,   ///< the score and the points of each test, nothing else
+};
+/// "answer", "where", "score"; nullopt for anything else.
+std::optional<Reveal> parse_reveal(std::string_view text);
+std::string to_string(Reveal reveal);
+
 /// Points of one part. Negative values mean "the default" (docs/grading.md).
 struct Rubric {
   // Traversals.
   double steps = -1;       ///< all steps together; default 80 % of the points
   double result = -1;      ///< the body hit first; default 20 %
   double extra_step = -1;  ///< taken off per step beyond the end; default one step's worth
+  /// Taken off once when every stack is written top first (the steps are
+  /// graded read the other way round); default one step's worth.
+  double reversed_stack = -1;
   // Builds.
   double cuts = -1;        ///< cuts inside their cells, axes alternating; default 20 %
   double stop = -1;        ///< the stop rule (max_depth, max_objects); default 20 %
@@ -64,6 +79,8 @@ struct Part {
 struct GradingExercise {
   io::Exercise exercise;
   std::vector<Part> parts;
+  /// The exercise's "reveal" (default where): what a graded run shows.
+  Reveal reveal = Reveal::where;
   double max_score() const;
 };
 
@@ -120,14 +137,27 @@ struct GradeResult {
   bool read = true;  ///< false: the submission could not be read (score 0)
   std::vector<TestResult> tests;
   std::optional<Mistake> first_mistake;
+  /// The first mistake's `why` without the answer (Reveal::where).
+  std::optional<Caption> first_mistake_hint;
   std::vector<Caption> feedback;  ///< lines, in order
+  /// Per feedback line: the line as Reveal::where shows it (where and why,
+  /// not the answer); nullopt where the grader gives none (then a general
+  /// line stands in for it). Shorter than `feedback` means nullopt after.
+  std::vector<std::optional<Caption>> hints;
   std::vector<Figure> figures;
+  Reveal reveal = Reveal::answer;  ///< what this result still shows
 };
 
 GradeResult grade_submission(const GradingExercise& exercise, const Submission& submission);
 /// Reads and grades a file; a file that cannot be read scores 0 and its
 /// feedback says why (with the line and column or the JSON pointer).
 GradeResult grade_file(const GradingExercise& exercise, const std::string& path);
+
+/// The result as a student may see it: Reveal::where keeps the score, where
+/// each mistake is and why, and the student's own figures ("-given"), but
+/// no right answer, no expected value and no reference figure;
+/// Reveal::score keeps the score and the tests' points only.
+GradeResult revealed(const GradeResult& result, Reveal reveal);
 
 /// The grade@1 document; texts in `lang` ("en" or "cs"), "why" in both.
 nlohmann::ordered_json grade_to_json(const GradeResult& result, const std::string& lang);

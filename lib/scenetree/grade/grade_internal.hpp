@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <scenetree/core/error.hpp>
 #include <scenetree/core/point_query.hpp>
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/grade/grade.hpp>
@@ -32,10 +33,24 @@ std::string num(double v, bool cs = false);
 /// Two captions one after the other, a space between them in each language.
 Caption cat(const Caption& a, const Caption& b);
 std::string join(const std::vector<std::string>& v, const char* sep = " ");
+/// The forms of a noun by count: English one / many, Czech 1 / 2-4 / 0 and 5+
+/// ("1 těleso", "2 tělesa", "5 těles").
+struct Plural {
+  std::string en_one, en_many;
+  std::string cs_one, cs_few, cs_many;
+};
+/// The count and its noun in both languages: "1 step", "3 steps"; "1 krok", "3 kroky", "5 kroků".
+Caption counted(std::size_t n, const Plural& forms);
+/// Only the noun of `counted` (without the number).
+Caption plural_noun(std::size_t n, const Plural& forms);
 /// "[A B C]".
 std::string listing(const std::vector<std::string>& v);
 /// "line 4, column 1" in Czech; JSON pointers stay as they are.
 std::string where_cs(std::string where);
+/// A message of the submission's reader in Czech (unknown ones stay English).
+std::string parse_message_cs(const std::string& what);
+/// An InputError as a line in both languages ("řádek 3, sloupec 1: ...").
+Caption input_error_caption(const InputError& e);
 /// A build part's structure in words ("kD-tree", "BVH").
 std::string part_name(const std::string& id, bool czech);
 json names_json(const std::vector<std::string>& v);
@@ -47,7 +62,10 @@ struct PartGrade {
   double score = 0;
   std::vector<TestResult> tests;
   std::optional<Mistake> first_mistake;
+  std::optional<Caption> first_mistake_hint;  ///< its `why` without the answer
   std::vector<Caption> feedback;
+  /// Per feedback line: the line without the answer (GradeResult::hints).
+  std::vector<std::optional<Caption>> hints;
   std::vector<Figure> figures;
 };
 
@@ -77,6 +95,17 @@ Caption tree_mistake(const std::string& part_id, const std::string& where, const
 Caption tree_right(const std::string& part_id);
 /// A match test's output when a rule is broken, so nothing was compared.
 Caption rules_broken();
+/// The rules of a build, for Reveal::where.
+Caption build_rule_cuts();
+Caption build_rule_stop();
+Caption build_rule_references();
+Caption build_rule_match();
+Caption build_rule_bvh();
+/// What revealed() says instead of the answers.
+Caption score_only();
+Caption answer_withheld();
+Caption test_right();
+Caption test_wrong();
 
 // ===========================================================================
 // Steps of traversals and point queries (steps.cpp)

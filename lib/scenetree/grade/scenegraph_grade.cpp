@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/grade/grade_internal.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
@@ -118,6 +119,12 @@ std::string normal_colour(const std::optional<std::string>& c) {
   return hex;
 }
 
+bool is_identity(const Affine2& m) {
+  const double eps = 1e-9;
+  return std::abs(m.a - 1) <= eps && std::abs(m.b) <= eps && std::abs(m.c) <= eps &&
+         std::abs(m.d - 1) <= eps && std::abs(m.e) <= eps && std::abs(m.f) <= eps;
+}
+
 bool same_number(const std::optional<double>& a, const std::optional<double>& b) {
   if (!a || !b) return !a && !b;
   return std::abs(*a - *b) <= 1e-6;
@@ -140,6 +147,30 @@ std::string names_text(const std::vector<std::string>& names) {
   std::string out = "[";
   for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
   return out + "]";
+}
+
+using detail::where_cs;
+
+// A node reached through a pointer (itself the pointer's target, or inside
+// it) takes the state in force at the pointer.
+Caption pointer_state(const SceneGraph& g, const EvaluationTrace& trace, std::size_t at) {
+  const EvaluationStep& step = trace.steps[at];
+  int through = step.through;
+  for (std::size_t r = at; through < 0 && r-- > 0;) {
+    const EvaluationStep& s = trace.steps[r];
+    if (s.action == EvaluationAction::enter && s.through >= 0 &&
+        std::find(step.stack.begin(), step.stack.end(), s.node) != step.stack.end())
+      through = s.through;
+  }
+  if (through < 0) return {};
+  const std::string use = node_name(g, through);
+  return {" This " + node_name(g, step.node) + " is the target of pointer " + use +
+              ": it is evaluated with the state in force at " + use +
+              "'s place, not with the "
+              "state where it is written.",
+          " Tento uzel " + node_name(g, step.node) + " je cílem ukazatele " + use +
+              ": vyhodnotí se se stavem platným v místě ukazatele " + use +
+              ", ne se stavem v místě, kde je zapsán."};
 }
 
 // ---------------------------------------------------------------------------
@@ -263,8 +294,20 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
     looks += same_appearance(want.drawables[i].appearance,
                              have.drawables[static_cast<std::size_t>(match[i])].appearance);
   }
+  // Each part in its own local coordinates, placed by a transformation: a
+  // shape in place with no transformation above it, where the reference
+  // places its part by one, is modelled in world coordinates (half its share).
+  std::vector<std::string> in_world;
+  for (std::size_t i = 0; i < n_want; ++i) {
+    if (match[i] < 0) continue;
+    const Drawable& h = have.drawables[static_cast<std::size_t>(match[i])];
+    if (is_identity(h.matrix) && !is_identity(want.drawables[i].matrix))
+      in_world.push_back(node_name(g, h.node));
+  }
   const double denominator = static_cast<double>(std::max<std::size_t>({n_want, n_have, 1}));
-  const double geometry = rubric.geometry * static_cast<double>(placed) / denominator;
+  const double geometry =
+      rubric.geometry * (static_cast<double>(placed) - 0.5 * static_cast<double>(in_world.size())) /
+      denominator;
   const double appearance = rubric.appearance * static_cast<double>(looks) /
                             static_cast<double>(std::max<std::size_t>(n_want, 1));
 
@@ -287,7 +330,7 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
         {"No drawn shape lies where the reference draws " + name + " (world " + at +
              "): a missing shape, or a wrong transformation above it.",
          "Žádná vykreslená geometrie neleží tam, kde vzorové řešení kreslí " + name +
-             " (ve světě " + at_cs + "): geometrie chybí, nebo je nad ní špatná transformace."}};
+             " (ve světě " + at_cs + "): geometrie chybí nebo je nad ní špatná transformace."}};
   }
   for (std::size_t j = 0; j < n_have && !first; ++j) {
     if (used[j]) continue;
@@ -325,12 +368,43 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
              " (platí poslední nalezená hodnota nad ním)."}};
   }
 
+  std::optional<Mistake> world_mistake;
+  if (!in_world.empty()) {
+    const std::string names = names_text(in_world);
+    const bool one = in_world.size() == 1;
+    world_mistake =
+        Mistake{gx.exercise.id,
+                0,
+                "/graph",
+                json("local coordinates"),
+                json(in_world),
+                {(one ? "Your shape " + names + " is" : "Your shapes " + names + " are") +
+                     " written in world coordinates, with no transformation above " +
+                     (one ? "it" : "them") +
+                     ": the task asks for each part in its own local coordinates, placed by a "
+                     "transformation (half of the geometry share of " +
+                     (one ? "this shape" : "these shapes") + ").",
+                 (one ? "Vaše geometrie " + names + " je zapsána"
+                      : "Vaše geometrie " + names + " jsou zapsány") +
+                     " ve světových souřadnicích, bez transformace nad " + (one ? "ní" : "nimi") +
+                     ": úloha žádá každou část v jejích lokálních souřadnicích, umístěnou "
+                     "transformací (polovina podílu za geometrii " +
+                     (one ? "této geometrie" : "těchto geometrií") + ")."}};
+    if (!first) first = world_mistake;
+  }
+  const std::string local_en =
+      in_world.empty() ? std::string()
+                       : ", " + std::to_string(in_world.size()) + " in world coordinates";
+  const std::string local_cs =
+      in_world.empty() ? std::string()
+                       : ", ve světových souřadnicích " + std::to_string(in_world.size());
   const std::string counts_en =
       std::to_string(placed) + " of " + std::to_string(n_want) + " shapes in place" +
-      (n_have > placed ? ", " + std::to_string(n_have - placed) + " extra" : std::string());
+      (n_have > placed ? ", " + std::to_string(n_have - placed) + " extra" : std::string()) +
+      local_en;
   const std::string counts_cs =
       "na místě " + std::to_string(placed) + " z " + std::to_string(n_want) + " geometrií" +
-      (n_have > placed ? ", navíc " + std::to_string(n_have - placed) : std::string());
+      (n_have > placed ? ", navíc " + std::to_string(n_have - placed) : std::string()) + local_cs;
   add_test(result, "geometry", geometry, rubric.geometry, {counts_en, counts_cs});
   add_test(result, "appearance", appearance, rubric.appearance,
            {std::to_string(looks) + " of " + std::to_string(n_want) + " with the right appearance",
@@ -376,6 +450,9 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
   }
   if (first) {
     result.feedback.push_back(first->why);
+    // Shapes in world coordinates are said even after another mistake.
+    if (world_mistake && first->why.en != world_mistake->why.en)
+      result.feedback.push_back(world_mistake->why);
     result.first_mistake = first;
     // The reference's graph and scene, and the student's beside them.
     Figure expected;
@@ -576,6 +653,11 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                        "the submission has no \"order\": the steps of the evaluation");
     got = read_order(sub.order, sub.file);
     got_drawn = read_drawn(sub.drawn, sub.file);
+    // Written in the text notation: its lines, not JSON pointers.
+    if (sub.order_where.size() == got.size())
+      for (std::size_t k = 0; k < got.size(); ++k) got[k].where = sub.order_where[k];
+    if (sub.drawn_where.size() == got_drawn.size())
+      for (std::size_t k = 0; k < got_drawn.size(); ++k) got_drawn[k].where = sub.drawn_where[k];
   } catch (const InputError& error) {
     const Caption why{"The submission could not be read: " + error.message(),
                       "Odevzdání nelze přečíst: " + error.message()};
@@ -585,9 +667,18 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     return;
   }
 
+  // The trace step of each reference step: its caption says why.
+  std::vector<std::size_t> ref_trace;
+  for (std::size_t t = 0; t < trace.steps.size(); ++t)
+    if (trace.steps[t].action == EvaluationAction::enter ||
+        trace.steps[t].action == EvaluationAction::leave)
+      ref_trace.push_back(t);
   const auto pairs = align(ref, got);
   const double steps = static_cast<double>(std::max<std::size_t>({ref.size(), got.size(), 1}));
   const double order = rubric.order * static_cast<double>(pairs.size()) / steps;
+  // Every mistake in the order they are found: the order, the stacks and
+  // states, the drawn shapes. The first is the report's first mistake.
+  std::vector<Mistake> mistakes;
   std::optional<Mistake> first;
   // The first place where the orders part. Steps are numbered as the frames
   // number them: step 1 is the start, the first node entered step 2.
@@ -642,38 +733,53 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                        s.texture.value_or("") == r.texture.value_or("");
     stacks_right += transforms;
     stacks_right += state;
-    if (first) continue;
+    if (transforms && state) continue;
+    if (first) mistakes.push_back(*first);
+    first.reset();
     const std::string number = std::to_string(j + 2);  // as the frames: 1 is the start
     if (!transforms) {
       first = Mistake{
           gx.exercise.id,
           static_cast<int>(j) + 2,
-          s.where + "/transforms",
+          s.where.rfind("/", 0) == 0 ? s.where + "/transforms" : s.where,
           json(*r.transforms),
           s.transforms ? json(*s.transforms) : json(nullptr),
-          {"Step " + number + " (" + step_text(s, false) + "): the transform stack should be " +
-               names_text(*r.transforms) +
+          {"Step " + number + " (" + s.where + ", " + step_text(s, false) +
+               "): the transform stack should be " + names_text(*r.transforms) +
                (s.transforms ? ", you have " + names_text(*s.transforms) : ", you left it out") +
                ".",
-           "Krok " + number + " (" + step_text(s, true) + "): zásobník transformací má být " +
-               names_text(*r.transforms) +
+           "Krok " + number + " (" + where_cs(s.where) + ", " + step_text(s, true) +
+               "): zásobník transformací má být " + names_text(*r.transforms) +
                (s.transforms ? ", máte " + names_text(*s.transforms) : ", chybí") + "."}};
     } else if (!state) {
       Appearance want;
       if (!r.fill->empty()) want.fill = r.fill;
       if (!r.stroke->empty()) want.stroke = r.stroke;
       if (!r.texture->empty()) want.texture = r.texture;
+      Appearance have;
+      if (s.fill && !s.fill->empty()) have.fill = s.fill;
+      if (s.stroke && !s.stroke->empty()) have.stroke = s.stroke;
+      if (s.texture && !s.texture->empty()) have.texture = s.texture;
+      const EvaluationStep& step = trace.steps[ref_trace[i]];
+      const Caption through = pointer_state(g, trace, ref_trace[i]);
       first = Mistake{gx.exercise.id,
                       static_cast<int>(j) + 2,
                       s.where,
                       json(appearance_text(want, false)),
-                      nullptr,
-                      {"Step " + number + " (" + step_text(s, false) + "): the state should be " +
-                           appearance_text(want, false) + ".",
-                       "Krok " + number + " (" + step_text(s, true) + "): stav má být " +
-                           appearance_text(want, true) + "."}};
+                      s.state_given ? json(appearance_text(have, false)) : json(nullptr),
+                      {"Step " + number + " (" + s.where + ", " + step_text(s, false) +
+                           "): the state should be " + appearance_text(want, false) +
+                           (s.state_given ? ", you have " + appearance_text(have, false)
+                                          : ", you left it out") +
+                           "." + through.en + " " + step.caption.en,
+                       "Krok " + number + " (" + where_cs(s.where) + ", " + step_text(s, true) +
+                           "): stav má být " + appearance_text(want, true) +
+                           (s.state_given ? ", máte " + appearance_text(have, true) : ", chybí") +
+                           "." + through.cs + " " + step.caption.cs}};
     }
   }
+  if (first) mistakes.push_back(*first);
+  first.reset();
   const double stacks = rubric.stacks * static_cast<double>(stacks_right) / (2 * steps);
 
   // The drawn shapes, in order.
@@ -689,7 +795,9 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
               same_colour_text(s.fill, r.fill) && s.lights && same_set(*s.lights, *r.lights);
     }
     drawn_right += right;
-    if (right || first) continue;
+    if (right) continue;
+    if (first) mistakes.push_back(*first);
+    first.reset();
     const std::string number = std::to_string(k + 1);
     if (k < ref_drawn.size()) {
       const DrawnEntry& r = ref_drawn[k];
@@ -704,9 +812,13 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
           k < got_drawn.size() ? got_drawn[k].where : "/drawn",
           json(r.shape),
           k < got_drawn.size() ? json(got_drawn[k].shape) : json(nullptr),
-          {"Drawn shape " + number + " should be " + r.shape + " with " + product + ", fill " +
+          {"Drawn shape " + number +
+               (k < got_drawn.size() ? " (" + got_drawn[k].where + ")" : std::string()) +
+               " should be " + r.shape + " with " + product + ", fill " +
                (r.fill->empty() ? "default" : *r.fill) + ", lights " + lights + ".",
-           "Vykreslená geometrie " + number + " má být " + r.shape + " s " + product +
+           "Vykreslená geometrie " + number +
+               (k < got_drawn.size() ? " (" + where_cs(got_drawn[k].where) + ")" : std::string()) +
+               " má být " + r.shape + " s " + product +
                ", výplň: " + (r.fill->empty() ? "výchozí" : colour_words(*r.fill, true)) +
                ", světla " + lights + "."}};
     } else {
@@ -721,6 +833,8 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                    "Vykreslená geometrie " + number + " (" + got_drawn[k].shape + ") je navíc."}};
     }
   }
+  if (first) mistakes.push_back(*first);
+  first.reset();
   const double drawn =
       rubric.drawn * static_cast<double>(drawn_right) / static_cast<double>(n_drawn);
 
@@ -738,9 +852,27 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                 " drawn shapes right",
             "správně vykreslených geometrií: " + std::to_string(drawn_right) + " z " +
                 std::to_string(ref_drawn.size())});
-  if (first) {
-    result.feedback.push_back(first->why);
-    result.first_mistake = first;
+  if (!mistakes.empty()) {
+    // The first mistake, then every later one its own line (at most 5).
+    constexpr std::size_t kLater = 5;
+    for (std::size_t k = 0; k < mistakes.size() && k <= kLater; ++k)
+      result.feedback.push_back(mistakes[k].why);
+    if (mistakes.size() > kLater + 1) {
+      const std::size_t more = mistakes.size() - kLater - 1;
+      result.feedback.push_back(
+          {"... and " + std::to_string(more) + " more " + (more == 1 ? "mistake." : "mistakes."),
+           "... a " + std::to_string(more) +
+               (more == 1   ? " další chyba."
+                : more <= 4 ? " další chyby."
+                            : " dalších chyb.")});
+    }
+    result.first_mistake = mistakes.front();
+    // The reference's graph and its evaluation, to read the right order from.
+    Figure expected;
+    expected.name = gx.exercise.id + "-expected";
+    expected.graph = g;
+    expected.evaluation = e;
+    result.figures.push_back(std::move(expected));
   } else {
     result.feedback.push_back(
         {"Right: every step, every stack and every drawn shape.",

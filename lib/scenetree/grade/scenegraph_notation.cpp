@@ -355,6 +355,7 @@ void NotationParser::node_line(const std::vector<Token>& words, int indent) {
 void NotationParser::step_line(const std::vector<Token>& words, bool drawn) {
   json& list = drawn ? drawn_ : order_;
   if (list.is_null()) list = json::array();
+  (drawn ? sub_.drawn_where : sub_.order_where).push_back(io::line_column(text_, words[0].offset));
   if (list.size() >= kMaxSteps)
     fail(words[0].offset,
          "more than " + std::to_string(kMaxSteps) + (drawn ? " shapes" : " steps"));

@@ -101,7 +101,7 @@ Caption quadtree_has_no_case() {
   return {
       "A quadtree node has no case 6.1-6.3: it pushes the children the ray "
       "crosses, the first one entered last (on top).",
-      "Uzel kvadrantového stromu nemá případy 6(1)-6(3): vkládá potomky, "
+      "Uzel kvadrantového (kvadratického) stromu nemá případy 6(1)-6(3): vkládá potomky, "
       "kterými paprsek prochází, ten první naposledy (navrch)."};
 }
 
@@ -109,7 +109,7 @@ Caption pushed_in_wrong_order() {
   return {
       "The right children, in the wrong order: the far child is pushed "
       "first, so that the near child lies on top and is visited first.",
-      "Správní potomci ve špatném pořadí: vzdálenější se vkládá první, "
+      "Potomci jsou správně, ale ve špatném pořadí: vzdálenější se vkládá první, "
       "aby bližší ležel navrchu a přišel na řadu dřív."};
 }
 
@@ -142,7 +142,8 @@ Caption leaf_body_extra(const std::string& label, const std::vector<std::string>
               (mailbox ? ", each once (mailboxing)." : "."),
           join(extra, ", ") + " v listu " + label +
               (mailbox ? " není nebo už bylo testováno" : " není") +
-              ": testují se jen tělesa listu" + (mailbox ? ", každé jednou (pamatování)." : ".")};
+              ": testují se jen tělesa listu" +
+              (mailbox ? ", každé jednou (díky zapamatování testovaných těles)." : ".")};
 }
 
 Caption stack_not_given() {

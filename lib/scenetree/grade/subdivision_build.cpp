@@ -18,6 +18,8 @@ namespace scenetree::grade::detail {
 
 namespace {
 
+const Plural kBodies{"body", "bodies", "těleso", "tělesa", "těles"};
+
 std::string cell_text(const Rect& r, bool czech) {
   auto n = [&](double v) { return captions::full_number(v, czech); };
   return czech
@@ -76,32 +78,33 @@ Caption deep_node_is_leaf(const std::string& label, bool leaf, int depth, int ma
 }
 
 Caption few_bodies_is_leaf(const std::string& label, bool leaf, int count, int max_objects) {
-  return {"The cell of " + captions::node_name(label, leaf, false) + " holds " +
-              std::to_string(count) + " bod(ies), at most " + std::to_string(max_objects) +
+  const Caption bodies = counted(static_cast<std::size_t>(std::max(count, 0)), kBodies);
+  return {"The cell of " + captions::node_name(label, leaf, false) + " holds " + bodies.en +
+              ", at most " + std::to_string(max_objects) +
               ": B holds few bodies, so by the stop rule it is a leaf.",
-          "Buňka uzlu " + label + " obsahuje " + std::to_string(count) + " těles, nejvýše " +
+          "Buňka uzlu " + label + " obsahuje " + bodies.cs + ", nejvýše " +
               std::to_string(max_objects) +
               ": B obsahuje málo těles, podle pravidla ukončení je to list."};
 }
 
 Caption leaf_must_split(const std::string& label, bool leaf, const std::vector<std::string>& in,
                         int depth, int max_depth, int max_objects) {
-  const int count = static_cast<int>(in.size());
-  return {"The cell of " + captions::node_name(label, leaf, false) + " holds " +
-              std::to_string(count) + " bodies (" + join(in, ", ") + "), more than " +
-              std::to_string(max_objects) + ", at depth " + std::to_string(depth) + " < " +
-              std::to_string(max_depth) + ": it must be split further.",
-          "Buňka listu " + label + " obsahuje " + std::to_string(count) + " těles (" +
-              join(in, ", ") + "), víc než " + std::to_string(max_objects) + ", v hloubce " +
+  const Caption bodies = counted(in.size(), kBodies);
+  return {"The cell of " + captions::node_name(label, leaf, false) + " holds " + bodies.en + " (" +
+              join(in, ", ") + "), more than " + std::to_string(max_objects) + ", at depth " +
               std::to_string(depth) + " < " + std::to_string(max_depth) +
-              ": je třeba ji dál rozdělit."};
+              ": it must be split further.",
+          "Buňka listu " + label + " obsahuje " + bodies.cs + " (" + join(in, ", ") +
+              "), víc než " + std::to_string(max_objects) + ", v hloubce " + std::to_string(depth) +
+              " < " + std::to_string(max_depth) + ": je třeba ji dál rozdělit."};
 }
 
 Caption stop_rule_kept(int max_depth, int max_objects) {
   return {"max_depth " + std::to_string(max_depth) + ", max_objects " +
               std::to_string(max_objects) + " respected",
-          "max_depth " + std::to_string(max_depth) + ", max_objects " +
-              std::to_string(max_objects) + " dodrženo"};
+          "hloubka nejvýše " + std::to_string(max_depth) + ", v listu nejvýše " +
+              counted(static_cast<std::size_t>(std::max(max_objects, 0)), kBodies).cs +
+              ": dodrženo"};
 }
 
 Caption leaf_misses_bodies(const Rect& cell, const std::vector<std::string>& missing) {
@@ -133,15 +136,21 @@ Caption references_right() {
 }
 
 Caption stats_differ(const TreeStats& want, const TreeStats& got) {
-  return {"The lecture's answer has " + std::to_string(want.leaves) + " leaves, " +
-              std::to_string(want.empty_leaves) + " empty, " + std::to_string(want.cut_objects) +
-              " body(ies) cut; yours " + std::to_string(got.leaves) + ", " +
-              std::to_string(got.empty_leaves) + ", " + std::to_string(got.cut_objects) + ".",
-          "Řešení z přednášky má " + std::to_string(want.leaves) + " listů, " +
-              std::to_string(want.empty_leaves) + " prázdných, " +
-              std::to_string(want.cut_objects) + " rozdělených těles; vaše " +
-              std::to_string(got.leaves) + ", " + std::to_string(got.empty_leaves) + ", " +
-              std::to_string(got.cut_objects) + "."};
+  const auto counts = [](const TreeStats& t) {
+    const Caption leaves =
+        counted(static_cast<std::size_t>(t.leaves), {"leaf", "leaves", "list", "listy", "listů"});
+    const Caption empty = counted(static_cast<std::size_t>(t.empty_leaves),
+                                  {"empty", "empty", "prázdný", "prázdné", "prázdných"});
+    const Caption cut = counted(
+        static_cast<std::size_t>(t.cut_objects),
+        {"body cut", "bodies cut", "protnuté těleso", "protnutá tělesa", "protnutých těles"});
+    return Caption{leaves.en + ", " + empty.en + ", " + cut.en,
+                   leaves.cs + ", " + empty.cs + ", " + cut.cs};
+  };
+  const Caption a = counts(want);
+  const Caption b = counts(got);
+  return {"The lecture's answer has " + a.en + "; your tree has " + b.en + ".",
+          "Řešení z přednášky má " + a.cs + "; váš strom má " + b.cs + "."};
 }
 
 // The texts of a node: the reference's and the student's, each in English
@@ -214,6 +223,14 @@ TreeModel model_of(const SubmittedTree& t, const Scene& scene, const Rect& bound
   return m;
 }
 
+/// The scene's bodies that reach into a cell (the overlap rule).
+std::vector<int> bodies_reaching(const Scene& scene, const Rect& cell) {
+  std::vector<int> out;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o)
+    if (overlaps_cell(scene.objects[o].shape, cell)) out.push_back(static_cast<int>(o));
+  return out;
+}
+
 }  // namespace
 
 // ===========================================================================
@@ -248,6 +265,13 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
   }
   const SubmittedTree& t = *given;
   const TreeModel m = model_of(t, scene, ref.bounds);
+  const auto bodies_of = [&](const Rect& cell) { return bodies_reaching(scene, cell); };
+  // The student's tree with the references its cells imply.
+  const auto by_cells = [&](TreeModel tree) {
+    for (TreeNode& node : tree.nodes)
+      if (node.is_leaf()) node.objects = bodies_of(node.cell);
+    return tree;
+  };
 
   // Rule 1: cuts inside their cells, the axes alternating (x at the root).
   std::optional<Violation> cut;
@@ -327,13 +351,17 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
   double match_fraction = 0;
   if (part.model_tree) {
     // Many answers are right: measure against the lecture's answer.
+    // The student's tree is measured by its cuts: every leaf with the bodies
+    // that reach into its cell, so that a wrong reference (the references
+    // rule's business) costs once and "cut" says what the cuts do.
     const TreeStats want = compute_stats(ref, static_cast<int>(scene.objects.size()));
-    const TreeStats got = compute_stats(m, static_cast<int>(scene.objects.size()));
+    const TreeStats got = compute_stats(by_cells(m), static_cast<int>(scene.objects.size()));
     int met = 0;
     met += got.leaves <= want.leaves ? 1 : 0;
     met += got.empty_leaves <= want.empty_leaves ? 1 : 0;
     met += got.cut_objects <= want.cut_objects ? 1 : 0;
-    match_fraction = (cut || stop || refs) ? 0 : met / 3.0;
+    // A tree that breaks the cut or the stop rule is no answer to measure.
+    match_fraction = (cut || stop) ? 0 : met / 3.0;
     if (met < 3)
       differ = Violation{0,
                          stats_differ(want, got),
@@ -357,7 +385,10 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
         same = rn.split->axis == sn.axis &&
                std::fabs(rn.split->at - sn.at) <= 1e-9 * std::max(1.0, std::fabs(rn.split->at));
       if (same && rn.is_leaf()) {
-        std::vector<std::string> a = object_ids(scene, rn.objects), b = sn.objects;
+        // The leaf by its cell (the references rule judges what is written).
+        std::vector<std::string> a = object_ids(scene, rn.objects),
+                                 b = object_ids(
+                                     scene, bodies_of(m.nodes[static_cast<std::size_t>(s)].cell));
         std::sort(a.begin(), a.end());
         std::sort(b.begin(), b.end());
         same = a == b;
@@ -406,7 +437,14 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
     const SubmittedNode& n = t.nodes[static_cast<std::size_t>(worst->node)];
     const std::string& where = n.where.empty() ? t.where : n.where;
     g.first_mistake = Mistake{part.id, worst->node, where, worst->expected, worst->got, worst->why};
+    // Where and which rule, without the answer.
+    const Caption rule = cut    ? build_rule_cuts()
+                         : stop ? build_rule_stop()
+                         : refs ? build_rule_references()
+                                : build_rule_match();
+    g.first_mistake_hint = tree_mistake(part.id, where, rule);
     g.feedback.push_back(tree_mistake(part.id, where, worst->why));
+    g.hints.push_back(g.first_mistake_hint);
     Figure given_figure;
     given_figure.name = part.id + "-given";
     given_figure.tree = m;
@@ -415,6 +453,7 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
     g.figures.push_back(std::move(given_figure));
   } else {
     g.feedback.push_back(tree_right(part.id));
+    g.hints.push_back(g.feedback.back());
   }
   return g;
 }

@@ -107,6 +107,9 @@ struct Submission {
   nlohmann::ordered_json order = nullptr;
   nlohmann::ordered_json drawn = nullptr;
   std::string graph_pointer = "/graph";  ///< where `graph` sits in the file ("" for a bare graph)
+  /// Read from the text notation: where each step of `order` and each entry
+  /// of `drawn` was written ("line 5, column 1"); empty for JSON.
+  std::vector<std::string> order_where, drawn_where;
   /// Bounding-volume exercises (volumes_grade.cpp): the volumes per object;
   /// the circle hierarchy's nodes and the answer "a node has MIN to MAX children".
   std::vector<SubmittedObjectVolumes> volumes;

@@ -15,14 +15,42 @@ namespace scenetree::grade::detail {
 
 namespace {
 
-std::string field_cs(const std::string& field) {
-  if (field == "node") return "uzel";
-  if (field == "case") return "případ";
-  if (field == "pushed") return "vloženo";
-  if (field == "tested") return "testováno";
-  if (field == "stack") return "zásobník";
-  if (field == "pruned") return "zahozeno";
+const Plural kSteps{"step", "steps", "krok", "kroky", "kroků"};
+
+/// At most this many later wrong steps get a line each; then "and N more".
+constexpr std::size_t kMaxLaterMistakes = 5;
+
+std::string field_en(const std::string& field) {
+  if (field == "node") return "node popped";
+  if (field == "pushed") return "children pushed";
+  if (field == "tested") return "bodies tested";
+  if (field == "pruned") return "drop (prune)";
   return field;
+}
+
+std::string field_cs(const std::string& field) {
+  if (field == "node") return "vzatý uzel";
+  if (field == "case") return "případ";
+  if (field == "pushed") return "vložení potomci";
+  if (field == "tested") return "testovaná tělesa";
+  if (field == "stack") return "zásobník";
+  if (field == "pruned") return "zahození (prune)";
+  return field;
+}
+
+// A value of a step as the notation writes it: "2 A", "-" for none, quoted.
+Caption notation_value(const json& v) {
+  if (v.is_null()) return {"nothing", "nic"};
+  if (v.is_boolean()) return v.get<bool>() ? Caption{"yes", "ano"} : Caption{"no", "ne"};
+  std::string text;
+  if (v.is_array()) {
+    std::vector<std::string> items;
+    for (const json& e : v) items.push_back(e.is_string() ? e.get<std::string>() : e.dump());
+    text = items.empty() ? "-" : join(items);
+  } else {
+    text = v.is_string() ? v.get<std::string>() : v.dump();
+  }
+  return {"\"" + text + "\"", "\"" + text + "\""};
 }
 
 // ===========================================================================
@@ -60,10 +88,11 @@ Caption step_test_wrong(const std::string& given) {
 }
 
 Caption extra_and_wrong_steps(std::size_t extra, std::size_t wrong) {
-  return {std::to_string(extra) + " step(s) after the end of the traversal, " +
-              std::to_string(wrong) + " wrong step(s)",
-          std::to_string(extra) + " krok(ů) po konci procházení, " + std::to_string(wrong) +
-              " chybných kroků"};
+  const Caption e = counted(extra, kSteps);
+  const Caption w = counted(
+      wrong, {"wrong step", "wrong steps", "chybný krok", "chybné kroky", "chybných kroků"});
+  return {e.en + " after the end of the traversal, " + w.en,
+          e.cs + " po konci procházení, " + w.cs};
 }
 
 Caption start_holds_root() {
@@ -74,12 +103,86 @@ Caption start_wrong(const Caption& why) {
   return {"The start is not right. " + why.en, "Začátek není správně. " + why.cs};
 }
 
-// "the case is "far", you wrote "both". " and why.
+// "the case is "far", you wrote "both". " and why: values quoted as the
+// notation writes them ("2 A", "-" for none).
 Caption field_differs(const Difference& d, const Caption& why) {
+  const Caption want = notation_value(d.expected);
+  const Caption got = notation_value(d.got);
+  const bool many = d.field == "pushed" || d.field == "tested";
+  return {"the " + field_en(d.field) + (many ? " are " : " is ") + want.en + ", you wrote " +
+              got.en + ". " + why.en,
+          field_cs(d.field) + (many ? " mají být " : " má být ") + want.cs + ", uvedeno " + got.cs +
+              ". " + why.cs};
+}
+
+// Where and why without the answer: the field that is wrong, what the
+// student wrote, and the rule of the lecture's algorithm it breaks.
+Caption field_rule(const Difference& d) {
+  const Caption got = notation_value(d.got);
+  Caption rule;
+  if (d.field == "node")
+    rule = {"Step 1 of the algorithm takes the node on the top of the stack.",
+            "Krok 1 algoritmu bere uzel z vrcholu zásobníku."};
+  else if (d.field == "case")
+    rule = {
+        "Compare the point P where the ray crosses the cut with P_N and P_F: by 6.1 only "
+        "the near child is pushed, by 6.2 only the far child, by 6.3 both, the far one first.",
+        "Porovnejte bod P, kde paprsek protíná řez, s P_N a P_F: podle 6(1) se vkládá jen "
+        "bližší potomek, podle 6(2) jen vzdálenější, podle 6(3) oba, vzdálenější první."};
+  else if (d.field == "pushed")
+    rule = {
+        "The children are pushed as the node's case gives them, the far one first, so "
+        "that the near one lies on top.",
+        "Potomci se vkládají podle případu uzlu, vzdálenější první, aby bližší ležel "
+        "navrchu."};
+  else if (d.field == "tested")
+    rule = {
+        "Step 2 tests every body of the leaf (with mailboxing only those not tested "
+        "before), and no other.",
+        "Krok 2 testuje každé těleso listu (se zapamatováním testovaných těles jen dosud "
+        "netestovaná) a žádné jiné."};
+  else if (d.field == "stack")
+    rule = {
+        "The stack after a step is the stack before it without the node taken, with the "
+        "children pushed on top; it is written bottom first.",
+        "Zásobník po kroku je zásobník před ním bez vzatého uzlu, s vloženými potomky "
+        "navrchu; píše se ode dna."};
+  else
+    rule = {
+        "Only a BVH drops a node, and only when its box begins beyond the nearest hit "
+        "found so far.",
+        "Jen BVH zahazuje uzel, a to jen když jeho obálka začíná za dosud nejbližším "
+        "průsečíkem."};
+  return {"the " + field_en(d.field) + " is not right (you wrote " + got.en + "). " + rule.en,
+          field_cs(d.field) + (d.field == "pushed" || d.field == "tested" ? " nejsou" : " není") +
+              " správně (uvedeno " + got.cs + "). " + rule.cs};
+}
+
+Caption result_not_right(bool given, const std::string& got) {
+  return {given ? "The result " + got + " is not right." : "The result is missing.",
+          given ? "Výsledek " + got + " není správně." : "Chybí výsledek."};
+}
+
+Caption more_mistakes(std::size_t more) {
+  const Caption c = counted(more, {"more wrong step", "more wrong steps", "další chybný krok",
+                                   "další chybné kroky", "dalších chybných kroků"});
+  return {"... and " + c.en + ".", "... a " + c.cs + "."};
+}
+
+Caption stacks_reversed(double cost) {
   return {
-      "the " + d.field + " is " + d.expected.dump() + ", you wrote " + d.got.dump() + ". " + why.en,
-      field_cs(d.field) + " má být " + d.expected.dump() + ", uvedeno " + d.got.dump() + ". " +
-          why.cs};
+      "Your stacks are written top first; the notation writes a stack bottom first, top "
+      "last (\"stack 2 A\": A on top). Your steps were graded read the other way round, for "
+      "a fixed deduction of " +
+          num(cost) + " " + (round2(cost) == 1 ? "point." : "points."),
+      "Zásobníky máte zapsané od vrcholu; zápis je píše ode dna, vrchol poslední (\"stack 2 "
+      "A\": navrchu je A). Kroky jsme hodnotili čtené obráceně, s pevnou srážkou " +
+          num(cost, true) + " b."};
+}
+
+Caption stacks_reversed_output(double cost) {
+  return {"stacks read the other way round: -" + num(cost),
+          "zásobníky čtené obráceně: -" + num(cost, true)};
 }
 
 Caption not_finished() {
@@ -114,10 +217,10 @@ Caption not_graded_after_stop() {
 }
 
 Caption extra_steps_cost(std::size_t extra, double penalty) {
-  return {
-      std::to_string(extra) + " step(s) after the end of the traversal cost " + num(penalty) +
-          " point(s).",
-      std::to_string(extra) + " krok(ů) po konci procházení stojí " + num(penalty, true) + " b."};
+  const Caption e = counted(extra, kSteps);
+  return {e.en + " after the end of the traversal " + (extra == 1 ? "costs " : "cost ") +
+              num(penalty) + (round2(penalty) == 1 ? " point." : " points."),
+          e.cs + " po konci procházení " + "stojí " + num(penalty, true) + " b."};
 }
 
 Caption result_wrong(bool given, const std::string& want, const std::string& got) {
@@ -246,6 +349,161 @@ std::string result_label(const Scene& scene, const RayHit& hit) {
   return hit.hit() ? scene.objects[static_cast<std::size_t>(hit.object)].id : "none";
 }
 
+// ===========================================================================
+// Judging the student's steps
+
+/// Every student step judged: right or not, against which expected step, and
+/// the difference of each wrong one.
+struct Judgement {
+  std::vector<bool> credited;
+  std::vector<bool> judged;
+  std::vector<std::optional<Difference>> differences;
+  std::optional<std::size_t> first;  ///< index of the first wrong step
+  std::optional<Difference> first_diff;
+  std::size_t extra = 0;
+  std::size_t correct_after = 0, judged_after = 0;
+  /// Wrong steps (judged, not credited).
+  std::size_t wrong() const {
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < judged.size(); ++k) w += judged[k] && !credited[k] ? 1 : 0;
+    return w;
+  }
+  std::size_t credited_count() const {
+    return static_cast<std::size_t>(std::count(credited.begin(), credited.end(), true));
+  }
+};
+
+Judgement judge(const Trace& trace, const Part& part, const std::vector<Expected>& ref,
+                const std::vector<SubmittedStep>& steps) {
+  Judgement j;
+  const std::size_t n = ref.size();
+  j.credited.assign(steps.size(), false);
+  j.judged.assign(steps.size(), false);
+  j.differences.assign(steps.size(), std::nullopt);
+  const std::string rule = part.params.after_mistake;
+
+  if (rule == "resync") {
+    // The student's steps that fit the reference in order get credit.
+    const std::size_t m = steps.size();
+    j.credited = align_in_order(
+        m, n, [&](std::size_t i, std::size_t k) { return !compare(ref[k], steps[i], trace); });
+    for (std::size_t k = 0; k < m && k < n && !j.first; ++k)
+      if (auto d = compare(ref[k], steps[k], trace)) {
+        j.first = k;
+        j.first_diff = d;
+      }
+    if (!j.first && m < n) j.first = m;
+    j.extra = m > n ? m - n : 0;
+    for (std::size_t k = 0; k < m && k < n; ++k) {
+      j.judged[k] = true;
+      if (!j.credited[k]) j.differences[k] = compare(ref[k], steps[k], trace);
+    }
+    if (j.first)
+      for (std::size_t k = *j.first; k < m; ++k) {
+        ++j.judged_after;
+        j.correct_after += j.credited[k] ? 1 : 0;
+      }
+    return j;
+  }
+  Continuation cont(trace, part);
+  Continuation::State state;
+  bool continuing = false;
+  bool lost = false;  // the student's stack could not be followed
+  // The state before reference step k: what the right traversal had.
+  auto state_before = [&](std::size_t k) {
+    Continuation::State st;
+    st.stack = k == 0 ? trace.steps.front().stack : ref[k - 1].stack;
+    st.tested.assign(trace.scene.objects.size(), false);
+    for (std::size_t r = 0; r < k && r < n; ++r)
+      for (int o : ref[r].tested) st.tested[static_cast<std::size_t>(o)] = true;
+    const int index = ref[k].trace_index;
+    if (index > 0) st.best = trace.steps[static_cast<std::size_t>(index - 1)].best;
+    return st;
+  };
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    Expected e;
+    Continuation::State saved;
+    if (!continuing) {
+      if (k >= n) {
+        j.extra = steps.size() - k;
+        break;
+      }
+      e = ref[k];
+    } else {
+      if (lost || state.ended || state.stack.empty()) {
+        j.extra = steps.size() - k;
+        break;
+      }
+      saved = state;
+      e = cont.next(state);
+    }
+    const auto d = compare(e, steps[k], trace);
+    j.credited[k] = !d;
+    j.judged[k] = true;
+    j.differences[k] = d;
+    if (continuing) {
+      ++j.judged_after;
+      j.correct_after += d ? 0 : 1;
+    }
+    if (!d) continue;
+    if (!j.first) {
+      j.first = k;
+      j.first_diff = d;
+      if (rule == "stop") break;
+      // From here on: the traversal continued from the student's state.
+      state = state_before(k);
+      saved = state;
+      cont.next(state);
+      continuing = true;
+    }
+    // A wrong node popped: its cell was not processed.
+    if (steps[k].node != e.label) state = saved;
+    if (!steps[k].stack) {
+      lost = true;
+      continue;
+    }
+    const auto ids = resolve_stack(trace.tree, *steps[k].stack, e.stack);
+    if (!ids) {
+      lost = true;
+      continue;
+    }
+    state.stack = *ids;
+  }
+  if (!j.first && steps.size() < n) j.first = steps.size();
+  return j;
+}
+
+/// The steps with every stack read the other way round (top first).
+std::vector<SubmittedStep> reversed_stacks(std::vector<SubmittedStep> steps) {
+  for (SubmittedStep& s : steps)
+    if (s.stack) std::reverse(s.stack->begin(), s.stack->end());
+  return steps;
+}
+
+/// A submission whose stacks are consistently written top first: read the
+/// other way round, it goes further right, and no stack of it is right only
+/// as written (which would mean both readings are mixed).
+bool consistently_reversed(const Trace& trace, const std::vector<SubmittedStep>& steps,
+                           const Judgement& as_written, const Judgement& reversed) {
+  // Stacks of two or more show their order; one such stack written the other
+  // way round is an ordinary mistake, two or more a way of reading.
+  std::size_t long_stacks = 0;
+  for (const SubmittedStep& s : steps) long_stacks += s.stack && s.stack->size() >= 2 ? 1 : 0;
+  if (long_stacks < 2 || !as_written.first_diff || as_written.first_diff->field != "stack")
+    return false;
+  if (reversed.credited_count() <= as_written.credited_count()) return false;
+  if (reversed.wrong() >= as_written.wrong()) return false;
+  // A step that the reversed reading gets wrong only in its stack, where the
+  // stack as written was the right one: the student mixed both readings.
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const auto& d = reversed.differences[k];
+    if (!d || d->field != "stack" || !steps[k].stack || steps[k].stack->size() < 2) continue;
+    if (names_json(*steps[k].stack) == d->expected) return false;
+  }
+  (void)trace;
+  return true;
+}
+
 }  // namespace
 
 // ===========================================================================
@@ -282,98 +540,36 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
     steps.erase(steps.begin());
   }
 
-  // Judge every student step: correct or not, and against what.
-  std::vector<bool> credited(steps.size(), false);
-  std::vector<bool> judged(steps.size(), false);
-  std::optional<std::size_t> first;  // index of the first wrong step
-  std::optional<Difference> first_diff;
-  std::size_t extra = 0;
-  std::size_t correct_after = 0, judged_after = 0;
-  const std::string rule = part.params.after_mistake;
-
-  if (rule == "resync") {
-    // The student's steps that fit the reference in order get credit.
-    const std::size_t m = steps.size();
-    credited = align_in_order(
-        m, n, [&](std::size_t i, std::size_t j) { return !compare(ref[j], steps[i], trace); });
-    for (std::size_t k = 0; k < m && k < n && !first; ++k)
-      if (auto d = compare(ref[k], steps[k], trace)) {
-        first = k;
-        first_diff = d;
-      }
-    if (!first && m < n) first = m;
-    extra = m > n ? m - n : 0;
-    if (first)
-      for (std::size_t k = *first; k < m; ++k) {
-        ++judged_after;
-        correct_after += credited[k] ? 1 : 0;
-      }
-  } else {
-    Continuation cont(trace, part);
-    Continuation::State state;
-    bool continuing = false;
-    bool lost = false;  // the student's stack could not be followed
-    // The state before reference step k: what the right traversal had.
-    auto state_before = [&](std::size_t k) {
-      Continuation::State st;
-      st.stack = k == 0 ? trace.steps.front().stack : ref[k - 1].stack;
-      st.tested.assign(trace.scene.objects.size(), false);
-      for (std::size_t r = 0; r < k && r < n; ++r)
-        for (int o : ref[r].tested) st.tested[static_cast<std::size_t>(o)] = true;
-      const int index = ref[k].trace_index;
-      if (index > 0) st.best = trace.steps[static_cast<std::size_t>(index - 1)].best;
-      return st;
-    };
-    for (std::size_t k = 0; k < steps.size(); ++k) {
-      Expected e;
-      Continuation::State saved;
-      if (!continuing) {
-        if (k >= n) {
-          extra = steps.size() - k;
-          break;
-        }
-        e = ref[k];
-      } else {
-        if (lost || state.ended || state.stack.empty()) {
-          extra = steps.size() - k;
-          break;
-        }
-        saved = state;
-        e = cont.next(state);
-      }
-      const auto d = compare(e, steps[k], trace);
-      credited[k] = !d;
-      judged[k] = true;
-      if (continuing) {
-        ++judged_after;
-        correct_after += d ? 0 : 1;
-      }
-      if (!d) continue;
-      if (!first) {
-        first = k;
-        first_diff = d;
-        if (rule == "stop") break;
-        // From here on: the traversal continued from the student's state.
-        state = state_before(k);
-        saved = state;
-        cont.next(state);
-        continuing = true;
-      }
-      // A wrong node popped: its cell was not processed.
-      if (steps[k].node != e.label) state = saved;
-      if (!steps[k].stack) {
-        lost = true;
-        continue;
-      }
-      const auto ids = resolve_stack(trace.tree, *steps[k].stack, e.stack);
-      if (!ids) {
-        lost = true;
-        continue;
-      }
-      state.stack = *ids;
+  // Judge every student step: correct or not, and against what. A
+  // submission whose stacks are all written top first is judged read the
+  // other way round, for a fixed deduction.
+  Judgement j = judge(trace, part, ref, steps);
+  bool reversed = false;
+  if (j.first_diff && j.first_diff->field == "stack") {
+    std::vector<SubmittedStep> other = reversed_stacks(steps);
+    Judgement r = judge(trace, part, ref, other);
+    if (consistently_reversed(trace, steps, j, r)) {
+      reversed = true;
+      // A wrong stack is quoted as the student writes stacks: top first.
+      const auto top_first = [](Difference& d) {
+        if (d.field != "stack") return;
+        for (json* v : {&d.expected, &d.got})
+          if (v->is_array()) std::reverse(v->begin(), v->end());
+      };
+      for (auto& d : r.differences)
+        if (d) top_first(*d);
+      if (r.first_diff) top_first(*r.first_diff);
+      steps = std::move(other);
+      j = std::move(r);
     }
-    if (!first && steps.size() < n) first = steps.size();
   }
+  const std::vector<bool>& credited = j.credited;
+  const std::vector<bool>& judged = j.judged;
+  const std::optional<std::size_t>& first = j.first;
+  const std::optional<Difference>& first_diff = j.first_diff;
+  const std::size_t extra = j.extra;
+  const std::size_t correct_after = j.correct_after, judged_after = j.judged_after;
+  const std::string rule = part.params.after_mistake;
 
   // Every wrong step forfeits one step's credit, so that a mistake never
   // pays (continued steps can outnumber the reference's).
@@ -388,7 +584,12 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
   const double penalty = extra_cost * static_cast<double>(extra);
   double steps_score = per * static_cast<double>(credited_count) - penalty;
   if (start_diff) steps_score -= extra_cost;
-  steps_score = std::clamp(steps_score, 0.0, rubric.steps);
+  // Stacks written top first: one fixed deduction, not a cascade of mistakes.
+  const double reversed_cost =
+      reversed ? std::min(rubric.reversed_stack >= 0 ? rubric.reversed_stack : per,
+                          std::max(0.0, steps_score))
+               : 0;
+  steps_score = std::clamp(steps_score - reversed_cost, 0.0, rubric.steps);
 
   // Tests: one per reference step, then extra steps, then the result.
   for (std::size_t k = 0; k < n; ++k) {
@@ -403,6 +604,14 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       t.output = step_test_right(steps[k].node);
     else
       t.output = step_test_wrong(steps[k].node);
+    g.tests.push_back(std::move(t));
+  }
+  if (reversed) {
+    TestResult t;
+    t.name = part.id + ": stacks written top first";
+    t.score = -round2(reversed_cost);
+    t.max_score = 0;
+    t.output = stacks_reversed_output(reversed_cost);
     g.tests.push_back(std::move(t));
   }
   double listed = 0;
@@ -431,7 +640,13 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
   }
   g.score = steps_score + (result_ok ? rubric.result : 0);
 
-  // Feedback.
+  // Feedback, each line with what Reveal::where shows of it (the line
+  // itself when it holds no answer).
+  const auto say = [&](const Caption& line, std::optional<Caption> hint = std::nullopt) {
+    g.feedback.push_back(line);
+    g.hints.push_back(hint ? *hint : line);
+  };
+  if (reversed) say(stacks_reversed(reversed_cost));
   const std::size_t right_before = first ? *first : steps.size();
   if (start_diff) {
     g.first_mistake = Mistake{part.id,         0,
@@ -439,8 +654,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
                               start_diff->got, cat(start_holds_root(), start_diff->why)};
   }
   // The start (step 1) is right whenever the steps after it are.
-  if (right_before > 0)
-    g.feedback.push_back(steps_right(right_before + kFirstWrittenTraversalStep - 1));
+  if (right_before > 0) say(steps_right(right_before + kFirstWrittenTraversalStep - 1));
   if (first && !g.first_mistake) {
     const std::size_t k = *first;
     const std::size_t ref_index = std::min(k, n - 1);
@@ -452,13 +666,16 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       m.expected = step_json(ref[ref_index], trace);
       m.got = submitted_json(steps[k]);
       m.why = first_diff->why;
-      g.feedback.push_back(
-          step_wrong(k + kFirstWrittenTraversalStep, m.where, field_differs(*first_diff, m.why)));
+      g.first_mistake_hint =
+          step_wrong(k + kFirstWrittenTraversalStep, m.where, field_rule(*first_diff));
+      say(step_wrong(k + kFirstWrittenTraversalStep, m.where, field_differs(*first_diff, m.why)),
+          g.first_mistake_hint);
     } else {
       m.expected = step_json(ref[ref_index], trace);
       m.got = nullptr;
       m.why = not_finished();
-      g.feedback.push_back(step_missing(k + kFirstWrittenTraversalStep, m.why));
+      g.first_mistake_hint = step_missing(k + kFirstWrittenTraversalStep, m.why);
+      say(*g.first_mistake_hint);
     }
     g.first_mistake = m;
     Figure f;
@@ -557,23 +774,39 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
     f.trace = trace;
     f.step = 0;
     g.figures.push_back(std::move(f));
-    g.feedback.push_back(start_wrong(g.first_mistake->why));
+    g.first_mistake_hint = start_wrong(start_holds_root());
+    say(start_wrong(g.first_mistake->why), g.first_mistake_hint);
+  }
+  // Every later wrong step its own line (up to kMaxLaterMistakes).
+  if (first && rule != "stop") {
+    std::size_t listed_later = 0, more = 0;
+    for (std::size_t k = *first + 1; k < steps.size(); ++k) {
+      if (!judged[k] || credited[k] || !j.differences[k]) continue;
+      if (listed_later == kMaxLaterMistakes) {
+        ++more;
+        continue;
+      }
+      ++listed_later;
+      const Difference& d = *j.differences[k];
+      say(step_wrong(k + kFirstWrittenTraversalStep, steps[k].where, field_differs(d, d.why)),
+          step_wrong(k + kFirstWrittenTraversalStep, steps[k].where, field_rule(d)));
+    }
+    if (more > 0) say(more_mistakes(more));
   }
   if (first && judged_after > 0) {
     const std::string counts = std::to_string(correct_after) + "/" + std::to_string(judged_after);
     if (rule == "continue")
-      g.feedback.push_back(continued_from_your_stack(counts));
+      say(continued_from_your_stack(counts));
     else if (rule == "resync")
-      g.feedback.push_back(resynced_count(counts));
+      say(resynced_count(counts));
   }
-  if (first && rule == "stop" && steps.size() > *first + 1)
-    g.feedback.push_back(not_graded_after_stop());
-  if (extra > 0) g.feedback.push_back(extra_steps_cost(extra, penalty));
+  if (first && rule == "stop" && steps.size() > *first + 1) say(not_graded_after_stop());
+  if (extra > 0) say(extra_steps_cost(extra, penalty));
   if (result_ok)
-    g.feedback.push_back(result_right(want_result));
+    say(result_right(want_result));
   else
-    g.feedback.push_back(
-        cat(result_wrong(sub.has_result, want_result, got_result), trace.steps.back().caption));
+    say(cat(result_wrong(sub.has_result, want_result, got_result), trace.steps.back().caption),
+        result_not_right(sub.has_result, got_result));
   return g;
 }
 

@@ -72,7 +72,7 @@ Exercise exercise_from_json(const json& value, const std::string& file,
                             const std::string& base_dir) {
   Reader root(value, file, "");
   ObjectReader o(root, {"format", "id", "kind", "title", "task", "scene", "tree", "ray", "point",
-                        "params", "points", "rubric", "parts", "graph"});
+                        "params", "points", "rubric", "parts", "graph", "reveal"});
   Exercise ex;
   ex.file = file;
   const Reader format = o.required("format");
@@ -87,6 +87,11 @@ Exercise exercise_from_json(const json& value, const std::string& file,
     kind.fail("unknown exercise kind " + quote(ex.kind));
   if (auto t = o.optional("title")) ex.title = read_caption(*t);
   if (auto t = o.optional("task")) ex.task = read_caption(*t);
+  if (auto v = o.optional("reveal")) {
+    ex.reveal = v->string();
+    if (ex.reveal != "answer" && ex.reveal != "where" && ex.reveal != "score")
+      v->fail("expected \"answer\", \"where\" or \"score\", got " + quote(ex.reveal));
+  }
 
   if (is_scenegraph_kind(ex.kind)) {
     // A scene-graph exercise has its graph instead of a scene.
@@ -215,6 +220,7 @@ json exercise_to_json(const Exercise& ex) {
   out["params"] = params;
   out["points"] = number_to_json(ex.points);
   if (!ex.rubric.is_null()) out["rubric"] = ex.rubric;
+  if (!ex.reveal.empty()) out["reveal"] = ex.reveal;
   if (!ex.parts.is_null()) out["parts"] = ex.parts;
   return out;
 }

@@ -48,13 +48,16 @@ struct Exercise {
   std::optional<TreeModel> tree;
   std::vector<bool> leaf_objects_given;
   std::string tree_file;
-  int ray = 0;  ///< which of the scene's rays the exercise is about
+  int ray = 0;                ///< which of the scene's rays the exercise is about
   std::optional<Vec2> point;  ///< a point query's point ("point": [x, y])
   ExerciseParams params;
   double points = 10;
   /// Read by the grade layer, which checks them ("rubric": weights of the
   /// score; "parts": further parts of a build exercise). Null when absent.
   nlohmann::ordered_json rubric;
+  /// What a graded run shows a student: "answer", "where" or "score" (the
+  /// grade layer checks it; "" = its default, "where").
+  std::string reveal;
   nlohmann::ordered_json parts;
   /// Scene-graph exercises (kinds "scenegraph-..."): the reference graph,
   /// given by "graph" instead of a scene (a path or embedded).

@@ -247,7 +247,7 @@ void TraceRecorder::kd_inner(const KdInnerEvent& event, std::span<const StackEnt
             far_en + "). The near child (" + near_en +
             ") holds the ray's origin, but the ray does not pass through it here.";
       cs += " " + P +
-            " leží před P_N: paprsek protnul řez dřív, než vstoupil do buňky, podle 6(2) "
+            " leží před P_N: paprsek protnul řez dřív, než vstoupil do buňky, proto podle 6(2) "
             "vložíme jen vzdálenější uzel (" +
             far_cs + "). Bližší uzel (" + near_cs +
             ") obsahuje počátek paprsku, paprsek jím ale v této buňce neprochází.";
