@@ -182,6 +182,11 @@ made sheet-bvc1.png
 made sheet-bvc1-solution.png
 scenetree grade BVC1 docs/examples/grading/bvc1-xnovak01.txt -o grades-bvc1 >/dev/null
 frame grades-bvc1/xnovak01/A-hull.png grade-bvc1-hull.png
+# grading.md, "What a student gets": a later mistake and a missing reference
+scenetree grade KD1 docs/examples/grading/kd1-two-mistakes.txt -o grades-kd1 >/dev/null
+frame grades-kd1/xnovak03/KD1-step-03-given.png grade-kd1-two-mistakes-step-03-given.png
+scenetree grade SD1 docs/examples/grading/sd1-missing-reference.txt -o grades-sd1 >/dev/null
+frame grades-sd1/xdvora03/kdtree-given.png grade-sd1-missing-reference.png
 # volume-trees.md, "The exercise CH1": its solution page
 scenetree exercise sheet CH1 -o docs/images/sheet-ch1.png >/dev/null
 made sheet-ch1.png

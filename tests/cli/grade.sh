@@ -61,24 +61,37 @@ expect_json_value "Gradescope: one object" "$TMP/gs1.json" '[d["score"], d["max_
 expect_json_value "PrairieLearn: one object" "$TMP/pl1.json" 'd["score"]' 0.84
 check "Czech feedback" grep -q 'Kroky 1-3 jsou správně' "$TMP/cs/xnovak01/feedback.txt"
 
+# Stacks written top first: read the other way round, one deduction.
+printf 'student xtop\n1: both; stack A 2\nA: test A; stack 2\n2: far; stack 3\n3: both; stack C 4\nC: test C; stack 4\nresult C\n' >"$TMP/top.txt"
+expect_exit 0 "$ST" grade KD1 "$TMP/top.txt" -o "$TMP/top" --lang cs
+expect_stdout_match '^xtop	8\.4/10$'
+check "Czech score with a decimal comma" grep -q '^KD1 xtop: 8,4 / 10 b\.$' "$TMP/top/xtop/feedback.txt"
+check "one sentence on the reversed stacks" grep -q 'Zásobníky máte zapsané od vrcholu' "$TMP/top/xtop/feedback.txt"
+
 # A wrong build: a cut outside its cell.
 sed 's/"at": 5}/"at": 17}/' "$TMP/SD1.json" >"$TMP/sd1-cut.json"
 expect_exit 0 "$ST" grade SD1 "$TMP/sd1-cut.json" -o "$TMP/sd1"
 expect_json_value "cut outside its cell" "$TMP/sd1/reference/grade.json" '"does not lie inside its cell" in d["first_mistake"]["why"]["en"]' true
 expect_png "$TMP/sd1/reference/kdtree-expected.png"
 
-# The examples of docs/grading.md give the feedback printed there.
-for pair in "KD1 xnovak01" "SD1 xdvora02"; do
-  set -- $pair
-  file=$([ "$1" = KD1 ] && echo xnovak01.txt || echo sd1-cut-outside.txt)
-  CASE="docs: $1"
-  expect_exit 0 "$ST" grade "$1" "$SRC/docs/examples/grading/$file" -o "$TMP/docs"
-  check "every feedback line is in docs/grading.md" "$PY" - "$TMP/docs/$2/feedback.txt" "$SRC/docs/grading.md" <<'PYEOF'
+# The examples of docs/grading.md (and of docs/cs/grading.md in Czech) give
+# the feedback printed there.
+for example in "KD1 xnovak01 xnovak01.txt" "SD1 xdvora02 sd1-cut-outside.txt" \
+  "KD1 xnovak02 kd1-top-first.txt" "KD1 xnovak03 kd1-two-mistakes.txt" \
+  "SD1 xdvora03 sd1-missing-reference.txt"; do
+  set -- $example
+  for lang in en cs; do
+    CASE="docs: $1 $2 $lang"
+    doc=$SRC/docs/grading.md
+    [ "$lang" = cs ] && doc=$SRC/docs/cs/grading.md
+    expect_exit 0 "$ST" grade "$1" "$SRC/docs/examples/grading/$3" -o "$TMP/docs-$lang" --lang "$lang"
+    check "every feedback line is in $(basename "$(dirname "$doc")")/grading.md" "$PY" - "$TMP/docs-$lang/$2/feedback.txt" "$doc" <<'PYEOF'
 import sys
 doc = open(sys.argv[2], encoding="utf-8").read()
 for line in open(sys.argv[1], encoding="utf-8"):
     assert line.rstrip("\n") in doc, line
 PYEOF
+  done
 done
 CASE=""
 

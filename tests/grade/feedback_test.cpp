@@ -415,6 +415,50 @@ TEST(CzechFeedback, EveryMessageKindOfTraversalsAndBuildsIsCzech) {
   EXPECT_GT(graded, 500u);
 }
 
+TEST(CzechFeedback, EveryMessageKindOfSceneGraphsIsCzech) {
+  // Each line of the solution dropped, and each state and colour changed.
+  std::size_t graded = 0;
+  for (const char* id : {"SG1", "SG2", "SG3", "SG4", "SG4-2"}) {
+    const GradingExercise ex = load(id);
+    const std::string good = scenegraph_submission_to_text(solve(ex));
+    std::vector<std::string> lines;
+    for (std::size_t at = 0; at < good.size();) {
+      const std::size_t end = good.find('\n', at);
+      lines.push_back(good.substr(at, end - at));
+      at = end == std::string::npos ? good.size() : end + 1;
+    }
+    std::vector<std::string> texts;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      std::string dropped, recoloured;
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (i != k) dropped += lines[i] + "\n";
+        std::string line = lines[i];
+        if (i == k)
+          for (const char* from : {"grey", "red", "sun", "T1", "0.5"})
+            if (const std::size_t at = line.find(from); at != std::string::npos) {
+              line.replace(at, std::string(from).size(),
+                           std::string(from) == "0.5" ? "0.25" : "blue");
+              break;
+            }
+        recoloured += line + "\n";
+      }
+      texts.push_back(dropped);
+      texts.push_back(recoloured);
+    }
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+      GradeResult r;
+      try {
+        r = grade_text(ex, texts[i]);
+      } catch (const InputError&) {
+        continue;
+      }
+      expect_czech(r, std::string(id) + " #" + std::to_string(i));
+      ++graded;
+    }
+  }
+  EXPECT_GT(graded, 100u);
+}
+
 TEST(CzechFeedback, PinnedPhrases) {
   // The lecture's words in the messages the issue named.
   const GradingExercise kd1 = load("KD1");
