@@ -187,6 +187,8 @@ scenetree grade KD1 docs/examples/grading/kd1-two-mistakes.txt -o grades-kd1 >/d
 frame grades-kd1/xnovak03/KD1-step-03-given.png grade-kd1-two-mistakes-step-03-given.png
 scenetree grade SD1 docs/examples/grading/sd1-missing-reference.txt -o grades-sd1 >/dev/null
 frame grades-sd1/xdvora03/kdtree-given.png grade-sd1-missing-reference.png
+scenetree grade SG4 docs/examples/grading/sg4-pointer-red.txt -o grades-sg4 >/dev/null
+frame grades-sg4/xnovak04/SG4-expected.png grade-sg4-expected.png
 # volume-trees.md, "The exercise CH1": its solution page
 scenetree exercise sheet CH1 -o docs/images/sheet-ch1.png >/dev/null
 made sheet-ch1.png

@@ -552,10 +552,13 @@ TEST(SceneGraphFeedback, SG4WrongStateGivesTheLineTheReasonAndAFigure) {
   EXPECT_TRUE(
       has(en, "(" + where + ", enter B): the state should be fill grey, you have fill red."))
       << en;
-  EXPECT_TRUE(has(en, "target of pointer D")) << en;
+  EXPECT_TRUE(has(
+      en,
+      "This B is reached through pointer D: it is evaluated with the state in force at D's place"))
+      << en;
   EXPECT_TRUE(has(cs, "(řádek " + std::to_string(line) + ", sloupec 1, vstup do B): stav má být "))
       << cs;
-  EXPECT_TRUE(has(cs, "cílem ukazatele D")) << cs;
+  EXPECT_TRUE(has(cs, "K uzlu B se tu dojde přes ukazatel D")) << cs;
   EXPECT_FALSE(has(en, "/order/")) << en;
   ASSERT_EQ(r.figures.size(), 1u);
   EXPECT_EQ(r.figures[0].name, "SG4-expected");
@@ -585,6 +588,9 @@ TEST(SceneGraphFeedback, SG4EveryMistakeHasItsLine) {
     mistakes += c.en.rfind("Step ", 0) == 0 || c.en.rfind("Drawn shape ", 0) == 0 ? 1 : 0;
   EXPECT_EQ(mistakes, 3u) << all_feedback(r, false);
   EXPECT_TRUE(has(all_feedback(r, false), "Drawn shape 4 (line ")) << all_feedback(r, false);
+  EXPECT_TRUE(has(all_feedback(r, false),
+                  "lights [sun]; you wrote B with T3·T2, fill grey, lights [sun, lamp]."))
+      << all_feedback(r, false);
 }
 
 }  // namespace
