@@ -164,11 +164,10 @@ Caption pointer_state(const SceneGraph& g, const EvaluationTrace& trace, std::si
   }
   if (through < 0) return {};
   const std::string use = node_name(g, through);
-  return {" This " + node_name(g, step.node) + " is the target of pointer " + use +
+  return {" This " + node_name(g, step.node) + " is reached through pointer " + use +
               ": it is evaluated with the state in force at " + use +
-              "'s place, not with the "
-              "state where it is written.",
-          " Tento uzel " + node_name(g, step.node) + " je cílem ukazatele " + use +
+              "'s place, not with the state where it is written.",
+          " K uzlu " + node_name(g, step.node) + " se tu dojde přes ukazatel " + use +
               ": vyhodnotí se se stavem platným v místě ukazatele " + use +
               ", ne se stavem v místě, kde je zapsán."};
 }
@@ -806,6 +805,23 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
         product += (f ? "·" : "") + (*r.product)[f];
       if (product.empty()) product = "I";
       const std::string lights = names_text(*r.lights);
+      // What the student wrote for it, so that the line says what differs.
+      std::string wrote_en, wrote_cs;
+      if (k < got_drawn.size()) {
+        const DrawnEntry& d = got_drawn[k];
+        std::string theirs;
+        if (d.product)
+          for (std::size_t f = 0; f < d.product->size(); ++f)
+            theirs += (f ? "·" : "") + (*d.product)[f];
+        if (theirs.empty()) theirs = "I";
+        const bool fill_set = d.fill && !d.fill->empty();
+        wrote_en = "; you wrote " + d.shape + " with " + theirs + ", fill " +
+                   (fill_set ? *d.fill : std::string("default")) + ", lights " +
+                   (d.lights ? names_text(*d.lights) : std::string("[]"));
+        wrote_cs = "; uvedeno " + d.shape + " s " + theirs +
+                   ", výplň: " + (fill_set ? colour_words(*d.fill, true) : std::string("výchozí")) +
+                   ", světla " + (d.lights ? names_text(*d.lights) : std::string("[]"));
+      }
       first = Mistake{
           gx.exercise.id,
           static_cast<int>(k) + 1,
@@ -815,12 +831,12 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
           {"Drawn shape " + number +
                (k < got_drawn.size() ? " (" + got_drawn[k].where + ")" : std::string()) +
                " should be " + r.shape + " with " + product + ", fill " +
-               (r.fill->empty() ? "default" : *r.fill) + ", lights " + lights + ".",
+               (r.fill->empty() ? "default" : *r.fill) + ", lights " + lights + wrote_en + ".",
            "Vykreslená geometrie " + number +
                (k < got_drawn.size() ? " (" + where_cs(got_drawn[k].where) + ")" : std::string()) +
                " má být " + r.shape + " s " + product +
                ", výplň: " + (r.fill->empty() ? "výchozí" : colour_words(*r.fill, true)) +
-               ", světla " + lights + "."}};
+               ", světla " + lights + wrote_cs + "."}};
     } else {
       first =
           Mistake{gx.exercise.id,
