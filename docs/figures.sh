@@ -189,6 +189,8 @@ scenetree grade SD1 docs/examples/grading/sd1-missing-reference.txt -o grades-sd
 frame grades-sd1/xdvora03/kdtree-given.png grade-sd1-missing-reference.png
 scenetree grade SG4 docs/examples/grading/sg4-pointer-red.txt -o grades-sg4 >/dev/null
 frame grades-sg4/xnovak04/SG4-expected.png grade-sg4-expected.png
+scenetree grade SG1 docs/examples/grading/sg1-world-legs.json -o grades-sg1 >/dev/null
+frame grades-sg1/xnovak05/SG1-given.png grade-sg1-world-legs-given.png
 # volume-trees.md, "The exercise CH1": its solution page
 scenetree exercise sheet CH1 -o docs/images/sheet-ch1.png >/dev/null
 made sheet-ch1.png

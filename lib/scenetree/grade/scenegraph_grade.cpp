@@ -371,24 +371,24 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
   if (!in_world.empty()) {
     const std::string names = names_text(in_world);
     const bool one = in_world.size() == 1;
-    world_mistake =
-        Mistake{gx.exercise.id,
-                0,
-                "/graph",
-                json("local coordinates"),
-                json(in_world),
-                {(one ? "Your shape " + names + " is" : "Your shapes " + names + " are") +
-                     " written in world coordinates, with no transformation above " +
-                     (one ? "it" : "them") +
-                     ": the task asks for each part in its own local coordinates, placed by a "
-                     "transformation (half of the geometry share of " +
-                     (one ? "this shape" : "these shapes") + ").",
-                 (one ? "Vaše geometrie " + names + " je zapsána"
-                      : "Vaše geometrie " + names + " jsou zapsány") +
-                     " ve světových souřadnicích, bez transformace nad " + (one ? "ní" : "nimi") +
-                     ": úloha žádá každou část v jejích lokálních souřadnicích, umístěnou "
-                     "transformací (polovina podílu za geometrii " +
-                     (one ? "této geometrie" : "těchto geometrií") + ")."}};
+    world_mistake = Mistake{
+        gx.exercise.id,
+        0,
+        "/graph",
+        json("local coordinates"),
+        json(in_world),
+        {(one ? "Your shape " + names + " is" : "Your shapes " + names + " are") +
+             " written in world coordinates, with no transformation above " +
+             (one ? "it" : "them") +
+             ": the task asks for each part in its own local coordinates, placed by a "
+             "transformation (" +
+             (one ? "it earns half of its" : "they earn half of their") + " geometry share).",
+         (one ? "Vaše geometrie " + names + " je zapsána"
+              : "Vaše geometrie " + names + " jsou zapsány") +
+             " ve světových souřadnicích, bez transformace nad " + (one ? "ní" : "nimi") +
+             ": úloha žádá každou část v jejích lokálních souřadnicích, umístěnou "
+             "transformací (" +
+             (one ? "dostane" : "dostanou") + " jen polovinu svého podílu bodů za umístění)."}};
     if (!first) first = world_mistake;
   }
   const std::string local_en =
