@@ -102,4 +102,19 @@ echo '{"format": "scenetree/exercise@1"}' >"$TMP/bad-ex.json"
 expect_error 2 'bad-ex\.json: .*missing member' "$ST" grade "$TMP/bad-ex.json" "$TMP/novak.txt"
 expect_error 2 '' "$ST" grade KD1
 expect_error 2 '' "$ST" grade KD1 "$TMP/novak.txt" --lang de
+# --reveal: the answer, where and why, or the score only.
+"$ST" exercise solve KD1 --text >"$TMP/reveal.txt" || fail "exercise solve (setup) failed"
+sed -i '5s/.*/2: near; push 3; stack 3/' "$TMP/reveal.txt"
+for level in answer where score; do
+  expect_exit 0 "$ST" grade KD1 "$TMP/reveal.txt" --reveal "$level" -o "$TMP/reveal-$level"
+done
+check "answer: names the right case" grep -q 'the case is "far", you wrote "near"' "$TMP"/reveal-answer/*/feedback.txt
+check "where: says where and what was written" grep -q 'Step 4 (line 5, column 1): the case is not right (you wrote "near")' "$TMP"/reveal-where/*/feedback.txt
+check "where: no right answer" bash -c '! grep -q "\"far\"" "$0"/reveal-where/*/feedback.txt' "$TMP"
+check "where: no reference figure" bash -c '! ls "$0"/reveal-where/*/KD1-step-04.png' "$TMP"
+check "where: the student's own figure" bash -c 'ls "$0"/reveal-where/*/KD1-step-04-given.png' "$TMP"
+check "score: the score alone" test "$(grep -c '^- ' "$TMP"/reveal-score/*/feedback.txt)" -le 1
+check "score: same points" grep -q '8.4 / 10' "$TMP"/reveal-score/*/feedback.txt
+expect_error 2 'reveal' "$ST" grade KD1 "$TMP/reveal.txt" --reveal all
+
 finish

@@ -153,7 +153,7 @@ R=$(gradescope_tree broken KD1 "--lang cs")
 cp "$TMP/broken.txt" "$R/submission/řešení 1.txt"
 run_gradescope "$R"
 J=$R/results/results.json
-expect_json_value "score 0, where it broke, the file as uploaded" "$J" '[d["score"], "řešení 1.txt: line 2, column 10" in d["output"], "/submission/" in d["output"]]' '[0, true, false]'
+expect_json_value "score 0, where it broke, the file as uploaded" "$J" '[d["score"], "řešení 1.txt: řádek 2, sloupec 10" in d["output"], "/submission/" in d["output"]]' '[0, true, false]'
 expect_json_value "the failing test says it" "$J" '[t["status"] for t in d["tests"]]' '["failed"]'
 
 CASE="gradescope: an exercise file shipped in source/"

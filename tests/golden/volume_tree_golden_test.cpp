@@ -19,7 +19,10 @@ namespace {
 using testing::check_golden;
 
 Scene body_scene() {
-  const std::string path = std::string(SCENETREE_SOURCE_DIR) + "/docs/examples/circle-body.json";
+  // Appended, not concatenated: GCC 12 at -O3 warns falsely (-Warray-bounds)
+  // about operator+ of a short literal.
+  std::string path = SCENETREE_SOURCE_DIR;
+  path += "/docs/examples/circle-body.json";
   return io::scene_from_json(io::read_json_file(path), path);
 }
 

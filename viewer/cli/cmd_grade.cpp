@@ -36,6 +36,7 @@ struct GradeOptions {
   std::string visibility = "visible";
   bool images = true;
   bool csv_bom = true;
+  std::string reveal;  ///< answer, where or score; empty: the exercise's (default where)
   ThemeArgs theme;
 };
 
@@ -80,6 +81,14 @@ int run_grade(const GradeOptions& options) {
       progress(i + 1, options.submissions.size());
     }
   }
+  // What the student may see: the right answer, where and why, or the score.
+  // The command line's --reveal, else the exercise's "reveal", else the
+  // answer (a lecturer grading a batch); the LMS scripts ask for "where"
+  // until the course releases the answers (docs/grading.md).
+  const std::string& chosen = !options.reveal.empty() ? options.reveal : ex.exercise.reveal;
+  const grade::Reveal reveal =
+      chosen.empty() ? grade::Reveal::answer : *grade::parse_reveal(chosen);
+  for (grade::GradeResult& r : results) r = grade::revealed(r, reveal);
   grade::assign_file_names(results);
   if (!options.output.empty()) {
     create_directories(options.output);
@@ -160,6 +169,11 @@ Run register_grade(CLI::App& app) {
   app.add_option("--moodle-id", options->moodle_id,
                  "The identifier column's name for Moodle (what the students' names are)")
       ->check(CLI::IsMember({"username", "email", "idnumber"}));
+  app.add_option("--reveal", options->reveal,
+                 "What the feedback shows: answer (the right answer: a released run), where "
+                 "(where each mistake is and why, not the answer) or score; default: the "
+                 "exercise's \"reveal\", else answer; the LMS scripts default to where")
+      ->check(CLI::IsMember({"answer", "where", "score"}));
   app.add_option("--visibility", options->visibility, "Gradescope: when students see the results")
       ->check(CLI::IsMember({"visible", "after_due_date", "after_published", "hidden"}));
   app.add_flag("!--no-images", options->images,

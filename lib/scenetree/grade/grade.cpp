@@ -857,6 +857,7 @@ GradeResult grade_file(const GradingExercise& gx, const std::string& path) {
     r.max_score = detail::round2(gx.max_score());
     const Caption message = detail::input_error_caption(e);
     r.feedback.push_back(detail::not_read(message));
+    r.hints.push_back(r.feedback.back());  // where it broke: shown at every level
     r.tests.push_back({"submission", 0, r.max_score, detail::not_read_output(message)});
     return r;
   }

@@ -138,6 +138,7 @@ GradeResult grade_directory(const GradingExercise& ex, const std::string& dir) {
                   "ani JSON (soubory: " +
                       listing(names) + ")."};
     r.feedback.push_back(why);
+    r.hints.push_back(why);  // reveals no answer: shown at every reveal level
     r.tests.push_back({"submission", 0, r.max_score, why});
     return r;
   }
@@ -155,6 +156,11 @@ GradeResult grade_directory(const GradingExercise& ex, const std::string& dir) {
     shorten(c.en);
     shorten(c.cs);
   }
+  for (std::optional<Caption>& h : r.hints)
+    if (h) {
+      shorten(h->en);
+      shorten(h->cs);
+    }
   for (TestResult& t : r.tests) {
     shorten(t.output.en);
     shorten(t.output.cs);
@@ -175,11 +181,14 @@ GradeResult grade_directory(const GradingExercise& ex, const std::string& dir) {
                       : "nejnovější z textových souborů, žádný nelze přečíst jako odevzdání "
                         "(celkem " +
                             n + "; další: ";
-    r.feedback.insert(r.feedback.begin(),
-                      Caption{"Graded " + quoted(chosen.relative, false) + ", " + what_en +
-                                  " (also: " + listing(others) + ").",
-                              "Hodnocen soubor " + quoted(chosen.relative, true) + ", " + what_cs +
-                                  listing(others) + ")."});
+    const Caption graded{"Graded " + quoted(chosen.relative, false) + ", " + what_en +
+                             " (also: " + listing(others) + ").",
+                         "Hodnocen soubor " + quoted(chosen.relative, true) + ", " + what_cs +
+                             listing(others) + ")."};
+    // The hints line up with the feedback; this line reveals no answer.
+    r.hints.resize(r.feedback.size());
+    r.feedback.insert(r.feedback.begin(), graded);
+    r.hints.insert(r.hints.begin(), graded);
   }
   return r;
 }
