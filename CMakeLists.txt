@@ -41,6 +41,14 @@ if(SCENETREE_SANITIZE)
   target_compile_options(scenetree_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined $<IF:$<BOOL:$<TARGET_PROPERTY:SCENETREE_TEST_CODE>>,-O0,-O1> -g1)
   target_link_options(scenetree_warnings INTERFACE -fsanitize=address,undefined)
+  # With clang, the code that is not a test carries libFuzzer's coverage
+  # hooks, so that the fuzz harnesses built in this tree (tests/fuzz) see the
+  # branches an input reaches; the sanitizers' runtime answers the hooks in
+  # every other program.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    target_compile_options(scenetree_warnings INTERFACE
+      $<$<NOT:$<BOOL:$<TARGET_PROPERTY:SCENETREE_TEST_CODE>>>:-fsanitize=fuzzer-no-link>)
+  endif()
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

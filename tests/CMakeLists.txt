@@ -84,6 +84,12 @@ if(SCENETREE_BUILD_RENDER)
   endif()
 endif()
 
+# Fuzz harnesses (tests/fuzz/CMakeLists.txt): fuzzed in the sanitizer build
+# made with clang, their corpus and regressions replayed in the others.
+if(SCENETREE_BUILD_RENDER)
+  add_subdirectory(fuzz)
+endif()
+
 if(SCENETREE_BUILD_VIEWER)
   # Command-line tests: a shell script per subcommand group, run by CTest.
   # They run once, in the release build: what they reach beyond the command's
@@ -136,6 +142,12 @@ if(SCENETREE_BUILD_BENCH)
       add_test(NAME bench.smoke COMMAND scenetree-bench "--benchmark_filter=^(Build|Query)/[a-z_]+/[a-z]+(/short|/long)?/1000$"
         --benchmark_min_time=0.001)
       set_tests_properties(bench.smoke PROPERTIES TIMEOUT 600 COST 20 LABELS bench)
+      # Time and memory at the readers' limits (docs/limits.md): run by hand.
+      if(SCENETREE_BUILD_RENDER)
+        add_executable(scenetree-limits-bench bench/limits/limits_bench.cpp)
+        target_link_libraries(scenetree-limits-bench PRIVATE scenetree_grade benchmark::benchmark
+          scenetree_warnings)
+      endif()
       # The scaling figure of docs/performance.md, from the benchmark's JSON.
       if(SCENETREE_BUILD_VIEWER)
         find_package(PkgConfig REQUIRED)

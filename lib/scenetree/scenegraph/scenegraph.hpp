@@ -49,7 +49,6 @@ struct Transform {
 
   /// T * R * S, or the matrix. Multiples of 90 degrees rotate exactly.
   Affine2 to_matrix() const;
-  bool operator==(const Transform&) const = default;
 };
 
 /// The appearance a property node sets. Values are not composed: the last
