@@ -58,7 +58,7 @@ expect_json_value "PrairieLearn: unreadable is not gradable" "$TMP/pl.json" '[r[
 # One submission: the reports are single objects; Czech feedback.
 expect_exit 0 "$ST" grade KD1 "$TMP/novak.txt" --gradescope "$TMP/gs1.json" --prairielearn "$TMP/pl1.json" --lang cs -o "$TMP/cs"
 expect_json_value "Gradescope: one object" "$TMP/gs1.json" '[d["score"], d["max_score"]]' '[8.4, 10]'
-expect_json_value "PrairieLearn: one object" "$TMP/pl1.json" 'd["score"]' 0.84
+expect_json_value "PrairieLearn: one object, the fraction at full precision" "$TMP/pl1.json" 'd["score"] == 8.4 / 10' true
 check "Czech feedback" grep -q 'Kroky 1-3 jsou správně' "$TMP/cs/xnovak01/feedback.txt"
 
 # A wrong build: a cut outside its cell.

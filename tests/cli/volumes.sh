@@ -23,16 +23,22 @@ expect_json_value "members" "$TMP/v.json" 'list(d["objects"][0])' \
   '["id", "circle", "aabb", "obb", "kdop", "hull", "area", "tightness", "measures"]'
 # R: the 4 x 2 box is its own AABB, OBB, k-DOP and hull; circle radius sqrt(5)
 expect_json_value "R aabb" "$TMP/v.json" 'd["objects"][0]["aabb"]' '[0, 0, 4, 2]'
-expect_json_value "R circle" "$TMP/v.json" 'd["objects"][0]["circle"]' '{"center": [2, 1], "radius": 2.236068}'
+expect_json_value "R circle" "$TMP/v.json" 'd["objects"][0]["circle"]["center"]' '[2, 1]'
+expect_json_value "R circle radius sqrt(5), at full precision" "$TMP/v.json" \
+  'abs(d["objects"][0]["circle"]["radius"] - 5 ** 0.5) < 1e-15' true
 expect_json_value "R obb" "$TMP/v.json" 'd["objects"][0]["obb"]' '{"axes": [[1, 0], [0, 1]], "center": [2, 1], "half": [2, 1]}'
-expect_json_value "R tightness" "$TMP/v.json" 'd["objects"][0]["tightness"]' \
-  '{"aabb": 1, "circle": 1.9635, "hull": 1, "kdop": 1, "obb": 1}'
+expect_json_value "R tightness" "$TMP/v.json" '[d["objects"][0]["tightness"][k] for k in ("aabb", "hull", "kdop", "obb")]' \
+  '[1, 1, 1, 1]'
+expect_json_value "R circle's tightness 5 pi / 8, at full precision" "$TMP/v.json" \
+  'abs(d["objects"][0]["tightness"]["circle"] - 5 * 3.141592653589793 / 8) < 1e-15' true
 # T: the right triangle's circle stands on its hypotenuse: centre (2, 1.5), radius 2.5
-# (its 8-DOP: the slab at 135 degrees reaches down to (4, 0): -4 / sqrt(2), rounded outwards)
+# (its 8-DOP: the slab at 135 degrees reaches down to (4, 0): -4 / sqrt(2), at full precision)
 expect_json_value "T circle" "$TMP/v.json" 'd["objects"][1]["circle"]' '{"center": [2, 1.5], "radius": 2.5}'
 expect_json_value "T hull" "$TMP/v.json" 'd["objects"][1]["hull"]' '[[0, 0], [4, 0], [0, 3]]'
 expect_json_value "T areas" "$TMP/v.json" '[d["objects"][1]["area"][k] for k in ("shape", "aabb", "hull")]' '[6, 12, 6]'
-expect_json_value "T 8-DOP" "$TMP/v.json" '[d["objects"][1]["kdop"][k] for k in ("k", "min")]' '[8, [0, 0, 0, -2.828428]]'
+expect_json_value "T 8-DOP" "$TMP/v.json" '[d["objects"][1]["kdop"]["k"], d["objects"][1]["kdop"]["min"][:3]]' '[8, [0, 0, 0]]'
+expect_json_value "T 8-DOP's slab at 135 degrees" "$TMP/v.json" \
+  'abs(d["objects"][1]["kdop"]["min"][3] + 8 ** 0.5) < 1e-15' true
 # O: a circle is its own circle; the AABB and OBB are the 2 x 2 square
 expect_json_value "O circle" "$TMP/v.json" 'd["objects"][2]["circle"]' '{"center": [10, 10], "radius": 1}'
 expect_json_value "O areas" "$TMP/v.json" '[d["objects"][2]["area"][k] for k in ("aabb", "obb")]' '[4, 4]'

@@ -283,10 +283,11 @@ TEST(Measures, SameRaysEveryRunAndNoneWhenAsked) {
   EXPECT_FALSE(none.false_maybe[0]);
 }
 
-TEST(VolumesJson, ContractMembersRoundedAndNullWithoutArea) {
+TEST(VolumesJson, ContractMembersAtFullPrecisionAndNullWithoutArea) {
   Scene scene;
   scene.objects = {{"C", Polygon{{{10, 1}, {14, 2}, {12, 5}}}}, {"S", Segment{{0, 0}, {3, 4}}}};
-  const io::json j = io::volumes_to_json(scene_volumes(scene, 8, {.rays = 100}));
+  const std::vector<ObjectVolumes> volumes = scene_volumes(scene, 8, {.rays = 100});
+  const io::json j = io::volumes_to_json(volumes);
   EXPECT_EQ(j["format"], "scenetree/volumes@1");
   ASSERT_EQ(j["objects"].size(), 2u);
   const io::json& c = j["objects"][0];
@@ -303,9 +304,15 @@ TEST(VolumesJson, ContractMembersRoundedAndNullWithoutArea) {
   const io::json& s = j["objects"][1];
   EXPECT_TRUE(s["tightness"]["circle"].is_null());
   EXPECT_EQ(s["obb"]["half"][1], 0);
-  // Rounded: no more than 6 decimals in a coordinate.
-  const double r = c["circle"]["radius"].get<double>();
-  EXPECT_NEAR(r * 1e6, std::round(r * 1e6), 1e-6);
+  // Full precision: the text reads back to the very doubles computed.
+  const io::json back = io::parse_json(io::to_pretty_json(j), "v.json");
+  const BoundingVolumes& v = volumes[0].volumes;
+  EXPECT_EQ(back["objects"][0]["circle"]["radius"].get<double>(), v.circle.radius);
+  EXPECT_EQ(back["objects"][0]["circle"]["center"][0].get<double>(), v.circle.center.x);
+  EXPECT_EQ(back["objects"][0]["obb"]["axes"][0][1].get<double>(), v.obb.axes[0].y);
+  EXPECT_EQ(back["objects"][0]["obb"]["half"][1].get<double>(), v.obb.half[1]);
+  EXPECT_EQ(back["objects"][0]["area"]["obb"].get<double>(),
+            volumes[0].measures.area[static_cast<std::size_t>(VolumeKind::obb)]);
 }
 
 TEST(VolumesJson, RoundingForOutput) {

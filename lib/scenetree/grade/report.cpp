@@ -119,8 +119,9 @@ json prairielearn_json(const GradeResult& r, const std::string& lang,
                        const std::vector<std::string>& png_files) {
   json j = json::object();
   j["gradable"] = r.read;
-  j["score"] =
-      io::number_to_json(r.max_score > 0 ? std::round(r.score / r.max_score * 10000) / 10000 : 0);
+  // The fraction at full precision: PrairieLearn multiplies it back by the
+  // points, which gives the score again (a rounded fraction would not).
+  j["score"] = io::number_to_json(r.max_score > 0 ? r.score / r.max_score : 0);
   j["message"] = r.feedback.empty() ? std::string() : pick(r.feedback.front(), lang);
   j["output"] = output_of(r, lang);
   json tests = json::array();

@@ -5,39 +5,17 @@
 namespace scenetree::io {
 namespace {
 
-constexpr int kCoordinateDecimals = 6;
-constexpr int kRatioDecimals = 4;
-
-// Rounding that only ever moves away from the volume's inside (down for a
-// lower bound, up for an upper one), so that the written volume still holds
-// the shape. Values beyond 1e9 keep every digit they have.
-double round_down(double value) {
-  if (!(std::fabs(value) < 1e9)) return value;
-  const double scale = std::pow(10.0, kCoordinateDecimals);
-  // A value on the grid but for rounding noise stays there, not a step out.
-  const double nearest = std::round(value * scale) / scale;
-  if (nearest <= value || nearest - value < 1e-9) return nearest + 0.0;
-  return std::floor(value * scale) / scale + 0.0;
-}
-double round_up(double value) {
-  if (!(std::fabs(value) < 1e9)) return value;
-  const double scale = std::pow(10.0, kCoordinateDecimals);
-  const double nearest = std::round(value * scale) / scale;
-  if (nearest >= value || value - nearest < 1e-9) return nearest + 0.0;
-  return std::ceil(value * scale) / scale + 0.0;
-}
-
+// Every number at full precision (the shortest text that reads back to the
+// same double): a volume read back holds its shape exactly as computed, and
+// an area is the optimum itself, not its first six digits.
 json coordinate(double value) {
-  return number_to_json(round_for_output(value, kCoordinateDecimals));
+  return number_to_json(value + 0.0);  // + 0.0 turns -0 into 0
 }
 json point(Vec2 p) {
   return json::array({coordinate(p.x), coordinate(p.y)});
 }
-json ratio(double value) {
-  return number_to_json(round_for_output(value, kRatioDecimals));
-}
-json optional_ratio(const std::optional<double>& value) {
-  return value ? ratio(*value) : json(nullptr);
+json optional_number(const std::optional<double>& value) {
+  return value ? coordinate(*value) : json(nullptr);
 }
 
 }  // namespace
@@ -49,21 +27,20 @@ double round_for_output(double value, int decimals) {
 }
 
 json circle_to_json(const Circle& circle) {
-  return {{"center", point(circle.center)}, {"radius", number_to_json(round_up(circle.radius))}};
+  return {{"center", point(circle.center)}, {"radius", coordinate(circle.radius)}};
 }
 
 json oriented_box_to_json(const OrientedBox& box) {
   return {{"center", point(box.center)},
           {"axes", json::array({point(box.axes[0]), point(box.axes[1])})},
-          {"half", json::array({number_to_json(round_up(box.half[0])),
-                                number_to_json(round_up(box.half[1]))})}};
+          {"half", json::array({coordinate(box.half[0]), coordinate(box.half[1])})}};
 }
 
 json kdop_to_json(const Kdop& kdop) {
   json min = json::array();
   json max = json::array();
-  for (const double v : kdop.min) min.push_back(number_to_json(round_down(v)));
-  for (const double v : kdop.max) max.push_back(number_to_json(round_up(v)));
+  for (const double v : kdop.min) min.push_back(coordinate(v));
+  for (const double v : kdop.max) max.push_back(coordinate(v));
   return {{"k", kdop.k}, {"min", std::move(min)}, {"max", std::move(max)}};
 }
 
@@ -79,26 +56,24 @@ json object_volumes_to_json(const ObjectVolumes& object) {
   json j;
   j["id"] = object.id;
   j["circle"] = circle_to_json(v.circle);
-  j["aabb"] = json::array(
-      {number_to_json(round_down(v.aabb.min.x)), number_to_json(round_down(v.aabb.min.y)),
-       number_to_json(round_up(v.aabb.max.x)), number_to_json(round_up(v.aabb.max.y))});
+  j["aabb"] = rect_to_json(v.aabb);
   j["obb"] = oriented_box_to_json(v.obb);
   j["kdop"] = kdop_to_json(v.kdop);
   j["hull"] = hull_to_json(v.hull);
   json areas;
-  areas["shape"] = ratio(m.shape_area);
+  areas["shape"] = coordinate(m.shape_area);
   json tightness;
   for (const VolumeKind kind : kVolumeKinds) {
     const auto i = static_cast<std::size_t>(kind);
-    areas[volume_name(kind)] = ratio(m.area[i]);
-    tightness[volume_name(kind)] = optional_ratio(m.tightness[i]);
+    areas[volume_name(kind)] = coordinate(m.area[i]);
+    tightness[volume_name(kind)] = optional_number(m.tightness[i]);
   }
   j["area"] = std::move(areas);
   j["tightness"] = std::move(tightness);
   if (m.rays > 0) {
     json rate;
     for (const VolumeKind kind : kVolumeKinds)
-      rate[volume_name(kind)] = optional_ratio(m.false_maybe[static_cast<std::size_t>(kind)]);
+      rate[volume_name(kind)] = optional_number(m.false_maybe[static_cast<std::size_t>(kind)]);
     j["measures"] = {{"rays", m.rays}, {"misses", m.misses}, {"false_maybe", std::move(rate)}};
   }
   return j;

@@ -1,5 +1,6 @@
 // The bounding-volume file, "scenetree/volumes@1": per object of a scene its
-// five volumes, their areas and tightness, and the measures of the pre-tests.
+// five volumes, their areas and tightness, and the measures of the pre-tests,
+// every number at full precision (it reads back to the same double).
 #pragma once
 
 #include <vector>
@@ -11,8 +12,8 @@ namespace scenetree::io {
 
 inline constexpr const char* kVolumesFormat = "scenetree/volumes@1";
 
-/// A value for output, rounded to `decimals` places (and -0 written as 0):
-/// files stay readable, the doubles' last digits are rounding noise anyway.
+/// A value rounded to `decimals` places (and -0 as 0), for text that people
+/// read. The files written here keep every number at full precision.
 double round_for_output(double value, int decimals = 6);
 
 json circle_to_json(const Circle& circle);
