@@ -978,5 +978,19 @@ TEST(JsonIoFile, NumbersPrintIntegralValuesAsIntegers) {
   EXPECT_EQ(format_number(0.1), "0.1");
 }
 
+// A member's name with a line break in it (found by the fuzz harnesses):
+// the pointer and the quoted name keep the error on one line.
+TEST(JsonErrors, ControlCharactersInANameKeepTheErrorOnOneLine) {
+  const std::string message = error_of([] {
+    scene_from_json(
+        parse_json("{\"format\": \"scenetree/scene@1\", \"ob\\rje\\u0007cts\": []}", "s.json"),
+        "s.json");
+  });
+  EXPECT_EQ(message,
+            "s.json: /ob\\rje\\u0007cts: unknown member \"ob\\rje\\u0007cts\" (allowed here: "
+            "format, name, bounds, objects, rays)");
+  EXPECT_EQ(quote("a\nb\tc"), "\"a\\nb\\tc\"");
+}
+
 }  // namespace
 }  // namespace scenetree::io

@@ -8,6 +8,34 @@
 
 namespace scenetree::io {
 
+namespace {
+
+// Control characters as JSON writes them ("\n", "\u0007"): a name read
+// from a file must not break the error line in two.
+std::string escape_controls(std::string_view part) {
+  std::string out;
+  for (const char c : part) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7F) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\u00";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xF];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string escape_pointer_token(std::string_view token) {
   std::string out;
   out.reserve(token.size());
@@ -19,7 +47,8 @@ std::string escape_pointer_token(std::string_view token) {
     else
       out += c;
   }
-  return out;
+  // Not RFC 6901, but a pointer is only ever printed in an error line.
+  return escape_controls(out);
 }
 
 std::string pointer_append(std::string_view pointer, std::string_view key) {
@@ -48,12 +77,12 @@ std::string quote(std::string_view text) {
   constexpr std::size_t kLimit = 40;
   std::string out = "\"";
   if (text.size() <= kLimit) {
-    out += text;
+    out += escape_controls(text);
   } else {
     // Never cut inside a UTF-8 sequence: back up to its lead byte.
     std::size_t cut = kLimit;
     while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
-    out += text.substr(0, cut);
+    out += escape_controls(text.substr(0, cut));
     out += "...";
   }
   return out + "\"";
