@@ -22,7 +22,7 @@ endfunction()
 function(scenetree_cli_cost name out)
   set(costs exercise=29 bad_input=23 scenegraph_sheet=16 scenegraph_render=13 structures=8
     scenegraph=8 walkthrough=8 grade=7 volumes=7 volume_trees=6 render=6 scenegraph_grade=6 trace=5
-    demo=5 volume_exercises=4 build=4 lib=3 figures=60)
+    demo=5 volume_exercises=4 build=4 lib=3 figures=60 limits=8)
   foreach(pair ${costs})
     string(REPLACE "=" ";" pair "${pair}")
     list(GET pair 0 key)

@@ -24,7 +24,8 @@ inline constexpr std::size_t kMaxArrayLength = 1'000'000;
 /// stay far from overflow, so the geometry never produces inf or NaN.
 inline constexpr double kMaxCoordinate = 1e15;
 
-/// One RFC 6901 reference token: "~" becomes "~0", "/" becomes "~1".
+/// One RFC 6901 reference token: "~" becomes "~0", "/" becomes "~1"; and,
+/// for the error line it is printed in, control characters as "\n", "\u0007".
 std::string escape_pointer_token(std::string_view token);
 /// pointer + "/" + escaped key.
 std::string pointer_append(std::string_view pointer, std::string_view key);
@@ -35,7 +36,8 @@ std::string pointer_append(std::string_view pointer, std::size_t index);
 std::string format_number(double value);
 /// A JSON value for an error message: `string "abc"`, `number 3`, `an array`.
 std::string describe(const json& value);
-/// A string quoted for a message, cut (at a UTF-8 boundary) when long.
+/// A string quoted for a message, cut (at a UTF-8 boundary) when long,
+/// control characters escaped as in JSON (the message stays one line).
 std::string quote(std::string_view text);
 
 /// Members whose names start with "_" or "x-" are comments or extensions:

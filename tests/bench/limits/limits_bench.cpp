@@ -131,12 +131,12 @@ BENCHMARK(BuildAtLimit)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
-void ReadGridTree(benchmark::State& state) {
-  // The most cells a grid in a tree file may have: 1024 x 1024.
-  const Scene scene = io::scene_from_json(io::parse_json(scene_text(1000), "s.json"), "s.json");
-  const std::string text =
-      "{\"format\": \"scenetree/tree@1\", \"structure\": \"grid\", \"bounds\": [0, 0, 2000, 2000], "
-      "\"cells\": [1024, 1024]}";
+void ReadTree(benchmark::State& state) {
+  // The tree file of a BVH over the largest scene (a million leaves' object
+  // lists), read back and made a structure, as `render TREE --scene` does.
+  const Scene scene = io::scene_from_json(io::parse_json(largest_scene(), "s.json"), "s.json");
+  const Structure built = build_structure(StructureKind::bvh, scene);
+  const std::string text = io::to_pretty_json(io::tree_to_json(built.to_model(scene), scene));
   const std::size_t base = g_live.load();
   for (auto _ : state) {
     reset_peak();
@@ -148,7 +148,7 @@ void ReadGridTree(benchmark::State& state) {
   }
   report(state, text.size(), base);
 }
-BENCHMARK(ReadGridTree)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(ReadTree)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void ReadSubmission(benchmark::State& state) {
   // 2000 steps (kMaxSteps), each naming a stack of 200 nodes: close to 1 MiB.
