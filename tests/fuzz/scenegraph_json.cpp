@@ -11,7 +11,8 @@ using namespace scenetree;
 
 namespace {
 
-const EvaluationOptions kSmall{.max_drawables = 2000,
+const EvaluationOptions kSmall{.semantics = std::nullopt,
+                               .max_drawables = 2000,
                                .max_visits = 20000,
                                .max_depth = 300,
                                .max_trace_steps = 5000,

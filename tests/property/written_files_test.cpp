@@ -153,7 +153,9 @@ TEST(WrittenFiles, TreesAndScenesReadBackGiveTheSameHits) {
           const TraversalResult a = built.traverse(scene, ray, {.mode = mode});
           const TraversalResult b = read.traverse(scene_back, ray, {.mode = mode});
           ASSERT_EQ(a.hit.object, b.hit.object) << to_string(kind) << " scene " << scene_index;
-          if (a.hit.hit()) EXPECT_EQ(a.hit.t, b.hit.t) << to_string(kind);
+          if (a.hit.hit()) {
+            EXPECT_EQ(a.hit.t, b.hit.t) << to_string(kind);
+          }
           ++compared;
         }
       }

@@ -151,7 +151,7 @@ void ReadTree(benchmark::State& state) {
 BENCHMARK(ReadTree)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void ReadSubmission(benchmark::State& state) {
-  // 2000 steps (kMaxSteps), each naming a stack of 200 nodes: close to 1 MiB.
+  // 2000 steps (kMaxSteps), each naming a stack of about 100 nodes: close to 1 MiB.
   std::string text = "student limits\n";
   std::string stack;
   for (int i = 0; i < 200; ++i) stack += " n" + std::to_string(i);
@@ -184,7 +184,7 @@ void SceneGraphAtLimit(benchmark::State& state) {
   for (auto _ : state) {
     reset_peak();
     const SceneGraph graph = io::scenegraph_from_json(io::parse_json(text, "g.json"), "g.json");
-    const Evaluation e = evaluate(graph, {.max_drawables = 1'000'000});
+    const Evaluation e = evaluate(graph, {.semantics = std::nullopt, .max_drawables = 1'000'000});
     benchmark::DoNotOptimize(e);
   }
   report(state, text.size(), base);
