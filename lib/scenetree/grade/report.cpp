@@ -253,8 +253,9 @@ json prairielearn_json(const GradeResult& r, const std::string& lang,
   const bool cs = lang == "cs";
   json j = json::object();
   j["gradable"] = r.read;
-  j["score"] =
-      io::number_to_json(r.max_score > 0 ? std::round(r.score / r.max_score * 10000) / 10000 : 0);
+  // The fraction at full precision: PrairieLearn multiplies it back by the
+  // points, which gives the score again (a rounded fraction would not).
+  j["score"] = io::number_to_json(r.max_score > 0 ? r.score / r.max_score : 0);
   std::string message = r.exercise + ": " + captions::full_number(r.score, cs) + " / " +
                         captions::full_number(r.max_score, cs) + (cs ? " b." : " points.");
   if (const std::optional<Caption> line = mistake_line(r))
