@@ -221,7 +221,7 @@ cp "$TMP/novak.txt" "$R/student/kd1 řešení.txt"
 cp "$TMP/photo.png" "$R/student/náčrt.png"
 run_prairielearn "$R"
 J=$R/results/results.json
-expect_json_value "score, gradable" "$J" '[d["gradable"], d["score"]]' '[true, 0.84]'
+expect_json_value "score, gradable" "$J" '[d["gradable"], abs(d["score"] - 8.4 / 10) < 1e-15]' '[true, true]'
 expect_json_value "message: the mistake" "$J" '"P_2 lies before P_N" in d["message"] and d["message"].startswith("KD1: 8.4 / 10 points.")' true
 expect_json_value "the failing test explains it" "$J" \
   '[t["name"] for t in d["tests"] if "P_2 lies before P_N" in t["message"]]' '["KD1: step 4"]'
@@ -284,7 +284,7 @@ expect_json_value "stdout is the report alone" "$OUT" 'd["score"]' 8.4
 expect_stderr_match '^Jan Novák	8\.4/10$'
 expect_stderr_match '^graded: my answer\.txt$'
 expect_exit 0 "$ST" grade KD1 --submission-dir "$TMP/dir" --prairielearn - --no-images
-expect_json_value "PrairieLearn on stdout" "$OUT" '[d["score"], d["images"]]' '[0.84, []]'
+expect_json_value "PrairieLearn on stdout" "$OUT" '[abs(d["score"] - 8.4 / 10) < 1e-15, d["images"]]' '[true, []]'
 expect_error 2 'excludes' "$ST" grade KD1 "$TMP/novak.txt" --submission-dir "$TMP/dir"
 expect_error 2 'submission' "$ST" grade KD1
 mkdir -p "$TMP/empty-dir"

@@ -98,7 +98,8 @@ TEST(ReversedStack, ConsistentlyTopFirstIsReadTheOtherWayForOneDeduction) {
   ASSERT_NE(t, nullptr);
   EXPECT_NEAR(t->score, -1.6, 1e-9);
   EXPECT_TRUE(has(t->output.cs, "-1,6"));
-  for (int k = 1; k <= 5; ++k) {
+  // The written steps: step 2 (the first pop) to step 6, as the frames number them.
+  for (int k = 2; k <= 6; ++k) {
     const TestResult* step = find_test(r, "KD1: step " + std::to_string(k));
     ASSERT_NE(step, nullptr);
     EXPECT_GT(step->score, 0) << k;
