@@ -206,9 +206,11 @@ Run register_manual(CLI::App& app, const CLI::App& root, const std::string& vers
 }
 
 Run register_completion(CLI::App& app, const CLI::App& root) {
+  // The option writes into `shell` when the command line is parsed: the
+  // returned function keeps it alive until then.
   auto shell = std::make_shared<std::string>();
   app.add_option("SHELL", *shell, "The shell (bash)")->required()->check(CLI::IsMember({"bash"}));
-  return [&root] {
+  return [&root, shell] {
     std::cout << bash_completion(root);
     return 0;
   };

@@ -14,35 +14,11 @@
 
 namespace {
 
-// The contract's error is one line: a message may quote a file name, a
-// command-line argument or a JSON string holding a newline or another control
-// character. Those are written as escapes (\n, \t, \x1b), so the error stays
-// on one line whatever the input.
-std::string one_line(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (u < 0x20 || u == 0x7f) {
-      static const char hex[] = "0123456789abcdef";
-      out += "\\x";
-      out += hex[u >> 4];
-      out += hex[u & 15];
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 int error(std::string_view message, int code) {
-  std::cerr << "scenetree: error: " << one_line(message) << "\n";
+  // The contract's error is one line: a message may quote a file name, a
+  // command-line argument or a JSON string holding a newline or another
+  // control character; those are written as escapes (\n, \t, \u001b).
+  std::cerr << "scenetree: error: " << scenetree::escape_controls(message) << "\n";
   return code;
 }
 

@@ -4,8 +4,35 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace scenetree {
+
+/// `text` with its control characters written as JSON writes them ("\n",
+/// "\r", "\t", "\u0007"): a name from a file, quoted in an error line,
+/// must not break the line in two. The error line's one rule.
+inline std::string escape_controls(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7F) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\u00";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xF];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 /// Something in an input is wrong. `where` is the JSON Pointer of the
 /// offending value ("/objects/2/radius") or "line L, column C" for broken

@@ -8,34 +8,6 @@
 
 namespace scenetree::io {
 
-namespace {
-
-// Control characters as JSON writes them ("\n", "\u0007"): a name read
-// from a file must not break the error line in two.
-std::string escape_controls(std::string_view part) {
-  std::string out;
-  for (const char c : part) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (u < 0x20 || u == 0x7F) {
-      static constexpr char kHex[] = "0123456789abcdef";
-      out += "\\u00";
-      out += kHex[u >> 4];
-      out += kHex[u & 0xF];
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 std::string escape_pointer_token(std::string_view token) {
   std::string out;
   out.reserve(token.size());
