@@ -132,11 +132,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                   distance_to(scene.objects[truth.object].shape, ray.at(truth.t)) <=
                                       1e-9 * std::max({1.0, std::fabs(ray.at(truth.t).x),
                                                        std::fabs(ray.at(truth.t).y)});
+            // A structure covers the scene's bounds (the lecture's space): a
+            // body reaching past them is hit out there by brute force only.
+            const Vec2 margin{1e-9 * std::max(1.0, scene.bounds.width()),
+                              1e-9 * std::max(1.0, scene.bounds.height())};
+            const bool inside = truth.object < 0 ||
+                                Rect{scene.bounds.min - margin, scene.bounds.max + margin}.contains(
+                                    ray.at(truth.t));
             for (const bool mailbox : {false, true}) {
               const TraversalResult r =
                   built->traverse(scene, ray, {.mode = TraversalMode::exact, .mailbox = mailbox});
               built->traverse(scene, ray, {.mode = TraversalMode::lecture, .mailbox = mailbox});
-              if (!compare || !reliable) continue;
+              if (!compare || !reliable || !inside) continue;
               const std::string where =
                   name + (mailbox ? " (mailbox)" : "") + ", ray " + describe(ray);
               fuzz::expect(r.hit.hit() == (truth.object >= 0),

@@ -6,6 +6,7 @@
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
+#include <scenetree/io/json_reader.hpp>
 #include <scenetree/render/render.hpp>
 
 namespace scenetree::render {
@@ -15,19 +16,6 @@ namespace {
 using json = nlohmann::ordered_json;
 
 // RFC 6901: "~" and "/" inside a key are escaped.
-std::string pointer_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
-
 bool is_hex_color(const std::string& text) {
   if (text.size() != 7 || text[0] != '#') return false;
   return std::all_of(text.begin() + 1, text.end(),
@@ -82,7 +70,9 @@ Theme theme_from_json(const json& value, const std::string& file, const std::str
   if (!value.is_object()) throw InputError(file, pointer, "a theme must be a JSON object");
   Theme theme = base;
   for (const auto& [key, item] : value.items()) {
-    const ThemeReader read(file, pointer + "/" + pointer_token(key));
+    // The readers' pointer: "~" and "/" escaped, control characters too (a
+    // key with a line break must not break the error line).
+    const ThemeReader read(file, io::pointer_append(pointer, key));
     if (key == "format") {
       if (!item.is_string() || item.get<std::string>() != "scenetree/theme@1") {
         read.fail("expected \"scenetree/theme@1\"");
