@@ -11,6 +11,10 @@ set(SCENETREE_FUZZ_HARNESSES exercise render scene scenegraph_json scenegraph_te
   submission_json submission_text theme trace tree)
 set(SCENETREE_FUZZ_SECONDS 8 CACHE STRING "Seconds each fuzz harness runs in the sanitizer build")
 set(SCENETREE_FUZZ_SEED 1 CACHE STRING "libFuzzer's seed in CTest (0: a new one each run)")
+# A fixed number of runs from a fixed seed: CI tries the same inputs on every
+# machine (a time limit alone lets a faster machine find what a slower one
+# did not, and fail a change that did nothing); the seconds cap a slow one.
+set(SCENETREE_FUZZ_RUNS 4000 CACHE STRING "Inputs each fuzz harness tries in the sanitizer build")
 
 if(SCENETREE_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(libfuzzer ON)
@@ -48,8 +52,8 @@ foreach(name ${SCENETREE_FUZZ_HARNESSES})
     # sources; a failing input is written as fuzz/NAME/crash-... there.
     set(work ${CMAKE_CURRENT_BINARY_DIR}/${name})
     file(MAKE_DIRECTORY ${work}/corpus)
-    add_test(NAME fuzz.${name} COMMAND ${target} -max_total_time=${SCENETREE_FUZZ_SECONDS}
-      -seed=${SCENETREE_FUZZ_SEED} -timeout=20 -rss_limit_mb=2048 -max_len=8192
+    add_test(NAME fuzz.${name} COMMAND ${target} -runs=${SCENETREE_FUZZ_RUNS}
+      -max_total_time=${SCENETREE_FUZZ_SECONDS} -seed=${SCENETREE_FUZZ_SEED} -timeout=20 -rss_limit_mb=2048 -max_len=8192
       -print_final_stats=1 -artifact_prefix=${work}/ ${work}/corpus ${inputs})
     set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz COST 15 TIMEOUT 300)
   else()

@@ -726,6 +726,8 @@ std::string scenegraph_submission_to_text(const Submission& sub) {
   }
   if (sub.order.is_array()) {
     for (const json& s : sub.order) {
+      // A step is checked when it is graded: one without its node is not written.
+      if (!s.is_object() || (!s.contains("enter") && !s.contains("leave"))) continue;
       const bool enter = s.contains("enter");
       out +=
           std::string(enter ? "enter " : "leave ") + word(text_of(s.at(enter ? "enter" : "leave")));
