@@ -264,6 +264,7 @@ PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const Sub
 
   // References: every body in exactly one leaf (a BVH partitions the bodies).
   std::optional<Violation> refs;
+  int twice = -1, in_no_leaf = -1;  // the body of a references mistake, for the figure
   {
     std::map<std::string, int> leaf_of;
     for (std::size_t i = 0; i < t.nodes.size() && !refs; ++i)
@@ -274,13 +275,16 @@ PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const Sub
         }
         if (leaf_of.count(id)) {
           refs = Violation{static_cast<int>(i), body_in_two_leaves(id), 1, 2};
+          twice = scene.find(id);
           break;
         }
         leaf_of[id] = static_cast<int>(i);
       }
     for (std::size_t o = 0; o < scene.objects.size() && !refs; ++o)
-      if (!leaf_of.count(scene.objects[o].id))
+      if (!leaf_of.count(scene.objects[o].id)) {
         refs = Violation{0, body_in_no_leaf(scene.objects[o].id), scene.objects[o].id, nullptr};
+        in_no_leaf = static_cast<int>(o);
+      }
   }
   test("references", rubric.references, refs ? 0 : 1, refs ? refs->why : one_leaf_each());
 
@@ -355,17 +359,23 @@ PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const Sub
 
   const std::optional<Violation>& worst = refs ? refs : stop ? stop : box ? box : differ;
   if (worst) {
-    const std::string w = where_of(worst->node);
-    g.first_mistake = Mistake{part.id, worst->node, w, worst->expected, worst->got, worst->why};
-    g.first_mistake_hint = tree_mistake(part.id, w, build_rule_bvh());
-    g.feedback.push_back(tree_mistake(part.id, w, worst->why));
-    g.hints.push_back(g.first_mistake_hint);
-    Figure given_figure;
-    given_figure.name = part.id + "-given";
-    given_figure.tree = bvh_model_of(t, scene, tight, ref.bounds);
-    given_figure.scene = scene;
-    g.figures.push_back(std::move(expected_figure));
-    g.figures.push_back(std::move(given_figure));
+    // The figure marks the node of the mistake: a box that does not cover or
+    // is not tight beside the tight one; a body in no leaf or in two.
+    render::MistakeMarks marks;
+    if (&worst == &box) {
+      marks.wrong_nodes = {worst->node};
+      marks.wrong_boxes = {*t.nodes[static_cast<std::size_t>(worst->node)].box};
+      marks.right_boxes = {tight[static_cast<std::size_t>(worst->node)]};
+    } else if (&worst == &refs) {
+      if (in_no_leaf < 0) marks.wrong_nodes = {worst->node};
+      if (twice >= 0) marks.wrong_objects = {twice};
+      if (in_no_leaf >= 0) marks.right_objects = {in_no_leaf};
+    } else if (&worst == &stop) {
+      marks.wrong_nodes = {worst->node};
+    }
+    add_build_mistake(g, part, where_of(worst->node), *worst, build_rule_bvh(),
+                      std::move(expected_figure), bvh_model_of(t, scene, tight, ref.bounds), scene,
+                      std::move(marks));
   } else {
     g.feedback.push_back(tree_right(part.id));
     g.hints.push_back(g.feedback.back());

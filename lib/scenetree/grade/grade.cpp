@@ -346,6 +346,22 @@ void tree_missing(PartGrade& g, const Part& part, const TreeModel& ref, const Sc
   g.figures.push_back(std::move(expected));
 }
 
+void add_build_mistake(PartGrade& g, const Part& part, const std::string& where,
+                       const Violation& worst, const Caption& rule, Figure expected,
+                       TreeModel given_tree, const Scene& scene, render::MistakeMarks marks) {
+  g.first_mistake = Mistake{part.id, worst.node, where, worst.expected, worst.got, worst.why};
+  g.first_mistake_hint = tree_mistake(part.id, where, rule);
+  g.feedback.push_back(tree_mistake(part.id, where, worst.why));
+  g.hints.push_back(g.first_mistake_hint);
+  Figure given;
+  given.name = part.id + "-given";
+  given.tree = std::move(given_tree);
+  given.scene = scene;
+  given.mistake = std::move(marks);
+  g.figures.push_back(std::move(expected));
+  g.figures.push_back(std::move(given));
+}
+
 }  // namespace scenetree::grade::detail
 
 namespace scenetree::grade {

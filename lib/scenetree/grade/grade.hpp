@@ -125,6 +125,10 @@ struct Figure {
   std::optional<Evaluation> evaluation;
   /// Bounding volumes: the shape with the reference's and the student's volume.
   std::optional<render::VolumeCheckFigure> volumes;
+  /// What the figure marks as the student's mistake and the right answer,
+  /// and the heading's exercise and student (set for every figure of a
+  /// result by grade_submission).
+  render::MistakeMarks mistake;
 };
 
 struct GradeResult {

@@ -90,6 +90,14 @@ struct Violation {
 void tree_missing(PartGrade& g, const Part& part, const TreeModel& ref, const Scene& scene,
                   Figure expected);
 
+/// The first mistake of a build: the mistake and its line (`rule`: what
+/// Reveal::where says instead of the answer), the reference's figure and the
+/// student's tree as a figure with `marks` (the wrong node, box or bodies in
+/// the mistake's colour, the right ones beside them).
+void add_build_mistake(PartGrade& g, const Part& part, const std::string& where,
+                       const Violation& worst, const Caption& rule, Figure expected,
+                       TreeModel given_tree, const Scene& scene, render::MistakeMarks marks);
+
 /// The feedback on a build: its first broken rule or difference, or that it is right.
 Caption tree_mistake(const std::string& part_id, const std::string& where, const Caption& why);
 Caption tree_right(const std::string& part_id);

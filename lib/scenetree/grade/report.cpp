@@ -12,7 +12,9 @@
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
+#include <scenetree/render/cairo_backend.hpp>
 #include <scenetree/render/scenegraph.hpp>
+#include <scenetree/render/volumes.hpp>
 #include <scenetree/trace/captions.hpp>
 
 namespace scenetree::grade {
@@ -108,18 +110,40 @@ void assign_file_names(std::vector<GradeResult>& results) {
   }
 }
 
+render::DisplayList draw_figure(const Figure& f, const render::Theme& theme,
+                                const render::TextMeasurer& measurer) {
+  if (f.volumes) return render::draw_volume_pages({*f.volumes}, theme, measurer);
+  if (f.graph && f.evaluation)
+    return render::draw_scenegraph_figure(*f.graph, *f.evaluation, render::GraphView::overview,
+                                          theme, measurer);
+  if (f.trace) return render::draw_step(*f.trace, f.step, theme, measurer, f.mistake);
+  if (f.tree && f.point)
+    return render::draw_point_query_figure(f.scene, *f.tree, *f.point,
+                                           locate_point(*f.tree, f.scene, *f.point), theme,
+                                           measurer, f.mistake);
+  if (f.tree) return render::draw_tree_figure(f.scene, *f.tree, theme, measurer, f.mistake);
+  return render::draw_scene_figure(f.scene, theme, measurer);
+}
+
 void render_figure(const Figure& f, const render::Theme& theme, const std::string& path) {
-  if (f.volumes)
-    render::render_volume_check(*f.volumes, theme, path);
-  else if (f.graph && f.evaluation)
-    render::render_scenegraph(*f.graph, *f.evaluation, render::GraphView::overview, theme, path);
-  else if (f.trace)
-    render::render_step(*f.trace, f.step, theme, path);
-  else if (f.tree && f.point)
-    render::render_point_query(f.scene, *f.tree, *f.point, locate_point(*f.tree, f.scene, *f.point),
-                               theme, path);
-  else if (f.tree)
-    render::render_tree(f.scene, *f.tree, theme, path);
+  const render::PangoTextMeasurer measurer(theme.font);
+  // A fixed date: the same submission gives the same files, byte for byte.
+  render::write_page(draw_figure(f, theme, measurer), 0, render::format_for_path(path), path,
+                     "2000-01-01T00:00:00Z");
+}
+
+Figure figure_for_student(const Figure& f, const GradeResult& r) {
+  Figure out = f;
+  out.mistake.exercise = r.exercise;
+  out.mistake.student = r.student;
+  if (!f.trace && f.tree) out.mistake.show_rays = false;
+  if (out.volumes) {
+    const std::string head = r.exercise + (r.student.empty() ? "" : " \xC2\xB7 " + r.student);
+    Caption& title = out.volumes->title;
+    for (std::string* text : {&title.en, &title.cs})
+      *text = text->empty() ? head : head + " \xC2\xB7 " + *text;
+  }
+  return out;
 }
 
 std::vector<std::string> write_student_files(const GradeResult& r, const std::string& dir,
@@ -137,7 +161,7 @@ std::vector<std::string> write_student_files(const GradeResult& r, const std::st
     const std::string file = safe_file_name(f.name);
     for (const char* ext : {".png", ".pdf"}) {
       const std::string path = (folder / (file + ext)).string();
-      render_figure(f, theme, path);
+      render_figure(figure_for_student(f, r), theme, path);
       if (std::string(ext) == ".png") pngs.push_back(path);
     }
   }
@@ -167,7 +191,7 @@ std::vector<FigurePng> figure_pngs(const GradeResult& r, const render::Theme& th
   try {
     for (const Figure& f : r.figures) {
       const std::filesystem::path path = folder / (safe_file_name(f.name) + ".png");
-      render_figure(f, small, path.string());
+      render_figure(figure_for_student(f, r), small, path.string());
       out.push_back({f.name, read_bytes(path.string())});
     }
   } catch (...) {

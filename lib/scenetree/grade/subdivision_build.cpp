@@ -325,6 +325,7 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
 
   // Rule 3: every body referenced by every leaf it reaches into, no other.
   std::optional<Violation> refs;
+  std::vector<std::string> refs_missing, refs_extra;  // for the figure
   for (std::size_t i = 0; i < t.nodes.size() && !refs; ++i) {
     const SubmittedNode& n = t.nodes[i];
     if (n.inner) continue;
@@ -343,6 +344,8 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
                             ? leaf_lists_no_body(cell, extra)
                             : leaf_lists_body_outside(cell, extra);
     refs = Violation{static_cast<int>(i), why, names_json(in), names_json(n.objects)};
+    refs_missing = missing;
+    refs_extra = extra;
   }
   test("references", rubric.references, !refs, refs ? refs->why : references_right());
 
@@ -436,21 +439,43 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
   if (worst) {
     const SubmittedNode& n = t.nodes[static_cast<std::size_t>(worst->node)];
     const std::string& where = n.where.empty() ? t.where : n.where;
-    g.first_mistake = Mistake{part.id, worst->node, where, worst->expected, worst->got, worst->why};
     // Where and which rule, without the answer.
     const Caption rule = cut    ? build_rule_cuts()
                          : stop ? build_rule_stop()
                          : refs ? build_rule_references()
                                 : build_rule_match();
-    g.first_mistake_hint = tree_mistake(part.id, where, rule);
-    g.feedback.push_back(tree_mistake(part.id, where, worst->why));
-    g.hints.push_back(g.first_mistake_hint);
-    Figure given_figure;
-    given_figure.name = part.id + "-given";
-    given_figure.tree = m;
-    given_figure.scene = scene;
-    g.figures.push_back(std::move(expected_figure));
-    g.figures.push_back(std::move(given_figure));
+    // The figure marks the student's node of the mistake; beside it the
+    // right bodies of a leaf, or the reference's cells within the node's
+    // cell (where the cut goes, or that it stays a leaf).
+    render::MistakeMarks marks;
+    const bool measured = part.model_tree && &worst == &differ;  // the tree's counts, no node
+    if (!measured) {
+      marks.wrong_nodes = {worst->node};
+      const Rect& cell = m.nodes[static_cast<std::size_t>(worst->node)].cell;
+      if (&worst == &refs) {
+        for (const std::string& id : refs_extra)
+          if (const int o = scene.find(id); o >= 0) marks.wrong_objects.push_back(o);
+        for (const std::string& id : refs_missing)
+          if (const int o = scene.find(id); o >= 0) marks.right_objects.push_back(o);
+      } else {
+        const auto same = [](const Rect& a, const Rect& b) {
+          const double tol = 1e-9 * std::max({1.0, std::fabs(a.min.x), std::fabs(a.max.x),
+                                              std::fabs(a.min.y), std::fabs(a.max.y)});
+          return std::fabs(a.min.x - b.min.x) <= tol && std::fabs(a.min.y - b.min.y) <= tol &&
+                 std::fabs(a.max.x - b.max.x) <= tol && std::fabs(a.max.y - b.max.y) <= tol;
+        };
+        for (const TreeNode& rn : ref.nodes) {
+          if (!same(rn.cell, cell)) continue;
+          if (rn.is_leaf())
+            marks.right_boxes.push_back(rn.cell);
+          else
+            for (int c : rn.children) marks.right_boxes.push_back(ref.nodes[c].cell);
+          break;
+        }
+      }
+    }
+    add_build_mistake(g, part, where, *worst, rule, std::move(expected_figure), m, scene,
+                      std::move(marks));
   } else {
     g.feedback.push_back(tree_right(part.id));
     g.hints.push_back(g.feedback.back());

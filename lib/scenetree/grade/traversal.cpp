@@ -504,6 +504,40 @@ bool consistently_reversed(const Trace& trace, const std::vector<SubmittedStep>&
   return true;
 }
 
+// What a figure of the student's step marks: what their step has that the
+// right one has not (the node popped, stack entries, bodies tested) in the
+// mistake's colour, and what the right one has that theirs lacks beside it.
+// A step whose difference shows nowhere else (the case alone) marks its node.
+render::MistakeMarks step_marks(const TraceStep& theirs, const TraceStep& right) {
+  render::MistakeMarks marks;
+  const auto has = [](const std::vector<int>& list, int id) {
+    return std::find(list.begin(), list.end(), id) != list.end();
+  };
+  const auto add = [&](std::vector<int>& list, int id) {
+    if (id >= 0 && !has(list, id)) list.push_back(id);
+  };
+  if (theirs.node != right.node) {
+    add(marks.wrong_nodes, theirs.node);
+    add(marks.right_nodes, right.node);
+  }
+  for (std::size_t i = 0; i < theirs.stack.size(); ++i) {
+    if (i < right.stack.size() && theirs.stack[i] == right.stack[i]) continue;
+    marks.wrong_stack.push_back(static_cast<int>(i));
+    if (!has(right.stack, theirs.stack[i])) add(marks.wrong_nodes, theirs.stack[i]);
+  }
+  for (int id : right.stack)
+    if (!has(theirs.stack, id)) add(marks.right_nodes, id);
+  std::vector<int> theirs_tested, right_tested;
+  for (const ObjectTest& t : theirs.tested) theirs_tested.push_back(t.object);
+  for (const ObjectTest& t : right.tested) right_tested.push_back(t.object);
+  for (int o : theirs_tested)
+    if (!has(right_tested, o)) add(marks.wrong_objects, o);
+  for (int o : right_tested)
+    if (!has(theirs_tested, o)) add(marks.right_objects, o);
+  if (!marks.marks_anything()) add(marks.wrong_nodes, theirs.node);
+  return marks;
+}
+
 }  // namespace
 
 // ===========================================================================
@@ -720,6 +754,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
       st.caption = cat(your_step(), m.why);
       Figure given;
       given.name = f.name + "-given";
+      given.mistake = step_marks(st, trace.steps[static_cast<std::size_t>(f.step)]);
       given.trace = std::move(theirs);
       given.step = f.step;
       g.figures.push_back(std::move(f));
@@ -759,6 +794,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
         st.caption = cat(your_step(), m.why);
         Figure given;
         given.name = f.name + "-given";
+        given.mistake = step_marks(st, trace.steps[static_cast<std::size_t>(f.step)]);
         given.trace = std::move(theirs);
         given.step = f.step;
         g.figures.push_back(std::move(f));

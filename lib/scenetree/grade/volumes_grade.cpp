@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/grade/grade_internal.hpp>
 #include <scenetree/grade/volumes_submission.hpp>
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/structures/volume_tree.hpp>
@@ -18,6 +19,8 @@
 namespace scenetree::grade {
 
 namespace {
+
+using detail::where_cs;
 
 double round2(double v) {
   return std::round(v * 100) / 100;
@@ -215,7 +218,7 @@ Judged grade_bvc(const GradingExercise& gx, const Submission& sub) {
       j.feedback.push_back(
           {"Object " + quote_name(o.object) + " is not in the picture (" + o.where +
                "): not graded.",
-           "Objekt " + quote_name(o.object) + " na obrázku není (" + o.where + "): nehodnoceno."});
+           "Objekt " + quote_name(o.object) + " na obrázku není (" + where_cs(o.where) + "): nehodnoceno."});
   }
   for (std::size_t index = 0; index < ex.scene.objects.size(); ++index) {
     const SceneObject& object = ex.scene.objects[index];
@@ -269,12 +272,12 @@ Judged grade_bvc(const GradingExercise& gx, const Submission& sub) {
       Caption why;
       if (!c.well_formed) {
         why = {object.id + ": the " + name.en + " (" + v->where + ") " + c.problem.en + ".",
-               object.id + ": " + name.cs + " (" + v->where + ") " + c.problem.cs + "."};
+               object.id + ": " + name.cs + " (" + where_cs(v->where) + ") " + c.problem.cs + "."};
       } else if (!c.encloses) {
         const Caption p = point_name(round_shape, c.worst);
         why = {object.id + ": the " + name.en + " (" + v->where + ") does not enclose the shape: " +
                    p.en + " lies " + num(c.outside) + " outside it.",
-               object.id + ": " + name.cs + " (" + v->where + ") neobsahuje těleso: " + p.cs +
+               object.id + ": " + name.cs + " (" + where_cs(v->where) + ") neobsahuje těleso: " + p.cs +
                    " leží " + num(c.outside, true) + " vně."};
       } else if (c.credit < 1) {
         const Caption least_text{num(least[static_cast<std::size_t>(kind)]),
@@ -480,13 +483,13 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
           cell.leaf ? Caption{"Node " + p + " (" + n.where + ") is a leaf: its cell holds " +
                                   std::to_string(cell.edges) + " edge piece(s), fewer than " +
                                   std::to_string(params.leaf_edges) + ".",
-                              "Uzel " + p + " (" + n.where + ") je list: jeho buňka obsahuje " +
+                              "Uzel " + p + " (" + where_cs(n.where) + ") je list: jeho buňka obsahuje " +
                                   std::to_string(cell.edges) + " kus(y) hran, méně než " +
                                   std::to_string(params.leaf_edges) + "."}
                     : Caption{"Node " + p + " (" + n.where + ") is no leaf: its cell holds " +
                                   std::to_string(cell.edges) + " edge pieces, not fewer than " +
                                   std::to_string(params.leaf_edges) + ", so it is split again.",
-                              "Uzel " + p + " (" + n.where + ") není list: jeho buňka obsahuje " +
+                              "Uzel " + p + " (" + where_cs(n.where) + ") není list: jeho buňka obsahuje " +
                                   std::to_string(cell.edges) + " kusů hran, ne méně než " +
                                   std::to_string(params.leaf_edges) + ", dělí se tedy dál."};
       j.feedback.push_back(why);
@@ -508,14 +511,14 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
               ? Caption{"The circle of node " + p + " (" + n.where +
                             ") does not enclose its part of the body: the point " +
                             point_text(c.worst) + " lies " + num(c.outside) + " outside it.",
-                        "Kružnice uzlu " + p + " (" + n.where +
+                        "Kružnice uzlu " + p + " (" + where_cs(n.where) +
                             ") neobsahuje jeho část tělesa: bod " + point_text(c.worst, true) +
                             " leží " + num(c.outside, true) + " vně."}
               : Caption{"The circle of node " + p + " (" + n.where + ") has the area " +
                             num(c.area) + ": it exceeds the least " +
                             num(volume_area(cell.circle)) + " (" + num(c.allowed) +
                             " with the drawing tolerance) by " + percent(c.excess) + " of it.",
-                        "Kružnice uzlu " + p + " (" + n.where + ") má obsah " + num(c.area, true) +
+                        "Kružnice uzlu " + p + " (" + where_cs(n.where) + ") má obsah " + num(c.area, true) +
                             ": převyšuje nejmenší " + num(volume_area(cell.circle), true) + " (" +
                             num(c.allowed, true) + " s tolerancí kreslení) o " +
                             percent(c.excess, true) + " z něj."};
@@ -534,7 +537,7 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
     std::optional<Rect> box;
     if (parent == by_path.end()) {
       why = {"Node " + p + " (" + n.where + ") is not in the hierarchy: its parent is not either.",
-             "Uzel " + p + " (" + n.where + ") v hierarchii není: jeho rodič také ne."};
+             "Uzel " + p + " (" + where_cs(n.where) + ") v hierarchii není: jeho rodič také ne."};
     } else if (cells[parent->second].leaf) {
       const CircleCell& up = cells[parent->second];
       box = up.box;
@@ -542,7 +545,7 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
                  path_text(up.path) + " holds " + std::to_string(up.edges) +
                  " edge piece(s), fewer than " + std::to_string(params.leaf_edges) +
                  ", and is a leaf.",
-             "Uzel " + p + " (" + n.where + ") v hierarchii není: jeho rodič " +
+             "Uzel " + p + " (" + where_cs(n.where) + ") v hierarchii není: jeho rodič " +
                  path_text(up.path) + " obsahuje " + std::to_string(up.edges) +
                  " kus(y) hran, méně než " + std::to_string(params.leaf_edges) + ", a je list."};
     } else {
@@ -550,7 +553,7 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
       why = {"Node " + p + " (" + n.where + ") is not in the hierarchy: the " +
                  quadrant_name(n.path.back()) + " quadrant of node " +
                  path_text(parent_of(n.path)) + " holds no edge of the body.",
-             "Uzel " + p + " (" + n.where + ") v hierarchii není: kvadrant " +
+             "Uzel " + p + " (" + where_cs(n.where) + ") v hierarchii není: kvadrant " +
                  quadrant_name(n.path.back()) + " uzlu " + path_text(parent_of(n.path)) +
                  " neobsahuje žádnou hranu tělesa."};
     }

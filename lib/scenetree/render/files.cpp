@@ -39,10 +39,11 @@ std::vector<std::string> write_sheet_pages(const DisplayList& list, Format forma
 
 }  // namespace
 
-void render_step(const Trace& trace, int step, const Theme& theme, const std::string& path) {
+void render_step(const Trace& trace, int step, const Theme& theme, const std::string& path,
+                 const MistakeMarks& mistake) {
   const Format format = format_for_path(path);
   const PangoTextMeasurer measurer(theme.font);
-  write_page(draw_step(trace, step, theme, measurer), 0, format, path);
+  write_page(draw_step(trace, step, theme, measurer, mistake), 0, format, path);
 }
 
 void render_trace_pdf(const Trace& trace, const Theme& theme, const std::string& path) {
@@ -76,17 +77,19 @@ void render_scene(const Scene& scene, const Theme& theme, const std::string& pat
 }
 
 void render_tree(const Scene& scene, const TreeModel& tree, const Theme& theme,
-                 const std::string& path) {
+                 const std::string& path, const MistakeMarks& mistake) {
   const Format format = format_for_path(path);
   const PangoTextMeasurer measurer(theme.font);
-  write_page(draw_tree_figure(scene, tree, theme, measurer), 0, format, path);
+  write_page(draw_tree_figure(scene, tree, theme, measurer, mistake), 0, format, path);
 }
 
 void render_point_query(const Scene& scene, const TreeModel& tree, Vec2 point,
-                        const TreePointQuery& query, const Theme& theme, const std::string& path) {
+                        const TreePointQuery& query, const Theme& theme, const std::string& path,
+                        const MistakeMarks& mistake) {
   const Format format = format_for_path(path);
   const PangoTextMeasurer measurer(theme.font);
-  write_page(draw_point_query_figure(scene, tree, point, query, theme, measurer), 0, format, path);
+  write_page(draw_point_query_figure(scene, tree, point, query, theme, measurer, mistake), 0,
+             format, path);
 }
 
 std::vector<std::string> render_sheet(const Sheet& sheet, const Theme& theme,

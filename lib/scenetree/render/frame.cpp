@@ -226,23 +226,36 @@ void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1)
 
 // Draws the header: bold text on the left, plain text after it, `right` at
 // the right end; the left part shrinks when the line is too long.
+// `reserved`: the width already taken at the right end (a legend).
 void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
-                 const std::string& rest, const std::string& right) {
+                 const std::string& rest, const std::string& right, double reserved = 0) {
   const Group group(canvas, "header");
   TextStyle style = frame_header_style(theme);
   TextStyle right_style = style;
   right_style.size = theme.font_size * 0.95;
   right_style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.3);
-  const Box r = canvas.draw_text(escape_markup(right), right_style, box.right(), box.cy(), 1, 0.5);
+  Box r{box.right(), box.y, 0, 0};
+  if (!right.empty())
+    r = canvas.draw_text(escape_markup(right), right_style, box.right() - reserved, box.cy(), 1,
+                         0.5);
   const std::string markup = "<b>" + bold + "</b>" + (rest.empty() ? "" : "     " + rest);
-  const double room = box.w - r.w - 16;
+  const double room = box.w - r.w - reserved - 16;
   Box size = canvas.measure(markup, style);
   if (size.w > room && size.w > 0) style.size *= std::max(0.6, room / size.w);
   canvas.draw_text(markup, style, box.x, box.cy(), 0, 0.5);
 }
 
+// A grader's figure names the exercise and the student before its own title:
+// "KD1 · Jan Novák · Step 4 / 12".
+std::string mistake_title(const MistakeMarks& mistake, const std::string& title) {
+  std::string out;
+  for (const std::string* part : {&mistake.exercise, &mistake.student})
+    if (!part->empty()) out += escape_markup(*part) + "  \xC2\xB7  ";
+  return out + title;
+}
+
 void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
-                const FrameLayout& layout, int index) {
+                const FrameLayout& layout, int index, const MistakeMarks& mistake = {}) {
   draw_background(canvas, theme);
   const int count = static_cast<int>(trace.steps.size());
   const TraceStep fallback;
@@ -268,6 +281,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
   StackMarks stack;
   stack.stack = step.stack;
   stack.max_size = layout.max_stack;
+  if (!mistake.empty()) scene.mistake = tree.mistake = stack.mistake = &mistake;
 
   switch (step.action) {
     case StepAction::start:
@@ -311,8 +325,14 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
   if (!theme.figure_only) {
     const std::string number = std::to_string(std::min(index, std::max(0, count - 1)) + 1) + " / " +
                                std::to_string(std::max(1, count));
-    draw_header(canvas, theme, layout.header, tr(theme, "Step ", "Krok ") + number,
-                action_text(theme, trace, step), mode_text(theme, trace));
+    const bool legend = mistake.marks_anything();
+    draw_header(canvas, theme, layout.header,
+                mistake_title(mistake, tr(theme, "Step ", "Krok ") + number),
+                action_text(theme, trace, step), legend ? "" : mode_text(theme, trace),
+                legend ? draw_mistake_legend(canvas, theme, layout.header.right(),
+                                             layout.header.cy())
+                                 .w
+                       : 0);
     draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
               layout.header.bottom() + 3);
   }
@@ -373,13 +393,13 @@ void check_theme(const Theme& theme) {
 }  // namespace
 
 DisplayList draw_step(const Trace& trace, int step, const Theme& theme,
-                      const TextMeasurer& measurer) {
+                      const TextMeasurer& measurer, const MistakeMarks& mistake) {
   check_theme(theme);
   check_step(trace, step);
   DisplayList list(theme.width, theme.height, theme.font, measurer);
   const Canvas canvas(list, theme.width, theme.height);
   const FrameLayout layout = layout_frame(canvas, theme, trace);
-  draw_frame(canvas, theme, trace, layout, step);
+  draw_frame(canvas, theme, trace, layout, step, mistake);
   return list;
 }
 
@@ -432,16 +452,25 @@ namespace {
 DisplayList scene_and_tree_figure(const Scene& scene, const TreeModel& tree,
                                   const std::string& summary, const SceneMarks& marks,
                                   const TreeMarks& tree_marks, const Theme& theme,
-                                  const TextMeasurer& measurer) {
+                                  const TextMeasurer& measurer, const MistakeMarks& mistake) {
   check_theme(theme);
   DisplayList list(theme.width, theme.height, theme.font, measurer);
   const Canvas canvas(list, theme.width, theme.height);
   draw_background(canvas, theme);
   const double m = frame_margin(theme);
   const Box header{m, m, theme.width - 2 * m, canvas.measure("X", frame_header_style(theme)).h + 4};
+  // A grader's figure is titled by the exercise and the student, not by the
+  // scene's name.
+  const bool named = !mistake.exercise.empty() || !mistake.student.empty();
+  std::string title = mistake_title(mistake, "");
+  if (named) title.resize(title.size() - std::string("  \xC2\xB7  ").size());
   draw_header(canvas, theme, header,
-              escape_markup(scene.name.empty() ? to_string(tree.structure) : scene.name),
-              escape_markup(summary), "");
+              named ? title
+                    : escape_markup(scene.name.empty() ? to_string(tree.structure) : scene.name),
+              escape_markup(summary), "",
+              mistake.marks_anything()
+                  ? draw_mistake_legend(canvas, theme, header.right(), header.cy()).w
+                  : 0);
   draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
 
   const Box region{m, header.bottom() + 8, theme.width - 2 * m,
@@ -449,18 +478,22 @@ DisplayList scene_and_tree_figure(const Scene& scene, const TreeModel& tree,
   const Box used = scene_panel_extent(canvas, theme, scene, marks,
                                       {region.x, region.y, region.w * 0.64, region.h});
   const Box scene_box{region.x, region.y + (region.h - used.h) / 2, used.w, used.h};
-  draw_scene_panel(canvas, theme, scene, marks, scene_box);
+  SceneMarks scene_marks = marks;
+  TreeMarks diagram_marks = tree_marks;
+  if (!mistake.empty()) scene_marks.mistake = diagram_marks.mistake = &mistake;
+  if (!mistake.show_rays) scene_marks.rays.clear();
+  draw_scene_panel(canvas, theme, scene, scene_marks, scene_box);
   const Box tree_box{scene_box.right() + 14, region.y, region.right() - scene_box.right() - 14,
                      region.h};
   draw_rule(canvas, tree_box.x - 7, tree_box.y, tree_box.x - 7, tree_box.bottom());
-  draw_tree_panel(canvas, theme, tree, tree_marks, tree_box);
+  draw_tree_panel(canvas, theme, tree, diagram_marks, tree_box);
   return list;
 }
 
 }  // namespace
 
 DisplayList draw_tree_figure(const Scene& scene, const TreeModel& tree, const Theme& theme,
-                             const TextMeasurer& measurer) {
+                             const TextMeasurer& measurer, const MistakeMarks& mistake) {
   const TreeStats stats = compute_stats(tree, static_cast<int>(scene.objects.size()));
   const std::string summary =
       theme.language == "cs"
@@ -473,12 +506,12 @@ DisplayList draw_tree_figure(const Scene& scene, const TreeModel& tree, const Th
   SceneMarks marks;
   marks.tree = &tree;
   marks.rays = scene.rays;
-  return scene_and_tree_figure(scene, tree, summary, marks, TreeMarks{}, theme, measurer);
+  return scene_and_tree_figure(scene, tree, summary, marks, TreeMarks{}, theme, measurer, mistake);
 }
 
 DisplayList draw_point_query_figure(const Scene& scene, const TreeModel& tree, Vec2 point,
                                     const TreePointQuery& query, const Theme& theme,
-                                    const TextMeasurer& measurer) {
+                                    const TextMeasurer& measurer, const MistakeMarks& mistake) {
   const bool cs = theme.language == "cs";
   std::string bodies;
   for (int o : query.objects) {
@@ -519,10 +552,40 @@ DisplayList draw_point_query_figure(const Scene& scene, const TreeModel& tree, V
   marks.query_point = point;
   TreeMarks tree_marks;
   tree_marks.highlighted = query.nodes_entered;
-  return scene_and_tree_figure(scene, tree, summary, marks, tree_marks, theme, measurer);
+  return scene_and_tree_figure(scene, tree, summary, marks, tree_marks, theme, measurer, mistake);
 }
 
 namespace detail {
+
+Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, double right, double cy) {
+  const Group group(canvas, "legend");
+  Drawing& pen = canvas.pen();
+  TextStyle style;
+  style.size = std::max(theme.font_size * 0.9, minimum_text_size(theme.width));
+  style.color = parse_color(theme.text);
+  const double swatch = style.size * 1.6;
+  const std::string yours = tr(theme, "your answer", "vaše odpověď");
+  const std::string correct = tr(theme, "right", "správně");
+  const double w_yours = canvas.measure(yours, style).w;
+  const double w_right = canvas.measure(correct, style).w;
+  const double total = swatch + 5 + w_yours + 14 + swatch + 5 + w_right;
+  double x = right - total;
+  const double left = x;
+  for (const bool is_wrong : {true, false}) {
+    pen.move_to(x, cy);
+    pen.line_to(x + swatch, cy);
+    canvas.set_color(parse_color(is_wrong ? theme.mistake : theme.right));
+    pen.set_line_width(is_wrong ? 3.4 : 2.8);
+    pen.set_dash(is_wrong ? std::vector<double>{} : std::vector<double>{5, 3});
+    pen.stroke();
+    pen.set_dash({});
+    x += swatch + 5;
+    const Box t = canvas.draw_text(is_wrong ? yours : correct, style, x, cy, 0, 0.5);
+    x = t.right() + 14;
+  }
+  const Box size = canvas.measure(yours, style);
+  return {left, cy - size.h / 2, total, size.h};
+}
 
 std::string objects_tested_text(const Theme& theme, const std::vector<ObjectTest>& tested) {
   const auto cached = static_cast<std::size_t>(

@@ -45,6 +45,9 @@ struct SceneMarks {
   bool pruned = false;                ///< bvh prune step: the current box is dropped
   std::vector<int> entered_nodes;     ///< point query: cells (boxes) that hold the point
   std::optional<Vec2> query_point;    ///< point query: the point, marked and labelled
+  /// A grader's figure: the student's wrong cells, boxes and bodies and the
+  /// right ones, drawn over everything else (nullptr: none).
+  const MistakeMarks* mistake = nullptr;
 };
 
 /// How a hierarchy draws the volumes of one depth: the root in the theme's
@@ -80,6 +83,7 @@ struct TreeMarks {
   int far_child = -1;
   int result_leaf = -1;          ///< done step: the leaf whose hit ended the traversal
   std::vector<int> highlighted;  ///< point query: the nodes entered, drawn as current
+  const MistakeMarks* mistake = nullptr;  ///< wrong nodes ringed, right ones dashed
 };
 
 /// Where the tree diagram puts its nodes (unit: the page, given the nodes'
@@ -112,6 +116,7 @@ struct StackMarks {
   std::vector<int> stack;   ///< node ids, bottom first
   std::vector<int> pushed;  ///< pushed in this step (marked "new")
   int max_size = 0;         ///< the largest stack of the trace: fixes the box size
+  const MistakeMarks* mistake = nullptr;  ///< wrong entries outlined
 };
 void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
                       const StackMarks& marks, const Box& box);
@@ -131,6 +136,11 @@ std::string objects_tested_text(const Theme& theme, const std::vector<ObjectTest
 
 /// The label of a node as the diagrams draw it ("?" for a bad id).
 std::string node_label(const TreeModel& tree, int node);
+/// A grader's figure: the legend of its two colours ("your answer" in the
+/// mistake's colour, "right" dashed) ending at `right`, centred on `cy`;
+/// returns the box it took.
+Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, double right, double cy);
+
 /// A small title at the top-left of a panel; returns the height it took.
 double draw_panel_title(const Canvas& canvas, const Theme& theme, const std::string& title,
                         const Box& box);

@@ -38,6 +38,11 @@ struct Theme {
   std::string miss = "#cc79a7";
   std::string stack_marker = "#0072b2";
   std::string split_point = "#e69f00";
+  /// A grader's figure of a mistake: what the student wrote wrongly. No
+  /// other mark uses it (MistakeMarks).
+  std::string mistake = "#c0152f";
+  /// ... and the right one beside it, dashed.
+  std::string right = "#1b7837";
   bool show_grid_labels = true;
   /// Step frames (traversals, scene-graph evaluations) without the header
   /// line and the caption band: a figure for a slide with its own title and
@@ -72,6 +77,30 @@ inline constexpr double minimum_text_size(double page_width) {
 
 enum class Format { svg, png, pdf };
 
+/// What a grader's figure of a mistake marks: what the student wrote that
+/// is wrong, in theme.mistake (solid, thick), and the right one beside it, in
+/// theme.right (dashed); a heading that names the exercise and the student,
+/// and a legend of the two colours. Empty: an ordinary figure.
+struct MistakeMarks {
+  std::string exercise;              ///< "KD1"
+  std::string student;               ///< as the submission names them
+  std::vector<int> wrong_nodes;      ///< tree nodes: ringed in the diagram
+  std::vector<int> right_nodes;
+  std::vector<int> wrong_stack;      ///< positions in the stack drawn (0 = bottom)
+  std::vector<int> wrong_objects;    ///< scene objects: outlined in the scene
+  std::vector<int> right_objects;
+  std::vector<Rect> wrong_boxes;     ///< world rectangles: a leaf's cell, a box
+  std::vector<Rect> right_boxes;
+  bool show_rays = true;             ///< false: a build figure (no ray in it)
+
+  bool marks_anything() const {
+    return !wrong_nodes.empty() || !right_nodes.empty() || !wrong_stack.empty() ||
+           !wrong_objects.empty() || !right_objects.empty() || !wrong_boxes.empty() ||
+           !right_boxes.empty();
+  }
+  bool empty() const { return !marks_anything() && exercise.empty() && student.empty() && show_rays; }
+};
+
 /// The file name of step `number` (from 1) of `count` without extension:
 /// "step-01", ..., "step-100" (two digits, more when `count` needs them).
 std::string step_file_stem(int number, int count);
@@ -82,20 +111,22 @@ Format format_for_path(const std::string& path);
 
 /// One step of a trace (`step`: the trace's step index, 0 = "Step 1").
 DisplayList draw_step(const Trace& trace, int step, const Theme& theme,
-                      const TextMeasurer& measurer);
+                      const TextMeasurer& measurer, const MistakeMarks& mistake = {});
 /// Every step of a trace, a page each (one page for a trace without steps).
 DisplayList draw_trace(const Trace& trace, const Theme& theme, const TextMeasurer& measurer);
 DisplayList draw_scene_figure(const Scene& scene, const Theme& theme, const TextMeasurer& measurer);
 DisplayList draw_tree_figure(const Scene& scene, const TreeModel& tree, const Theme& theme,
-                             const TextMeasurer& measurer);
+                             const TextMeasurer& measurer, const MistakeMarks& mistake = {});
 DisplayList draw_point_query_figure(const Scene& scene, const TreeModel& tree, Vec2 point,
                                     const TreePointQuery& query, const Theme& theme,
-                                    const TextMeasurer& measurer);
+                                    const TextMeasurer& measurer,
+                                    const MistakeMarks& mistake = {});
 
 // --- as files -------------------------------------------------------------------
 
 /// One step of a trace to SVG or PNG (PDF: one page).
-void render_step(const Trace& trace, int step, const Theme& theme, const std::string& path);
+void render_step(const Trace& trace, int step, const Theme& theme, const std::string& path,
+                 const MistakeMarks& mistake = {});
 /// Every step of a trace, one page each, in one PDF. Page N shows step N-1
 /// (headed "Step N / total"), for Beamer's \includegraphics[page=N].
 void render_trace_pdf(const Trace& trace, const Theme& theme, const std::string& path);
@@ -109,11 +140,12 @@ std::vector<std::string> render_frames(const Trace& trace, const Theme& theme,
 void render_scene(const Scene& scene, const Theme& theme, const std::string& path);
 /// A scene with its tree (cells, and the tree diagram beside it).
 void render_tree(const Scene& scene, const TreeModel& tree, const Theme& theme,
-                 const std::string& path);
+                 const std::string& path, const MistakeMarks& mistake = {});
 /// The lecture's point query on a tree: the cells (boxes) that hold the
 /// point filled, the nodes entered marked in the diagram, the point labelled,
 /// the bodies that hold it named in the heading.
 void render_point_query(const Scene& scene, const TreeModel& tree, Vec2 point,
-                        const TreePointQuery& query, const Theme& theme, const std::string& path);
+                        const TreePointQuery& query, const Theme& theme, const std::string& path,
+                        const MistakeMarks& mistake = {});
 
 }  // namespace scenetree::render

@@ -969,6 +969,42 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
     draw_tag(canvas, markup, style, b, ray_color);
   }
 
+  // A grader's figure: the right cells, boxes and bodies dashed, then the
+  // student's wrong ones solid over them (where both are one, the red shows).
+  if (const MistakeMarks* mistake = marks.mistake) {
+    const Rgb wrong = parse_color(theme.mistake);
+    const Rgb right = parse_color(theme.right);
+    const auto cell_path = [&](int id) {
+      const TreeNode& node = tree->nodes[static_cast<std::size_t>(id)];
+      if (node.region.size() >= 3 && !(node.circle || node.obb || node.kdop))
+        region_path(pen, v, node.region);
+      else
+        volume_path(node);
+    };
+    const auto rect_path = [&](const Rect& r) {
+      const Box b = page_box_of(v, r);
+      pen.rectangle(b.x, b.y, b.w, b.h);
+    };
+    for (const bool is_wrong : {false, true}) {
+      canvas.set_color(is_wrong ? wrong : right);
+      pen.set_line_join(LineJoin::round);
+      pen.set_dash(is_wrong ? std::vector<double>{} : std::vector<double>{7, 4});
+      pen.set_line_width(is_wrong ? 3.4 : 2.8);
+      for (int id : is_wrong ? mistake->wrong_nodes : mistake->right_nodes)
+        if (valid_node(id)) cell_path(id);
+      for (const Rect& r : is_wrong ? mistake->wrong_boxes : mistake->right_boxes)
+        if (finite_rect(r)) rect_path(r);
+      pen.stroke();
+      for (int o : is_wrong ? mistake->wrong_objects : mistake->right_objects) {
+        if (o < 0 || o >= object_count) continue;
+        shape_path(pen, v, scene.objects[static_cast<std::size_t>(o)].shape);
+        pen.set_line_width(is_segment(scene.objects[static_cast<std::size_t>(o)].shape) ? 6 : 4.2);
+        pen.stroke();
+      }
+    }
+    pen.set_dash({});
+  }
+
   pen.restore();
 }
 

@@ -117,6 +117,10 @@ Theme theme_from_json(const json& value, const std::string& file, const std::str
       theme.stack_marker = read.color(item);
     } else if (key == "split_point") {
       theme.split_point = read.color(item);
+    } else if (key == "mistake") {
+      theme.mistake = read.color(item);
+    } else if (key == "right") {
+      theme.right = read.color(item);
     } else if (key.empty() || !(key[0] == '_' || key.rfind("x-", 0) == 0)) {
       read.fail("unknown theme key");  // "_..." and "x-..." are comments, as in every file
     }

@@ -538,6 +538,22 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
     }
   }
 
+  // A grader's figure: the right nodes ringed dashed, the student's wrong
+  // ones solid, a little outside the node so that its own outline shows.
+  if (marks.mistake) {
+    for (const bool is_wrong : {false, true}) {
+      for (int id : is_wrong ? marks.mistake->wrong_nodes : marks.mistake->right_nodes) {
+        if (id < 0 || id >= n || depth[id] < 0) continue;
+        node_path(canvas, tree.nodes[id].is_leaf(), grow(node_box(id), std::max(2.0, 3.5 * s)));
+        canvas.set_color(parse_color(is_wrong ? theme.mistake : theme.right));
+        pen.set_dash(is_wrong ? std::vector<double>{} : std::vector<double>{5, 3});
+        pen.set_line_width(std::max(1.6, 3.0 * s));
+        pen.stroke();
+      }
+    }
+    pen.set_dash({});
+  }
+
   // Near and far child of the inner step, tagged beside the node: under a
   // leaf (nothing hangs below it), to the right or left of an inner node
   // (its edges leave from its bottom); the first place that covers no node
@@ -657,8 +673,13 @@ void draw_stack_panel(const Canvas& canvas, const Theme& theme, const TreeModel&
     canvas.rounded_box_path(b, 3);
     canvas.set_color(k == 0 ? mix(marker, white, 0.85) : white);
     pen.fill_preserve();
-    canvas.set_color(marker);
-    pen.set_line_width(k == 0 ? 2.2 : 1.3);
+    // A grader's figure: a stack entry the student wrote wrongly in the
+    // mistake's colour.
+    const bool wrong = marks.mistake && std::find(marks.mistake->wrong_stack.begin(),
+                                                  marks.mistake->wrong_stack.end(),
+                                                  index) != marks.mistake->wrong_stack.end();
+    canvas.set_color(wrong ? parse_color(theme.mistake) : marker);
+    pen.set_line_width(wrong ? 3.2 : k == 0 ? 2.2 : 1.3);
     pen.stroke();
     draw_badge(canvas, theme, std::to_string(index + 1), b.x + box_h * 0.5, b.cy(), box_h * 0.62);
     const bool leaf =

@@ -568,7 +568,7 @@ void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigur
     }
     for (const VolumeOutline& o : f.got) {
       outline_path(pen, v, o);
-      VolumeLook red{parse_color("#c0152f"), {6, 3}, 2.6};
+      VolumeLook red{parse_color(theme.mistake), {6, 3}, 2.6};
       stroke_with(canvas, red, 1);
     }
     TextStyle id = text_style(theme, 1.0, true);
@@ -626,7 +626,7 @@ void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigur
     if (f.marked) {
       pen.new_sub_path();
       pen.arc(v.px(f.marked->x), v.py(f.marked->y), 7, 0, 2 * std::numbers::pi);
-      canvas.set_color(parse_color("#c0152f"));
+      canvas.set_color(parse_color(theme.mistake));
       pen.set_line_width(2.4);
       pen.stroke();
       pen.arc(v.px(f.marked->x), v.py(f.marked->y), 2.2, 0, 2 * std::numbers::pi);
