@@ -215,10 +215,10 @@ Judged grade_bvc(const GradingExercise& gx, const Submission& sub) {
     bool known = false;
     for (const SceneObject& s : ex.scene.objects) known = known || s.id == o.object;
     if (!known)
-      j.feedback.push_back(
-          {"Object " + quote_name(o.object) + " is not in the picture (" + o.where +
-               "): not graded.",
-           "Objekt " + quote_name(o.object) + " na obrázku není (" + where_cs(o.where) + "): nehodnoceno."});
+      j.feedback.push_back({"Object " + quote_name(o.object) + " is not in the picture (" +
+                                o.where + "): not graded.",
+                            "Objekt " + quote_name(o.object) + " na obrázku není (" +
+                                where_cs(o.where) + "): nehodnoceno."});
   }
   for (std::size_t index = 0; index < ex.scene.objects.size(); ++index) {
     const SceneObject& object = ex.scene.objects[index];
@@ -277,8 +277,8 @@ Judged grade_bvc(const GradingExercise& gx, const Submission& sub) {
         const Caption p = point_name(round_shape, c.worst);
         why = {object.id + ": the " + name.en + " (" + v->where + ") does not enclose the shape: " +
                    p.en + " lies " + num(c.outside) + " outside it.",
-               object.id + ": " + name.cs + " (" + where_cs(v->where) + ") neobsahuje těleso: " + p.cs +
-                   " leží " + num(c.outside, true) + " vně."};
+               object.id + ": " + name.cs + " (" + where_cs(v->where) +
+                   ") neobsahuje těleso: " + p.cs + " leží " + num(c.outside, true) + " vně."};
       } else if (c.credit < 1) {
         const Caption least_text{num(least[static_cast<std::size_t>(kind)]),
                                  num(least[static_cast<std::size_t>(kind)], true)};
@@ -480,18 +480,20 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
     const SubmittedCircleNode& n = *it->second;
     if (n.leaf != cell.leaf) {
       const Caption why =
-          cell.leaf ? Caption{"Node " + p + " (" + n.where + ") is a leaf: its cell holds " +
-                                  std::to_string(cell.edges) + " edge piece(s), fewer than " +
-                                  std::to_string(params.leaf_edges) + ".",
-                              "Uzel " + p + " (" + where_cs(n.where) + ") je list: jeho buňka obsahuje " +
-                                  std::to_string(cell.edges) + " kus(y) hran, méně než " +
-                                  std::to_string(params.leaf_edges) + "."}
-                    : Caption{"Node " + p + " (" + n.where + ") is no leaf: its cell holds " +
-                                  std::to_string(cell.edges) + " edge pieces, not fewer than " +
-                                  std::to_string(params.leaf_edges) + ", so it is split again.",
-                              "Uzel " + p + " (" + where_cs(n.where) + ") není list: jeho buňka obsahuje " +
-                                  std::to_string(cell.edges) + " kusů hran, ne méně než " +
-                                  std::to_string(params.leaf_edges) + ", dělí se tedy dál."};
+          cell.leaf
+              ? Caption{"Node " + p + " (" + n.where + ") is a leaf: its cell holds " +
+                            std::to_string(cell.edges) + " edge piece(s), fewer than " +
+                            std::to_string(params.leaf_edges) + ".",
+                        "Uzel " + p + " (" + where_cs(n.where) + ") je list: jeho buňka obsahuje " +
+                            std::to_string(cell.edges) + " kus(y) hran, méně než " +
+                            std::to_string(params.leaf_edges) + "."}
+              : Caption{"Node " + p + " (" + n.where + ") is no leaf: its cell holds " +
+                            std::to_string(cell.edges) + " edge pieces, not fewer than " +
+                            std::to_string(params.leaf_edges) + ", so it is split again.",
+                        "Uzel " + p + " (" + where_cs(n.where) +
+                            ") není list: jeho buňka obsahuje " + std::to_string(cell.edges) +
+                            " kusů hran, ne méně než " + std::to_string(params.leaf_edges) +
+                            ", dělí se tedy dál."};
       j.feedback.push_back(why);
       set_mistake(j, "nodes", step, n.where, why, node_figure("node-" + p, &cell, &n, cell.box));
     } else {
@@ -518,10 +520,10 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
                             num(c.area) + ": it exceeds the least " +
                             num(volume_area(cell.circle)) + " (" + num(c.allowed) +
                             " with the drawing tolerance) by " + percent(c.excess) + " of it.",
-                        "Kružnice uzlu " + p + " (" + where_cs(n.where) + ") má obsah " + num(c.area, true) +
-                            ": převyšuje nejmenší " + num(volume_area(cell.circle), true) + " (" +
-                            num(c.allowed, true) + " s tolerancí kreslení) o " +
-                            percent(c.excess, true) + " z něj."};
+                        "Kružnice uzlu " + p + " (" + where_cs(n.where) + ") má obsah " +
+                            num(c.area, true) + ": převyšuje nejmenší " +
+                            num(volume_area(cell.circle), true) + " (" + num(c.allowed, true) +
+                            " s tolerancí kreslení) o " + percent(c.excess, true) + " z něj."};
       j.feedback.push_back(why);
       Figure f = node_figure("node-" + p, &cell, &n, cell.box);
       if (!c.encloses) f.volumes->marked = c.worst;

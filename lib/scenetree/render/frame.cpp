@@ -326,13 +326,11 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
     const std::string number = std::to_string(std::min(index, std::max(0, count - 1)) + 1) + " / " +
                                std::to_string(std::max(1, count));
     const bool legend = mistake.marks_anything();
-    draw_header(canvas, theme, layout.header,
-                mistake_title(mistake, tr(theme, "Step ", "Krok ") + number),
-                action_text(theme, trace, step), legend ? "" : mode_text(theme, trace),
-                legend ? draw_mistake_legend(canvas, theme, layout.header.right(),
-                                             layout.header.cy())
-                                 .w
-                       : 0);
+    draw_header(
+        canvas, theme, layout.header, mistake_title(mistake, tr(theme, "Step ", "Krok ") + number),
+        action_text(theme, trace, step), legend ? "" : mode_text(theme, trace),
+        legend ? draw_mistake_legend(canvas, theme, layout.header.right(), layout.header.cy()).w
+               : 0);
     draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
               layout.header.bottom() + 3);
   }
@@ -464,13 +462,12 @@ DisplayList scene_and_tree_figure(const Scene& scene, const TreeModel& tree,
   const bool named = !mistake.exercise.empty() || !mistake.student.empty();
   std::string title = mistake_title(mistake, "");
   if (named) title.resize(title.size() - std::string("  \xC2\xB7  ").size());
-  draw_header(canvas, theme, header,
-              named ? title
-                    : escape_markup(scene.name.empty() ? to_string(tree.structure) : scene.name),
-              escape_markup(summary), "",
-              mistake.marks_anything()
-                  ? draw_mistake_legend(canvas, theme, header.right(), header.cy()).w
-                  : 0);
+  draw_header(
+      canvas, theme, header,
+      named ? title : escape_markup(scene.name.empty() ? to_string(tree.structure) : scene.name),
+      escape_markup(summary), "",
+      mistake.marks_anything() ? draw_mistake_legend(canvas, theme, header.right(), header.cy()).w
+                               : 0);
   draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
 
   const Box region{m, header.bottom() + 8, theme.width - 2 * m,

@@ -82,23 +82,25 @@ enum class Format { svg, png, pdf };
 /// theme.right (dashed); a heading that names the exercise and the student,
 /// and a legend of the two colours. Empty: an ordinary figure.
 struct MistakeMarks {
-  std::string exercise;              ///< "KD1"
-  std::string student;               ///< as the submission names them
-  std::vector<int> wrong_nodes;      ///< tree nodes: ringed in the diagram
+  std::string exercise;          ///< "KD1"
+  std::string student;           ///< as the submission names them
+  std::vector<int> wrong_nodes;  ///< tree nodes: ringed in the diagram
   std::vector<int> right_nodes;
-  std::vector<int> wrong_stack;      ///< positions in the stack drawn (0 = bottom)
-  std::vector<int> wrong_objects;    ///< scene objects: outlined in the scene
+  std::vector<int> wrong_stack;    ///< positions in the stack drawn (0 = bottom)
+  std::vector<int> wrong_objects;  ///< scene objects: outlined in the scene
   std::vector<int> right_objects;
-  std::vector<Rect> wrong_boxes;     ///< world rectangles: a leaf's cell, a box
+  std::vector<Rect> wrong_boxes;  ///< world rectangles: a leaf's cell, a box
   std::vector<Rect> right_boxes;
-  bool show_rays = true;             ///< false: a build figure (no ray in it)
+  bool show_rays = true;  ///< false: a build figure (no ray in it)
 
   bool marks_anything() const {
     return !wrong_nodes.empty() || !right_nodes.empty() || !wrong_stack.empty() ||
            !wrong_objects.empty() || !right_objects.empty() || !wrong_boxes.empty() ||
            !right_boxes.empty();
   }
-  bool empty() const { return !marks_anything() && exercise.empty() && student.empty() && show_rays; }
+  bool empty() const {
+    return !marks_anything() && exercise.empty() && student.empty() && show_rays;
+  }
 };
 
 /// The file name of step `number` (from 1) of `count` without extension:
@@ -119,8 +121,7 @@ DisplayList draw_tree_figure(const Scene& scene, const TreeModel& tree, const Th
                              const TextMeasurer& measurer, const MistakeMarks& mistake = {});
 DisplayList draw_point_query_figure(const Scene& scene, const TreeModel& tree, Vec2 point,
                                     const TreePointQuery& query, const Theme& theme,
-                                    const TextMeasurer& measurer,
-                                    const MistakeMarks& mistake = {});
+                                    const TextMeasurer& measurer, const MistakeMarks& mistake = {});
 
 // --- as files -------------------------------------------------------------------
 
