@@ -75,8 +75,11 @@ if(SCENETREE_BUILD_RENDER)
   file(GLOB SCENETREE_GRADE_TESTS CONFIGURE_DEPENDS grade/*.cpp)
   if(SCENETREE_GRADE_TESTS)
     add_executable(scenetree-grade-tests ${SCENETREE_GRADE_TESTS})
-    target_link_libraries(scenetree-grade-tests PRIVATE scenetree_grade GTest::gtest_main
-      scenetree_warnings)
+    # Cairo: the figures' pixels, read back from their PNGs.
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(CAIRO_T REQUIRED IMPORTED_TARGET cairo)
+    target_link_libraries(scenetree-grade-tests PRIVATE scenetree_grade PkgConfig::CAIRO_T
+      GTest::gtest_main scenetree_warnings)
     target_compile_definitions(scenetree-grade-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     scenetree_precompile(scenetree-grade-tests <gtest/gtest.h> <nlohmann/json.hpp>)
     scenetree_unity(scenetree-grade-tests

@@ -115,7 +115,7 @@ render::DisplayList draw_figure(const Figure& f, const render::Theme& theme,
   if (f.volumes) return render::draw_volume_pages({*f.volumes}, theme, measurer);
   if (f.graph && f.evaluation)
     return render::draw_scenegraph_figure(*f.graph, *f.evaluation, render::GraphView::overview,
-                                          theme, measurer);
+                                          theme, measurer, f.mistake);
   if (f.trace) return render::draw_step(*f.trace, f.step, theme, measurer, f.mistake);
   if (f.tree && f.point)
     return render::draw_point_query_figure(f.scene, *f.tree, *f.point,

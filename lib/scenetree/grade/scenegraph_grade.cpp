@@ -297,11 +297,14 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
   // shape in place with no transformation above it, where the reference
   // places its part by one, is modelled in world coordinates (half its share).
   std::vector<std::string> in_world;
+  std::vector<int> in_world_nodes;
   for (std::size_t i = 0; i < n_want; ++i) {
     if (match[i] < 0) continue;
     const Drawable& h = have.drawables[static_cast<std::size_t>(match[i])];
-    if (is_identity(h.matrix) && !is_identity(want.drawables[i].matrix))
+    if (is_identity(h.matrix) && !is_identity(want.drawables[i].matrix)) {
       in_world.push_back(node_name(g, h.node));
+      in_world_nodes.push_back(h.node);
+    }
   }
   const double denominator = static_cast<double>(std::max<std::size_t>({n_want, n_have, 1}));
   const double geometry =
@@ -311,8 +314,10 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
                             static_cast<double>(std::max<std::size_t>(n_want, 1));
 
   // Feedback: the first reference shape missing, then a shape drawn where none
-  // should be, then the first wrong appearance.
+  // should be, then the first wrong appearance. The figures mark its node:
+  // the student's in their graph, the right one in the reference's.
   std::optional<Mistake> first;
+  std::vector<int> wrong_in_given, right_in_expected;
   for (std::size_t i = 0; i < n_want && !first; ++i) {
     if (match[i] >= 0) continue;
     const Drawable& w = want.drawables[i];
@@ -330,6 +335,7 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
              "): a missing shape, or a wrong transformation above it.",
          "Žádná vykreslená geometrie neleží tam, kde vzorové řešení kreslí " + name +
              " (ve světě " + at_cs + "): geometrie chybí nebo je nad ní špatná transformace."}};
+    right_in_expected = {w.node};
   }
   for (std::size_t j = 0; j < n_have && !first; ++j) {
     if (used[j]) continue;
@@ -346,6 +352,7 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
         {"Your shape " + name + " is drawn at " + at + ", where the reference draws nothing.",
          "Vaše geometrie " + name + " se vykreslí v " + at_cs +
              ", kde vzorové řešení nic nekreslí."}};
+    wrong_in_given = {d.node};
   }
   for (std::size_t i = 0; i < n_want && !first; ++i) {
     if (match[i] < 0) continue;
@@ -365,6 +372,8 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
          "Vaše geometrie " + name + " se vykreslí s: " + appearance_text(h.appearance, true) +
              "; má mít: " + appearance_text(w.appearance, true) +
              " (platí poslední nalezená hodnota nad ním)."}};
+    wrong_in_given = {h.node};
+    right_in_expected = {w.node};
   }
 
   std::optional<Mistake> world_mistake;
@@ -390,6 +399,9 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
              "transformací (" +
              (one ? "dostane" : "dostanou") + " jen polovinu svého podílu bodů za umístění)."}};
     if (!first) first = world_mistake;
+    for (int node : in_world_nodes)
+      if (std::find(wrong_in_given.begin(), wrong_in_given.end(), node) == wrong_in_given.end())
+        wrong_in_given.push_back(node);
   }
   const std::string local_en =
       in_world.empty() ? std::string()
@@ -458,10 +470,12 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
     expected.name = gx.exercise.id + "-expected";
     expected.graph = ref;
     expected.evaluation = want;
+    expected.mistake.right_nodes = right_in_expected;
     Figure given;
     given.name = gx.exercise.id + "-given";
     given.graph = g;
     given.evaluation = have;
+    given.mistake.wrong_nodes = wrong_in_given;
     result.figures.push_back(std::move(expected));
     result.figures.push_back(std::move(given));
   } else {
@@ -679,6 +693,16 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
   // states, the drawn shapes. The first is the report's first mistake.
   std::vector<Mistake> mistakes;
   std::optional<Mistake> first;
+  // The figure marks the node of the report's first mistake: the one the
+  // student wrote (wrong) and the one the step should have (right).
+  std::string marked_wrong, marked_right;
+  bool marked = false;
+  const auto mark = [&](const std::string& wrong, const std::string& right) {
+    if (marked) return;
+    marked = true;
+    marked_wrong = wrong;
+    marked_right = right;
+  };
   // The first place where the orders part. Steps are numbered as the frames
   // number them: step 1 is the start, the first node entered step 2.
   for (std::size_t k = 0; k < std::max(ref.size(), got.size()) && !first; ++k) {
@@ -686,6 +710,7 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
         ref[k].node == got[k].node)
       continue;
     const std::string number = std::to_string(k + 2);
+    mark(k < got.size() ? got[k].node : "", k < ref.size() ? ref[k].node : "");
     if (k >= got.size()) {
       first = Mistake{gx.exercise.id,
                       static_cast<int>(k) + 2,
@@ -733,6 +758,7 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     stacks_right += transforms;
     stacks_right += state;
     if (transforms && state) continue;
+    mark(s.node, "");
     if (first) mistakes.push_back(*first);
     first.reset();
     const std::string number = std::to_string(j + 2);  // as the frames: 1 is the start
@@ -888,6 +914,15 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     expected.name = gx.exercise.id + "-expected";
     expected.graph = g;
     expected.evaluation = e;
+    const auto index_of = [&](const std::string& name) {
+      if (name.empty()) return -1;
+      for (int i = 0; i < g.size(); ++i)
+        if (node_name(g, i) == name) return i;
+      return g.find(name);
+    };
+    if (const int i = index_of(marked_wrong); i >= 0 && marked_wrong != marked_right)
+      expected.mistake.wrong_nodes = {i};
+    if (const int i = index_of(marked_right); i >= 0) expected.mistake.right_nodes = {i};
     result.figures.push_back(std::move(expected));
   } else {
     result.feedback.push_back(

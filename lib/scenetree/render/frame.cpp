@@ -224,36 +224,6 @@ void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1)
   pen.stroke();
 }
 
-// Draws the header: bold text on the left, plain text after it, `right` at
-// the right end; the left part shrinks when the line is too long.
-// `reserved`: the width already taken at the right end (a legend).
-void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
-                 const std::string& rest, const std::string& right, double reserved = 0) {
-  const Group group(canvas, "header");
-  TextStyle style = frame_header_style(theme);
-  TextStyle right_style = style;
-  right_style.size = theme.font_size * 0.95;
-  right_style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.3);
-  Box r{box.right(), box.y, 0, 0};
-  if (!right.empty())
-    r = canvas.draw_text(escape_markup(right), right_style, box.right() - reserved, box.cy(), 1,
-                         0.5);
-  const std::string markup = "<b>" + bold + "</b>" + (rest.empty() ? "" : "     " + rest);
-  const double room = box.w - r.w - reserved - 16;
-  Box size = canvas.measure(markup, style);
-  if (size.w > room && size.w > 0) style.size *= std::max(0.6, room / size.w);
-  canvas.draw_text(markup, style, box.x, box.cy(), 0, 0.5);
-}
-
-// A grader's figure names the exercise and the student before its own title:
-// "KD1 · Jan Novák · Step 4 / 12".
-std::string mistake_title(const MistakeMarks& mistake, const std::string& title) {
-  std::string out;
-  for (const std::string* part : {&mistake.exercise, &mistake.student})
-    if (!part->empty()) out += escape_markup(*part) + "  \xC2\xB7  ";
-  return out + title;
-}
-
 void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
                 const FrameLayout& layout, int index, const MistakeMarks& mistake = {}) {
   draw_background(canvas, theme);
@@ -459,12 +429,11 @@ DisplayList scene_and_tree_figure(const Scene& scene, const TreeModel& tree,
   const Box header{m, m, theme.width - 2 * m, canvas.measure("X", frame_header_style(theme)).h + 4};
   // A grader's figure is titled by the exercise and the student, not by the
   // scene's name.
-  const bool named = !mistake.exercise.empty() || !mistake.student.empty();
-  std::string title = mistake_title(mistake, "");
-  if (named) title.resize(title.size() - std::string("  \xC2\xB7  ").size());
+  const std::string title = mistake_title(mistake, "");
   draw_header(
       canvas, theme, header,
-      named ? title : escape_markup(scene.name.empty() ? to_string(tree.structure) : scene.name),
+      !title.empty() ? title
+                     : escape_markup(scene.name.empty() ? to_string(tree.structure) : scene.name),
       escape_markup(summary), "",
       mistake.marks_anything() ? draw_mistake_legend(canvas, theme, header.right(), header.cy()).w
                                : 0);
@@ -553,6 +522,37 @@ DisplayList draw_point_query_figure(const Scene& scene, const TreeModel& tree, V
 }
 
 namespace detail {
+
+// Draws the header: bold text on the left, plain text after it, `right` at
+// the right end; the left part shrinks when the line is too long.
+// `reserved`: the width already taken at the right end (a legend).
+void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
+                 const std::string& rest, const std::string& right, double reserved) {
+  const Group group(canvas, "header");
+  TextStyle style = frame_header_style(theme);
+  TextStyle right_style = style;
+  right_style.size = theme.font_size * 0.95;
+  right_style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.3);
+  Box r{box.right(), box.y, 0, 0};
+  if (!right.empty())
+    r = canvas.draw_text(escape_markup(right), right_style, box.right() - reserved, box.cy(), 1,
+                         0.5);
+  const std::string markup = "<b>" + bold + "</b>" + (rest.empty() ? "" : "     " + rest);
+  const double room = box.w - r.w - reserved - 16;
+  Box size = canvas.measure(markup, style);
+  if (size.w > room && size.w > 0) style.size *= std::max(0.6, room / size.w);
+  canvas.draw_text(markup, style, box.x, box.cy(), 0, 0.5);
+}
+
+// A grader's figure names the exercise and the student before its own title:
+// "KD1 · Jan Novák · Step 4 / 12".
+std::string mistake_title(const MistakeMarks& mistake, const std::string& title) {
+  std::string out;
+  for (const std::string& part :
+       {escape_markup(mistake.exercise), escape_markup(mistake.student), title})
+    if (!part.empty()) out += (out.empty() ? "" : "  \xC2\xB7  ") + part;
+  return out;
+}
 
 Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, double right, double cy) {
   const Group group(canvas, "legend");

@@ -136,6 +136,15 @@ std::string objects_tested_text(const Theme& theme, const std::vector<ObjectTest
 
 /// The label of a node as the diagrams draw it ("?" for a bad id).
 std::string node_label(const TreeModel& tree, int node);
+/// A figure's header line: `bold` (markup) on the left, `rest` (markup)
+/// after it, `right` (plain) at the right end, `reserved` points left free
+/// there (a legend); the left part shrinks when the line is too long.
+void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
+                 const std::string& rest, const std::string& right, double reserved = 0);
+/// A grader's figure names the exercise and the student before its own
+/// title (markup): "KD1 · Jan Novák · Step 4 / 12".
+std::string mistake_title(const MistakeMarks& mistake, const std::string& title);
+
 /// A grader's figure: the legend of its two colours ("your answer" in the
 /// mistake's colour, "right" dashed) ending at `right`, centred on `cy`;
 /// returns the box it took.

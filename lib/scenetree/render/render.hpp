@@ -84,12 +84,14 @@ enum class Format { svg, png, pdf };
 struct MistakeMarks {
   std::string exercise;          ///< "KD1"
   std::string student;           ///< as the submission names them
-  std::vector<int> wrong_nodes;  ///< tree nodes: ringed in the diagram
+  std::vector<int> wrong_nodes;  ///< tree nodes (a scene graph's nodes): ringed in the diagram
   std::vector<int> right_nodes;
   std::vector<int> wrong_stack;    ///< positions in the stack drawn (0 = bottom)
   std::vector<int> wrong_objects;  ///< scene objects: outlined in the scene
   std::vector<int> right_objects;
-  std::vector<Rect> wrong_boxes;  ///< world rectangles: a leaf's cell, a box
+  /// World rectangles (a box as written); where given, the scene draws
+  /// them instead of the nodes' cells of the same colour.
+  std::vector<Rect> wrong_boxes;
   std::vector<Rect> right_boxes;
   bool show_rays = true;  ///< false: a build figure (no ray in it)
 

@@ -990,8 +990,10 @@ void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& sce
       pen.set_line_join(LineJoin::round);
       pen.set_dash(is_wrong ? std::vector<double>{} : std::vector<double>{7, 4});
       pen.set_line_width(is_wrong ? 3.4 : 2.8);
+      // A node with boxes of its own (a BVH's box as written) is drawn by them.
+      const bool by_boxes = !(is_wrong ? mistake->wrong_boxes : mistake->right_boxes).empty();
       for (int id : is_wrong ? mistake->wrong_nodes : mistake->right_nodes)
-        if (valid_node(id)) cell_path(id);
+        if (valid_node(id) && !by_boxes) cell_path(id);
       for (const Rect& r : is_wrong ? mistake->wrong_boxes : mistake->right_boxes)
         if (finite_rect(r)) rect_path(r);
       pen.stroke();

@@ -24,9 +24,10 @@ enum class GraphView {
 };
 
 /// A figure of the graph and its evaluation (made by evaluate(graph)).
+/// `mistake`: a grader's figure (the nodes are the graph's node indices).
 DisplayList draw_scenegraph_figure(const SceneGraph& graph, const Evaluation& evaluation,
-                                   GraphView view, const Theme& theme,
-                                   const TextMeasurer& measurer);
+                                   GraphView view, const Theme& theme, const TextMeasurer& measurer,
+                                   const MistakeMarks& mistake = {});
 /// One step of an evaluation trace; throws InputError when `step` is out of range.
 DisplayList draw_evaluation_step(const SceneGraph& graph, const Evaluation& evaluation,
                                  const EvaluationTrace& trace, int step, const Theme& theme,

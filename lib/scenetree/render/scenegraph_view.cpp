@@ -263,6 +263,7 @@ struct DiagramMarks {
   std::vector<int> stack;       ///< nodes entered and not left
   std::vector<char> done;       ///< per node: left earlier (faded)
   std::vector<char> drawn_now;  ///< per node: a shape that drew in this step
+  const MistakeMarks* mistake = nullptr;  ///< a grader's figure: wrong nodes ringed
 };
 
 double legend_height(const Theme& theme) {
@@ -551,6 +552,25 @@ void draw_diagram(const Canvas& canvas, const Theme& theme, const SceneGraph& gr
       s.alpha = fade ? 0.55 : 1;
       canvas.draw_text(escape_markup(diagram_label(graph, i, layout.max_chars)), s, b.cx(), b.cy(),
                        0.5, 0.5);
+    }
+  }
+  // A grader's figure: the right nodes ringed dashed, the student's wrong
+  // ones solid.
+  if (marks.mistake) {
+    for (const bool is_wrong : {false, true}) {
+      for (int i : is_wrong ? marks.mistake->wrong_nodes : marks.mistake->right_nodes) {
+        if (i < 0 || i >= count) continue;
+        const double grow = layout.font * 0.5;
+        const Box b = box(i);
+        kind_path(pen, graph.node(i).type,
+                  {b.x - grow, b.y - grow, b.w + 2 * grow, b.h + 2 * grow});
+        canvas.set_color(parse_color(is_wrong ? theme.mistake : theme.right));
+        const double dash[] = {line_w * 5, line_w * 3};
+        if (!is_wrong) pen.set_dash(dash);
+        pen.set_line_width(std::max(1.6, line_w * 3));
+        pen.stroke();
+        pen.set_dash({});
+      }
     }
   }
   draw_legend(canvas, theme, graph, layout.legend);
@@ -1281,21 +1301,6 @@ std::string semantics_text(const Theme& theme, Semantics s) {
                                 : tr(theme, "sequential semantics", "sekvenční sémantika");
 }
 
-void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const std::string& bold,
-                 const std::string& rest, const std::string& right) {
-  const Group group(canvas, "header");
-  TextStyle style = frame_header_style(theme);
-  TextStyle right_style = style;
-  right_style.size = theme.font_size * 0.95;
-  right_style.color = mix(parse_color(theme.text), {1, 1, 1}, 0.3);
-  const Box r = canvas.draw_text(escape_markup(right), right_style, box.right(), box.cy(), 1, 0.5);
-  const std::string markup = "<b>" + bold + "</b>" + (rest.empty() ? "" : "     " + rest);
-  const double room = box.w - r.w - 16;
-  const Box size = canvas.measure(markup, style);
-  if (size.w > room && size.w > 0) style.size *= std::max(0.6, room / size.w);
-  canvas.draw_text(markup, style, box.x, box.cy(), 0, 0.5);
-}
-
 void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
                 const Evaluation& evaluation, const EvaluationTrace& trace,
                 const FrameLayout& layout, int index) {
@@ -1363,11 +1368,13 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
 // Figures without steps: the diagram, the evaluated scene, both side by side
 
 void draw_graph_panel(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
-                      const Box& box, double max_scale = 1) {
+                      const Box& box, double max_scale = 1, const MistakeMarks* mistake = nullptr) {
   const double t = draw_panel_title(canvas, theme, tr(theme, "Scene graph", "Graf scény"), box);
   const DiagramLayout layout =
       layout_diagram(canvas, theme, graph, {box.x, box.y + t, box.w, box.h - t}, true, max_scale);
-  draw_diagram(canvas, theme, graph, layout, {});
+  DiagramMarks marks;
+  marks.mistake = mistake;
+  draw_diagram(canvas, theme, graph, layout, marks);
 }
 
 void draw_evaluated_panel(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
@@ -1379,10 +1386,11 @@ void draw_evaluated_panel(const Canvas& canvas, const Theme& theme, const SceneG
 }
 
 void draw_overview(const Canvas& canvas, const Theme& theme, const SceneGraph& graph,
-                   const Evaluation& evaluation, const Box& region) {
+                   const Evaluation& evaluation, const Box& region,
+                   const MistakeMarks* mistake = nullptr) {
   const Box left{region.x, region.y, region.w * 0.52, region.h};
   const Box right{left.right() + 16, region.y, region.right() - left.right() - 16, region.h};
-  draw_graph_panel(canvas, theme, graph, left);
+  draw_graph_panel(canvas, theme, graph, left, 1, mistake);
   draw_rule(canvas, right.x - 8, right.y, right.x - 8, right.bottom());
   draw_evaluated_panel(canvas, theme, graph, evaluation, right);
 }
@@ -1890,8 +1898,8 @@ std::string colour_hex(const std::string& colour, const std::string& fallback) {
 }
 
 DisplayList draw_scenegraph_figure(const SceneGraph& graph, const Evaluation& evaluation,
-                                   GraphView view, const Theme& theme,
-                                   const TextMeasurer& measurer) {
+                                   GraphView view, const Theme& theme, const TextMeasurer& measurer,
+                                   const MistakeMarks& mistake) {
   check_theme(theme);
   DisplayList list(theme.width, theme.height, theme.font, measurer);
   const Canvas canvas(list, theme.width, theme.height);
@@ -1907,22 +1915,28 @@ DisplayList draw_scenegraph_figure(const SceneGraph& graph, const Evaluation& ev
           : std::to_string(graph.size()) + " nodes, " + std::to_string(pointers) +
                 (pointers == 1 ? " pointer, " : " pointers, ") +
                 shapes_drawn_text(evaluation.drawables.size(), false);
+  // A grader's figure is titled by the exercise and the student.
+  const std::string title = mistake_title(mistake, "");
+  const bool legend = mistake.marks_anything();
   draw_header(canvas, theme, header,
-              escape_markup(graph.name().empty() ? tr(theme, "Scene graph", "Graf scény")
-                                                 : valid_utf8(graph.name())),
-              escape_markup(summary), semantics_text(theme, evaluation.semantics));
+              !title.empty()
+                  ? title
+                  : escape_markup(graph.name().empty() ? tr(theme, "Scene graph", "Graf scény")
+                                                       : valid_utf8(graph.name())),
+              escape_markup(summary), legend ? "" : semantics_text(theme, evaluation.semantics),
+              legend ? draw_mistake_legend(canvas, theme, header.right(), header.cy()).w : 0);
   draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
   const Box region{m, header.bottom() + 10, theme.width - 2 * m,
                    theme.height - m - header.bottom() - 10};
   switch (view) {
     case GraphView::graph:
-      draw_graph_panel(canvas, theme, graph, region);
+      draw_graph_panel(canvas, theme, graph, region, 1, mistake.empty() ? nullptr : &mistake);
       break;
     case GraphView::scene:
       draw_evaluated_panel(canvas, theme, graph, evaluation, region);
       break;
     case GraphView::overview:
-      draw_overview(canvas, theme, graph, evaluation, region);
+      draw_overview(canvas, theme, graph, evaluation, region, mistake.empty() ? nullptr : &mistake);
       break;
   }
   return list;
