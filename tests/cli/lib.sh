@@ -209,7 +209,7 @@ json_get() {
   "$PY" - "$1" "$2" <<'EOF'
 import json, sys
 d = json.load(open(sys.argv[1], encoding="utf-8"))
-v = eval(sys.argv[2], {"d": d, "len": len, "all": all, "any": any, "sorted": sorted})
+v = eval(sys.argv[2], {"d": d, "json": json, "len": len, "all": all, "any": any, "sorted": sorted})
 print(v if isinstance(v, str) else json.dumps(v, sort_keys=True))
 EOF
 }

@@ -119,10 +119,20 @@ J=$R/results/results.json
 expect_json_value "score" "$J" '[d["score"], d["max_score"]]' '[8.4, 10]'
 expect_json_value "visibility, everywhere" "$J" '[d["visibility"]] + sorted({t["visibility"] for t in d["tests"]})' '["after_published", "after_published"]'
 expect_json_value "the name as written" "$J" '"KD1 Jan Novák: 8.4 / 10 points" in d["output"]' true
-expect_json_value "the failing test explains the mistake" "$J" \
-  '[t["name"] for t in d["tests"] if t["status"] == "failed" and "P_2 lies before P_N" in t["output"]]' '["KD1: step 4"]'
+# By default a graded submission says where and why, not the answer.
+expect_json_value "the failing test says where and which rule" "$J" \
+  '[t["name"] for t in d["tests"] if t["status"] == "failed" and "the case is not right" in t["output"] and "by 6.2" in t["output"]]' '["KD1: step 4"]'
+expect_json_value "no answer before the release" "$J" '"P_2 lies before P_N" in json.dumps(d)' false
 expect_json_value "the figure in the failing test" "$J" \
   '[t["output_format"] for t in d["tests"] if "data:image/png;base64," in t["output"]]' '["html"]'
+
+CASE="gradescope: the released run gives the answer"
+R=$(gradescope_tree released KD1 "--reveal answer")
+cp "$TMP/novak.txt" "$R/submission/kd1.txt"
+run_gradescope "$R"
+J=$R/results/results.json
+expect_json_value "the failing test explains the mistake" "$J" \
+  '[t["name"] for t in d["tests"] if t["status"] == "failed" and "P_2 lies before P_N" in t["output"]]' '["KD1: step 4"]'
 expect_json_value "passed tests" "$J" 'len([t for t in d["tests"] if t["status"] == "passed"])' 5
 expect_json_value "the extra files are not graded" "$J" '"Graded" in d["output"]' false
 
@@ -222,11 +232,22 @@ cp "$TMP/photo.png" "$R/student/náčrt.png"
 run_prairielearn "$R"
 J=$R/results/results.json
 expect_json_value "score, gradable" "$J" '[d["gradable"], abs(d["score"] - 8.4 / 10) < 1e-15]' '[true, true]'
+expect_json_value "message: where the mistake is" "$J" '"the case is not right" in d["message"] and d["message"].startswith("KD1: 8.4 / 10 points.")' true
+expect_json_value "the failing test says where" "$J" \
+  '[t["name"] for t in d["tests"] if "the case is not right" in t["message"]]' '["KD1: step 4"]'
+expect_json_value "no answer before the release" "$J" '"P_2 lies before P_N" in json.dumps(d)' false
+expect_json_value "the student's own figure only" "$J" '[i["label"] for i in d["images"]]' '["KD1-step-04-given"]'
+check "the results are small (under 250 KB)" test "$(wc -c <"$J")" -lt 256000
+
+CASE="prairielearn: the released run gives the answer"
+R=$(prairielearn_tree released KD1 "--reveal answer")
+cp "$TMP/novak.txt" "$R/student/kd1.txt"
+run_prairielearn "$R"
+J=$R/results/results.json
 expect_json_value "message: the mistake" "$J" '"P_2 lies before P_N" in d["message"] and d["message"].startswith("KD1: 8.4 / 10 points.")' true
 expect_json_value "the failing test explains it" "$J" \
   '[t["name"] for t in d["tests"] if "P_2 lies before P_N" in t["message"]]' '["KD1: step 4"]'
 expect_json_value "the figures" "$J" '[i["label"] for i in d["images"]]' '["KD1-step-04", "KD1-step-04-given"]'
-check "the results are small (under 250 KB)" test "$(wc -c <"$J")" -lt 256000
 
 CASE="prairielearn: without images, Czech"
 R=$(prairielearn_tree noimages KD1 --no-images "--lang cs")

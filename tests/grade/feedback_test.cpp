@@ -691,6 +691,20 @@ TEST(Reveal, TheExerciseChoosesAndTheKeyIsChecked) {
   EXPECT_EQ(to_string(Reveal::score), "score");
 }
 
+TEST(Reveal, PointQueriesSayWhereAndTheRuleNotTheBodies) {
+  // QP1: the point lies in C alone; the student adds D and skips a node.
+  const GradeResult full = grade_text(load("QP1"), "1:\n3:\nC: test A\nresult C D\n");
+  const GradeResult where = revealed(full, Reveal::where);
+  const std::string en = all_feedback(where, false);
+  const std::string cs = all_feedback(where, true);
+  EXPECT_TRUE(has(en, "The result is not right: it is the bodies whose shapes hold the point."))
+      << en;
+  EXPECT_TRUE(has(cs, "Výsledek není správný")) << cs;
+  EXPECT_FALSE(has(en, "lies in C")) << en;
+  EXPECT_FALSE(has(en, "the right answer is shown after the deadline")) << en;  // real hints
+  EXPECT_TRUE(has(all_feedback(full, false), "lies in C, not C D")) << all_feedback(full, false);
+}
+
 TEST(Reveal, KindsWithoutHintsWithholdEverything) {
   // A scene graph's feedback has no hints yet: a general line stands in.
   const GradingExercise ex = load("SG4");

@@ -82,12 +82,14 @@ int run_grade(const GradeOptions& options) {
     }
   }
   // What the student may see: the right answer, where and why, or the score.
-  // The command line's --reveal, else the exercise's "reveal", else the
-  // answer (a lecturer grading a batch); the LMS scripts ask for "where"
-  // until the course releases the answers (docs/grading.md).
+  // The command line's --reveal, else the exercise's "reveal", else: for a
+  // submission graded in its LMS folder (--submission-dir, which the LMS
+  // scripts use) where and why, so that a student who may resubmit does not
+  // get the answers; for a lecturer's batch the answer (docs/grading.md).
   const std::string& chosen = !options.reveal.empty() ? options.reveal : ex.exercise.reveal;
-  const grade::Reveal reveal =
-      chosen.empty() ? grade::Reveal::answer : *grade::parse_reveal(chosen);
+  const grade::Reveal reveal = !chosen.empty() ? *grade::parse_reveal(chosen)
+                               : one_folder    ? grade::Reveal::where
+                                               : grade::Reveal::answer;
   for (grade::GradeResult& r : results) r = grade::revealed(r, reveal);
   grade::assign_file_names(results);
   if (!options.output.empty()) {
@@ -172,7 +174,8 @@ Run register_grade(CLI::App& app) {
   app.add_option("--reveal", options->reveal,
                  "What the feedback shows: answer (the right answer: a released run), where "
                  "(where each mistake is and why, not the answer) or score; default: the "
-                 "exercise's \"reveal\", else answer; the LMS scripts default to where")
+                 "exercise's \"reveal\", else where with --submission-dir (the LMS scripts), "
+                 "answer for submissions listed")
       ->check(CLI::IsMember({"answer", "where", "score"}));
   app.add_option("--visibility", options->visibility, "Gradescope: when students see the results")
       ->check(CLI::IsMember({"visible", "after_due_date", "after_published", "hidden"}));

@@ -95,6 +95,34 @@ Caption point_lies_in(Vec2 p, const std::string& want, bool given, const std::st
               (given ? got : std::string("(chybí)")) + "."};
 }
 
+// What Reveal::where says in place of the answer: where and which rule.
+Caption depth_first_rule() {
+  return {
+      "This is not the next node: the query goes depth first, the children of a node in "
+      "their order, into the volumes that hold the point only.",
+      "Tohle není další uzel: dotaz jde do hloubky, potomky uzlu v jejich pořadí, a jen do "
+      "obálek, které bod obsahují."};
+}
+
+Caption leaf_tests_rule(const std::string& node) {
+  return {"In leaf " + node +
+              " the bodies tested are not right: each body of a leaf reached is tested, once.",
+          "V listu " + node +
+              " se netestují správná tělesa: testuje se každé těleso dosaženého listu, jednou."};
+}
+
+Caption nodes_missing_rule() {
+  return {
+      "Steps are missing: the query has not yet visited every node whose volume holds the "
+      "point.",
+      "Kroky chybí: dotaz ještě nenavštívil všechny uzly, jejichž obálka bod obsahuje."};
+}
+
+Caption result_rule() {
+  return {"The result is not right: it is the bodies whose shapes hold the point.",
+          "Výsledek není správný: tvoří ho tělesa, jejichž tvar bod obsahuje."};
+}
+
 }  // namespace
 
 std::vector<PointStep> point_steps(const TreeModel& tree, const Scene& scene,
@@ -156,7 +184,13 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
   // The first difference, in order.
   std::size_t k = 0;
   while (k < m && k < n && same(ref[k], sub.steps[k])) ++k;
-  if (k > 0) g.feedback.push_back(steps_right(k));
+  // Every line with what Reveal::where shows of it (the line itself when it
+  // gives no answer away).
+  const auto say = [&](const Caption& line, std::optional<Caption> hint = std::nullopt) {
+    g.feedback.push_back(line);
+    g.hints.push_back(hint ? *hint : line);
+  };
+  if (k > 0) say(steps_right(k));
   auto step_json_of = [&](const PointStep& e) {
     json j = json::object();
     j["node"] = tree.nodes[static_cast<std::size_t>(e.node)].label;
@@ -178,31 +212,64 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
           if (node.label == s.node) return node.id;
         return -1;
       }();
-      if (k >= n)
+      std::optional<Caption> rule;  // the why without the answer, where it has one
+      if (k >= n) {
         mistake.why = query_over(volume, p);
-      else if (given < 0)
+      } else if (given < 0) {
         mistake.why = no_such_node(s.node);
-      else if (!node_holds(tree.nodes[static_cast<std::size_t>(given)], p))
+      } else if (!node_holds(tree.nodes[static_cast<std::size_t>(given)], p)) {
         mistake.why = point_not_held(volume, s.node, p);
-      else if (s.node != tree.nodes[static_cast<std::size_t>(ref[k].node)].label)
+      } else if (s.node != tree.nodes[static_cast<std::size_t>(ref[k].node)].label) {
         mistake.why = depth_first(tree.nodes[static_cast<std::size_t>(ref[k].node)].label);
-      else if (!tree.nodes[static_cast<std::size_t>(ref[k].node)].is_leaf())
+        rule = depth_first_rule();
+      } else if (!tree.nodes[static_cast<std::size_t>(ref[k].node)].is_leaf()) {
         mistake.why = inner_node_tests_nothing(s.node);
-      else
+      } else {
         mistake.why = leaf_tests(s.node, object_ids(scene, ref[k].tested));
-      g.feedback.push_back(step_wrong(k + 1, s.where, mistake.why));
+        rule = leaf_tests_rule(s.node);
+      }
+      g.first_mistake_hint = step_wrong(k + 1, s.where, rule ? *rule : mistake.why);
+      say(step_wrong(k + 1, s.where, mistake.why), g.first_mistake_hint);
     } else {
       mistake.got = nullptr;
       mistake.why =
           node_missing(volume, tree.nodes[static_cast<std::size_t>(ref[k].node)].label, p);
-      g.feedback.push_back(step_missing(k + 1, mistake.why));
+      g.first_mistake_hint = nodes_missing_rule();
+      say(step_missing(k + 1, mistake.why), g.first_mistake_hint);
     }
     g.first_mistake = mistake;
+    // The reference's query, the node the student wrote at that step marked
+    // beside the right one, and the bodies they tested wrongly or left out.
     Figure f;
     f.name = part.id + "-expected";
     f.tree = tree;
     f.scene = scene;
     f.point = p;
+    if (k < n) {
+      const int right_node = ref[k].node;
+      int written = -1;
+      if (k < m)
+        for (const TreeNode& node : tree.nodes)
+          if (node.label == sub.steps[k].node) written = node.id;
+      if (written != right_node) {
+        if (written >= 0) f.mistake.wrong_nodes = {written};
+        f.mistake.right_nodes = {right_node};
+      } else if (k < m) {
+        const std::vector<std::string> tested =
+            sub.steps[k].tested.value_or(std::vector<std::string>{});
+        for (const std::string& id : tested) {
+          const int o = scene.find(id);
+          if (o >= 0 &&
+              std::find(ref[k].tested.begin(), ref[k].tested.end(), o) == ref[k].tested.end())
+            f.mistake.wrong_objects.push_back(o);
+        }
+        for (int o : ref[k].tested)
+          if (std::find(tested.begin(), tested.end(),
+                        scene.objects[static_cast<std::size_t>(o)].id) == tested.end())
+            f.mistake.right_objects.push_back(o);
+        if (!f.mistake.marks_anything()) f.mistake.wrong_nodes = {written};
+      }
+    }
     g.figures.push_back(std::move(f));
   }
 
@@ -219,8 +286,10 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
                      round2(rubric.result),
                      result_output(result_ok, sub.has_result, want_text, got_text)});
   if (result_ok) g.score += rubric.result;
-  g.feedback.push_back(result_ok ? result_right(want_text)
-                                 : point_lies_in(p, want_text, sub.has_result, got_text));
+  if (result_ok)
+    say(result_right(want_text));
+  else
+    say(point_lies_in(p, want_text, sub.has_result, got_text), result_rule());
   return g;
 }
 
