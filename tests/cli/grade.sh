@@ -79,7 +79,7 @@ expect_png "$TMP/sd1/reference/kdtree-expected.png"
 for example in "KD1 xnovak01 xnovak01.txt" "SD1 xdvora02 sd1-cut-outside.txt" \
   "KD1 xnovak02 kd1-top-first.txt" "KD1 xnovak03 kd1-two-mistakes.txt" \
   "SD1 xdvora03 sd1-missing-reference.txt" "SG4 xnovak04 sg4-pointer-red.txt" \
-  "SG1 xnovak05 sg1-world-legs.json"; do
+  "SG1 xnovak05 sg1-world-legs.json" "KD1 xnovak06 kd1-own-tree.txt"; do
   set -- $example
   for lang in en cs; do
     CASE="docs: $1 $2 $lang"

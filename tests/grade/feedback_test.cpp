@@ -9,6 +9,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -599,6 +600,69 @@ TEST(SceneGraphFeedback, SG4EveryMistakeHasItsLine) {
 
 namespace scenetree::grade {
 namespace {
+
+// ===========================================================================
+// Point 6: KD1 on the student's own kD-tree
+
+std::string own_tree_submission() {
+  std::ifstream in(std::string(SCENETREE_SOURCE_DIR) + "/docs/examples/grading/kd1-own-tree.txt");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(OwnTree, Kd1OnTheStudentsOwnTreeIsGradedAgainstItsTraversal) {
+  const GradingExercise ex = load("KD1");
+  const GradeResult r = grade_text(ex, own_tree_submission());
+  // Every step right for that tree (the lecture's tree would have other
+  // steps: its root cut is at x = 5, this one's at x = 11).
+  EXPECT_EQ(r.score, 10) << all_feedback(r, false);
+  EXPECT_TRUE(has(all_feedback(r, false),
+                  "Your own kD-tree (line 11, column 1) keeps the lecture's rules; the steps "
+                  "are graded against its traversal."))
+      << all_feedback(r, false);
+  EXPECT_TRUE(has(all_feedback(r, true),
+                  "Váš vlastní kD-strom (řádek 11, sloupec 1) dodržuje pravidla přednášky"))
+      << all_feedback(r, true);
+  // The tree's rules are tests of their own, 20 % of the points.
+  const TestResult* stop = find_test(r, "kdtree: stop rule");
+  ASSERT_NE(stop, nullptr);
+  EXPECT_NEAR(stop->max_score, 0.67, 0.01);
+  EXPECT_EQ(find_test(r, "kdtree: match"), nullptr);  // any tree by the rules is right
+  // The same steps without the tree are graded against the lecture's tree.
+  std::string without = own_tree_submission();
+  without.erase(without.find("tree kdtree"));
+  EXPECT_LT(grade_text(ex, without).score, 6);
+}
+
+TEST(OwnTree, ATreeThatBreaksARuleCostsItsShareAndTheStepsFollowIt) {
+  std::string text = own_tree_submission();
+  // A leaf of two bodies at depth 1 (the stop rule: at most one body).
+  const std::size_t at = text.find("    y=3.5");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string::npos, "    C, B\n");
+  const GradeResult r = grade_text(load("KD1"), text);
+  const std::string en = all_feedback(r, false);
+  EXPECT_TRUE(has(en, "The steps are graded against the traversal of your own kD-tree")) << en;
+  const TestResult* stop = find_test(r, "kdtree: stop rule");
+  ASSERT_NE(stop, nullptr);
+  EXPECT_EQ(stop->score, 0);
+  ASSERT_TRUE(r.first_mistake);
+  // The figures: the student's tree with the leaf marked, and the frames of
+  // their tree's traversal.
+  bool tree_figure = false;
+  for (const Figure& f : r.figures) {
+    if (f.name == "kdtree-given") {
+      tree_figure = true;
+      EXPECT_FALSE(f.mistake.wrong_nodes.empty());
+    }
+    if (f.trace) {
+      ASSERT_TRUE(f.trace->tree.nodes.front().split);
+      EXPECT_EQ(f.trace->tree.nodes.front().split->at, 11);
+    }
+  }
+  EXPECT_TRUE(tree_figure);
+}
 
 // ===========================================================================
 // Point 9: what a student may see

@@ -393,7 +393,7 @@ void read_rubric(const json& value, const std::string& file, const std::string& 
   if (value.is_null()) return;
   const Reader at(value, file, pointer);
   const io::ObjectReader r(at, {"steps", "result", "extra_step", "reversed_stack", "cuts", "stop",
-                                "references", "match"});
+                                "references", "match", "own_tree"});
   auto take = [&](const char* key, double& out) {
     if (auto v = r.optional(key)) {
       out = v->number_at_least(0);
@@ -408,6 +408,7 @@ void read_rubric(const json& value, const std::string& file, const std::string& 
   take("stop", rubric.stop);
   take("references", rubric.references);
   take("match", rubric.match);
+  take("own_tree", rubric.own_tree);
 }
 
 void fill_defaults(Part& part) {
@@ -423,6 +424,8 @@ void fill_defaults(Part& part) {
       r.result = std::max(0.0, p - r.steps);
     }
     part.points = r.steps + r.result;
+    if (r.own_tree < 0) r.own_tree = 0.2 * part.points;
+    r.own_tree = std::min(r.own_tree, part.points);
   } else {
     const bool quad = detail::structure_of_kind(part.kind) == StructureKind::quadtree;
     double* all[] = {&r.cuts, &r.stop, &r.references, &r.match};
@@ -649,7 +652,17 @@ GradeResult grade_unbalanced(const GradingExercise& gx, const Submission& sub) {
   for (const Part& part : gx.parts) {
     detail::PartGrade g;
     if (is_traversal(part.kind)) {
-      g = detail::grade_traversal(gx, part, sub);
+      // A kD-tree or quadtree of the student's own, written with the steps.
+      const std::optional<StructureKind> structure = detail::structure_of_kind(part.kind);
+      const SubmittedTree* own = nullptr;
+      if (structure == StructureKind::kdtree || structure == StructureKind::quadtree)
+        for (std::size_t i = 0; i < sub.trees.size() && !own; ++i)
+          if (!tree_used[i] && sub.trees[i].structure == structure) {
+            own = &sub.trees[i];
+            tree_used[i] = true;
+          }
+      g = own ? detail::grade_traversal_on_own_tree(gx, part, sub, *own)
+              : detail::grade_traversal(gx, part, sub);
     } else if (is_point_query(part.kind)) {
       g = detail::grade_point_query(gx, part, sub);
     } else {

@@ -53,6 +53,10 @@ struct Rubric {
   double stop = -1;        ///< the stop rule (max_depth, max_objects); default 20 %
   double references = -1;  ///< every body in every leaf it reaches, no other; default 20 %
   double match = -1;       ///< the comparison with the reference; default 40 %
+  /// A traversal on the student's own tree (a `tree` block in the
+  /// submission): the tree's rules; default 20 % (the steps and the result
+  /// share the rest in their proportion).
+  double own_tree = -1;
 };
 
 /// The reference of one part: the trace of a traversal or the tree of a build.

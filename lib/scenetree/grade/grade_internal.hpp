@@ -179,12 +179,24 @@ Caption result_right(const std::string& want);
 // The graders of the kinds of answer
 
 /// traversal.cpp: step by step against the reference trace, then the result.
-PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub);
+/// `trace`: the trace to grade against (the student's own tree's), else the
+/// part's reference.
+PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub,
+                          const Trace* trace = nullptr);
 
 /// subdivision_build.cpp: a kD-tree or quadtree by its rules, then against
 /// the reference (node by node, or measured against the lecture's answer).
+/// `rules_only`: every tree that keeps the rules is right (a traversal's own
+/// tree): no comparison with the reference.
 PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
-                                  const SubmittedTree* given);
+                                  const SubmittedTree* given, bool rules_only = false);
+
+/// subdivision_build.cpp: a traversal on the student's own kD-tree or
+/// quadtree (a `tree` block in the traversal's submission): the tree by the
+/// lecture's rules for the rubric's `own_tree` share, then the steps and the
+/// result against the traversal of that tree for the rest.
+PartGrade grade_traversal_on_own_tree(const GradingExercise& gx, const Part& part,
+                                      const Submission& sub, const SubmittedTree& own);
 
 /// bvh_build.cpp: by its rules, then the grouping's quality against the reference.
 PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const SubmittedTree* given);

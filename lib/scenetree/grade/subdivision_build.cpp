@@ -12,6 +12,7 @@
 #include <scenetree/grade/structures.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/structures/quadtree.hpp>
+#include <scenetree/structures/registry.hpp>
 #include <scenetree/trace/captions.hpp>
 
 namespace scenetree::grade::detail {
@@ -40,6 +41,28 @@ std::string node_text(const SubmittedTree& t, int i, bool cs = false) {
 // ===========================================================================
 // Wording: the rules a subdivision breaks and how it differs from the
 // reference, in English and Czech side by side
+
+Caption own_tree_keeps_rules(const std::string& part_id, const std::string& where) {
+  return {"Your own " + part_name(part_id, false) + " (" + where +
+              ") keeps the lecture's rules; the steps are graded against its traversal.",
+          "Váš vlastní " + part_name(part_id, true) + " (" + where_cs(where) +
+              ") dodržuje pravidla přednášky; kroky se hodnotí podle jeho procházení."};
+}
+
+Caption own_tree_graded_against(const std::string& part_id, const std::string& where) {
+  return {"The steps are graded against the traversal of your own " + part_name(part_id, false) +
+              " (" + where + ").",
+          std::string("Kroky se hodnotí podle procházení vašeho vlastního ") +
+              (part_id == "quadtree" ? "kvadrantového (kvadratického) stromu" : "kD-stromu") +
+              " (" + where_cs(where) + ")."};
+}
+
+Caption own_tree_not_traced(const std::string& part_id) {
+  return {"Your own " + part_name(part_id, false) +
+              " cannot be traversed; the steps are graded against the lecture's tree.",
+          "Váš vlastní " + part_name(part_id, true) +
+              " nelze procházet; kroky se hodnotí podle stromu z přednášky."};
+}
 
 Caption missing_tree_output(const std::string& part_id) {
   return {"no " + part_name(part_id, false) + " in the submission",
@@ -237,7 +260,7 @@ std::vector<int> bodies_reaching(const Scene& scene, const Rect& cell) {
 // Grading a part
 
 PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
-                                  const SubmittedTree* given) {
+                                  const SubmittedTree* given, bool rules_only) {
   PartGrade g;
   const io::Exercise& ex = gx.exercise;
   const Scene& scene = ex.scene;
@@ -352,7 +375,9 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
   // Then the comparison with the reference.
   std::optional<Violation> differ;
   double match_fraction = 0;
-  if (part.model_tree) {
+  if (rules_only) {
+    // Any tree that keeps the rules is right: nothing to compare.
+  } else if (part.model_tree) {
     // Many answers are right: measure against the lecture's answer.
     // The student's tree is measured by its cuts: every leaf with the bodies
     // that reach into its cell, so that a wrong reference (the references
@@ -425,7 +450,7 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
     const std::size_t total = std::max(ref.nodes.size(), t.nodes.size());
     match_fraction = total > 0 ? static_cast<double>(matched) / static_cast<double>(total) : 1;
   }
-  {
+  if (!rules_only) {
     const bool full = match_fraction >= 1 - 1e-12;
     g.tests.push_back({part.id + ": match", round2(rubric.match * match_fraction),
                        round2(rubric.match),
@@ -477,8 +502,68 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
     add_build_mistake(g, part, where, *worst, rule, std::move(expected_figure), m, scene,
                       std::move(marks));
   } else {
-    g.feedback.push_back(tree_right(part.id));
+    g.feedback.push_back(rules_only ? own_tree_keeps_rules(part.id, t.where) : tree_right(part.id));
     g.hints.push_back(g.feedback.back());
+  }
+  return g;
+}
+
+PartGrade grade_traversal_on_own_tree(const GradingExercise& gx, const Part& part,
+                                      const Submission& sub, const SubmittedTree& own) {
+  const io::Exercise& ex = gx.exercise;
+  const StructureKind structure = own.structure.value_or(StructureKind::kdtree);
+  const bool quad = structure == StructureKind::quadtree;
+  const Trace& lecture = part.reference.trace ? *part.reference.trace : *solve_part(gx, part).trace;
+  const double share = std::clamp(part.rubric.own_tree, 0.0, part.points);
+  const double keep = part.points > 0 ? (part.points - share) / part.points : 0;
+
+  // The tree, by the rules SD1's build keeps (cuts inside their cells, the
+  // axes alternating, the stop rule, the references), for its share.
+  Part build;
+  build.id = to_string(structure);
+  build.kind = build.id + "-build";
+  build.params = part.params;
+  build.points = share;
+  build.rubric.cuts = quad ? 0 : share / 3;
+  build.rubric.stop = quad ? share / 2 : share / 3;
+  build.rubric.references = quad ? share / 2 : share / 3;
+  build.rubric.match = 0;
+  build.model_tree = lecture.tree;
+  PartGrade g = grade_subdivision_build(gx, build, &own, true);
+  if (g.first_mistake) {
+    g.feedback.push_back(own_tree_graded_against(build.id, own.where));
+    g.hints.push_back(g.feedback.back());
+  }
+
+  // The steps and the result against the traversal of the student's tree
+  // (its leaves with the bodies the student listed), for the rest.
+  Part traversal = part;
+  for (double* v : {&traversal.rubric.steps, &traversal.rubric.result, &traversal.rubric.extra_step,
+                    &traversal.rubric.reversed_stack})
+    if (*v > 0) *v *= keep;
+  traversal.points = part.points - share;
+  const TreeModel tree = model_of(own, ex.scene, lecture.tree.bounds);
+  std::optional<Trace> trace;
+  try {
+    const TraversalOptions options{part.params.mode, part.params.mailbox};
+    // Every leaf as written: the bodies the student listed.
+    const std::vector<bool> listed(tree.nodes.size(), true);
+    trace = structure_from_model(tree, ex.scene, listed).trace(ex.scene, lecture.ray, options);
+  } catch (const InputError&) {
+    // A tree the structures cannot take: the lecture's tree, said so.
+    g.feedback.push_back(own_tree_not_traced(build.id));
+    g.hints.push_back(g.feedback.back());
+  }
+  PartGrade t = grade_traversal(gx, traversal, sub, trace ? &*trace : nullptr);
+  g.score += t.score;
+  for (TestResult& x : t.tests) g.tests.push_back(std::move(x));
+  g.hints.resize(g.feedback.size());
+  for (auto& h : t.hints) g.hints.push_back(std::move(h));
+  for (Caption& c : t.feedback) g.feedback.push_back(std::move(c));
+  for (Figure& f : t.figures) g.figures.push_back(std::move(f));
+  if (!g.first_mistake && t.first_mistake) {
+    g.first_mistake = std::move(t.first_mistake);
+    g.first_mistake_hint = std::move(t.first_mistake_hint);
   }
   return g;
 }

@@ -543,10 +543,12 @@ render::MistakeMarks step_marks(const TraceStep& theirs, const TraceStep& right)
 // ===========================================================================
 // Grading a part
 
-PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub) {
+PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Submission& sub,
+                          const Trace* own_trace) {
   PartGrade g;
-  const Trace trace =
-      part.reference.trace ? *part.reference.trace : reference_trace(gx.exercise, part);
+  const Trace trace = own_trace              ? *own_trace
+                      : part.reference.trace ? *part.reference.trace
+                                             : reference_trace(gx.exercise, part);
   std::vector<Expected> ref;
   for (const TraceStep& s : trace.steps)
     if (s.action == StepAction::inner || s.action == StepAction::leaf ||
@@ -682,7 +684,8 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
     g.hints.push_back(hint ? *hint : line);
   };
   if (reversed) say(stacks_reversed(reversed_cost));
-  const std::size_t right_before = first ? *first : steps.size();
+  // Steps beyond the end of the traversal are not right ones.
+  const std::size_t right_before = first ? *first : std::min(steps.size(), n);
   if (start_diff) {
     g.first_mistake = Mistake{part.id,         0,
                               start_where,     start_diff->expected,
