@@ -769,17 +769,25 @@ TEST(Reveal, PointQueriesSayWhereAndTheRuleNotTheBodies) {
   EXPECT_TRUE(has(all_feedback(full, false), "lies in C, not C D")) << all_feedback(full, false);
 }
 
-TEST(Reveal, KindsWithoutHintsWithholdEverything) {
-  // A scene graph's feedback has no hints yet: a general line stands in.
+TEST(Reveal, SceneGraphOrdersSayWhereAndWhichRule) {
+  // SG4: the pointer's copy of D drawn red (the right state is grey).
   const GradingExercise ex = load("SG4");
   std::string text = scenegraph_submission_to_text(solve(ex));
   const std::size_t grey = text.find("fill grey", text.find("enter D"));
   ASSERT_NE(grey, std::string::npos);
   text.replace(grey, 9, "fill red");
-  const GradeResult where = revealed(grade_text(ex, text), Reveal::where);
+  const GradeResult full = grade_text(ex, text);
+  const GradeResult where = revealed(full, Reveal::where);
   const std::string en = all_feedback(where, false);
-  EXPECT_TRUE(has(en, "the right answer is shown after the deadline")) << en;
+  const std::string cs = all_feedback(where, true);
+  EXPECT_TRUE(has(en, "the state is not right (the last value found above a node applies")) << en;
+  EXPECT_TRUE(has(cs, "stav není správně")) << cs;
   EXPECT_FALSE(has(en, "fill grey")) << en;
+  EXPECT_FALSE(has(en, "should be")) << en;
+  EXPECT_FALSE(has(en, "the right answer is shown after the deadline")) << en;
+  ASSERT_TRUE(where.first_mistake);
+  EXPECT_TRUE(has(where.first_mistake->why.en, "is not right")) << where.first_mistake->why.en;
+  EXPECT_TRUE(has(all_feedback(full, false), "grey")) << all_feedback(full, false);
 }
 
 }  // namespace

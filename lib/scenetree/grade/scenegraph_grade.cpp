@@ -675,6 +675,8 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     const Caption why{"The submission could not be read: " + error.message(),
                       "Odevzdání nelze přečíst: " + error.message()};
     result.feedback.push_back(why);
+    result.hints.resize(result.feedback.size() - 1);
+    result.hints.push_back(why);  // where it failed gives no answer away
     add_test(result, "order", 0, result.max_score, why);
     result.first_mistake = Mistake{gx.exercise.id, 0, "/order", nullptr, nullptr, why};
     return;
@@ -693,6 +695,9 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
   // states, the drawn shapes. The first is the report's first mistake.
   std::vector<Mistake> mistakes;
   std::optional<Mistake> first;
+  // Per mistake, what Reveal::where shows: where and which rule.
+  std::vector<Caption> mistake_hints;
+  std::optional<Caption> first_hint;
   // The figure marks the node of the report's first mistake: the one the
   // student wrote (wrong) and the one the step should have (right).
   std::string marked_wrong, marked_right;
@@ -719,6 +724,8 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                       nullptr,
                       {"Step " + number + " is missing: " + step_text(ref[k], false) + ".",
                        "Chybí krok " + number + ": " + step_text(ref[k], true) + "."}};
+      first_hint = Caption{"Step " + number + " is missing: the evaluation is not over yet.",
+                           "Chybí krok " + number + ": vyhodnocení ještě nekončí."};
     } else if (k >= ref.size()) {
       first = Mistake{gx.exercise.id,
                       static_cast<int>(k) + 2,
@@ -729,6 +736,7 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                            ") comes after the evaluation has ended.",
                        "Krok " + number + " (" + step_text(got[k], true) +
                            ") následuje po konci vyhodnocení."}};
+      first_hint = first->why;
     } else {
       first = Mistake{gx.exercise.id,
                       static_cast<int>(k) + 2,
@@ -743,6 +751,12 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                            step_text(got[k], true) +
                            " (do hloubky, potomci zleva doprava; ukazatel vyhodnotí svůj cíl na "
                            "svém místě)."}};
+      first_hint = Caption{"Step " + number + " (" + got[k].where +
+                               "): this is not the step that comes next (depth first, children "
+                               "left to right; a pointer evaluates its target at its own place).",
+                           "Krok " + number + " (" + where_cs(got[k].where) +
+                               "): tohle není krok, který následuje (do hloubky, potomci zleva "
+                               "doprava; ukazatel vyhodnotí svůj cíl na svém místě)."};
     }
   }
 
@@ -759,8 +773,12 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     stacks_right += state;
     if (transforms && state) continue;
     mark(s.node, "");
-    if (first) mistakes.push_back(*first);
+    if (first) {
+      mistakes.push_back(*first);
+      mistake_hints.push_back(first_hint ? *first_hint : first->why);
+    }
     first.reset();
+    first_hint.reset();
     const std::string number = std::to_string(j + 2);  // as the frames: 1 is the start
     if (!transforms) {
       first = Mistake{
@@ -776,6 +794,12 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
            "Krok " + number + " (" + where_cs(s.where) + ", " + step_text(s, true) +
                "): zásobník transformací má být " + names_text(*r.transforms) +
                (s.transforms ? ", máte " + names_text(*s.transforms) : ", chybí") + "."}};
+      first_hint = Caption{"Step " + number + " (" + s.where + ", " + step_text(s, false) +
+                               "): the transformation stack is not right (a transformation stays "
+                               "on it from its node's entry to its exit).",
+                           "Krok " + number + " (" + where_cs(s.where) + ", " + step_text(s, true) +
+                               "): zásobník transformací není správně (transformace je na něm od "
+                               "vstupu do svého uzlu po jeho opuštění)."};
     } else if (!state) {
       Appearance want;
       if (!r.fill->empty()) want.fill = r.fill;
@@ -801,10 +825,20 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                            "): stav má být " + appearance_text(want, true) +
                            (s.state_given ? ", máte " + appearance_text(have, true) : ", chybí") +
                            "." + through.cs + " " + step.caption.cs}};
+      first_hint = Caption{"Step " + number + " (" + s.where + ", " + step_text(s, false) +
+                               "): the state is not right (the last value found above a node "
+                               "applies; a pointer's copy keeps its own place).",
+                           "Krok " + number + " (" + where_cs(s.where) + ", " + step_text(s, true) +
+                               "): stav není správně (platí poslední hodnota nalezená nad uzlem; "
+                               "kopie přes ukazatel má své vlastní místo)."};
     }
   }
-  if (first) mistakes.push_back(*first);
+  if (first) {
+    mistakes.push_back(*first);
+    mistake_hints.push_back(first_hint ? *first_hint : first->why);
+  }
   first.reset();
+  first_hint.reset();
   const double stacks = rubric.stacks * static_cast<double>(stacks_right) / (2 * steps);
 
   // The drawn shapes, in order.
@@ -821,8 +855,12 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     }
     drawn_right += right;
     if (right) continue;
-    if (first) mistakes.push_back(*first);
+    if (first) {
+      mistakes.push_back(*first);
+      mistake_hints.push_back(first_hint ? *first_hint : first->why);
+    }
     first.reset();
+    first_hint.reset();
     const std::string number = std::to_string(k + 1);
     if (k < ref_drawn.size()) {
       const DrawnEntry& r = ref_drawn[k];
@@ -863,6 +901,15 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                " má být " + r.shape + " s " + product +
                ", výplň: " + (r.fill->empty() ? "výchozí" : colour_words(*r.fill, true)) +
                ", světla " + lights + wrote_cs + "."}};
+      first_hint = Caption{
+          "Drawn shape " + number +
+              (k < got_drawn.size() ? " (" + got_drawn[k].where + ")" : std::string()) +
+              " is not right (its shape, the product of the transformations above it, its fill and "
+              "the lights that reach it).",
+          "Vykreslená geometrie " + number +
+              (k < got_drawn.size() ? " (" + where_cs(got_drawn[k].where) + ")" : std::string()) +
+              " není správně (její tvar, součin transformací nad ní, výplň a světla, která na ni "
+              "dosáhnou)."};
     } else {
       first =
           Mistake{gx.exercise.id,
@@ -873,10 +920,15 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                   {"Drawn shape " + number + " (" + got_drawn[k].shape +
                        ") is one more than the evaluation draws.",
                    "Vykreslená geometrie " + number + " (" + got_drawn[k].shape + ") je navíc."}};
+      first_hint = first->why;
     }
   }
-  if (first) mistakes.push_back(*first);
+  if (first) {
+    mistakes.push_back(*first);
+    mistake_hints.push_back(first_hint ? *first_hint : first->why);
+  }
   first.reset();
+  first_hint.reset();
   const double drawn =
       rubric.drawn * static_cast<double>(drawn_right) / static_cast<double>(n_drawn);
 
@@ -897,8 +949,11 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
   if (!mistakes.empty()) {
     // The first mistake, then every later one its own line (at most 5).
     constexpr std::size_t kLater = 5;
-    for (std::size_t k = 0; k < mistakes.size() && k <= kLater; ++k)
+    result.hints.resize(result.feedback.size());
+    for (std::size_t k = 0; k < mistakes.size() && k <= kLater; ++k) {
       result.feedback.push_back(mistakes[k].why);
+      result.hints.push_back(mistake_hints[k]);
+    }
     if (mistakes.size() > kLater + 1) {
       const std::size_t more = mistakes.size() - kLater - 1;
       result.feedback.push_back(
@@ -907,8 +962,10 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                (more == 1   ? " další chyba."
                 : more <= 4 ? " další chyby."
                             : " dalších chyb.")});
+      result.hints.push_back(result.feedback.back());
     }
     result.first_mistake = mistakes.front();
+    result.first_mistake_hint = mistake_hints.front();
     // The reference's graph and its evaluation, to read the right order from.
     Figure expected;
     expected.name = gx.exercise.id + "-expected";
@@ -928,6 +985,8 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     result.feedback.push_back(
         {"Right: every step, every stack and every drawn shape.",
          "Správně: každý krok, každý zásobník i každá vykreslená geometrie."});
+    result.hints.resize(result.feedback.size() - 1);
+    result.hints.push_back(result.feedback.back());
   }
   result.score = round2(std::clamp(order + stacks + drawn, 0.0, result.max_score));
 }
