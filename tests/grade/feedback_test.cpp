@@ -769,6 +769,28 @@ TEST(Reveal, PointQueriesSayWhereAndTheRuleNotTheBodies) {
   EXPECT_TRUE(has(all_feedback(full, false), "lies in C, not C D")) << all_feedback(full, false);
 }
 
+TEST(Reveal, VolumesAndBuiltGraphsSayWhereWithoutTheAnswer) {
+  // BVC1: an OBB larger than the least one: where says it is not the least,
+  // not how large the least is.
+  const auto read = [](const std::string& name) {
+    return read_submission(std::string(SCENETREE_SOURCE_DIR) + "/docs/examples/grading/" + name);
+  };
+  const GradeResult bvc = grade_submission(load("BVC1"), read("bvc1-xnovak01.txt"));
+  const std::string full = all_feedback(bvc, false);
+  const std::string en = all_feedback(revealed(bvc, Reveal::where), false);
+  EXPECT_TRUE(has(full, "exceeds the least 30")) << full;
+  EXPECT_TRUE(has(en, "B: the OBB (line 12, column 1) encloses the shape, but it is not the least"))
+      << en;
+  EXPECT_FALSE(has(en, "30")) << en;
+  EXPECT_FALSE(has(en, "the right answer is shown after the deadline")) << en;
+  EXPECT_TRUE(has(all_feedback(revealed(bvc, Reveal::where), true), "není nejmenší"));
+  // SG1: shapes in world coordinates are said at every level (where and why).
+  const GradeResult sg1 = grade_submission(load("SG1"), read("sg1-world-legs.json"));
+  const std::string sg = all_feedback(revealed(sg1, Reveal::where), false);
+  EXPECT_TRUE(has(sg, "written in world coordinates")) << sg;
+  EXPECT_FALSE(has(sg, "the right answer is shown after the deadline")) << sg;
+}
+
 TEST(Reveal, SceneGraphOrdersSayWhereAndWhichRule) {
   // SG4: the pointer's copy of D drawn red (the right state is grey).
   const GradingExercise ex = load("SG4");

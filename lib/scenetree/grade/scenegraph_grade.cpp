@@ -317,6 +317,7 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
   // should be, then the first wrong appearance. The figures mark its node:
   // the student's in their graph, the right one in the reference's.
   std::optional<Mistake> first;
+  std::optional<Caption> first_hint;  // what Reveal::where says of it
   std::vector<int> wrong_in_given, right_in_expected;
   for (std::size_t i = 0; i < n_want && !first; ++i) {
     if (match[i] >= 0) continue;
@@ -336,6 +337,11 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
          "Žádná vykreslená geometrie neleží tam, kde vzorové řešení kreslí " + name +
              " (ve světě " + at_cs + "): geometrie chybí nebo je nad ní špatná transformace."}};
     right_in_expected = {w.node};
+    first_hint = Caption{
+        "A shape the task asks for is not drawn where it belongs: a missing shape, or a wrong "
+        "transformation above it.",
+        "Geometrie, kterou úloha žádá, se nevykreslí na své místo: geometrie chybí nebo je nad "
+        "ní špatná transformace."};
   }
   for (std::size_t j = 0; j < n_have && !first; ++j) {
     if (used[j]) continue;
@@ -353,6 +359,8 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
          "Vaše geometrie " + name + " se vykreslí v " + at_cs +
              ", kde vzorové řešení nic nekreslí."}};
     wrong_in_given = {d.node};
+    first_hint = Caption{"Your shape " + name + " is drawn where the task draws nothing.",
+                         "Vaše geometrie " + name + " se vykreslí tam, kde úloha nic nekreslí."};
   }
   for (std::size_t i = 0; i < n_want && !first; ++i) {
     if (match[i] < 0) continue;
@@ -374,6 +382,13 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
              " (platí poslední nalezená hodnota nad ním)."}};
     wrong_in_given = {h.node};
     right_in_expected = {w.node};
+    first_hint = Caption{
+        "Your shape " + name + " is drawn with " + appearance_text(h.appearance, false) +
+            ": not the appearance the task asks for (the last value found above "
+            "it applies).",
+        "Vaše geometrie " + name + " se vykreslí s: " + appearance_text(h.appearance, true) +
+            ", to není vzhled, který úloha žádá (platí poslední nalezená hodnota "
+            "nad ní)."};
   }
 
   std::optional<Mistake> world_mistake;
@@ -454,17 +469,33 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
              "Uzlů s geometrií: " + std::to_string(shapes) +
                  ", ukazatelů: " + std::to_string(uses) + ", tolik co ve vzorovém řešení."};
     }
-    if (nodes < rubric.nodes && !first)
+    if (nodes < rubric.nodes && !first) {
       first = Mistake{gx.exercise.id, 0, "/graph", json(ref_shapes), json(shapes), why};
+      first_hint = uses == 0 ? Caption{"The graph has no pointer (use): every copy is written out "
+                                       "as its own geometry node.",
+                                       "Graf nemá žádný ukazatel (use): každá kopie je zapsána "
+                                       "jako vlastní uzel s geometrií."}
+                             : Caption{"More geometry nodes than needed: with pointers fewer are "
+                                       "enough.",
+                                       "Uzlů s geometrií je víc, než je třeba: s ukazateli jich "
+                                       "stačí méně."};
+    }
     add_test(result, "nodes", nodes, rubric.nodes, why);
     score += nodes;
   }
   if (first) {
+    // The world-coordinates line says where and why, no answer: its own hint.
+    const Caption hint = first_hint ? *first_hint : first->why;
+    result.hints.resize(result.feedback.size());
     result.feedback.push_back(first->why);
+    result.hints.push_back(hint);
     // Shapes in world coordinates are said even after another mistake.
-    if (world_mistake && first->why.en != world_mistake->why.en)
+    if (world_mistake && first->why.en != world_mistake->why.en) {
       result.feedback.push_back(world_mistake->why);
+      result.hints.push_back(world_mistake->why);
+    }
     result.first_mistake = first;
+    result.first_mistake_hint = hint;
     // The reference's graph and scene, and the student's beside them.
     Figure expected;
     expected.name = gx.exercise.id + "-expected";
@@ -483,6 +514,8 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
         {"Right: the graph evaluates to the reference's drawn shapes, each with its appearance.",
          "Správně: graf se vyhodnotí na tytéž geometrie jako vzorové řešení, každou se svým "
          "vzhledem."});
+    result.hints.resize(result.feedback.size() - 1);
+    result.hints.push_back(result.feedback.back());
   }
   result.score = round2(std::clamp(score, 0.0, result.max_score));
 }

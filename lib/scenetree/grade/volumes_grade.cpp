@@ -187,9 +187,18 @@ struct Judged {
   double score = 0;
   std::vector<TestResult> tests;
   std::vector<Caption> feedback;
+  /// Per feedback line, what Reveal::where shows: where and which rule.
+  std::vector<Caption> hints;
   std::optional<Mistake> mistake;
   std::optional<Figure> figure;
 };
+
+// A feedback line and what Reveal::where shows of it (the line itself when
+// it gives no answer away).
+void say(Judged& j, const Caption& line, const std::optional<Caption>& hint = std::nullopt) {
+  j.feedback.push_back(line);
+  j.hints.push_back(hint ? *hint : line);
+}
 
 void set_mistake(Judged& j, const std::string& part, int step, const std::string& where,
                  const Caption& why, Figure figure) {
@@ -215,10 +224,10 @@ Judged grade_bvc(const GradingExercise& gx, const Submission& sub) {
     bool known = false;
     for (const SceneObject& s : ex.scene.objects) known = known || s.id == o.object;
     if (!known)
-      j.feedback.push_back({"Object " + quote_name(o.object) + " is not in the picture (" +
-                                o.where + "): not graded.",
-                            "Objekt " + quote_name(o.object) + " na obrázku není (" +
-                                where_cs(o.where) + "): nehodnoceno."});
+      say(j, {"Object " + quote_name(o.object) + " is not in the picture (" + o.where +
+                  "): not graded.",
+              "Objekt " + quote_name(o.object) + " na obrázku není (" + where_cs(o.where) +
+                  "): nehodnoceno."});
   }
   for (std::size_t index = 0; index < ex.scene.objects.size(); ++index) {
     const SceneObject& object = ex.scene.objects[index];
@@ -258,7 +267,7 @@ Judged grade_bvc(const GradingExercise& gx, const Submission& sub) {
         t.output = {"missing", "chybí"};
         const Caption why{object.id + ": the " + name.en + " is missing.",
                           object.id + ": " + name.cs + " chybí."};
-        j.feedback.push_back(why);
+        say(j, why);
         Figure f = base_figure(kind);
         f.volumes->title = why;
         set_mistake(j, t.name, static_cast<int>(index) + 1, "", why, f);
@@ -300,7 +309,16 @@ Judged grade_bvc(const GradingExercise& gx, const Submission& sub) {
                         num(least[static_cast<std::size_t>(kind)], true) + ")"};
       } else {
         t.output = why;
-        j.feedback.push_back(why);
+        say(j, why,
+            c.well_formed && c.encloses
+                ? std::optional<Caption>(Caption{
+                      object.id + ": the " + name.en + " (" + v->where +
+                          ") encloses the shape, but it is not the least: its area is more than " +
+                          percent(params.area_full) + " above the least.",
+                      object.id + ": " + name.cs + " (" + where_cs(v->where) +
+                          ") těleso obsahuje, ale není nejmenší: její obsah je o víc než " +
+                          percent(params.area_full, true) + " větší než nejmenší."})
+                : std::nullopt);
         Figure f = base_figure(kind);
         f.volumes->got = {outline_of(*v)};
         f.volumes->title = why;
@@ -363,7 +381,15 @@ Judged grade_bvc(const GradingExercise& gx, const Submission& sub) {
                             " z 10 dvojic ve správném pořadí; podle obsahu je " + right_text +
                             " (nejmenší obsahy, ne vaše)."};
       t.output = why;
-      j.feedback.push_back(why);
+      say(j, why,
+          listed.empty()
+              ? Caption{object.id + ": the order from the tightest is missing.",
+                        object.id + ": pořadí od nejtěsnější chybí."}
+              : Caption{
+                    object.id + ": " + std::to_string(correct) +
+                        " of 10 pairs in the right order (by the least areas, not yours).",
+                    object.id + ": " + std::to_string(correct) +
+                        " z 10 dvojic ve správném pořadí (podle nejmenších obsahů, ne vašich)."});
       Figure f;
       f.name = object.id + "-tightest";
       render::VolumeCheckFigure v;
@@ -472,7 +498,7 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
                             " edge piece(s) of the body, so it is not empty.",
                         "Uzel " + p + " chybí: jeho buňka obsahuje " + std::to_string(cell.edges) +
                             " kus(y) hran tělesa, není prázdná."};
-      j.feedback.push_back(why);
+      say(j, why);
       set_mistake(j, "nodes", step, "", why, node_figure("node-" + p, &cell, nullptr, cell.box));
       j.mistake->expected = p;
       continue;
@@ -494,7 +520,7 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
                             ") není list: jeho buňka obsahuje " + std::to_string(cell.edges) +
                             " kusů hran, ne méně než " + std::to_string(params.leaf_edges) +
                             ", dělí se tedy dál."};
-      j.feedback.push_back(why);
+      say(j, why);
       set_mistake(j, "nodes", step, n.where, why, node_figure("node-" + p, &cell, &n, cell.box));
     } else {
       ++right_nodes;
@@ -524,7 +550,13 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
                             num(c.area, true) + ": převyšuje nejmenší " +
                             num(volume_area(cell.circle), true) + " (" + num(c.allowed, true) +
                             " s tolerancí kreslení) o " + percent(c.excess, true) + " z něj."};
-      j.feedback.push_back(why);
+      say(j, why,
+          c.encloses ? std::optional<Caption>(Caption{
+                           "The circle of node " + p + " (" + n.where +
+                               ") encloses its part of the body, but it is not the least one.",
+                           "Kružnice uzlu " + p + " (" + where_cs(n.where) +
+                               ") obsahuje jeho část tělesa, ale není nejmenší."})
+                     : std::nullopt);
       Figure f = node_figure("node-" + p, &cell, &n, cell.box);
       if (!c.encloses) f.volumes->marked = c.worst;
       set_mistake(j, "circles", step, n.where, why, f);
@@ -559,7 +591,7 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
                  quadrant_name(n.path.back()) + " uzlu " + path_text(parent_of(n.path)) +
                  " neobsahuje žádnou hranu tělesa."};
     }
-    j.feedback.push_back(why);
+    say(j, why);
     set_mistake(j, "nodes", static_cast<int>(cells.size()) + extra, n.where, why,
                 node_figure("node-" + p, nullptr, &n, box));
   }
@@ -624,7 +656,11 @@ Judged grade_ch(const GradingExercise& gx, const Submission& sub) {
   }
   if (why) {
     children.output = *why;
-    j.feedback.push_back(*why);
+    say(j, *why,
+        Caption{"The number of children a node can have is not right: think of where the pieces "
+                "of the body lie in the quadrants of their box.",
+                "Počet potomků, které uzel může mít, není správně: uvažte, kde leží části tělesa "
+                "v kvadrantech svého obdélníku."});
     if (!j.mistake) {
       Mistake m;
       m.part = "children";
@@ -860,14 +896,24 @@ GradeResult grade_volumes(const GradingExercise& gx, const Submission& sub) {
   Judged j = bvc ? grade_bvc(gx, sub) : grade_ch(gx, sub);
   result.score = round2(std::clamp(j.score, 0.0, gx.max_score()));
   result.tests = std::move(j.tests);
-  for (Caption& c : j.feedback) result.feedback.push_back(std::move(c));
+  // The notes above give nothing away: their hints are themselves.
+  result.hints.assign(result.feedback.begin(), result.feedback.end());
+  for (std::size_t i = 0; i < j.feedback.size(); ++i) {
+    if (j.mistake && j.feedback[i].en == j.mistake->why.en && !result.first_mistake_hint)
+      result.first_mistake_hint = j.hints[i];
+    result.feedback.push_back(std::move(j.feedback[i]));
+    result.hints.push_back(std::move(j.hints[i]));
+  }
   if (j.mistake) result.first_mistake = j.mistake;
   if (j.figure) {
     if (j.figure->volumes && j.figure->volumes->title.en.empty() && j.mistake)
       j.figure->volumes->title = j.mistake->why;
     result.figures.push_back(std::move(*j.figure));
   }
-  if (!result.first_mistake) result.feedback.push_back({"Everything is right.", "Vše je správně."});
+  if (!result.first_mistake) {
+    result.feedback.push_back({"Everything is right.", "Vše je správně."});
+    result.hints.push_back(result.feedback.back());
+  }
   return result;
 }
 
