@@ -147,6 +147,16 @@ TEST(MistakeFigure, Kd1WrongPushIsRedAtTheNodeAndTheStackEntry) {
   EXPECT_NE(cs.texts().find("správně"), std::string::npos);
 }
 
+// KD1: leaf A tested with C, which is not in it: C outlined red in the scene.
+TEST(MistakeFigure, Kd1BodyTestedOutsideItsLeafIsRed) {
+  const GradeResult r = grade_text(load("KD1"), example("kd1-two-mistakes.txt"));
+  const Drawn given = draw(r, "KD1-step-03-given");
+  const Box c = given.label("scene", "C", 0);
+  EXPECT_GT(given.count(kTheme.mistake, {c.x - 150, c.y - 60, 300, 120}), 300);
+  const Box a = given.label("scene", "A", 0);
+  EXPECT_EQ(given.count(kTheme.mistake, {a.x - 20, a.y - 20, a.w + 40, a.h + 40}), 0);
+}
+
 // SD1: the leaf that should list C lists nothing. The student's kD-tree has
 // that leaf ringed red; C, the body it misses, is outlined dashed in the
 // right colour; the figure carries no ray (a build).

@@ -508,7 +508,10 @@ bool consistently_reversed(const Trace& trace, const std::vector<SubmittedStep>&
 // right one has not (the node popped, stack entries, bodies tested) in the
 // mistake's colour, and what the right one has that theirs lacks beside it.
 // A step whose difference shows nowhere else (the case alone) marks its node.
-render::MistakeMarks step_marks(const TraceStep& theirs, const TraceStep& right) {
+// `extra`: bodies the student tested that the step cannot test (not in the
+// leaf), which the drawn step leaves out.
+render::MistakeMarks step_marks(const TraceStep& theirs, const TraceStep& right,
+                                const std::vector<int>& extra = {}) {
   render::MistakeMarks marks;
   const auto has = [](const std::vector<int>& list, int id) {
     return std::find(list.begin(), list.end(), id) != list.end();
@@ -534,6 +537,7 @@ render::MistakeMarks step_marks(const TraceStep& theirs, const TraceStep& right)
     if (!has(right_tested, o)) add(marks.wrong_objects, o);
   for (int o : right_tested)
     if (!has(theirs_tested, o)) add(marks.right_objects, o);
+  for (int o : extra) add(marks.wrong_objects, o);
   if (!marks.marks_anything()) add(marks.wrong_nodes, theirs.node);
   return marks;
 }
@@ -746,18 +750,25 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
             pushed.push_back(id);
         st.pushed = pushed;
       }
+      std::vector<int> untestable;  // bodies they tested that this leaf does not hold
       if (st.action == StepAction::leaf && s.tested) {
         std::vector<ObjectTest> tested;
         for (const std::string& id : *s.tested)
-          if (const int o = trace.scene.find(id); o >= 0)
+          if (const int o = trace.scene.find(id); o >= 0) {
+            bool found = false;
             for (const ObjectTest& t : st.tested)
-              if (t.object == o) tested.push_back(t);
+              if (t.object == o) {
+                tested.push_back(t);
+                found = true;
+              }
+            if (!found) untestable.push_back(o);
+          }
         st.tested = tested;
       }
       st.caption = cat(your_step(), m.why);
       Figure given;
       given.name = f.name + "-given";
-      given.mistake = step_marks(st, trace.steps[static_cast<std::size_t>(f.step)]);
+      given.mistake = step_marks(st, trace.steps[static_cast<std::size_t>(f.step)], untestable);
       given.trace = std::move(theirs);
       given.step = f.step;
       g.figures.push_back(std::move(f));
