@@ -159,6 +159,14 @@ void Canvas::fill_box(const Box& box, Rgb c, double alpha) const {
   pen_->fill();
 }
 
+void Canvas::rule(double x0, double y0, double x1, double y1, double grey) const {
+  pen_->move_to(x0, y0);
+  pen_->line_to(x1, y1);
+  pen_->set_color({grey, grey, grey});
+  pen_->set_line_width(0.8);
+  pen_->stroke();
+}
+
 void Canvas::stroke_box(const Box& box, Rgb c, double line_width) const {
   pen_->rectangle(box.x, box.y, box.w, box.h);
   set_color(c);

@@ -31,6 +31,8 @@ class Canvas {
   void set_color(Rgb c, double alpha = 1) const { pen_->set_color(c, alpha); }
   void fill_box(const Box& box, Rgb c, double alpha = 1) const;
   void stroke_box(const Box& box, Rgb c, double line_width) const;
+  /// A thin light rule between panels or under a heading (`grey`: its level).
+  void rule(double x0, double y0, double x1, double y1, double grey = 0.85) const;
   void rounded_box_path(const Box& box, double radius) const;
 
   /// The size of a text (Pango markup; plain text when the markup is broken).

@@ -215,15 +215,6 @@ void draw_background(const Canvas& canvas, const Theme& theme) {
   canvas.fill_box({0, 0, theme.width, theme.height}, parse_color(theme.background));
 }
 
-void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
-  Drawing& pen = canvas.pen();
-  pen.move_to(x0, y0);
-  pen.line_to(x1, y1);
-  pen.set_color({0.85, 0.85, 0.85});
-  pen.set_line_width(0.8);
-  pen.stroke();
-}
-
 void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
                 const FrameLayout& layout, int index, const MistakeMarks& mistake = {}) {
   draw_background(canvas, theme);
@@ -301,19 +292,19 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
         action_text(theme, trace, step), legend ? "" : mode_text(theme, trace),
         legend ? draw_mistake_legend(canvas, theme, layout.header.right(), layout.header.cy()).w
                : 0);
-    draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
+    canvas.rule(layout.header.x, layout.header.bottom() + 3, layout.header.right(),
               layout.header.bottom() + 3);
   }
 
   draw_scene_panel(canvas, theme, trace.scene, scene, layout.scene);
   if (layout.stack.x > layout.tree.x) {
     // Portrait: a rule above the two panels and one between them.
-    draw_rule(canvas, layout.tree.x, layout.tree.y - 7, layout.stack.right(), layout.tree.y - 7);
-    draw_rule(canvas, layout.stack.x - 7, layout.stack.y, layout.stack.x - 7,
+    canvas.rule(layout.tree.x, layout.tree.y - 7, layout.stack.right(), layout.tree.y - 7);
+    canvas.rule(layout.stack.x - 7, layout.stack.y, layout.stack.x - 7,
               layout.stack.bottom());
   } else {
-    draw_rule(canvas, layout.tree.x - 7, layout.tree.y, layout.tree.x - 7, layout.stack.bottom());
-    draw_rule(canvas, layout.stack.x, layout.stack.y - 4, layout.stack.right(), layout.stack.y - 4);
+    canvas.rule(layout.tree.x - 7, layout.tree.y, layout.tree.x - 7, layout.stack.bottom());
+    canvas.rule(layout.stack.x, layout.stack.y - 4, layout.stack.right(), layout.stack.y - 4);
   }
   if (structure_facts(trace.structure).cell_walk)
     draw_walk_panel(canvas, theme, trace, index, layout.tree);
@@ -322,7 +313,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
   draw_stack_panel(canvas, theme, trace.tree, stack, layout.stack);
   if (theme.figure_only) return;  // the slide's own text says what the caption would
 
-  draw_rule(canvas, layout.caption.x, layout.caption.y - 5, layout.caption.right(),
+  canvas.rule(layout.caption.x, layout.caption.y - 5, layout.caption.right(),
             layout.caption.y - 5);
   TextStyle style;
   style.size = layout.caption_size;
@@ -437,7 +428,7 @@ DisplayList scene_and_tree_figure(const Scene& scene, const TreeModel& tree,
       escape_markup(summary), "",
       mistake.marks_anything() ? draw_mistake_legend(canvas, theme, header.right(), header.cy()).w
                                : 0);
-  draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
+  canvas.rule(header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
 
   const Box region{m, header.bottom() + 8, theme.width - 2 * m,
                    theme.height - m - header.bottom() - 8};
@@ -451,7 +442,7 @@ DisplayList scene_and_tree_figure(const Scene& scene, const TreeModel& tree,
   draw_scene_panel(canvas, theme, scene, scene_marks, scene_box);
   const Box tree_box{scene_box.right() + 14, region.y, region.right() - scene_box.right() - 14,
                      region.h};
-  draw_rule(canvas, tree_box.x - 7, tree_box.y, tree_box.x - 7, tree_box.bottom());
+  canvas.rule(tree_box.x - 7, tree_box.y, tree_box.x - 7, tree_box.bottom());
   draw_tree_panel(canvas, theme, tree, diagram_marks, tree_box);
   return list;
 }

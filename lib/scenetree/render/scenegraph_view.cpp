@@ -73,15 +73,6 @@ const std::string& caption_of(const Theme& theme, const EvaluationCaption& capti
   return caption.en.empty() ? caption.cs : caption.en;
 }
 
-void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
-  Drawing& pen = canvas.pen();
-  pen.move_to(x0, y0);
-  pen.line_to(x1, y1);
-  pen.set_color({0.85, 0.85, 0.85});
-  pen.set_line_width(0.8);
-  pen.stroke();
-}
-
 TextStyle text_style(const Theme& theme, double size, bool bold = false) {
   TextStyle style;
   style.size = size;
@@ -1080,7 +1071,7 @@ void draw_stack_column(const Canvas& canvas, const Theme& theme, const SceneGrap
     y += size * 1.2;
   }
   // The product, under a rule, named in the lecture's notation.
-  draw_rule(canvas, box.x, y - size * 0.5, box.right(), y - size * 0.5);
+  canvas.rule(box.x, y - size * 0.5, box.right(), y - size * 0.5);
   TextStyle caption = text_style(theme, size * 0.85);
   caption.color = mix(parse_color(theme.text), {1, 1, 1}, 0.25);
   caption.wrap_width = box.w;
@@ -1325,13 +1316,13 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
     draw_header(canvas, theme, layout.header, tr(theme, "Step ", "Krok ") + number,
                 action_markup(theme, graph, evaluation, step),
                 semantics_text(theme, evaluation.semantics));
-    draw_rule(canvas, layout.header.x, layout.header.bottom() + 3, layout.header.right(),
+    canvas.rule(layout.header.x, layout.header.bottom() + 3, layout.header.right(),
               layout.header.bottom() + 3);
   }
 
   draw_panel_title(canvas, theme, tr(theme, "Scene graph", "Graf scény"), layout.diagram);
   draw_diagram(canvas, theme, graph, layout.graph, marks);
-  draw_rule(canvas, layout.diagram.right() + 7, layout.diagram.y, layout.diagram.right() + 7,
+  canvas.rule(layout.diagram.right() + 7, layout.diagram.y, layout.diagram.right() + 7,
             layout.diagram.bottom());
 
   const double title_h =
@@ -1346,11 +1337,11 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const SceneGraph& grap
               layout.scene.h - title_h - theme.font_size * 0.9},
              scene);
   draw_state_panel(canvas, theme, graph, evaluation, step, layout.state);
-  draw_rule(canvas, layout.stack.x - 7, layout.stack.y, layout.stack.x - 7, layout.stack.bottom());
+  canvas.rule(layout.stack.x - 7, layout.stack.y, layout.stack.x - 7, layout.stack.bottom());
   draw_stack_column(canvas, theme, graph, step, layout.max_entries, layout.stack);
   if (theme.figure_only) return;  // the slide's own text says what the caption would
 
-  draw_rule(canvas, layout.caption.x, layout.caption.y - 5, layout.caption.right(),
+  canvas.rule(layout.caption.x, layout.caption.y - 5, layout.caption.right(),
             layout.caption.y - 5);
   TextStyle style = text_style(theme, layout.caption_size);
   style.wrap_width = layout.caption.w;
@@ -1391,7 +1382,7 @@ void draw_overview(const Canvas& canvas, const Theme& theme, const SceneGraph& g
   const Box left{region.x, region.y, region.w * 0.52, region.h};
   const Box right{left.right() + 16, region.y, region.right() - left.right() - 16, region.h};
   draw_graph_panel(canvas, theme, graph, left, 1, mistake);
-  draw_rule(canvas, right.x - 8, right.y, right.x - 8, right.bottom());
+  canvas.rule(right.x - 8, right.y, right.x - 8, right.bottom());
   draw_evaluated_panel(canvas, theme, graph, evaluation, right);
 }
 
@@ -1740,7 +1731,7 @@ void draw_overview_solution(const Canvas& canvas, const Theme& theme, const Scen
   const Box left{region.x, region.y, left_w, region.h};
   const Box right{left.right() + 16, region.y, region.right() - left.right() - 16, region.h};
   draw_graph_panel(canvas, theme, sheet.graph, left, kSheetDiagramScale);
-  draw_rule(canvas, right.x - 8, right.y, right.x - 8, right.bottom());
+  canvas.rule(right.x - 8, right.y, right.x - 8, right.bottom());
   draw_evaluated_panel(canvas, theme, sheet.graph, evaluation, right);
 }
 
@@ -1878,7 +1869,7 @@ void draw_order_page(const Canvas& canvas, const Theme& theme, const SceneGraphS
   const double free = box.w - pages.layout.width() - gap;
   if (free >= box.w * 0.3) {
     const Box graph{box.right() - free, box.y, free, box.h};
-    draw_rule(canvas, graph.x - gap / 2, graph.y, graph.x - gap / 2, graph.bottom());
+    canvas.rule(graph.x - gap / 2, graph.y, graph.x - gap / 2, graph.bottom());
     draw_graph_panel(canvas, theme, sheet.graph, graph, kSheetDiagramScale);
   }
 }
@@ -1925,7 +1916,7 @@ DisplayList draw_scenegraph_figure(const SceneGraph& graph, const Evaluation& ev
                                                        : valid_utf8(graph.name())),
               escape_markup(summary), legend ? "" : semantics_text(theme, evaluation.semantics),
               legend ? draw_mistake_legend(canvas, theme, header.right(), header.cy()).w : 0);
-  draw_rule(canvas, header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
+  canvas.rule(header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
   const Box region{m, header.bottom() + 10, theme.width - 2 * m,
                    theme.height - m - header.bottom() - 10};
   switch (view) {

@@ -187,15 +187,6 @@ void draw_swatch(const Canvas& canvas, VolumeKind kind, double x, double y, doub
   stroke_with(canvas, look_of(kind));
 }
 
-void draw_rule(const Canvas& canvas, double x0, double y0, double x1, double y1) {
-  Drawing& pen = canvas.pen();
-  pen.move_to(x0, y0);
-  pen.line_to(x1, y1);
-  pen.set_color({0.8, 0.8, 0.8});
-  pen.set_line_width(0.8);
-  pen.stroke();
-}
-
 TextStyle text_style(const Theme& theme, double size_factor, bool bold = false) {
   TextStyle style;
   style.size = legible_size(theme, size_factor);
@@ -260,7 +251,7 @@ void draw_single(const Canvas& canvas, const Theme& theme, const VolumeFigure& f
   markup += "</b>  \xC2\xB7  ";
   markup += tr(theme, "bounding volumes", "obalová tělesa");
   const Box head = canvas.draw_text(markup, title, margin, margin);
-  draw_rule(canvas, margin, head.bottom() + 4, W - margin, head.bottom() + 4);
+  canvas.rule(margin, head.bottom() + 4, W - margin, head.bottom() + 4, 0.8);
 
   const double top = head.bottom() + 12;
   const double legend_w = std::min(W * 0.45, theme.font_size * 33);
@@ -285,7 +276,7 @@ void draw_single(const Canvas& canvas, const Theme& theme, const VolumeFigure& f
   for (std::size_t c = 1; c < header.size(); ++c)
     canvas.draw_text(escape_markup(header[c]), bold, column_right(c), y, 1, 0);
   y += row;
-  draw_rule(canvas, x0, y - row * 0.2, x0 + legend_w, y - row * 0.2);
+  canvas.rule(x0, y - row * 0.2, x0 + legend_w, y - row * 0.2, 0.8);
   auto row_text = [&](const std::string& name, const std::vector<std::string>& values,
                       const TextStyle& style) {
     canvas.draw_text(escape_markup(name), style, x0 + swatch + 8, y);
@@ -331,7 +322,7 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const VolumeFigure& fi
   markup += "</b>  \xC2\xB7  ";
   markup += tr(theme, "bounding volumes of every object", "obalová tělesa všech objektů");
   const Box head = canvas.draw_text(markup, title, margin, margin);
-  draw_rule(canvas, margin, head.bottom() + 4, W - margin, head.bottom() + 4);
+  canvas.rule(margin, head.bottom() + 4, W - margin, head.bottom() + 4, 0.8);
 
   // The panels, each under its object's id.
   const TextStyle id_style = text_style(theme, 0.95, true);
@@ -375,7 +366,7 @@ void draw_scene(const Canvas& canvas, const Theme& theme, const VolumeFigure& fi
     canvas.draw_text(escape_markup(volume_title(theme, kind, k)), bold,
                      right_of(static_cast<int>(kind) + 1), y, 1, 0);
   y += row;
-  draw_rule(canvas, margin, y - row * 0.2, W - margin, y - row * 0.2);
+  canvas.rule(margin, y - row * 0.2, W - margin, y - row * 0.2, 0.8);
   for (const ObjectVolumes& object : figure.objects) {
     const VolumeMeasures& m = object.measures;
     canvas.draw_text(escape_markup(object.id), cell, margin, y);
@@ -518,7 +509,7 @@ void draw_check(const Canvas& canvas, const Theme& theme, const VolumeCheckFigur
   const bool cs = theme.language == "cs";
   const Box head =
       canvas.draw_text(escape_markup(cs ? f.title.cs : f.title.en), title, margin, margin);
-  draw_rule(canvas, margin, head.bottom() + 4, W - margin, head.bottom() + 4);
+  canvas.rule(margin, head.bottom() + 4, W - margin, head.bottom() + 4, 0.8);
   TextStyle note = text_style(theme, 0.9);
   note.wrap_width = W - 2 * margin;
   std::string notes;
