@@ -813,6 +813,12 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     first.reset();
     first_hint.reset();
     const std::string number = std::to_string(j + 2);  // as the frames: 1 is the start
+    // "Step N (line L, enter X): ..." in both languages.
+    const auto at_step = [&](const std::string& en, const std::string& cs) {
+      return Caption{"Step " + number + " (" + s.where + ", " + step_text(s, false) + "): " + en,
+                     "Krok " + number + " (" + where_cs(s.where) + ", " + step_text(s, true) +
+                         "): " + cs};
+    };
     if (!transforms) {
       first = Mistake{
           gx.exercise.id,
@@ -827,12 +833,10 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
            "Krok " + number + " (" + where_cs(s.where) + ", " + step_text(s, true) +
                "): zásobník transformací má být " + names_text(*r.transforms) +
                (s.transforms ? ", máte " + names_text(*s.transforms) : ", chybí") + "."}};
-      first_hint = Caption{"Step " + number + " (" + s.where + ", " + step_text(s, false) +
-                               "): the transformation stack is not right (a transformation stays "
-                               "on it from its node's entry to its exit).",
-                           "Krok " + number + " (" + where_cs(s.where) + ", " + step_text(s, true) +
-                               "): zásobník transformací není správně (transformace je na něm od "
-                               "vstupu do svého uzlu po jeho opuštění)."};
+      first_hint = at_step("the transformation stack is not right (a transformation stays on it "
+                           "from its node's entry to its exit).",
+                           "zásobník transformací není správně (transformace je na něm od vstupu "
+                           "do svého uzlu po jeho opuštění).");
     } else if (!state) {
       Appearance want;
       if (!r.fill->empty()) want.fill = r.fill;
@@ -858,12 +862,10 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                            "): stav má být " + appearance_text(want, true) +
                            (s.state_given ? ", máte " + appearance_text(have, true) : ", chybí") +
                            "." + through.cs + " " + step.caption.cs}};
-      first_hint = Caption{"Step " + number + " (" + s.where + ", " + step_text(s, false) +
-                               "): the state is not right (the last value found above a node "
-                               "applies; a pointer's copy keeps its own place).",
-                           "Krok " + number + " (" + where_cs(s.where) + ", " + step_text(s, true) +
-                               "): stav není správně (platí poslední hodnota nalezená nad uzlem; "
-                               "kopie přes ukazatel má své vlastní místo)."};
+      first_hint = at_step("the state is not right (the last value found above a node applies; a "
+                           "pointer's copy keeps its own place).",
+                           "stav není správně (platí poslední hodnota nalezená nad uzlem; kopie "
+                           "přes ukazatel má své vlastní místo).");
     }
   }
   if (first) {
