@@ -191,6 +191,17 @@ scenetree grade SG4 docs/examples/grading/sg4-pointer-red.txt -o grades-sg4 >/de
 frame grades-sg4/xnovak04/SG4-expected.png grade-sg4-expected.png
 scenetree grade SG1 docs/examples/grading/sg1-world-legs.json -o grades-sg1 >/dev/null
 frame grades-sg1/xnovak05/SG1-given.png grade-sg1-world-legs-given.png
+# docs/cs/grading.md: the same figures of the mistakes in Czech
+scenetree grade BVC1 docs/examples/grading/bvc1-xnovak01.txt --lang cs -o grades-bvc1-cs >/dev/null
+frame grades-bvc1-cs/xnovak01/A-hull.png cs/grade-bvc1-hull.png
+scenetree grade KD1 docs/examples/grading/kd1-two-mistakes.txt --lang cs -o grades-kd1-cs >/dev/null
+frame grades-kd1-cs/xnovak03/KD1-step-03-given.png cs/grade-kd1-two-mistakes-step-03-given.png
+scenetree grade SD1 docs/examples/grading/sd1-missing-reference.txt --lang cs -o grades-sd1-cs >/dev/null
+frame grades-sd1-cs/xdvora03/kdtree-given.png cs/grade-sd1-missing-reference.png
+scenetree grade SG4 docs/examples/grading/sg4-pointer-red.txt --lang cs -o grades-sg4-cs >/dev/null
+frame grades-sg4-cs/xnovak04/SG4-expected.png cs/grade-sg4-expected.png
+scenetree grade SG1 docs/examples/grading/sg1-world-legs.json --lang cs -o grades-sg1-cs >/dev/null
+frame grades-sg1-cs/xnovak05/SG1-given.png cs/grade-sg1-world-legs-given.png
 # volume-trees.md, "The exercise CH1": its solution page
 scenetree exercise sheet CH1 -o docs/images/sheet-ch1.png >/dev/null
 made sheet-ch1.png
