@@ -378,7 +378,7 @@ PartGrade grade_bvh_build(const GradingExercise& gx, const Part& part, const Sub
                       std::move(marks));
   } else {
     g.feedback.push_back(tree_right(part.id));
-    g.hints.push_back(g.feedback.back());
+    g.feedback.back().hint = g.feedback.back().caption();
   }
   return g;
 }

@@ -340,7 +340,7 @@ json tree_to_json_light(const TreeModel& tree, const Scene& scene) {
 void tree_missing(PartGrade& g, const Part& part, const TreeModel& ref, const Scene& scene,
                   Figure expected) {
   g.feedback.push_back(tree_not_given(part.id));
-  g.hints.push_back(g.feedback.back());
+  g.feedback.back().hint = g.feedback.back().caption();
   g.first_mistake =
       Mistake{part.id, 0, "", tree_to_json_light(ref, scene), nullptr, no_tree_of_structure()};
   g.figures.push_back(std::move(expected));
@@ -351,8 +351,8 @@ void add_build_mistake(PartGrade& g, const Part& part, const std::string& where,
                        TreeModel given_tree, const Scene& scene, render::MistakeMarks marks) {
   g.first_mistake = Mistake{part.id, worst.node, where, worst.expected, worst.got, worst.why};
   g.first_mistake_hint = tree_mistake(part.id, where, rule);
-  g.feedback.push_back(tree_mistake(part.id, where, worst.why));
-  g.hints.push_back(g.first_mistake_hint);
+  g.feedback.push_back(
+      FeedbackLine(tree_mistake(part.id, where, worst.why), *g.first_mistake_hint));
   Figure given;
   given.name = part.id + "-given";
   given.tree = std::move(given_tree);
@@ -645,7 +645,7 @@ GradeResult grade_unbalanced(const GradingExercise& gx, const Submission& sub) {
   result.max_score = detail::round2(gx.max_score());
   if (!sub.exercise.empty() && sub.exercise != gx.exercise.id) {
     result.feedback.push_back(detail::names_other_exercise(sub.exercise, gx.exercise.id));
-    result.hints.push_back(result.feedback.back());
+    result.feedback.back().hint = result.feedback.back().caption();
   }
   double score = 0;
   std::vector<bool> tree_used(sub.trees.size(), false);
@@ -678,11 +678,7 @@ GradeResult grade_unbalanced(const GradingExercise& gx, const Submission& sub) {
     }
     score += std::clamp(g.score, 0.0, part.points);
     for (TestResult& t : g.tests) result.tests.push_back(std::move(t));
-    // The hints line up with the feedback: a part's missing ones are nullopt.
-    result.hints.resize(result.feedback.size());
-    g.hints.resize(g.feedback.size());
-    for (auto& h : g.hints) result.hints.push_back(std::move(h));
-    for (Caption& c : g.feedback) result.feedback.push_back(std::move(c));
+    for (FeedbackLine& line : g.feedback) result.feedback.push_back(std::move(line));
     for (Figure& f : g.figures) result.figures.push_back(std::move(f));
     if (!result.first_mistake && g.first_mistake) {
       result.first_mistake = std::move(g.first_mistake);
@@ -833,9 +829,8 @@ GradeResult revealed(const GradeResult& full, Reveal reveal) {
   GradeResult r = full;
   r.reveal = reveal;
   if (reveal == Reveal::answer) return r;
-  r.hints.clear();
   if (reveal == Reveal::score) {
-    r.feedback = {detail::score_only()};
+    r.feedback = {FeedbackLine::open(detail::score_only())};
     for (TestResult& t : r.tests) t.output = {};
     r.first_mistake.reset();
     r.figures.clear();
@@ -843,15 +838,15 @@ GradeResult revealed(const GradeResult& full, Reveal reveal) {
   }
   // Where and why: each line's hint, a general line for a line without one
   // (said once), no expected values, only the student's own figures.
-  std::vector<Caption> lines;
+  // The lines kept are open ones: revealing them again keeps them.
+  std::vector<FeedbackLine> lines;
   bool general = false;
-  for (std::size_t i = 0; i < full.feedback.size(); ++i) {
-    const std::optional<Caption> hint = i < full.hints.size() ? full.hints[i] : std::nullopt;
-    if (hint) {
-      if (!hint->en.empty()) lines.push_back(*hint);
+  for (const FeedbackLine& line : full.feedback) {
+    if (line.hint) {
+      if (!line.hint->en.empty()) lines.push_back(FeedbackLine::open(*line.hint));
     } else if (!general) {
       general = true;
-      lines.push_back(detail::answer_withheld());
+      lines.push_back(FeedbackLine::open(detail::answer_withheld()));
     }
   }
   r.feedback = std::move(lines);
@@ -886,7 +881,7 @@ GradeResult grade_file(const GradingExercise& gx, const std::string& path) {
     r.max_score = detail::round2(gx.max_score());
     const Caption message = detail::input_error_caption(e);
     r.feedback.push_back(detail::not_read(message));
-    r.hints.push_back(r.feedback.back());  // where it broke: shown at every level
+    r.feedback.back().hint = r.feedback.back().caption();  // where it broke: shown at every level
     r.tests.push_back({"submission", 0, r.max_score, detail::not_read_output(message)});
     return r;
   }

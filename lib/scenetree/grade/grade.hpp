@@ -135,6 +135,25 @@ struct Figure {
   render::MistakeMarks mistake;
 };
 
+/// One line of the feedback and what Reveal::where shows of it: `hint` says
+/// where and why without the answer (the line itself when it gives nothing
+/// away); none: a general line stands in for it.
+struct FeedbackLine : Caption {
+  std::optional<Caption> hint;
+
+  FeedbackLine() = default;
+  FeedbackLine(std::string en, std::string cs) : Caption{std::move(en), std::move(cs)} {}
+  FeedbackLine(Caption line) : Caption(std::move(line)) {}  // NOLINT: a line without a hint
+  FeedbackLine(Caption line, Caption where) : Caption(std::move(line)), hint(std::move(where)) {}
+  /// A line that gives no answer away, shown as it is at every level.
+  static FeedbackLine open(Caption line) {
+    FeedbackLine out(line);
+    out.hint = std::move(line);
+    return out;
+  }
+  const Caption& caption() const { return *this; }
+};
+
 struct GradeResult {
   std::string exercise;
   std::string student;    ///< as written (or the file's name when none)
@@ -147,11 +166,7 @@ struct GradeResult {
   std::optional<Mistake> first_mistake;
   /// The first mistake's `why` without the answer (Reveal::where).
   std::optional<Caption> first_mistake_hint;
-  std::vector<Caption> feedback;  ///< lines, in order
-  /// Per feedback line: the line as Reveal::where shows it (where and why,
-  /// not the answer); nullopt where the grader gives none (then a general
-  /// line stands in for it). Shorter than `feedback` means nullopt after.
-  std::vector<std::optional<Caption>> hints;
+  std::vector<FeedbackLine> feedback;  ///< lines, in order, each with its hint
   std::vector<Figure> figures;
   Reveal reveal = Reveal::answer;  ///< what this result still shows
 };

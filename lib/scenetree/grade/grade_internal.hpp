@@ -63,9 +63,7 @@ struct PartGrade {
   std::vector<TestResult> tests;
   std::optional<Mistake> first_mistake;
   std::optional<Caption> first_mistake_hint;  ///< its `why` without the answer
-  std::vector<Caption> feedback;
-  /// Per feedback line: the line without the answer (GradeResult::hints).
-  std::vector<std::optional<Caption>> hints;
+  std::vector<FeedbackLine> feedback;         ///< each with its hint (FeedbackLine)
   std::vector<Figure> figures;
 };
 

@@ -137,8 +137,7 @@ GradeResult grade_directory(const GradingExercise& ex, const std::string& dir) {
                   "Odevzdání nebylo nalezeno: žádný soubor odevzdání neobsahuje text v zápisu "
                   "ani JSON (soubory: " +
                       listing(names) + ")."};
-    r.feedback.push_back(why);
-    r.hints.push_back(why);  // reveals no answer: shown at every reveal level
+    r.feedback.push_back(FeedbackLine::open(why));  // reveals no answer: at every level
     r.tests.push_back({"submission", 0, r.max_score, why});
     return r;
   }
@@ -152,15 +151,14 @@ GradeResult grade_directory(const GradingExercise& ex, const std::string& dir) {
     for (std::size_t at = text.find(prefix); at != std::string::npos; at = text.find(prefix, at))
       text.erase(at, prefix.size());
   };
-  for (Caption& c : r.feedback) {
-    shorten(c.en);
-    shorten(c.cs);
-  }
-  for (std::optional<Caption>& h : r.hints)
-    if (h) {
-      shorten(h->en);
-      shorten(h->cs);
+  for (FeedbackLine& line : r.feedback) {
+    shorten(line.en);
+    shorten(line.cs);
+    if (line.hint) {
+      shorten(line.hint->en);
+      shorten(line.hint->cs);
     }
+  }
   for (TestResult& t : r.tests) {
     shorten(t.output.en);
     shorten(t.output.cs);
@@ -185,10 +183,7 @@ GradeResult grade_directory(const GradingExercise& ex, const std::string& dir) {
                              " (also: " + listing(others) + ").",
                          "Hodnocen soubor " + quoted(chosen.relative, true) + ", " + what_cs +
                              listing(others) + ")."};
-    // The hints line up with the feedback; this line reveals no answer.
-    r.hints.resize(r.feedback.size());
-    r.feedback.insert(r.feedback.begin(), graded);
-    r.hints.insert(r.hints.begin(), graded);
+    r.feedback.insert(r.feedback.begin(), FeedbackLine::open(graded));  // reveals no answer
   }
   return r;
 }

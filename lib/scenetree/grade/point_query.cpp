@@ -187,8 +187,7 @@ PartGrade grade_point_query(const GradingExercise& gx, const Part& part, const S
   // Every line with what Reveal::where shows of it (the line itself when it
   // gives no answer away).
   const auto say = [&](const Caption& line, std::optional<Caption> hint = std::nullopt) {
-    g.feedback.push_back(line);
-    g.hints.push_back(hint ? *hint : line);
+    g.feedback.push_back(FeedbackLine(line, hint ? *hint : line));
   };
   if (k > 0) say(steps_right(k));
   auto step_json_of = [&](const PointStep& e) {

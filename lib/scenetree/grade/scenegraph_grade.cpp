@@ -486,13 +486,10 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
   if (first) {
     // The world-coordinates line says where and why, no answer: its own hint.
     const Caption hint = first_hint ? *first_hint : first->why;
-    result.hints.resize(result.feedback.size());
-    result.feedback.push_back(first->why);
-    result.hints.push_back(hint);
+    result.feedback.push_back(FeedbackLine(first->why, hint));
     // Shapes in world coordinates are said even after another mistake.
     if (world_mistake && first->why.en != world_mistake->why.en) {
-      result.feedback.push_back(world_mistake->why);
-      result.hints.push_back(world_mistake->why);
+      result.feedback.push_back(FeedbackLine::open(world_mistake->why));
     }
     result.first_mistake = first;
     result.first_mistake_hint = hint;
@@ -514,8 +511,7 @@ void grade_graph(const GradingExercise& gx, const Submission& sub, GradeResult& 
         {"Right: the graph evaluates to the reference's drawn shapes, each with its appearance.",
          "Správně: graf se vyhodnotí na tytéž geometrie jako vzorové řešení, každou se svým "
          "vzhledem."});
-    result.hints.resize(result.feedback.size() - 1);
-    result.hints.push_back(result.feedback.back());
+    result.feedback.back().hint = result.feedback.back().caption();
   }
   result.score = round2(std::clamp(score, 0.0, result.max_score));
 }
@@ -707,9 +703,7 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
   } catch (const InputError& error) {
     const Caption why{"The submission could not be read: " + error.message(),
                       "Odevzdání nelze přečíst: " + error.message()};
-    result.feedback.push_back(why);
-    result.hints.resize(result.feedback.size() - 1);
-    result.hints.push_back(why);  // where it failed gives no answer away
+    result.feedback.push_back(FeedbackLine::open(why));  // where it failed gives no answer away
     add_test(result, "order", 0, result.max_score, why);
     result.first_mistake = Mistake{gx.exercise.id, 0, "/order", nullptr, nullptr, why};
     return;
@@ -984,10 +978,8 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
   if (!mistakes.empty()) {
     // The first mistake, then every later one its own line (at most 5).
     constexpr std::size_t kLater = 5;
-    result.hints.resize(result.feedback.size());
     for (std::size_t k = 0; k < mistakes.size() && k <= kLater; ++k) {
-      result.feedback.push_back(mistakes[k].why);
-      result.hints.push_back(mistake_hints[k]);
+      result.feedback.push_back(FeedbackLine(mistakes[k].why, mistake_hints[k]));
     }
     if (mistakes.size() > kLater + 1) {
       const std::size_t more = mistakes.size() - kLater - 1;
@@ -997,7 +989,7 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
                (more == 1   ? " další chyba."
                 : more <= 4 ? " další chyby."
                             : " dalších chyb.")});
-      result.hints.push_back(result.feedback.back());
+      result.feedback.back().hint = result.feedback.back().caption();
     }
     result.first_mistake = mistakes.front();
     result.first_mistake_hint = mistake_hints.front();
@@ -1020,8 +1012,7 @@ void grade_order(const GradingExercise& gx, const Submission& sub, GradeResult& 
     result.feedback.push_back(
         {"Right: every step, every stack and every drawn shape.",
          "Správně: každý krok, každý zásobník i každá vykreslená geometrie."});
-    result.hints.resize(result.feedback.size() - 1);
-    result.hints.push_back(result.feedback.back());
+    result.feedback.back().hint = result.feedback.back().caption();
   }
   result.score = round2(std::clamp(order + stacks + drawn, 0.0, result.max_score));
 }

@@ -503,7 +503,7 @@ PartGrade grade_subdivision_build(const GradingExercise& gx, const Part& part,
                       std::move(marks));
   } else {
     g.feedback.push_back(rules_only ? own_tree_keeps_rules(part.id, t.where) : tree_right(part.id));
-    g.hints.push_back(g.feedback.back());
+    g.feedback.back().hint = g.feedback.back().caption();
   }
   return g;
 }
@@ -532,7 +532,7 @@ PartGrade grade_traversal_on_own_tree(const GradingExercise& gx, const Part& par
   PartGrade g = grade_subdivision_build(gx, build, &own, true);
   if (g.first_mistake) {
     g.feedback.push_back(own_tree_graded_against(build.id, own.where));
-    g.hints.push_back(g.feedback.back());
+    g.feedback.back().hint = g.feedback.back().caption();
   }
 
   // The steps and the result against the traversal of the student's tree
@@ -552,14 +552,12 @@ PartGrade grade_traversal_on_own_tree(const GradingExercise& gx, const Part& par
   } catch (const InputError&) {
     // A tree the structures cannot take: the lecture's tree, said so.
     g.feedback.push_back(own_tree_not_traced(build.id));
-    g.hints.push_back(g.feedback.back());
+    g.feedback.back().hint = g.feedback.back().caption();
   }
   PartGrade t = grade_traversal(gx, traversal, sub, trace ? &*trace : nullptr);
   g.score += t.score;
   for (TestResult& x : t.tests) g.tests.push_back(std::move(x));
-  g.hints.resize(g.feedback.size());
-  for (auto& h : t.hints) g.hints.push_back(std::move(h));
-  for (Caption& c : t.feedback) g.feedback.push_back(std::move(c));
+  for (FeedbackLine& line : t.feedback) g.feedback.push_back(std::move(line));
   for (Figure& f : t.figures) g.figures.push_back(std::move(f));
   if (!g.first_mistake && t.first_mistake) {
     g.first_mistake = std::move(t.first_mistake);

@@ -684,8 +684,7 @@ PartGrade grade_traversal(const GradingExercise& gx, const Part& part, const Sub
   // Feedback, each line with what Reveal::where shows of it (the line
   // itself when it holds no answer).
   const auto say = [&](const Caption& line, std::optional<Caption> hint = std::nullopt) {
-    g.feedback.push_back(line);
-    g.hints.push_back(hint ? *hint : line);
+    g.feedback.push_back(FeedbackLine(line, hint ? *hint : line));
   };
   if (reversed) say(stacks_reversed(reversed_cost));
   // Steps beyond the end of the traversal are not right ones.

@@ -186,9 +186,7 @@ void check_exercise(const io::Exercise& ex) {
 struct Judged {
   double score = 0;
   std::vector<TestResult> tests;
-  std::vector<Caption> feedback;
-  /// Per feedback line, what Reveal::where shows: where and which rule.
-  std::vector<Caption> hints;
+  std::vector<FeedbackLine> feedback;  ///< each with what Reveal::where shows
   std::optional<Mistake> mistake;
   std::optional<Figure> figure;
 };
@@ -196,8 +194,7 @@ struct Judged {
 // A feedback line and what Reveal::where shows of it (the line itself when
 // it gives no answer away).
 void say(Judged& j, const Caption& line, const std::optional<Caption>& hint = std::nullopt) {
-  j.feedback.push_back(line);
-  j.hints.push_back(hint ? *hint : line);
+  j.feedback.push_back(FeedbackLine(line, hint ? *hint : line));
 }
 
 void set_mistake(Judged& j, const std::string& part, int step, const std::string& where,
@@ -897,12 +894,11 @@ GradeResult grade_volumes(const GradingExercise& gx, const Submission& sub) {
   result.score = round2(std::clamp(j.score, 0.0, gx.max_score()));
   result.tests = std::move(j.tests);
   // The notes above give nothing away: their hints are themselves.
-  result.hints.assign(result.feedback.begin(), result.feedback.end());
-  for (std::size_t i = 0; i < j.feedback.size(); ++i) {
-    if (j.mistake && j.feedback[i].en == j.mistake->why.en && !result.first_mistake_hint)
-      result.first_mistake_hint = j.hints[i];
-    result.feedback.push_back(std::move(j.feedback[i]));
-    result.hints.push_back(std::move(j.hints[i]));
+  for (FeedbackLine& line : result.feedback) line.hint = line.caption();
+  for (FeedbackLine& line : j.feedback) {
+    if (j.mistake && line.en == j.mistake->why.en && !result.first_mistake_hint)
+      result.first_mistake_hint = line.hint;
+    result.feedback.push_back(std::move(line));
   }
   if (j.mistake) result.first_mistake = j.mistake;
   if (j.figure) {
@@ -912,7 +908,7 @@ GradeResult grade_volumes(const GradingExercise& gx, const Submission& sub) {
   }
   if (!result.first_mistake) {
     result.feedback.push_back({"Everything is right.", "Vše je správně."});
-    result.hints.push_back(result.feedback.back());
+    result.feedback.back().hint = result.feedback.back().caption();
   }
   return result;
 }
