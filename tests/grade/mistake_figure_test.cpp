@@ -141,10 +141,11 @@ TEST(MistakeFigure, Kd1WrongPushIsRedAtTheNodeAndTheStackEntry) {
   const Drawn expected = draw(r, "KD1-step-04");
   EXPECT_EQ(expected.count(kTheme.mistake), 0);
   EXPECT_NE(expected.texts().find("xnovak01"), std::string::npos);
+  // Only the colours used: nothing of the right answer is missing here.
+  EXPECT_EQ(texts.find("right"), std::string::npos);
   // Czech: the legend in Czech.
   const Drawn cs = draw(r, "KD1-step-04-given", "cs");
   EXPECT_NE(cs.texts().find("vaše odpověď"), std::string::npos);
-  EXPECT_NE(cs.texts().find("správně"), std::string::npos);
 }
 
 // KD1: leaf A tested with C, which is not in it: C outlined red in the scene.
@@ -172,7 +173,22 @@ TEST(MistakeFigure, Sd1LeafWithoutItsBodyIsRedAndTheBodyRight) {
   EXPECT_EQ(draw(r, "kdtree-expected").count(kTheme.ray, {}, 12), 0);
   const std::string texts = given.texts();
   EXPECT_NE(texts.find("SD1"), std::string::npos);
+  const std::string cs = draw(r, "kdtree-given", "cs").texts();
+  EXPECT_NE(cs.find("vaše odpověď"), std::string::npos);
+  EXPECT_NE(cs.find("správně"), std::string::npos);
   EXPECT_EQ(texts.find("sd1"), std::string::npos);  // not the scene's name
+}
+
+// Reveal::where keeps the student's figure with the mistake marked, but not
+// the right answer beside it.
+TEST(MistakeFigure, WhereMarksTheMistakeButNotTheAnswer) {
+  const GradeResult full = grade_text(load("SD1"), example("sd1-missing-reference.txt"));
+  const GradeResult where = grade::revealed(full, grade::Reveal::where);
+  const Drawn given = draw(where, "kdtree-given");
+  EXPECT_GT(given.count(kTheme.mistake, given.label("tree", "\xE2\x88\x85", 14)), 150);
+  EXPECT_EQ(given.count(kTheme.right), 0) << "the right body would be the answer";
+  EXPECT_EQ(given.texts().find("right"), std::string::npos);  // nor the legend's entry
+  EXPECT_GT(draw(full, "kdtree-given").count(kTheme.right), 1000);
 }
 
 // BV1: a box drawn larger than its members' tight box. The student's box is

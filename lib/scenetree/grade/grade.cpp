@@ -858,9 +858,16 @@ GradeResult revealed(const GradeResult& full, Reveal reveal) {
     m.expected = nullptr;
     m.why = r.first_mistake_hint ? *r.first_mistake_hint : detail::answer_withheld();
   }
+  // The student's own figures, with their mistakes marked but not the right
+  // answers beside them.
   std::vector<Figure> figures;
   for (Figure& f : r.figures)
-    if (f.name.ends_with("-given")) figures.push_back(std::move(f));
+    if (f.name.ends_with("-given")) {
+      f.mistake.right_nodes.clear();
+      f.mistake.right_objects.clear();
+      f.mistake.right_boxes.clear();
+      figures.push_back(std::move(f));
+    }
   r.figures = std::move(figures);
   return r;
 }

@@ -290,8 +290,10 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
     draw_header(
         canvas, theme, layout.header, mistake_title(mistake, tr(theme, "Step ", "Krok ") + number),
         action_text(theme, trace, step), legend ? "" : mode_text(theme, trace),
-        legend ? draw_mistake_legend(canvas, theme, layout.header.right(), layout.header.cy()).w
-               : 0);
+        legend
+            ? draw_mistake_legend(canvas, theme, mistake, layout.header.right(), layout.header.cy())
+                  .w
+            : 0);
     canvas.rule(layout.header.x, layout.header.bottom() + 3, layout.header.right(),
               layout.header.bottom() + 3);
   }
@@ -421,13 +423,14 @@ DisplayList scene_and_tree_figure(const Scene& scene, const TreeModel& tree,
   // A grader's figure is titled by the exercise and the student, not by the
   // scene's name.
   const std::string title = mistake_title(mistake, "");
-  draw_header(
-      canvas, theme, header,
-      !title.empty() ? title
-                     : escape_markup(scene.name.empty() ? to_string(tree.structure) : scene.name),
-      escape_markup(summary), "",
-      mistake.marks_anything() ? draw_mistake_legend(canvas, theme, header.right(), header.cy()).w
-                               : 0);
+  draw_header(canvas, theme, header,
+              !title.empty()
+                  ? title
+                  : escape_markup(scene.name.empty() ? to_string(tree.structure) : scene.name),
+              escape_markup(summary), "",
+              mistake.marks_anything()
+                  ? draw_mistake_legend(canvas, theme, mistake, header.right(), header.cy()).w
+                  : 0);
   canvas.rule(header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
 
   const Box region{m, header.bottom() + 8, theme.width - 2 * m,
@@ -545,21 +548,30 @@ std::string mistake_title(const MistakeMarks& mistake, const std::string& title)
   return out;
 }
 
-Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, double right, double cy) {
+Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, const MistakeMarks& mistake,
+                        double right, double cy) {
   const Group group(canvas, "legend");
   Drawing& pen = canvas.pen();
   TextStyle style;
   style.size = std::max(theme.font_size * 0.9, minimum_text_size(theme.width));
   style.color = parse_color(theme.text);
   const double swatch = style.size * 1.6;
-  const std::string yours = tr(theme, "your answer", "vaše odpověď");
-  const std::string correct = tr(theme, "right", "správně");
-  const double w_yours = canvas.measure(yours, style).w;
-  const double w_right = canvas.measure(correct, style).w;
-  const double total = swatch + 5 + w_yours + 14 + swatch + 5 + w_right;
+  // Only the colours the figure uses: a figure without the right answer
+  // (Reveal::where) names none.
+  const bool wrong = !mistake.wrong_nodes.empty() || !mistake.wrong_stack.empty() ||
+                     !mistake.wrong_objects.empty() || !mistake.wrong_boxes.empty();
+  const bool correct = !mistake.right_nodes.empty() || !mistake.right_objects.empty() ||
+                       !mistake.right_boxes.empty();
+  std::vector<std::pair<bool, std::string>> entries;
+  if (wrong) entries.emplace_back(true, tr(theme, "your answer", "vaše odpověď"));
+  if (correct) entries.emplace_back(false, tr(theme, "right", "správně"));
+  double total = 0;
+  for (const auto& [is_wrong, text] : entries)
+    total += (total > 0 ? 14 : 0) + swatch + 5 + canvas.measure(text, style).w;
   double x = right - total;
   const double left = x;
-  for (const bool is_wrong : {true, false}) {
+  double height = 0;
+  for (const auto& [is_wrong, text] : entries) {
     pen.move_to(x, cy);
     pen.line_to(x + swatch, cy);
     canvas.set_color(parse_color(is_wrong ? theme.mistake : theme.right));
@@ -568,11 +580,11 @@ Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, double right, 
     pen.stroke();
     pen.set_dash({});
     x += swatch + 5;
-    const Box t = canvas.draw_text(is_wrong ? yours : correct, style, x, cy, 0, 0.5);
+    const Box t = canvas.draw_text(text, style, x, cy, 0, 0.5);
+    height = std::max(height, t.h);
     x = t.right() + 14;
   }
-  const Box size = canvas.measure(yours, style);
-  return {left, cy - size.h / 2, total, size.h};
+  return {left, cy - height / 2, total, height};
 }
 
 std::string objects_tested_text(const Theme& theme, const std::vector<ObjectTest>& tested) {

@@ -145,10 +145,11 @@ void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const
 /// title (markup): "KD1 · Jan Novák · Step 4 / 12".
 std::string mistake_title(const MistakeMarks& mistake, const std::string& title);
 
-/// A grader's figure: the legend of its two colours ("your answer" in the
-/// mistake's colour, "right" dashed) ending at `right`, centred on `cy`;
+/// A grader's figure: the legend of the colours it uses ("your answer" in
+/// the mistake's colour, "right" dashed) ending at `right`, centred on `cy`;
 /// returns the box it took.
-Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, double right, double cy);
+Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, const MistakeMarks& mistake,
+                        double right, double cy);
 
 /// A small title at the top-left of a panel; returns the height it took.
 double draw_panel_title(const Canvas& canvas, const Theme& theme, const std::string& title,

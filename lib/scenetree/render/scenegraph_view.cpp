@@ -1909,13 +1909,13 @@ DisplayList draw_scenegraph_figure(const SceneGraph& graph, const Evaluation& ev
   // A grader's figure is titled by the exercise and the student.
   const std::string title = mistake_title(mistake, "");
   const bool legend = mistake.marks_anything();
-  draw_header(canvas, theme, header,
-              !title.empty()
-                  ? title
-                  : escape_markup(graph.name().empty() ? tr(theme, "Scene graph", "Graf scény")
-                                                       : valid_utf8(graph.name())),
-              escape_markup(summary), legend ? "" : semantics_text(theme, evaluation.semantics),
-              legend ? draw_mistake_legend(canvas, theme, header.right(), header.cy()).w : 0);
+  draw_header(
+      canvas, theme, header,
+      !title.empty() ? title
+                     : escape_markup(graph.name().empty() ? tr(theme, "Scene graph", "Graf scény")
+                                                          : valid_utf8(graph.name())),
+      escape_markup(summary), legend ? "" : semantics_text(theme, evaluation.semantics),
+      legend ? draw_mistake_legend(canvas, theme, mistake, header.right(), header.cy()).w : 0);
   canvas.rule(header.x, header.bottom() + 3, header.right(), header.bottom() + 3);
   const Box region{m, header.bottom() + 10, theme.width - 2 * m,
                    theme.height - m - header.bottom() - 10};
