@@ -565,26 +565,26 @@ Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, const MistakeM
   std::vector<std::pair<bool, std::string>> entries;
   if (wrong) entries.emplace_back(true, tr(theme, "your answer", "vaše odpověď"));
   if (correct) entries.emplace_back(false, tr(theme, "right", "správně"));
-  double total = 0;
-  for (const auto& [is_wrong, text] : entries)
-    total += (total > 0 ? 14 : 0) + swatch + 5 + canvas.measure(text, style).w;
-  double x = right - total;
-  const double left = x;
+  // From the right end leftwards, each text anchored at its right end, so
+  // that the legend ends at `right` whatever the glyphs' overhang.
+  double x = right;
   double height = 0;
-  for (const auto& [is_wrong, text] : entries) {
-    pen.move_to(x, cy);
-    pen.line_to(x + swatch, cy);
+  for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
+    const auto& [is_wrong, text] = *it;
+    const Box t = canvas.draw_text(text, style, x, cy, 1, 0.5);
+    height = std::max(height, t.h);
+    const double end = t.x - 5;
+    pen.move_to(end - swatch, cy);
+    pen.line_to(end, cy);
     canvas.set_color(parse_color(is_wrong ? theme.mistake : theme.right));
     pen.set_line_width(is_wrong ? 3.4 : 2.8);
     pen.set_dash(is_wrong ? std::vector<double>{} : std::vector<double>{5, 3});
     pen.stroke();
     pen.set_dash({});
-    x += swatch + 5;
-    const Box t = canvas.draw_text(text, style, x, cy, 0, 0.5);
-    height = std::max(height, t.h);
-    x = t.right() + 14;
+    x = end - swatch - 14;
   }
-  return {left, cy - height / 2, total, height};
+  const double left = x + 14;
+  return {left, cy - height / 2, right - left, height};
 }
 
 std::string objects_tested_text(const Theme& theme, const std::vector<ObjectTest>& tested) {
