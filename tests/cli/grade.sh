@@ -96,6 +96,49 @@ PYEOF
 done
 CASE=""
 
+# -j: a batch graded on several threads gives the output of one thread,
+# byte for byte, in the submissions' order (equal names numbered alike).
+CASE="-j"
+BATCH=()
+for k in 1 2 3 4 5 6; do
+  for f in novak.txt top.txt broken.json broken.txt KD1.txt KD1.json; do
+    cp "$TMP/$f" "$TMP/batch-$k-$f"
+    BATCH+=("$TMP/batch-$k-$f")
+  done
+done
+BATCH+=("$TMP/none.txt")
+for jobs in 1 3; do
+  expect_exit 0 "$ST" grade KD1 "${BATCH[@]}" -j "$jobs" -o "$TMP/batch-j$jobs" \
+    --csv "$TMP/batch-j$jobs.csv" --moodle "$TMP/batch-j$jobs-moodle.csv" \
+    --gradescope "$TMP/batch-j$jobs-gs.json" --prairielearn "$TMP/batch-j$jobs-pl.json"
+  cp "$OUT" "$TMP/batch-j$jobs.out"
+done
+expect_eq "summary lines" "$(wc -l <"$TMP/batch-j1.out")" 37
+check "-j 3: the same summary" cmp -s "$TMP/batch-j1.out" "$TMP/batch-j3.out"
+for report in .csv -moodle.csv -gs.json -pl.json; do
+  check "-j 3: the same $report" cmp -s "$TMP/batch-j1$report" "$TMP/batch-j3$report"
+done
+# The same files, byte for byte; a PDF's creation date (the time it was
+# written) aside.
+same_tree() {
+  "$PY" - "$1" "$2" <<'PYEOF'
+import os, re, sys
+def files(root):
+    return sorted(os.path.relpath(os.path.join(d, f), root) for d, _, fs in os.walk(root) for f in fs)
+a, b = sys.argv[1], sys.argv[2]
+assert files(a) == files(b), "different files"
+undated = lambda data: re.sub(rb"/CreationDate \(D:[0-9]+Z?\)", b"", data)
+for f in files(a):
+    x, y = (open(os.path.join(root, f), "rb").read() for root in (a, b))
+    assert undated(x) == undated(y), f
+PYEOF
+}
+check "-j 3: the same student files" same_tree "$TMP/batch-j1" "$TMP/batch-j3"
+check "-j 3: figures in the folders" test "$(find "$TMP/batch-j3" -name '*.png' | wc -l)" -ge 6
+expect_eq "one folder per student" "$(find "$TMP/batch-j3" -mindepth 1 -maxdepth 1 -type d | wc -l)" 37
+expect_error 2 '' "$ST" grade KD1 "$TMP/novak.txt" -j 0
+CASE=""
+
 # Exit 2: the exercise or the command line is wrong.
 expect_error 2 'KD9: no built-in exercise' "$ST" grade KD9 "$TMP/novak.txt"
 echo '{"format": "scenetree/exercise@1"}' >"$TMP/bad-ex.json"

@@ -2,14 +2,20 @@
 //                 [--gradescope FILE|-] [--prairielearn FILE|-] [--csv FILE|-]
 //                 [--moodle FILE|-] [--moodle-id username|email|idnumber]
 //                 [--visibility V] [--no-images] [--no-csv-bom]
-//                 [--lang en|cs] [--theme FILE]
+//                 [--lang en|cs] [--theme FILE] [-j N]
 // Exit 0 when it graded (an unreadable submission scores 0 and says why);
 // 2 only when the exercise or the command line is wrong.
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <exception>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/grade/grade.hpp>
@@ -37,6 +43,7 @@ struct GradeOptions {
   bool images = true;
   bool csv_bom = true;
   std::string reveal;  ///< answer, where or score; empty: the exercise's (default where)
+  int jobs = 0;        ///< submissions graded at a time; 0: one per core
   ThemeArgs theme;
 };
 
@@ -47,6 +54,48 @@ void progress(std::size_t done, std::size_t total) {
   const std::size_t filled = width * done / total;
   std::cerr << "\rgrading [" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
             << done << "/" << total << (done == total ? "\n" : "") << std::flush;
+}
+
+// Runs work(0) .. work(count - 1) on up to `jobs` threads, each index
+// once, and returns when all are done. Every result goes to its own slot,
+// so the order of the output is the submissions' whatever the threads do.
+// An exception is rethrown for the lowest index that threw, as a single
+// thread would have stopped there; the indices after it may have run.
+void for_each_index(std::size_t count, int jobs, const std::function<void(std::size_t)>& work) {
+  const std::size_t threads =
+      std::min<std::size_t>(count, static_cast<std::size_t>(std::max(1, jobs)));
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < count; ++i) work(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::mutex failure_mutex;
+  std::size_t failed_index = count;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < count; i = next++) {
+      try {
+        work(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (i < failed_index) {
+          failed_index = i;
+          failure = std::current_exception();
+        }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(threads - 1);
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+int default_jobs() {
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores > 0 ? static_cast<int>(std::min(cores, 256u)) : 1;
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -71,15 +120,20 @@ int run_grade(const GradeOptions& options) {
   // A student reads a feedback figure on its own, not under a slide's title.
   theme.figure_only = false;
   const std::string lang = theme.language == "cs" ? "cs" : "en";
+  const int jobs = options.jobs > 0 ? options.jobs : default_jobs();
   std::vector<grade::GradeResult> results;
   const bool one_folder = !options.submission_dir.empty();
   if (one_folder) {
     results.push_back(grade::grade_directory(ex, options.submission_dir));
   } else {
-    for (std::size_t i = 0; i < options.submissions.size(); ++i) {
-      results.push_back(grade::grade_file(ex, options.submissions[i]));
-      progress(i + 1, options.submissions.size());
-    }
+    results.resize(options.submissions.size());
+    std::mutex progress_mutex;
+    std::size_t graded = 0;
+    for_each_index(results.size(), jobs, [&](std::size_t i) {
+      results[i] = grade::grade_file(ex, options.submissions[i]);
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      progress(++graded, results.size());
+    });
   }
   // What the student may see: the right answer, where and why, or the score.
   // The command line's --reveal, else the exercise's "reveal", else the
@@ -90,18 +144,17 @@ int run_grade(const GradeOptions& options) {
       chosen.empty() ? grade::Reveal::answer : *grade::parse_reveal(chosen);
   for (grade::GradeResult& r : results) r = grade::revealed(r, reveal);
   grade::assign_file_names(results);
-  if (!options.output.empty()) {
-    create_directories(options.output);
-    for (const grade::GradeResult& r : results)
-      grade::write_student_files(r, options.output, theme);
-  }
+  // Each student's files and report figures: the figures are most of the
+  // time, and every submission's go to a folder and a slot of their own.
+  if (!options.output.empty()) create_directories(options.output);
   // The figures in the reports that carry them: at most kReportImageWidth wide.
   const bool want_images =
       options.images && (!options.gradescope.empty() || !options.prairielearn.empty());
   std::vector<std::vector<grade::FigurePng>> images(results.size());
-  if (want_images)
-    for (std::size_t i = 0; i < results.size(); ++i)
-      images[i] = grade::figure_pngs(results[i], theme);
+  for_each_index(results.size(), jobs, [&](std::size_t i) {
+    if (!options.output.empty()) grade::write_student_files(results[i], options.output, theme);
+    if (want_images) images[i] = grade::figure_pngs(results[i], theme);
+  });
   auto batch = [&](auto one) {
     if (results.size() == 1 && (one_folder || options.submissions.size() == 1)) return one(0);
     io::json all = io::json::array();
@@ -180,6 +233,10 @@ Run register_grade(CLI::App& app) {
                "Leave the figures out of the Gradescope and PrairieLearn reports");
   app.add_flag("--csv-bom,!--no-csv-bom", options->csv_bom,
                "Begin the CSV files with a UTF-8 byte order mark (default: yes)");
+  app.add_option("-j,--jobs", options->jobs,
+                 "Grade this many submissions at a time (default: one per core); the "
+                 "output is the same for any number")
+      ->check(CLI::Range(1, 256));
   options->theme.add_to(app);
   app.parse_complete_callback([options] {
     if (options->submissions.empty() && options->submission_dir.empty())

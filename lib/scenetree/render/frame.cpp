@@ -38,7 +38,8 @@ SceneMarks base_marks(const Trace& trace) {
   return marks;
 }
 
-FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const Trace& trace) {
+FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
+                         const TreeDiagramCache& tree_diagram) {
   FrameLayout f;
   const double m = frame_margin(theme);
   const double W = theme.width, H = theme.height;
@@ -98,17 +99,16 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const Trace& 
   if (!wide_page || theme.figure_only) {
     const double diagram = structure_facts(trace.structure).cell_walk
                                ? theme.font_size * 18
-                               : tree_panel_width(canvas, theme, trace.tree);
+                               : tree_panel_width(canvas, theme, trace.tree, &tree_diagram);
     const double column = std::max(diagram, theme.font_size * 12);
     scene_share = std::clamp((region.w - gap - column) / region.w, wide_page ? 0.71 : 0.55, 0.8);
   }
   // A diagram too wide for the column to keep its labels legible takes room
   // from the scene, down to 58 % of the width (the layout rule's last step).
   if (wide_page && !theme.figure_only && !structure_facts(trace.structure).cell_walk) {
-    const double legible = tree_legible_width(canvas, theme, trace.tree);
+    const double legible = tree_legible_width(canvas, theme, trace.tree, &tree_diagram);
     const double column = region.w * (1 - scene_share) - gap;
-    if (legible > column)
-      scene_share = std::max(0.58, (region.w - gap - legible) / region.w);
+    if (legible > column) scene_share = std::max(0.58, (region.w - gap - legible) / region.w);
   }
   const Box scene_room{region.x, region.y, region.w * scene_share, region.h};
   const Box used = scene_panel_extent(canvas, theme, trace.scene, base_marks(trace), scene_room);
@@ -242,7 +242,7 @@ void draw_header(const Canvas& canvas, const Theme& theme, const Box& box, const
 }
 
 void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
-                const FrameLayout& layout, int index) {
+                const FrameLayout& layout, const TreeDiagramCache& diagram, int index) {
   draw_background(canvas, theme);
   const int count = static_cast<int>(trace.steps.size());
   const TraceStep fallback;
@@ -330,7 +330,7 @@ void draw_frame(const Canvas& canvas, const Theme& theme, const Trace& trace,
   if (structure_facts(trace.structure).cell_walk)
     draw_walk_panel(canvas, theme, trace, index, layout.tree);
   else
-    draw_tree_panel(canvas, theme, trace.tree, tree, layout.tree);
+    draw_tree_panel(canvas, theme, trace.tree, tree, layout.tree, &diagram);
   draw_stack_panel(canvas, theme, trace.tree, stack, layout.stack);
   if (theme.figure_only) return;  // the slide's own text says what the caption would
 
@@ -378,8 +378,9 @@ DisplayList draw_step(const Trace& trace, int step, const Theme& theme,
   check_step(trace, step);
   DisplayList list(theme.width, theme.height, theme.font, measurer);
   const Canvas canvas(list, theme.width, theme.height);
-  const FrameLayout layout = layout_frame(canvas, theme, trace);
-  draw_frame(canvas, theme, trace, layout, step);
+  const TreeDiagramCache diagram(trace.tree);
+  const FrameLayout layout = layout_frame(canvas, theme, trace, diagram);
+  draw_frame(canvas, theme, trace, layout, diagram, step);
   return list;
 }
 
@@ -388,12 +389,14 @@ DisplayList draw_trace(const Trace& trace, const Theme& theme, const TextMeasure
   DisplayList list(theme.width, theme.height, theme.font, measurer);
   const Canvas canvas(list, theme.width, theme.height);
   // One layout for all frames, so that the panels stay put from page to page
-  // (and captions are measured once, not once per frame).
-  const FrameLayout layout = layout_frame(canvas, theme, trace);
+  // (and captions are measured once, not once per frame); the tree diagram
+  // too is laid out once, the first time it is drawn.
+  const TreeDiagramCache diagram(trace.tree);
+  const FrameLayout layout = layout_frame(canvas, theme, trace, diagram);
   const int count = std::max<int>(1, static_cast<int>(trace.steps.size()));
   for (int i = 0; i < count; ++i) {
     if (i > 0) canvas.next_page();
-    draw_frame(canvas, theme, trace, layout, i);
+    draw_frame(canvas, theme, trace, layout, diagram, i);
   }
   return list;
 }

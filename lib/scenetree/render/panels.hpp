@@ -3,6 +3,7 @@
 // frame.cpp lays them out and fills them from a trace step.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,14 +99,39 @@ TreeLayout layout_tree(const TreeModel& tree, const std::vector<double>& widths,
 /// The x centres of layout_tree without leaf rows.
 std::vector<double> layout_tree_x(const TreeModel& tree, const std::vector<double>& widths,
                                   double gap);
+/// The tree diagram at full scale in the layout rule's three forms (plain,
+/// nodes closer, leaves in two rows), each measured and laid out when first
+/// asked for and kept: the frames of one trace draw the same tree with the
+/// same canvas and theme, so they lay it out once. Holds a reference to the
+/// tree; valid for one canvas (its text measurer) and one theme.
+class TreeDiagramCache {
+ public:
+  explicit TreeDiagramCache(const TreeModel& tree);
+  ~TreeDiagramCache();
+  TreeDiagramCache(const TreeDiagramCache&) = delete;
+  TreeDiagramCache& operator=(const TreeDiagramCache&) = delete;
+  const TreeModel& tree() const { return tree_; }
+  struct Forms;  ///< tree_view.cpp
+  Forms& forms() const { return *forms_; }
+
+ private:
+  const TreeModel& tree_;
+  std::unique_ptr<Forms> forms_;
+};
+
+/// `cache`, when given, holds `tree`'s layouts (the same tree, canvas and
+/// theme); without it every call lays the tree out again.
 void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
-                     const TreeMarks& marks, const Box& box);
+                     const TreeMarks& marks, const Box& box,
+                     const TreeDiagramCache* cache = nullptr);
 /// The width the tree diagram takes at full scale: a wider panel draws it no
 /// larger, a narrower one shrinks it.
-double tree_panel_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree);
+double tree_panel_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
+                        const TreeDiagramCache* cache = nullptr);
 /// The narrowest width at which the diagram's labels stay legible (with the
 /// layout rule's closer nodes and leaf rows), for a frame to give it room.
-double tree_legible_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree);
+double tree_legible_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
+                          const TreeDiagramCache* cache = nullptr);
 
 /// What the stack panel shows.
 struct StackMarks {

@@ -1185,6 +1185,9 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
   // short: the narrowest share that keeps the labels whole and legible, else
   // legible with the longest labels.
   double diagram_w = region.w * 0.40;
+  // The chosen share's layout is the frame's (the same box): kept, not made
+  // again below.
+  std::optional<DiagramLayout> chosen;
   if (graph.size() <= 600) {
     const double legible = minimum_text_size(theme.width);
     double best_w = diagram_w;
@@ -1192,17 +1195,19 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
     bool best_legible = false;
     for (const double share : {0.40, 0.44, 0.48, 0.52}) {
       const double w = region.w * share;
-      const DiagramLayout d = layout_diagram(
+      DiagramLayout d = layout_diagram(
           canvas, theme, graph,
           {region.x, region.y + theme.font_size * 1.4, w, region.h - theme.font_size * 1.4}, true,
           kFrameDiagramScale);
       const bool ok = d.font >= legible;
+      const bool stop = ok && d.max_chars >= 14;
       if ((ok && !best_legible) || (ok == best_legible && d.max_chars > best_chars)) {
         best_w = w;
         best_chars = d.max_chars;
         best_legible = ok;
+        chosen = std::move(d);
       }
-      if (ok && d.max_chars >= 14) break;
+      if (stop) break;
     }
     diagram_w = best_w;
   }
@@ -1244,10 +1249,11 @@ FrameLayout layout_frame(const Canvas& canvas, const Theme& theme, const SceneGr
   }
   // A small graph grows to fill its panel (SG4's ten nodes at full size
   // take a third of it), up to the scale of a sheet's diagram.
-  f.graph = layout_diagram(canvas, theme, graph,
-                           {f.diagram.x, f.diagram.y + theme.font_size * 1.4, f.diagram.w,
-                            f.diagram.h - theme.font_size * 1.4},
-                           true, kFrameDiagramScale);
+  f.graph = chosen ? std::move(*chosen)
+                   : layout_diagram(canvas, theme, graph,
+                                    {f.diagram.x, f.diagram.y + theme.font_size * 1.4, f.diagram.w,
+                                     f.diagram.h - theme.font_size * 1.4},
+                                    true, kFrameDiagramScale);
   return f;
 }
 

@@ -328,6 +328,8 @@ TextStyle node_label_style(const Theme& theme) {
   return style;
 }
 
+}  // namespace
+
 // The diagram at full scale: the nodes' labels and widths, their x centres,
 // and the extent of the whole.
 struct FullScaleTree {
@@ -341,9 +343,10 @@ struct FullScaleTree {
   double total_w = 1;
 };
 
+namespace {
+
 FullScaleTree full_scale_tree(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
-                              const std::vector<int>& depth, bool leaf_rows = false,
-                              double gap_share = 0.5) {
+                              const std::vector<int>& depth, bool leaf_rows, double gap_share) {
   const int n = static_cast<int>(tree.nodes.size());
   const TextStyle label_style = node_label_style(theme);
   FullScaleTree out;
@@ -373,26 +376,68 @@ FullScaleTree full_scale_tree(const Canvas& canvas, const Theme& theme, const Tr
   return out;
 }
 
+// The layout rule's forms: the plain layout, the nodes closer together,
+// and closer with the leaves in two rows.
+enum TreeForm { kPlainForm = 0, kCloserForm = 1, kLeafRowsForm = 2 };
+
 }  // namespace
 
-double tree_legible_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree) {
+struct TreeDiagramCache::Forms {
+  std::vector<int> depth;
+  std::optional<FullScaleTree> form[3];
+};
+
+TreeDiagramCache::TreeDiagramCache(const TreeModel& tree)
+    : tree_(tree), forms_(std::make_unique<Forms>()) {
+  forms_->depth = node_depths(tree);
+}
+
+TreeDiagramCache::~TreeDiagramCache() = default;
+
+namespace {
+
+// The cache's form, laid out the first time it is asked for.
+const FullScaleTree& tree_form(const Canvas& canvas, const Theme& theme,
+                               const TreeDiagramCache& cache, TreeForm which) {
+  TreeDiagramCache::Forms& forms = cache.forms();
+  std::optional<FullScaleTree>& form = forms.form[which];
+  if (!form)
+    form = full_scale_tree(canvas, theme, cache.tree(), forms.depth, which == kLeafRowsForm,
+                           which == kPlainForm ? 0.5 : 0.2);
+  return *form;
+}
+
+// The given cache when it holds this tree, else `local`, made for it.
+const TreeDiagramCache& cache_for(const TreeModel& tree, const TreeDiagramCache* given,
+                                  std::optional<TreeDiagramCache>& local) {
+  if (given != nullptr && &given->tree() == &tree) return *given;
+  return local.emplace(tree);
+}
+
+}  // namespace
+
+double tree_legible_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
+                          const TreeDiagramCache* given) {
   if (tree.nodes.empty()) return 0;
-  const std::vector<int> depth = node_depths(tree);
+  std::optional<TreeDiagramCache> local;
+  const TreeDiagramCache& cache = cache_for(tree, given, local);
   const double shrink =
       std::min(1.0, minimum_text_size(theme.width) / node_label_style(theme).size);
-  double narrowest = full_scale_tree(canvas, theme, tree, depth).total_w;
-  for (const bool rows : {false, true})
-    narrowest = std::min(narrowest, full_scale_tree(canvas, theme, tree, depth, rows, 0.2).total_w);
+  double narrowest = tree_form(canvas, theme, cache, kPlainForm).total_w;
+  for (const TreeForm form : {kCloserForm, kLeafRowsForm})
+    narrowest = std::min(narrowest, tree_form(canvas, theme, cache, form).total_w);
   return narrowest * shrink + 8;
 }
 
-double tree_panel_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree) {
+double tree_panel_width(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
+                        const TreeDiagramCache* given) {
   if (tree.nodes.empty()) return 0;
-  return full_scale_tree(canvas, theme, tree, node_depths(tree)).total_w + 8;
+  std::optional<TreeDiagramCache> local;
+  return tree_form(canvas, theme, cache_for(tree, given, local), kPlainForm).total_w + 8;
 }
 
 void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& tree,
-                     const TreeMarks& marks, const Box& box) {
+                     const TreeMarks& marks, const Box& box, const TreeDiagramCache* given) {
   const Group group(canvas, "tree");
   Drawing& pen = canvas.pen();
   pen.save();
@@ -445,20 +490,23 @@ void draw_tree_panel(const Canvas& canvas, const Theme& theme, const TreeModel& 
   };
   // A tree too wide for its labels to stay legible sets neighbouring leaves
   // in two rows when that lets it grow: the layout rule for large diagrams.
-  FullScaleTree full = full_scale_tree(canvas, theme, tree, depth);
-  double s = fit(full);
+  std::optional<TreeDiagramCache> local;
+  const TreeDiagramCache& cache = cache_for(tree, given, local);
+  const FullScaleTree* chosen = &tree_form(canvas, theme, cache, kPlainForm);
+  double s = fit(*chosen);
   // First the nodes closer together, then the leaves in two rows.
   if (label_style.size * s < minimum_text_size(theme.width)) {
-    for (const bool rows : {false, true}) {
-      FullScaleTree other = full_scale_tree(canvas, theme, tree, depth, rows, 0.2);
+    for (const TreeForm form : {kCloserForm, kLeafRowsForm}) {
+      const FullScaleTree& other = tree_form(canvas, theme, cache, form);
       const double s_other = fit(other);
       if (s_other > s * 1.02) {
-        full = std::move(other);
+        chosen = &other;
         s = s_other;
       }
       if (label_style.size * s >= minimum_text_size(theme.width)) break;
     }
   }
+  const FullScaleTree& full = *chosen;
   const double node_h = full.node_h;
   const std::vector<std::string>& labels = full.labels;
   const std::vector<double>& widths = full.widths;
