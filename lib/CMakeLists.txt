@@ -73,7 +73,8 @@ if(SCENETREE_BUILD_RENDER)
   target_link_libraries(scenetree_grade PUBLIC scenetree_render PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
   scenetree_precompile(scenetree_grade <nlohmann/json.hpp>)
   scenetree_unity(scenetree_grade
-    GROUP scenetree/grade/grade.cpp scenetree/grade/report.cpp scenetree/grade/scenegraph_notation.cpp
+    GROUP scenetree/grade/figures.cpp scenetree/grade/grade.cpp scenetree/grade/report.cpp
+      scenetree/grade/scenegraph_notation.cpp
       scenetree/grade/steps.cpp scenetree/grade/structures.cpp scenetree/grade/traversal.cpp
       scenetree/grade/variants.cpp
     GROUP scenetree/grade/bvh_build.cpp scenetree/grade/lms.cpp scenetree/grade/scenegraph_grade.cpp

@@ -19,6 +19,7 @@
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/grade/submission.hpp>
 #include <scenetree/io/exercise_io.hpp>
+#include <scenetree/render/display_list.hpp>
 #include <scenetree/render/volumes.hpp>
 #include <scenetree/scenegraph/evaluation.hpp>
 #include <scenetree/scenegraph/scenegraph.hpp>
@@ -187,6 +188,14 @@ GradeResult grade_file(const GradingExercise& exercise, const std::string& path)
 /// no right answer, no expected value and no reference figure;
 /// Reveal::score keeps the score and the tests' points only.
 GradeResult revealed(const GradeResult& result, Reveal reveal);
+
+/// A result's figure as the student sees it: headed by the exercise and the
+/// student; a build's figure without the scene's rays (figures.cpp).
+Figure figure_for_student(const Figure& figure, const GradeResult& result);
+/// One figure as a display list (one page), without Cairo: report.cpp
+/// paints it into files, a page may paint it into SVG.
+render::DisplayList draw_figure(const Figure& figure, const render::Theme& theme,
+                                const render::TextMeasurer& measurer);
 
 /// The grade@1 document; texts in `lang` ("en" or "cs"), "why" in both.
 nlohmann::ordered_json grade_to_json(const GradeResult& result, const std::string& lang);

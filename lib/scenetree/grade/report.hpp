@@ -25,12 +25,6 @@ void assign_file_names(std::vector<GradeResult>& results);
 std::vector<std::string> write_student_files(const GradeResult& result, const std::string& dir,
                                              const render::Theme& theme);
 
-/// A result's figure as the student sees it: headed by the exercise and the
-/// student; a build's figure without the scene's rays.
-Figure figure_for_student(const Figure& figure, const GradeResult& result);
-/// One figure as a display list (one page).
-render::DisplayList draw_figure(const Figure& figure, const render::Theme& theme,
-                                const render::TextMeasurer& measurer);
 /// Draws one figure into `path` (.png, .pdf or .svg).
 void render_figure(const Figure& figure, const render::Theme& theme, const std::string& path);
 
