@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/core/portability.hpp>
 
 namespace scenetree::io {
 
@@ -40,9 +41,7 @@ std::string pointer_append(std::string_view pointer, std::size_t index) {
 std::string format_number(double value) {
   if (std::isnan(value)) return "NaN";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  return shortest_number(value);
 }
 
 std::string quote(std::string_view text) {

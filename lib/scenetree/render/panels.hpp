@@ -70,6 +70,10 @@ Box scene_panel_extent(const Canvas& canvas, const Theme& theme, const Scene& sc
                        const SceneMarks& marks, const Box& box);
 void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& scene,
                       const SceneMarks& marks, const Box& box);
+/// Where draw_scene_panel puts the world in `box`: for a page that lays
+/// handles over a drawn frame (the playground).
+WorldView scene_panel_view(const Canvas& canvas, const Theme& theme, const Scene& scene,
+                           const SceneMarks& marks, const Box& box);
 
 /// What the tree diagram marks.
 struct TreeMarks {

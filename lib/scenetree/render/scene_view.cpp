@@ -357,6 +357,11 @@ Box scene_panel_extent(const Canvas& canvas, const Theme& theme, const Scene& sc
           std::min(box.h, world.bottom() - box.y + kPad + m.bottom)};
 }
 
+WorldView scene_panel_view(const Canvas& canvas, const Theme& theme, const Scene& scene,
+                           const SceneMarks& marks, const Box& box) {
+  return panel_view(canvas, theme, scene, marks, box);
+}
+
 void draw_scene_panel(const Canvas& canvas, const Theme& theme, const Scene& scene,
                       const SceneMarks& marks, const Box& box) {
   const Group group(canvas, "scene");

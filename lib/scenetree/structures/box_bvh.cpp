@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <scenetree/core/portability.hpp>
+
 namespace scenetree {
 namespace {
 
@@ -15,15 +17,15 @@ constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
 // library call, and the build rounds four bounds per box).
 float float_down(float f) {
   if (f == 0) return -std::numeric_limits<float>::denorm_min();
-  auto bits = std::bit_cast<std::uint32_t>(f);
+  auto bits = bit_cast<std::uint32_t>(f);
   bits = f > 0 ? bits - 1 : bits + 1;
-  return std::bit_cast<float>(bits);
+  return bit_cast<float>(bits);
 }
 float float_up(float f) {
   if (f == 0) return std::numeric_limits<float>::denorm_min();
-  auto bits = std::bit_cast<std::uint32_t>(f);
+  auto bits = bit_cast<std::uint32_t>(f);
   bits = f > 0 ? bits + 1 : bits - 1;
-  return std::bit_cast<float>(bits);
+  return bit_cast<float>(bits);
 }
 // Rounded outwards: the float bounds hold the double ones exactly. Beyond
 // float's range (a conversion there is undefined): the largest float

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <scenetree/core/portability.hpp>
+
 namespace scenetree::captions {
 
 std::string number(double value, bool czech, int decimals) {
@@ -44,9 +46,7 @@ std::string short_number(double value, bool czech, int decimals) {
 std::string full_number(double value, bool czech) {
   if (std::isnan(value)) return "NaN";
   if (std::isinf(value)) return value > 0 ? "\xE2\x88\x9E" : "-\xE2\x88\x9E";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  std::string text(buffer, result.ptr);
+  std::string text = shortest_number(value);
   if (czech)
     for (char& c : text)
       if (c == '.') c = ',';

@@ -1,0 +1,54 @@
+#include <scenetree/core/portability.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace scenetree {
+
+std::string shortest_number(double value) {
+#if defined(__cpp_lib_to_chars)
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+#else
+  // The fewest significant digits that read back, from printf's %e; then
+  // the digits written out in fixed or scientific form as to_chars would.
+  char buffer[64];
+  int precision = 0;
+  for (; precision < 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*e", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  const std::string text = buffer;
+  const bool negative = text.front() == '-';
+  const std::size_t e = text.find('e');
+  std::string digits;
+  for (std::size_t i = negative ? 1 : 0; i < e; ++i)
+    if (text[i] != '.') digits += text[i];
+  const int exponent = std::atoi(text.c_str() + e + 1);
+  const std::string sign = negative ? "-" : "";
+
+  // Scientific: d[.ddd]e±XX, at least two exponent digits.
+  std::string scientific = sign + digits.substr(0, 1);
+  if (digits.size() > 1) scientific += "." + digits.substr(1);
+  char exponent_text[16];
+  std::snprintf(exponent_text, sizeof exponent_text, "e%c%02d", exponent < 0 ? '-' : '+',
+                exponent < 0 ? -exponent : exponent);
+  scientific += exponent_text;
+
+  // Fixed: the digits around the decimal point, zeros filled in.
+  const int count = static_cast<int>(digits.size());
+  std::string fixed = sign;
+  if (exponent < 0) {
+    fixed += "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + digits;
+  } else if (exponent + 1 >= count) {
+    fixed += digits + std::string(static_cast<std::size_t>(exponent + 1 - count), '0');
+  } else {
+    fixed += digits.substr(0, static_cast<std::size_t>(exponent + 1)) + "." +
+             digits.substr(static_cast<std::size_t>(exponent + 1));
+  }
+  return fixed.size() <= scientific.size() ? fixed : scientific;
+#endif
+}
+
+}  // namespace scenetree
