@@ -27,9 +27,56 @@ foreach(asset html css js)
 endforeach()
 configure_file(web/web_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp @ONLY)
 
+# The playground (viewer/playground/): the library compiled to WebAssembly
+# by emscripten in a build of its own (an external project, so that its
+# compiler stays apart from this one), embedded with the page's sources.
+# Without emscripten the command is built all the same, and `scenetree
+# playground` says how to get the page.
+find_program(SCENETREE_EMCMAKE emcmake)
+option(SCENETREE_BUILD_PLAYGROUND "Build the playground's WebAssembly core (needs emscripten)" ON)
+set(playground_core "")
+if(SCENETREE_BUILD_PLAYGROUND AND SCENETREE_EMCMAKE)
+  include(ExternalProject)
+  find_package(nlohmann_json 3 REQUIRED)
+  get_target_property(nlohmann_include nlohmann_json::nlohmann_json INTERFACE_INCLUDE_DIRECTORIES)
+  list(GET nlohmann_include 0 nlohmann_include)
+  # emscripten's optimiser runs on node and needs acorn, which Debian keeps
+  # in /usr/share/nodejs (node's own search path when node is Debian's).
+  set(emscripten_env ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs)
+  set(playground_dir ${CMAKE_CURRENT_BINARY_DIR}/playground-wasm)
+  ExternalProject_Add(scenetree_playground_wasm
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/playground
+    BINARY_DIR ${playground_dir}
+    CONFIGURE_COMMAND ${emscripten_env} ${SCENETREE_EMCMAKE} ${CMAKE_COMMAND} -S <SOURCE_DIR>
+      -B <BINARY_DIR> -G ${CMAKE_GENERATOR} -DCMAKE_BUILD_TYPE=Release
+      -DSCENETREE_NLOHMANN_INCLUDE=${nlohmann_include}
+    BUILD_COMMAND ${emscripten_env} ${CMAKE_COMMAND} --build <BINARY_DIR> --parallel 2
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS ${playground_dir}/scenetree-core.js)
+  set(playground_core ${playground_dir}/scenetree-core.js)
+  message(STATUS "scenetree: the playground's WebAssembly core is built with ${SCENETREE_EMCMAKE}")
+else()
+  message(STATUS "scenetree: no emscripten (emcmake), so no playground page (apt-get install emscripten)")
+endif()
+set(playground_sources ${CMAKE_CURRENT_SOURCE_DIR}/playground/playground.html
+  ${CMAKE_CURRENT_SOURCE_DIR}/playground/playground.css ${CMAKE_CURRENT_SOURCE_DIR}/playground/playground.js)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/playground_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/playground_assets.cpp
+    -DHTML=${CMAKE_CURRENT_SOURCE_DIR}/playground/playground.html
+    -DCSS=${CMAKE_CURRENT_SOURCE_DIR}/playground/playground.css
+    -DJS=${CMAKE_CURRENT_SOURCE_DIR}/playground/playground.js "-DCORE=${playground_core}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/playground/embed.cmake
+  DEPENDS ${playground_sources} ${playground_core} ${CMAKE_CURRENT_SOURCE_DIR}/playground/embed.cmake
+  COMMENT "Embedding the playground page" VERBATIM)
+
 file(GLOB SCENETREE_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(scenetree ${SCENETREE_CLI_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/builtin_files.cpp)
-target_sources(scenetree PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+target_sources(scenetree PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/playground_assets.cpp)
+if(TARGET scenetree_playground_wasm)
+  add_dependencies(scenetree scenetree_playground_wasm)
+endif()
 target_include_directories(scenetree PRIVATE cli)
 target_compile_definitions(scenetree PRIVATE SCENETREE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(scenetree PRIVATE scenetree_grade scenetree_render CLI11::CLI11 scenetree_warnings)
@@ -41,7 +88,7 @@ scenetree_unity(scenetree
     cli/cmd_manual.cpp cli/common.cpp cli/main.cpp cli/player.cpp)
 # The embedded exercises are a string table: nothing for the headers to speed up.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/builtin_files.cpp
-  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  ${CMAKE_CURRENT_BINARY_DIR}/playground_assets.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 install(TARGETS scenetree RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/exercises DESTINATION ${CMAKE_INSTALL_DATADIR}/scenetree)
 

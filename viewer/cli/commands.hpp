@@ -22,6 +22,7 @@ Run register_grade(CLI::App& app);
 Run register_exercise(CLI::App& app);
 Run register_scenegraph(CLI::App& app);
 Run register_volumes(CLI::App& app);
+Run register_playground(CLI::App& app);
 /// `scenetree manual` (hidden): the man page of `root`; `scenetree completion
 /// bash`: its bash completion. Both walk the registered subcommands.
 Run register_manual(CLI::App& app, const CLI::App& root, const std::string& version);

@@ -58,6 +58,8 @@ int main(int argc, char** argv) {
   add(cli::register_scenegraph, "scenegraph", "Check or evaluate a scene graph (check, eval)");
   add(cli::register_volumes, "volumes",
       "The five bounding volumes of a scene's objects: a volumes file or a figure");
+  add(cli::register_playground, "playground",
+      "One offline page: drag the ray and the bodies, change the structure, step (WebAssembly)");
   CLI::App* completion =
       app.add_subcommand("completion", "Print the shell completion script (bash)");
   runs[completion] = cli::register_completion(*completion, app);

@@ -1,0 +1,643 @@
+// The playground page: input and painting only. Every algorithm, caption and
+// drawing decision is made by the C++ library compiled to WebAssembly (the
+// session in session.cpp, called with JSON requests); this script turns the
+// pointer and the controls into requests and paints the display lists
+// (scenetree/display-list@1, docs/formats.md) that come back into SVG.
+(() => {
+  'use strict';
+  const SVG = 'http://www.w3.org/2000/svg';
+  const XHTML = 'http://www.w3.org/1999/xhtml';
+  const $ = (id) => document.getElementById(id);
+
+  const STRINGS = {
+    en: { structure: 'Structure', split: 'Cut rule', method: 'Build', volume: 'Volume', cells: 'Cells',
+      max_depth: 'Max depth', max_objects: 'Max objects', mode: 'Mode', lecture: 'lecture', exact: 'exact',
+      language: 'Language', snap: 'snap to grid', point_mode: 'point query', first: 'First', back: 'Back',
+      play: 'Play', pause: 'Pause', forward: 'Forward', last: 'Last', exercise_tree: "the exercise's tree",
+      hint: "Drag the ray's origin, its direction handle or a body; every change rebuilds the structure and casts the ray again. Keys: ← → step, Home / End first / last, space play / pause.",
+      point_hint: 'Click a point: the point query.', origin: "the ray's origin", direction: "the ray's direction",
+      body: 'body', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg' },
+    cs: { structure: 'Struktura', split: 'Pravidlo řezu', method: 'Stavba', volume: 'Obálka', cells: 'Buňky',
+      max_depth: 'Max. hloubka', max_objects: 'Max. těles', mode: 'Režim', lecture: 'podle přednášky', exact: 'přesný',
+      language: 'Jazyk', snap: 'přichytit k mřížce', point_mode: 'dotaz na bod', first: 'První', back: 'Zpět',
+      play: 'Přehrát', pause: 'Pozastavit', forward: 'Vpřed', last: 'Poslední', exercise_tree: 'strom úlohy',
+      hint: 'Táhněte počátek paprsku, úchyt jeho směru nebo těleso; každá změna znovu postaví strukturu a vrhne paprsek. Klávesy: ← → krok, Home / End první / poslední, mezerník přehrát / pozastavit.',
+      point_hint: 'Klikněte na bod: dotaz na bod.', origin: 'počátek paprsku', direction: 'směr paprsku',
+      body: 'těleso', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg' },
+  };
+
+  let core = null;          // the WebAssembly module
+  let state = null;         // {scene, structure, options, ray, trace}: the session's answer
+  let exercise = null;      // {id, kind, title, has_tree} for an exercise
+  let current = 0;          // the step shown, 0-based
+  let frame = null;         // the last frame: {display_list, view, step}
+  let pointAnswer = null;   // the point query's answer in point mode
+  let playing = null;
+
+  const request = (body) => {
+    const answer = JSON.parse(core.ccall('scenetree_request', 'string', ['string'], [JSON.stringify(body)]));
+    $('status').textContent = answer.error ? answer.error : '';
+    return answer.error ? null : answer;
+  };
+  const strings = () => STRINGS[state?.options.language === 'cs' ? 'cs' : 'en'];
+  const narrow = () => window.matchMedia('(max-width: 700px)').matches;
+  // A tall frame on a phone: the session lays it out in portrait.
+  const frameSize = () => (narrow() ? { width: 640, height: 1040 } : { width: 1024, height: 576 });
+
+  // --- painting a display list into SVG --------------------------------------
+
+  const multiply = (a, b) => [a[0] * b[0] + a[2] * b[1], a[1] * b[0] + a[3] * b[1],
+    a[0] * b[2] + a[2] * b[3], a[1] * b[2] + a[3] * b[3],
+    a[0] * b[4] + a[2] * b[5] + a[4], a[1] * b[4] + a[3] * b[5] + a[5]];
+  const apply = (m, x, y) => [m[0] * x + m[2] * y + m[4], m[1] * x + m[3] * y + m[5]];
+  const num = (v) => (Math.round(v * 1000) / 1000).toString();
+  const rgba = (c) => `rgba(${Math.round(c[0] * 255)},${Math.round(c[1] * 255)},${Math.round(c[2] * 255)},${c[3]})`;
+
+  // Pango markup (<b>, <i>, <sub>, <sup>, <span>, entities) as SVG tspans or HTML.
+  function markupNodes(markup, html) {
+    const doc = new DOMParser().parseFromString(`<m>${markup}</m>`, 'application/xml');
+    const out = [];
+    if (doc.querySelector('parsererror')) return [document.createTextNode(markup.replace(/<[^>]*>/g, ''))];
+    const convert = (node) => {
+      if (node.nodeType === 3) return document.createTextNode(node.nodeValue);
+      if (node.nodeType !== 1) return null;
+      const tag = node.nodeName;
+      const element = html ? document.createElementNS(XHTML, 'span') : document.createElementNS(SVG, 'tspan');
+      const style = [];
+      if (tag === 'b') style.push('font-weight:bold');
+      if (tag === 'i') style.push('font-style:italic');
+      if (tag === 'sub' || tag === 'sup') {
+        style.push('font-size:70%');
+        if (html) style.push(`vertical-align:${tag}`);
+        else element.setAttribute('baseline-shift', tag === 'sub' ? 'sub' : 'super');
+      }
+      if (tag === 'span') {
+        const colour = node.getAttribute('foreground') || node.getAttribute('color') || node.getAttribute('fgcolor');
+        if (colour) style.push(html ? `color:${colour}` : `fill:${colour}`);
+        const weight = node.getAttribute('weight') || node.getAttribute('font_weight');
+        if (weight) style.push(`font-weight:${weight === 'heavy' || weight === 'ultrabold' ? 'bold' : weight}`);
+        const fontStyle = node.getAttribute('style') || node.getAttribute('font_style');
+        if (fontStyle) style.push(`font-style:${fontStyle}`);
+        const size = node.getAttribute('size') || node.getAttribute('font_size');
+        if (size === 'smaller' || size === 'small') style.push('font-size:85%');
+        if (size === 'larger' || size === 'large') style.push('font-size:115%');
+      }
+      if (style.length) element.setAttribute('style', style.join(';'));
+      for (const child of node.childNodes) {
+        const c = convert(child);
+        if (c) element.append(c);
+      }
+      return element;
+    };
+    for (const child of doc.documentElement.childNodes) {
+      const c = convert(child);
+      if (c) out.push(c);
+    }
+    return out;
+  }
+
+  // Cairo's model: a current path (kept in page coordinates, transformed as
+  // it is made), a state stack; each fill or stroke an SVG path, each clip a
+  // clipPath inside the one before.
+  function paint(list, pageIndex = 0) {
+    const svg = document.createElementNS(SVG, 'svg');
+    svg.setAttribute('viewBox', `0 0 ${list.width} ${list.height}`);
+    svg.setAttribute('width', list.width);
+    svg.setAttribute('height', list.height);
+    svg.setAttribute('font-family', `${list.font}, Verdana, sans-serif`);
+    const defs = document.createElementNS(SVG, 'defs');
+    svg.append(defs);
+    let clipCount = 0;
+    let s = { color: [0, 0, 0, 1], width: 2, dash: [], offset: 0, cap: 'round', join: 'round', m: [1, 0, 0, 1, 0, 0], clip: null };
+    const stack = [];
+    const groups = [svg];
+    let d = '';
+    let hasPoint = false;  // Cairo's current point: an arc joins it by a line
+    let cx = 0;
+    let cy = 0;
+    const target = () => groups[groups.length - 1];
+    const put = (element) => {
+      if (s.clip) element.setAttribute('clip-path', `url(#${s.clip})`);
+      target().append(element);
+    };
+    const moveTo = (x, y) => { [cx, cy] = apply(s.m, x, y); d += `M${num(cx)} ${num(cy)}`; hasPoint = true; };
+    const lineTo = (x, y) => { [cx, cy] = apply(s.m, x, y); d += `L${num(cx)} ${num(cy)}`; };
+    const arc = (x, y, r, a0, a1) => {
+      // Béziers of at most a quarter turn each, then the transform: exact for any affine map.
+      const start = [x + r * Math.cos(a0), y + r * Math.sin(a0)];
+      if (hasPoint) lineTo(...start); else moveTo(...start);
+      const turns = Math.max(1, Math.ceil(Math.abs(a1 - a0) / (Math.PI / 2)));
+      const step = (a1 - a0) / turns;
+      const k = (4 / 3) * Math.tan(step / 4);
+      for (let i = 0; i < turns; i++) {
+        const t0 = a0 + i * step;
+        const t1 = t0 + step;
+        const p1 = apply(s.m, x + r * (Math.cos(t0) - k * Math.sin(t0)), y + r * (Math.sin(t0) + k * Math.cos(t0)));
+        const p2 = apply(s.m, x + r * (Math.cos(t1) + k * Math.sin(t1)), y + r * (Math.sin(t1) - k * Math.cos(t1)));
+        [cx, cy] = apply(s.m, x + r * Math.cos(t1), y + r * Math.sin(t1));
+        d += `C${num(p1[0])} ${num(p1[1])} ${num(p2[0])} ${num(p2[1])} ${num(cx)} ${num(cy)}`;
+      }
+    };
+    const scaleOf = () => Math.sqrt(Math.abs(s.m[0] * s.m[3] - s.m[1] * s.m[2]));
+    const paintPath = (kind) => {
+      const path = document.createElementNS(SVG, 'path');
+      path.setAttribute('d', d || 'M0 0');
+      if (kind === 'fill') {
+        path.setAttribute('fill', rgba(s.color));
+      } else {
+        path.setAttribute('fill', 'none');
+        path.setAttribute('stroke', rgba(s.color));
+        path.setAttribute('stroke-width', num(s.width * scaleOf()));
+        path.setAttribute('stroke-linecap', s.cap);
+        path.setAttribute('stroke-linejoin', s.join);
+        if (s.dash.length) {
+          path.setAttribute('stroke-dasharray', s.dash.map((v) => num(v * scaleOf())).join(' '));
+          if (s.offset) path.setAttribute('stroke-dashoffset', num(s.offset * scaleOf()));
+        }
+      }
+      put(path);
+    };
+    const text = (op) => {
+      const [x, y, w, h] = op.box;
+      const size = op.size;
+      const color = rgba(op.rgba);
+      const matrix = s.m.map(num).join(' ');
+      if (op.wrap) {
+        // Wrapped text: the browser wraps it in the box the measurer gave.
+        const object = document.createElementNS(SVG, 'foreignObject');
+        object.setAttribute('x', num(x));
+        object.setAttribute('y', num(y));
+        object.setAttribute('width', num(w));
+        object.setAttribute('height', num(h + size));
+        object.setAttribute('transform', `matrix(${matrix})`);
+        const div = document.createElementNS(XHTML, 'div');
+        div.setAttribute('style', `font-size:${size}px;line-height:1.164;color:${color};` +
+          `text-align:${op.align || 'left'};${op.bold ? 'font-weight:bold;' : ''}${op.italic ? 'font-style:italic;' : ''}` +
+          'white-space:pre-wrap;overflow-wrap:break-word;font-family:inherit');
+        div.append(...markupNodes(op.markup, true));
+        object.append(div);
+        put(object);
+        return;
+      }
+      const element = document.createElementNS(SVG, 'text');
+      element.setAttribute('transform', `matrix(${matrix})`);
+      element.setAttribute('font-size', num(size));
+      element.setAttribute('fill', color);
+      element.setAttribute('xml:space', 'preserve');
+      element.setAttribute('style', 'white-space:pre');
+      if (op.bold) element.setAttribute('font-weight', 'bold');
+      if (op.italic) element.setAttribute('font-style', 'italic');
+      if (op.halo) {
+        element.setAttribute('paint-order', 'stroke');
+        element.setAttribute('stroke', 'rgba(255,255,255,0.9)');
+        element.setAttribute('stroke-width', num(Math.max(2, 0.28 * size)));
+        element.setAttribute('stroke-linejoin', 'round');
+      }
+      const lines = op.markup.split('\n');
+      const lineHeight = lines.length > 0 ? h / lines.length : h;
+      lines.forEach((line, i) => {
+        const span = document.createElementNS(SVG, 'tspan');
+        span.setAttribute('x', num(x));
+        // The baseline: DejaVu Sans' ascent in a line of 1.164 × its size.
+        span.setAttribute('y', num(y + i * lineHeight + lineHeight * 0.8));
+        span.append(...markupNodes(line, false));
+        element.append(span);
+      });
+      put(element);
+    };
+    for (const op of list.pages[pageIndex] || []) {
+      switch (op.op) {
+        case 'path':
+          for (const seg of op.d) {
+            const [verb, a, b, c, e, f, g] = seg;
+            if (verb === 'M') moveTo(a, b);
+            else if (verb === 'L') lineTo(a, b);
+            else if (verb === 'C') {
+              const p1 = apply(s.m, a, b);
+              const p2 = apply(s.m, c, e);
+              [cx, cy] = apply(s.m, f, g);
+              d += `C${num(p1[0])} ${num(p1[1])} ${num(p2[0])} ${num(p2[1])} ${num(cx)} ${num(cy)}`;
+            } else if (verb === 'A') arc(a, b, c, e, f);
+            else if (verb === 'R') { moveTo(a, b); lineTo(a + c, b); lineTo(a + c, b + e); lineTo(a, b + e); d += 'Z'; moveTo(a, b); }
+            else if (verb === 'Z') d += 'Z';
+            else if (verb === 'N') hasPoint = false;
+          }
+          break;
+        case 'color': s.color = op.rgba; break;
+        case 'line_width': s.width = op.width; break;
+        case 'dash': s.dash = op.dashes; s.offset = op.offset || 0; break;
+        case 'line_cap': s.cap = op.cap; break;
+        case 'line_join': s.join = op.join; break;
+        case 'translate': s.m = multiply(s.m, [1, 0, 0, 1, op.by[0], op.by[1]]); break;
+        case 'scale': s.m = multiply(s.m, [op.by[0], 0, 0, op.by[1], 0, 0]); break;
+        case 'rotate': {
+          const c = Math.cos(op.radians);
+          const n = Math.sin(op.radians);
+          s.m = multiply(s.m, [c, n, -n, c, 0, 0]);
+          break;
+        }
+        case 'transform': s.m = multiply(s.m, op.matrix); break;
+        case 'save': stack.push({ ...s, dash: [...s.dash] }); break;
+        case 'restore': if (stack.length) s = stack.pop(); break;
+        case 'fill': paintPath('fill'); if (!op.preserve) { d = ''; hasPoint = false; } break;
+        case 'stroke': paintPath('stroke'); if (!op.preserve) { d = ''; hasPoint = false; } break;
+        case 'clip': {
+          const clip = document.createElementNS(SVG, 'clipPath');
+          const id = `clip-${++clipCount}`;
+          clip.setAttribute('id', id);
+          if (s.clip) clip.setAttribute('clip-path', `url(#${s.clip})`);
+          const path = document.createElementNS(SVG, 'path');
+          path.setAttribute('d', d || 'M0 0');
+          clip.append(path);
+          defs.append(clip);
+          s.clip = id;
+          d = '';
+          hasPoint = false;
+          break;
+        }
+        case 'text': text(op); break;
+        case 'group': {
+          const g = document.createElementNS(SVG, 'g');
+          g.setAttribute('data-group', op.id);
+          target().append(g);
+          groups.push(g);
+          break;
+        }
+        case 'end_group': if (groups.length > 1) groups.pop(); break;
+        default: break;
+      }
+    }
+    return svg;
+  }
+
+  // --- handles over the frame --------------------------------------------------
+
+  const toPage = (view, x, y) => [view.left + (x - view.world[0]) * view.scale, view.top + (view.world[3] - y) * view.scale];
+  const toWorld = (view, px, py) => [view.world[0] + (px - view.left) / view.scale, view.world[3] - (py - view.top) / view.scale];
+
+  function shapeElement(object, view) {
+    let element;
+    if (object.rect) {
+      const [x0, y0, x1, y1] = object.rect;
+      const [px, py] = toPage(view, x0, y1);
+      element = document.createElementNS(SVG, 'rect');
+      element.setAttribute('x', num(px));
+      element.setAttribute('y', num(py));
+      element.setAttribute('width', num((x1 - x0) * view.scale));
+      element.setAttribute('height', num((y1 - y0) * view.scale));
+    } else if (object.circle) {
+      const [px, py] = toPage(view, ...object.circle.center);
+      element = document.createElementNS(SVG, 'circle');
+      element.setAttribute('cx', num(px));
+      element.setAttribute('cy', num(py));
+      element.setAttribute('r', num(object.circle.radius * view.scale));
+    } else {
+      const points = object.polygon || object.segment || [];
+      element = document.createElementNS(SVG, object.polygon ? 'polygon' : 'polyline');
+      element.setAttribute('points', points.map((p) => toPage(view, p[0], p[1]).map(num).join(',')).join(' '));
+      if (!object.polygon) element.setAttribute('stroke-width', '12');
+    }
+    element.setAttribute('fill', object.segment ? 'none' : 'transparent');
+    element.setAttribute('stroke', 'transparent');
+    element.setAttribute('stroke-width', object.segment ? '12' : '2');
+    element.setAttribute('data-object', object.id);
+    element.setAttribute('aria-label', `${strings().body} ${object.id}`);
+    return element;
+  }
+
+  function handles(svg, view) {
+    const layer = document.createElementNS(SVG, 'g');
+    layer.setAttribute('data-group', 'handles');
+    for (const object of state.scene.objects) layer.append(shapeElement(object, view));
+    const ray = state.ray;
+    const [ox, oy] = toPage(view, ...ray.origin);
+    const [dx, dy] = toPage(view, ray.origin[0] + ray.direction[0], ray.origin[1] + ray.direction[1]);
+    const handle = (name, x, y, label) => {
+      const c = document.createElementNS(SVG, 'circle');
+      c.setAttribute('cx', num(x));
+      c.setAttribute('cy', num(y));
+      c.setAttribute('r', '9');
+      c.setAttribute('fill', name === 'ray-origin' ? 'rgba(213,94,0,0.35)' : 'rgba(255,255,255,0.6)');
+      c.setAttribute('stroke', '#d55e00');
+      c.setAttribute('stroke-width', '2');
+      c.setAttribute('data-handle', name);
+      c.setAttribute('aria-label', label);
+      layer.append(c);
+    };
+    handle('ray-direction', dx, dy, strings().direction);
+    handle('ray-origin', ox, oy, strings().origin);
+    svg.append(layer);
+  }
+
+  // --- drawing the current step -------------------------------------------------
+
+  function draw() {
+    if (!state) return;
+    const size = frameSize();
+    let answer;
+    if ($('point-mode').checked && pointAnswer) answer = pointAnswer;
+    else answer = request({ op: 'frame', step: current, ...size });
+    if (!answer) return;
+    frame = answer;
+    const svg = paint(answer.display_list);
+    if (answer.view && !$('point-mode').checked) handles(svg, answer.view);
+    const holder = $('frame');
+    holder.replaceChildren(svg);
+    const total = state.trace.steps.length;
+    $('timeline').max = String(total);
+    $('timeline').value = String(current + 1);
+    $('counter').textContent = `${current + 1} / ${total}`;
+    const hash = `#step=${current + 1}`;
+    if (location.hash !== hash) history.replaceState(null, '', hash);
+  }
+
+  function apply_answer(answer) {
+    if (!answer) return false;
+    state = { scene: answer.scene, structure: answer.structure, options: answer.options, ray: answer.ray, trace: answer.trace };
+    current = Math.min(current, state.trace.steps.length - 1);
+    if ($('point-mode').checked && pointAnswer) pointAnswer = null;
+    return true;
+  }
+
+  function update(partial) {
+    if (apply_answer(request({ op: 'update', ...partial }))) {
+      showSettings();
+      draw();
+    }
+  }
+
+  // --- the controls ------------------------------------------------------------
+
+  function showSettings() {
+    const o = state.options;
+    const select = $('structure');
+    const own = exercise?.has_tree && o.tree === 'exercise';
+    select.value = own ? 'exercise' : state.structure;
+    $('split').value = o.split;
+    $('method').value = o.method;
+    $('volume').value = o.volume;
+    $('cells').value = o.cells ? o.cells.join(',') : '';
+    $('max_depth').value = o.max_depth ?? '';
+    $('max_objects').value = o.max_objects;
+    $('mode').value = o.mode;
+    $('mailbox').checked = o.mailbox;
+    $('language').value = o.language;
+    const kind = state.structure;
+    for (const label of document.querySelectorAll('#settings [data-for]')) {
+      const what = label.dataset.for;
+      const shown = own ? false
+        : what === 'depth' ? kind !== 'grid'
+          : what === 'objects' ? ['kdtree', 'quadtree', 'bvh', 'bsp'].includes(kind)
+            : what === kind;
+      label.hidden = !shown;
+    }
+    const t = strings();
+    document.documentElement.lang = o.language;
+    for (const node of document.querySelectorAll('[data-i18n]')) {
+      const text = t[node.dataset.i18n];
+      if (text) node.textContent = text;
+    }
+    const own_option = select.querySelector('option[value=exercise]');
+    if (own_option) own_option.textContent = `${exercise.id}: ${t.exercise_tree}`;
+    $('play').textContent = playing ? t.pause : t.play;
+    if ($('point-mode').checked) $('hint').textContent = t.point_hint;
+  }
+
+  function readSettings(changed) {
+    const value = $('structure').value;
+    const partial = { options: {} };
+    if (changed === 'structure') {
+      if (value === 'exercise') {
+        partial.structure = exercise.kind.split('-')[0];
+        partial.options.tree = 'exercise';
+      } else {
+        partial.structure = value;
+        partial.options.tree = 'build';
+      }
+    }
+    const o = partial.options;
+    if (changed === 'split') o.split = $('split').value;
+    if (changed === 'method') o.method = $('method').value;
+    if (changed === 'volume') o.volume = $('volume').value;
+    if (changed === 'cells') {
+      const m = /^\s*(\d+)\s*[,x×]\s*(\d+)\s*$/.exec($('cells').value);
+      o.cells = m ? [Number(m[1]), Number(m[2])] : null;
+    }
+    if (changed === 'max_depth') o.max_depth = $('max_depth').value === '' ? null : Number($('max_depth').value);
+    if (changed === 'max_objects') o.max_objects = Number($('max_objects').value);
+    if (changed === 'mode') o.mode = $('mode').value;
+    if (changed === 'mailbox') o.mailbox = $('mailbox').checked;
+    if (changed === 'language') o.language = $('language').value;
+    update(partial);
+  }
+
+  function go(step) {
+    if (!state) return;
+    const total = state.trace.steps.length;
+    current = Math.max(0, Math.min(total - 1, step));
+    draw();
+  }
+
+  function togglePlay() {
+    if (playing) {
+      clearInterval(playing);
+      playing = null;
+    } else {
+      if (current >= state.trace.steps.length - 1) go(0);
+      playing = setInterval(() => {
+        if (current >= state.trace.steps.length - 1) togglePlay();
+        else go(current + 1);
+      }, 1500);
+    }
+    $('play').textContent = playing ? strings().pause : strings().play;
+  }
+
+  // --- dragging ----------------------------------------------------------------
+
+  function snapStep() {
+    const w = frame.view.world;
+    const size = Math.max(w[2] - w[0], w[3] - w[1]);
+    const raw = size / 32;
+    const p = 10 ** Math.floor(Math.log10(raw));
+    return [1, 2, 5, 10].map((k) => k * p).find((v) => v >= raw) || raw;
+  }
+  const snap = (v) => {
+    if (!$('snap').checked) return v;
+    const s = snapStep();
+    return Math.round(v / s) * s;
+  };
+
+  function moved(object, dx, dy) {
+    const out = { ...object };
+    const shift = (p) => [p[0] + dx, p[1] + dy];
+    if (object.rect) out.rect = [object.rect[0] + dx, object.rect[1] + dy, object.rect[2] + dx, object.rect[3] + dy];
+    if (object.circle) out.circle = { ...object.circle, center: shift(object.circle.center) };
+    if (object.polygon) out.polygon = object.polygon.map(shift);
+    if (object.segment) out.segment = object.segment.map(shift);
+    return out;
+  }
+  // A body's reference point, which snapping puts on the grid.
+  const anchor = (object) => (object.rect ? [object.rect[0], object.rect[1]]
+    : object.circle ? object.circle.center : (object.polygon || object.segment)[0]);
+
+  function startDrag(event) {
+    const target = event.target.closest('[data-handle], [data-object]');
+    const svg = $('frame').querySelector('svg');
+    if (!svg || !frame?.view) return;
+    const pointWorld = (e) => {
+      const point = new DOMPoint(e.clientX, e.clientY).matrixTransform(svg.getScreenCTM().inverse());
+      return toWorld(frame.view, point.x, point.y);
+    };
+    if ($('point-mode').checked) {
+      const [x, y] = pointWorld(event);
+      const answer = request({ op: 'locate', point: [x, y], ...frameSize() });
+      if (answer) {
+        pointAnswer = answer;
+        draw();
+      }
+      return;
+    }
+    if (!target) return;
+    event.preventDefault();
+    const start = pointWorld(event);
+    const ray = state.ray;
+    const scene = state.scene;
+    const handle = target.dataset.handle;
+    const id = target.dataset.object;
+    const original = id ? scene.objects.find((o) => o.id === id) : null;
+    let pending = null;
+    let scheduled = false;
+    const flush = () => {
+      scheduled = false;
+      if (pending) update({ ...pending, step: current });
+      pending = null;
+    };
+    const move = (e) => {
+      const [x, y] = pointWorld(e);
+      if (handle === 'ray-origin') {
+        const origin = [snap(ray.origin[0] + x - start[0]), snap(ray.origin[1] + y - start[1])];
+        pending = { ray: { origin, direction: ray.direction } };
+      } else if (handle === 'ray-direction') {
+        const to = [snap(ray.origin[0] + ray.direction[0] + x - start[0]), snap(ray.origin[1] + ray.direction[1] + y - start[1])];
+        const direction = [to[0] - ray.origin[0], to[1] - ray.origin[1]];
+        if (direction[0] === 0 && direction[1] === 0) return;
+        pending = { ray: { origin: ray.origin, direction } };
+      } else if (original) {
+        const a = anchor(original);
+        const dx = snap(a[0] + x - start[0]) - a[0];
+        const dy = snap(a[1] + y - start[1]) - a[1];
+        pending = { scene: { ...scene, objects: scene.objects.map((o) => (o.id === id ? moved(o, dx, dy) : o)) } };
+      }
+      // One rebuild per animation frame, however fast the pointer moves.
+      if (!scheduled) {
+        scheduled = true;
+        requestAnimationFrame(flush);
+      }
+    };
+    const end = (e) => {
+      document.removeEventListener('pointermove', move);
+      document.removeEventListener('pointerup', end);
+      document.removeEventListener('pointercancel', end);
+      document.body.classList.remove('dragging');
+      move(e);
+      flush();
+    };
+    document.body.classList.add('dragging');
+    document.addEventListener('pointermove', move);
+    document.addEventListener('pointerup', end);
+    document.addEventListener('pointercancel', end);
+  }
+
+  // --- downloads -----------------------------------------------------------------
+
+  function download(name, text, type) {
+    const link = document.createElement('a');
+    link.href = `data:${type};charset=utf-8,${encodeURIComponent(text)}`;
+    link.download = name;
+    document.body.append(link);
+    link.click();
+    link.remove();
+  }
+
+  // --- start ---------------------------------------------------------------------
+
+  function load(document_, options) {
+    const answer = request({ op: 'load', document: document_, ...(options ? { options } : {}) });
+    if (!answer) return false;
+    exercise = answer.exercise;
+    const select = $('structure');
+    select.replaceChildren();
+    if (exercise?.has_tree) select.append(new Option(`${exercise.id}`, 'exercise'));
+    for (const name of answer.structures) select.append(new Option(name, name));
+    current = 0;
+    apply_answer(answer);
+    showSettings();
+    return true;
+  }
+
+  async function start() {
+    // No fetch in the module's scope: the wasm is read from its data URI, never requested.
+    core = await createScenetreeCore({ print: () => {}, printErr: () => {} });
+    const initial = JSON.parse($('initial-document').textContent);
+    if (!load(initial.document, initial.options)) return;
+    const match = /^#step=(\d+)$/.exec(location.hash);
+    current = match ? Math.max(0, Math.min(state.trace.steps.length - 1, Number(match[1]) - 1)) : 0;
+    draw();
+
+    for (const id of ['structure', 'split', 'method', 'volume', 'mode', 'language']) $(id).addEventListener('change', () => readSettings(id));
+    for (const id of ['cells', 'max_depth', 'max_objects']) $(id).addEventListener('change', () => readSettings(id));
+    $('mailbox').addEventListener('change', () => readSettings('mailbox'));
+    $('point-mode').addEventListener('change', () => { pointAnswer = null; showSettings(); if (!$('point-mode').checked) $('hint').textContent = strings().hint; draw(); });
+    $('first').addEventListener('click', () => go(0));
+    $('back').addEventListener('click', () => go(current - 1));
+    $('forward').addEventListener('click', () => go(current + 1));
+    $('last').addEventListener('click', () => go(state.trace.steps.length - 1));
+    $('play').addEventListener('click', togglePlay);
+    $('timeline').addEventListener('input', () => go(Number($('timeline').value) - 1));
+    $('frame').addEventListener('pointerdown', startDrag);
+    window.addEventListener('hashchange', () => {
+      const m = /^#step=(\d+)$/.exec(location.hash);
+      if (m) go(Number(m[1]) - 1);
+    });
+    let wasNarrow = narrow();
+    window.addEventListener('resize', () => { if (narrow() !== wasNarrow) { wasNarrow = narrow(); pointAnswer = null; draw(); } });
+    document.addEventListener('keydown', (event) => {
+      if (event.altKey || event.ctrlKey || event.metaKey) return;
+      if (event.target.closest('input, select, textarea')) return;
+      const actions = { ArrowLeft: () => go(current - 1), ArrowRight: () => go(current + 1),
+        Home: () => go(0), End: () => go(state.trace.steps.length - 1), ' ': togglePlay };
+      const action = actions[event.key];
+      if (!action) return;
+      event.preventDefault();
+      action();
+    });
+    $('download-scene').addEventListener('click', () => download('scene.json', JSON.stringify(state.scene, null, 2), 'application/json'));
+    $('download-tree').addEventListener('click', () => download('tree.json', JSON.stringify(state.trace.tree, null, 2), 'application/json'));
+    $('download-trace').addEventListener('click', () => download('trace.json', JSON.stringify(state.trace, null, 2), 'application/json'));
+    $('download-svg').addEventListener('click', () => {
+      const svg = paint(frame.display_list);
+      svg.setAttribute('xmlns', SVG);
+      download(`step-${current + 1}.svg`, new XMLSerializer().serializeToString(svg), 'image/svg+xml');
+    });
+
+    // For automated checks: the state in the project's formats, and a way to set it.
+    window.scenetree = {
+      state: () => JSON.parse(JSON.stringify(state)),
+      setState: (partial) => {
+        const request_ = {};
+        for (const key of ['scene', 'structure', 'options', 'ray']) if (partial && key in partial) request_[key] = partial[key];
+        const answer = request({ op: 'update', ...request_ });
+        if (!apply_answer(answer)) return false;
+        if (partial && Number.isInteger(partial.step)) current = Math.max(0, Math.min(state.trace.steps.length - 1, partial.step));
+        showSettings();
+        draw();
+        return true;
+      },
+      step: () => current,
+      request: (body) => request(body),
+    };
+    document.documentElement.classList.add('ready');
+  }
+
+  start().catch((error) => { $('status').textContent = String(error); });
+})();
