@@ -57,6 +57,22 @@ for graph in lecture-lights:cs sg4:en; do
 done
 export SCENETREE_SG_PAGES="[{\"name\": \"lecture-lights, Czech\", \"lang\": \"cs\", \"page\": \"$work/sg-lecture-lights.html\", \"trace\": \"$work/sg-lecture-lights.trace.json\"}, {\"name\": \"SG4, English\", \"lang\": \"en\", \"page\": \"$work/sg-sg4.html\", \"trace\": \"$work/sg-sg4.trace.json\"}]"
 
+# The playground: KD1 (the default) and a scene, when the binary has it
+# (built with emscripten); otherwise its tests are skipped.
+playground="$work/playground.html"
+if ! "$binary" playground -o "$playground" >/dev/null 2>"$work/playground.err"; then
+  echo "browser tests: no playground ($(cat "$work/playground.err"))"
+  playground=""
+else
+  "$binary" playground "$source_dir/exercises/scenes/sd1.json" -o "$work/playground-scene.html" >/dev/null
+fi
+export SCENETREE_PLAYGROUND="$playground"
+export SCENETREE_PLAYGROUND_SCENE="$work/playground-scene.html"
+export SCENETREE_BINARY="$binary"
+if [ "${SCENETREE_UPDATE_SCREENSHOT:-0}" = 1 ]; then
+  export SCENETREE_PLAYGROUND_SHOTS="$source_dir/docs/images"
+fi
+
 screenshot="$work/player.png"
 if [ "${SCENETREE_UPDATE_SCREENSHOT:-0}" = 1 ]; then
   screenshot="$source_dir/docs/images/player.png"

@@ -482,9 +482,10 @@
 
   function startDrag(event) {
     const target = event.target.closest('[data-handle], [data-object]');
-    const svg = $('frame').querySelector('svg');
-    if (!svg || !frame?.view) return;
+    if (!$('frame').querySelector('svg') || !frame?.view) return;
+    // The frame is drawn anew at every change: map through the one shown now.
     const pointWorld = (e) => {
+      const svg = $('frame').querySelector('svg');
       const point = new DOMPoint(e.clientX, e.clientY).matrixTransform(svg.getScreenCTM().inverse());
       return toWorld(frame.view, point.x, point.y);
     };

@@ -1,0 +1,268 @@
+// The playground (the page `scenetree playground` writes) in a real browser:
+// Debian's chromium, headless, real pointer events. Its traces must be the
+// command's: every change is rebuilt and retraced by the library compiled to
+// WebAssembly, and `scenetree trace` on the same scene, structure and ray
+// gives the same steps. Run by run.sh, which sets SCENETREE_PLAYGROUND (the
+// KD1 page, or empty when the binary was built without emscripten),
+// SCENETREE_PLAYGROUND_SCENE (a page of a scene), SCENETREE_BINARY and
+// SCENETREE_WORK_DIR.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { writeFileSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const PAGE = process.env.SCENETREE_PLAYGROUND;
+const SCENE_PAGE = process.env.SCENETREE_PLAYGROUND_SCENE;
+const BINARY = process.env.SCENETREE_BINARY;
+const WORK = process.env.SCENETREE_WORK_DIR;
+const SHOTS = process.env.SCENETREE_PLAYGROUND_SHOTS;  // where the screenshots go
+if (PAGE === undefined || !BINARY || !WORK) throw new Error('run me through tests/browser/run.sh');
+const skip = PAGE === '' ? 'the binary was built without emscripten (no playground)' : false;
+
+let browser;
+before(async () => {
+  if (skip) return;
+  browser = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+});
+after(async () => { await browser?.close(); });
+
+async function open(file, { viewport = { width: 1300, height: 950 }, hash = '' } = {}) {
+  const context = await browser.newContext({ viewport });
+  const page = await context.newPage();
+  const problems = [];
+  const requests = [];
+  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('request', (r) => requests.push(r.url()));
+  await page.goto(pathToFileURL(file).href + hash);
+  await page.waitForFunction(() => document.documentElement.classList.contains('ready'));
+  return { context, page, problems, requests };
+}
+
+const state = (page) => page.evaluate(() => window.scenetree.state());
+let runs = 0;
+
+// `scenetree trace` on the page's scene, structure, options and ray: the
+// page's own tree (the exercise's) is handed in with --tree.
+function commandTrace(s, { ownTree = false } = {}) {
+  const n = ++runs;
+  const scene = join(WORK, `pg-scene-${n}.json`);
+  writeFileSync(scene, JSON.stringify(s.scene));
+  const args = ['trace', scene, '--ray', [...s.ray.origin, ...s.ray.direction].join(','), '--mode', s.options.mode];
+  if (s.options.mailbox) args.push('--mailbox');
+  if (ownTree) {
+    const tree = join(WORK, `pg-tree-${n}.json`);
+    writeFileSync(tree, JSON.stringify(s.trace.tree));
+    args.push('--tree', tree);
+  } else {
+    const o = s.options;
+    args.push('--structure', s.structure, '--max-objects', String(o.max_objects), '--split', o.split,
+      '--method', o.method, '--volume', o.volume, '--candidates', String(o.candidates),
+      '--leaf-edges', String(o.leaf_edges), '--density', String(o.density));
+    if (o.max_depth !== null) args.push('--max-depth', String(o.max_depth));
+    if (o.cells) args.push('--cells', o.cells.join(','));
+  }
+  return JSON.parse(execFileSync(BINARY, args, { encoding: 'utf8' }));
+}
+
+// Equal, numbers to 1e-12 of their size: emscripten's C library (musl)
+// rounds std::hypot differently from glibc in the last bit or two, so a
+// circle hierarchy's t can differ there. Everything else must be the same:
+// actions, nodes, stacks, cases, bodies tested, captions, the result.
+function close(got, expected, path) {
+  if (typeof expected === 'number' && typeof got === 'number') {
+    assert.ok(Math.abs(got - expected) <= 1e-12 * Math.max(1, Math.abs(expected)), `${path}: ${got} != ${expected}`);
+    return;
+  }
+  if (expected === null || typeof expected !== 'object') {
+    assert.equal(got, expected, path);
+    return;
+  }
+  assert.equal(typeof got, 'object', path);
+  assert.deepEqual(Object.keys(got ?? {}), Object.keys(expected), `${path}: the members`);
+  for (const key of Object.keys(expected)) close(got[key], expected[key], `${path}/${key}`);
+}
+
+function sameTrace(got, expected, what) {
+  assert.equal(got.steps.length, expected.steps.length, `${what}: the number of steps`);
+  got.steps.forEach((step, i) => close(step, expected.steps[i], `${what}: step ${i + 1}`));
+  close(got.result, expected.result, `${what}: the result`);
+  close(got, expected, what);
+}
+
+// A real drag: press on the element's centre, move in steps, release.
+async function drag(page, selector, dx, dy) {
+  const box = await page.locator(selector).boundingBox();
+  assert.ok(box, `${selector} is on the page`);
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx / 2, y + dy / 2, { steps: 4 });
+  await page.mouse.move(x + dx, y + dy, { steps: 4 });
+  await page.mouse.up();
+  // The last rebuild waits for an animation frame.
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+}
+
+test('the KD1 page opens on the lecture\'s tree, offline, and its trace is the command\'s', { skip }, async () => {
+  const { context, page, problems, requests } = await open(PAGE);
+  const s = await state(page);
+  assert.equal(s.structure, 'kdtree');
+  assert.equal(s.options.tree, 'exercise');
+  assert.equal(s.options.mode, 'lecture');
+  assert.equal(s.trace.format, 'scenetree/trace@1');
+  assert.equal(await page.locator('#counter').textContent(), `1 / ${s.trace.steps.length}`);
+  sameTrace(s.trace, commandTrace(s, { ownTree: true }), 'KD1');
+  // The frame is the library's: its header names the step, its groups are there.
+  for (const group of ['header', 'scene', 'tree', 'stack', 'caption'])
+    assert.equal(await page.locator(`svg [data-group="${group}"]`).count() > 0, true, `group ${group}`);
+  assert.match(await page.locator('svg [data-group="header"]').textContent(), /Step 1 \/ 7/);
+  assert.deepEqual(problems, []);
+  assert.deepEqual(requests, [pathToFileURL(PAGE).href], 'the page itself, nothing else');
+  await context.close();
+});
+
+test('dragging the origin, the direction and a body rebuilds and retraces', { skip }, async () => {
+  const { context, page, problems, requests } = await open(PAGE);
+  const before_ = await state(page);
+
+  await drag(page, '[data-handle="ray-origin"]', 60, 40);
+  const moved = await state(page);
+  assert.ok(moved.ray.origin[0] > before_.ray.origin[0] + 0.5, 'the origin moved right');
+  assert.ok(moved.ray.origin[1] < before_.ray.origin[1] - 0.3, 'and down (y up in the scene)');
+  assert.deepEqual(moved.ray.direction, before_.ray.direction, 'the direction stays');
+  assert.deepEqual(moved.trace.ray.origin, moved.ray.origin, 'the trace is of the new ray');
+  sameTrace(moved.trace, commandTrace(moved, { ownTree: true }), 'after dragging the origin');
+
+  await drag(page, '[data-handle="ray-direction"]', 0, 50);
+  const turned = await state(page);
+  assert.deepEqual(turned.ray.origin, moved.ray.origin, 'the origin stays');
+  assert.ok(turned.ray.direction[1] < moved.ray.direction[1] - 0.3, 'the direction turned down');
+  sameTrace(turned.trace, commandTrace(turned, { ownTree: true }), 'after dragging the direction');
+
+  const body = turned.scene.objects.find((o) => o.rect) ?? turned.scene.objects[0];
+  await drag(page, `[data-object="${body.id}"]`, -40, -30);
+  const shifted = await state(page);
+  const after_ = shifted.scene.objects.find((o) => o.id === body.id);
+  assert.notDeepEqual(after_, body, `body ${body.id} moved`);
+  if (body.rect) {
+    assert.ok(after_.rect[0] < body.rect[0], 'left');
+    assert.ok(after_.rect[1] > body.rect[1], 'and up');
+    assert.ok(Math.abs((after_.rect[2] - after_.rect[0]) - (body.rect[2] - body.rect[0])) < 1e-9, 'the same size');
+  }
+  assert.deepEqual(shifted.trace.scene, shifted.scene);
+  sameTrace(shifted.trace, commandTrace(shifted, { ownTree: true }), 'after dragging a body');
+  if (SHOTS) await page.screenshot({ path: join(SHOTS, 'playground.png') });
+  assert.deepEqual(problems, []);
+  assert.equal(requests.length, 1);
+  await context.close();
+});
+
+test('every structure of the registry traces as `scenetree trace` does', { skip }, async () => {
+  const { context, page, problems } = await open(SCENE_PAGE);
+  const names = await page.locator('#structure option').evaluateAll((options) => options.map((o) => o.value));
+  assert.ok(names.length >= 7, `the registry's structures: ${names}`);
+  for (const name of names) {
+    for (const mode of ['lecture', 'exact']) {
+      await page.locator('#structure').selectOption(name);
+      await page.locator('#mode').selectOption(mode);
+      const s = await state(page);
+      assert.equal(s.structure, name);
+      assert.equal(s.options.mode, mode);
+      sameTrace(s.trace, commandTrace(s), `${name}, ${mode}`);
+    }
+  }
+  // A parameter through its control: the kD-tree one level deep.
+  await page.locator('#structure').selectOption('kdtree');
+  await page.locator('#max_depth').fill('1');
+  await page.locator('#max_depth').dispatchEvent('change');
+  const shallow = await state(page);
+  assert.equal(shallow.options.max_depth, 1);
+  assert.equal(shallow.trace.tree.stats.depth, 1);
+  sameTrace(shallow.trace, commandTrace(shallow), 'kdtree, max depth 1');
+  // And through setState, with a ray of its own.
+  assert.equal(await page.evaluate(() => window.scenetree.setState({
+    structure: 'quadtree', options: { max_depth: 3, mode: 'exact' }, ray: { origin: [0.5, 0.5], direction: [1, 0.7] } })), true);
+  const set = await state(page);
+  assert.equal(set.structure, 'quadtree');
+  sameTrace(set.trace, commandTrace(set), 'setState');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('keyboard stepping, #step=N, and the language', { skip }, async () => {
+  const { context, page, problems } = await open(PAGE, { hash: '#step=3' });
+  const total = (await state(page)).trace.steps.length;
+  const counter = () => page.locator('#counter').textContent();
+  assert.equal(await counter(), `3 / ${total}`);
+  await page.keyboard.press('End');
+  assert.equal(await counter(), `${total} / ${total}`);
+  assert.match(await page.locator('svg [data-group="header"]').textContent(), new RegExp(`Step ${total} / ${total}`));
+  await page.keyboard.press('Home');
+  assert.equal(await counter(), `1 / ${total}`);
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowRight');
+  assert.equal(await counter(), `3 / ${total}`);
+  await page.keyboard.press('ArrowLeft');
+  assert.equal(await counter(), `2 / ${total}`);
+  assert.equal(new URL(page.url()).hash, '#step=2');
+  await page.locator('#forward').focus();
+  await page.keyboard.press('Enter');
+  assert.equal(await counter(), `3 / ${total}`);
+  await page.locator('#language').selectOption('cs');
+  assert.match(await page.locator('svg [data-group="header"]').textContent(), /Krok 3/);
+  assert.equal((await state(page)).options.language, 'cs');
+  assert.equal(await page.locator('#forward').textContent(), 'Vpřed');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a 390-pixel phone: a portrait frame, nothing wider than the screen, the handles draggable', { skip }, async () => {
+  const { context, page, problems } = await open(PAGE, { viewport: { width: 390, height: 844 } });
+  const width = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(width <= 390, `the page is ${width} px wide`);
+  const viewBox = await page.locator('#frame svg').getAttribute('viewBox');
+  const [, , w, h] = viewBox.split(' ').map(Number);
+  assert.ok(h > w, `a portrait frame (${viewBox})`);
+  const frame = await page.locator('#frame svg').boundingBox();
+  assert.ok(frame.x >= 0 && frame.x + frame.width <= 390, 'the frame fits');
+  for (const button of ['#first', '#back', '#play', '#forward', '#last']) {
+    const box = await page.locator(button).boundingBox();
+    assert.ok(box.x >= 0 && box.x + box.width <= 390, `${button} on the screen`);
+    assert.ok(box.height >= 32, `${button} large enough to tap`);
+  }
+  const before_ = await state(page);
+  await drag(page, '[data-handle="ray-origin"]', 20, 0);
+  const after_ = await state(page);
+  assert.ok(after_.ray.origin[0] > before_.ray.origin[0], 'the origin moved');
+  sameTrace(after_.trace, commandTrace(after_, { ownTree: true }), 'phone drag');
+  if (SHOTS) await page.screenshot({ path: join(SHOTS, 'playground-phone.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('point mode: a click is the point query', { skip }, async () => {
+  const { context, page, problems } = await open(PAGE);
+  await page.locator('#point-mode').check();
+  const s = await state(page);
+  const body = s.scene.objects.find((o) => o.circle);
+  // Click the centre of a circle: its page position from the frame's view.
+  const view = await page.evaluate(() => window.scenetree.request({ op: 'frame', step: 0 }).view);
+  const svg = await page.locator('#frame svg').boundingBox();
+  const k = svg.width / 1024;
+  const [cx, cy] = body.circle.center;
+  await page.mouse.click(svg.x + (view.left + (cx - view.world[0]) * view.scale) * k,
+    svg.y + (view.top + (view.world[3] - cy) * view.scale) * k);
+  const heading = await page.locator('svg [data-group="header"]').textContent();
+  assert.match(heading, new RegExp(`in ${body.id}\\b`));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
