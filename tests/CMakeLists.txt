@@ -61,7 +61,11 @@ if(SCENETREE_BUILD_RENDER)
     find_package(PkgConfig REQUIRED)
     pkg_check_modules(CAIRO_T REQUIRED IMPORTED_TARGET cairo)
     # The tests' own structure (unit/strip.cpp), drawn by render/strip_render_test.cpp.
-    add_executable(scenetree-render-tests ${SCENETREE_RENDER_TESTS} unit/strip.cpp)
+    # The playground's session (viewer/playground/) is tested here, natively:
+    # the WebAssembly page runs the same code.
+    add_executable(scenetree-render-tests ${SCENETREE_RENDER_TESTS} unit/strip.cpp
+      ${PROJECT_SOURCE_DIR}/viewer/playground/session.cpp)
+    target_include_directories(scenetree-render-tests PRIVATE ${PROJECT_SOURCE_DIR}/viewer/playground)
     target_link_libraries(scenetree-render-tests PRIVATE scenetree_render PkgConfig::CAIRO_T
       GTest::gtest_main scenetree_warnings)
     target_compile_definitions(scenetree-render-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

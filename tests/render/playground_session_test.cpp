@@ -1,0 +1,130 @@
+// The playground's session (viewer/playground/session.cpp), natively: the
+// same code the WebAssembly page runs. Its traces are the registry's, its
+// frames are draw_step's display lists, its view maps the scene onto them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <scenetree/core/portability.hpp>
+#include <scenetree/io/exercise_io.hpp>
+#include <scenetree/io/json_io.hpp>
+#include <scenetree/render/display_list.hpp>
+#include <scenetree/render/render.hpp>
+#include <scenetree/structures/registry.hpp>
+
+#include "session.hpp"
+
+namespace scenetree {
+namespace {
+
+using playground::json;
+
+io::Exercise kd1() {
+  std::string path = SCENETREE_SOURCE_DIR;
+  path += "/exercises/KD1.json";
+  return io::read_exercise(path);
+}
+
+json kd1_document() { return io::exercise_to_json(kd1()); }
+
+TEST(PlaygroundSession, LoadsAnExerciseOnItsOwnTreeInItsMode) {
+  playground::Session session;
+  const json answer = session.handle(json{{"op", "load"}, {"document", kd1_document()}});
+  ASSERT_FALSE(answer.contains("error")) << answer.dump();
+  EXPECT_EQ(answer.at("structure"), "kdtree");
+  EXPECT_EQ(answer.at("options").at("tree"), "exercise");
+  EXPECT_EQ(answer.at("options").at("mode"), "lecture");
+  EXPECT_EQ(answer.at("exercise").at("id"), "KD1");
+
+  const io::Exercise ex = kd1();
+  const Structure own = structure_from_model(*ex.tree, ex.scene, ex.leaf_objects_given);
+  const Trace expected = own.trace(ex.scene, ex.scene.rays.at(0), {ex.params.mode, ex.params.mailbox});
+  EXPECT_EQ(answer.at("trace"), io::trace_to_json(expected));
+}
+
+TEST(PlaygroundSession, EveryChangeRetracesAsTheRegistryDoes) {
+  playground::Session session;
+  ASSERT_FALSE(session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
+  const json ray = {{"origin", {1.5, 9}}, {"direction", {1, -0.8}}};
+  for (const StructureKind kind : structure_kinds()) {
+    const json answer = session.handle(json{{"op", "update"},
+                                            {"structure", to_string(kind)},
+                                            {"options", {{"tree", "build"}, {"mode", "exact"}, {"max_depth", nullptr}}},
+                                            {"ray", ray}});
+    ASSERT_FALSE(answer.contains("error")) << to_string(kind) << ": " << answer.dump();
+    const Scene scene = io::scene_from_json(answer.at("scene"), "scene");
+    const Ray r = io::ray_from_json(ray, "ray", "");
+    const Trace expected =
+        build_structure(kind, scene, {}).trace(scene, r, {TraversalMode::exact, false});
+    EXPECT_EQ(answer.at("trace"), io::trace_to_json(expected)) << to_string(kind);
+  }
+}
+
+TEST(PlaygroundSession, AWrongRequestNamesItsPointerAndChangesNothing) {
+  playground::Session session;
+  ASSERT_FALSE(session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
+  const json before = session.handle(json{{"op", "state"}});
+  const json answer =
+      session.handle(json{{"op", "update"}, {"options", {{"max_depth", 99}}}, {"structure", "grid"}});
+  EXPECT_EQ(answer.at("error"), "/options/max_depth: expected a whole number from 0 to 64, got number 99");
+  EXPECT_EQ(session.handle(json{{"op", "state"}}), before);
+  EXPECT_EQ(json::parse(session.handle(std::string("{broken"))).at("error").get<std::string>().rfind(
+                "request: line 1", 0),
+            0u);
+}
+
+TEST(PlaygroundSession, TheFrameIsDrawStepAndItsViewMapsTheScene) {
+  playground::Session session;
+  ASSERT_FALSE(session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
+  const json frame = session.handle(json{{"op", "frame"}, {"step", 2}});
+  ASSERT_FALSE(frame.contains("error")) << frame.dump();
+
+  const Trace trace = io::trace_from_json(session.handle(json{{"op", "state"}}).at("trace"), "trace");
+  const render::ApproximateTextMeasurer measurer;
+  EXPECT_EQ(frame.at("display_list"),
+            render::to_json(render::draw_step(trace, 2, render::Theme{}, measurer)));
+
+  // The scene's bounds, mapped by the view, are the panel's world box: the
+  // tick line at x = 0 is drawn at the view's left edge.
+  const json& view = frame.at("view");
+  const double scale = view.at("scale");
+  EXPECT_GT(scale, 10);
+  EXPECT_EQ(view.at("world"), json::array({0, 0, 16, 10}));
+  const double left = view.at("left");
+  const double top = view.at("top");
+  const json& panel = view.at("panel");
+  EXPECT_GE(left, panel[0].get<double>());
+  EXPECT_LE(left + 16 * scale, panel[0].get<double>() + panel[2].get<double>() + 1e-9);
+  EXPECT_GE(top, panel[1].get<double>());
+  EXPECT_LE(top + 10 * scale, panel[1].get<double>() + panel[3].get<double>() + 1e-9);
+}
+
+TEST(PlaygroundSession, ThePointQueryNamesTheBodiesThatHoldThePoint) {
+  playground::Session session;
+  ASSERT_FALSE(session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
+  const json state = session.handle(json{{"op", "state"}});
+  const json& circle = state.at("scene").at("objects").at(3).at("circle");
+  const json answer = session.handle(json{{"op", "locate"}, {"point", circle.at("center")}});
+  ASSERT_FALSE(answer.contains("error")) << answer.dump();
+  EXPECT_EQ(answer.at("objects"), json::array({state.at("scene").at("objects").at(3).at("id")}));
+  EXPECT_FALSE(answer.at("nodes_entered").empty());
+}
+
+// The shim's text is std::to_chars' where the library has it; here it is
+// checked against the shortest round trip either way.
+TEST(Portability, ShortestNumberReadsBackAndIsShortest) {
+  for (const double v : {0.0, 1.0, 100.0, 1e20, 1e21, 123456789012345678.0, 0.1, 1.0 / 3, -2.5e-7,
+                         1e-5, 6.02214076e23, 14.183905819642598, -0.0}) {
+    const std::string text = shortest_number(v);
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
+  }
+  EXPECT_EQ(shortest_number(100), "100");
+  EXPECT_EQ(shortest_number(0.1), "0.1");
+  EXPECT_EQ(shortest_number(1e21), "1e+21");
+  EXPECT_EQ(shortest_number(-2.5e-7), "-2.5e-07");
+  EXPECT_EQ(bit_cast<std::uint32_t>(1.0f), 0x3F800000u);
+}
+
+}  // namespace
+}  // namespace scenetree
