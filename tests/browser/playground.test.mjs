@@ -9,13 +9,14 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { writeFileSync, readFileSync } from 'node:fs';
+import { writeFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
 
 const PAGE = process.env.SCENETREE_PLAYGROUND;
 const SCENE_PAGE = process.env.SCENETREE_PLAYGROUND_SCENE;
+const EXERCISE_PAGES = process.env.SCENETREE_PLAYGROUND_EXERCISES;
 const BINARY = process.env.SCENETREE_BINARY;
 const WORK = process.env.SCENETREE_WORK_DIR;
 const SHOTS = process.env.SCENETREE_PLAYGROUND_SHOTS;  // where the screenshots go
@@ -265,4 +266,18 @@ test('point mode: a click is the point query', { skip }, async () => {
   assert.match(heading, new RegExp(`in ${body.id}\\b`));
   assert.deepEqual(problems, []);
   await context.close();
+});
+
+test('every exercise about a structure opens, and traces as the command does', { skip: skip || !EXERCISE_PAGES }, async () => {
+  const pages = readdirSync(EXERCISE_PAGES).filter((name) => name.endsWith('.html'));
+  assert.ok(pages.length >= 8, `pages: ${pages}`);
+  for (const name of pages) {
+    const { context, page, problems } = await open(join(EXERCISE_PAGES, name));
+    const s = await state(page);
+    assert.equal(await page.locator('#status').textContent(), '', name);
+    assert.equal(await page.locator('[data-object]').count(), s.scene.objects.length, `${name}: a handle per body`);
+    sameTrace(s.trace, commandTrace(s, { ownTree: s.options.tree === 'exercise' }), name);
+    assert.deepEqual(problems, [], name);
+    await context.close();
+  }
 });

@@ -65,9 +65,18 @@ if ! "$binary" playground -o "$playground" >/dev/null 2>"$work/playground.err"; 
   playground=""
 else
   "$binary" playground "$source_dir/exercises/scenes/sd1.json" -o "$work/playground-scene.html" >/dev/null
+  # Every exercise of the catalogue that is about a structure (the others,
+  # scene graphs and bounding volumes, are refused with exit code 2).
+  mkdir -p "$work/playground-exercises"
+  for exercise in "$source_dir"/exercises/*.json; do
+    name=$(basename "$exercise" .json)
+    [ "$name" = catalogue ] && continue
+    "$binary" playground "$exercise" -o "$work/playground-exercises/$name.html" >/dev/null 2>&1 || true
+  done
 fi
 export SCENETREE_PLAYGROUND="$playground"
 export SCENETREE_PLAYGROUND_SCENE="$work/playground-scene.html"
+export SCENETREE_PLAYGROUND_EXERCISES="$work/playground-exercises"
 export SCENETREE_BINARY="$binary"
 if [ "${SCENETREE_UPDATE_SCREENSHOT:-0}" = 1 ]; then
   export SCENETREE_PLAYGROUND_SHOTS="$source_dir/docs/images"
