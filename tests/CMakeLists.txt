@@ -66,7 +66,7 @@ if(SCENETREE_BUILD_RENDER)
     add_executable(scenetree-render-tests ${SCENETREE_RENDER_TESTS} unit/strip.cpp
       ${PROJECT_SOURCE_DIR}/viewer/playground/session.cpp)
     target_include_directories(scenetree-render-tests PRIVATE ${PROJECT_SOURCE_DIR}/viewer/playground)
-    target_link_libraries(scenetree-render-tests PRIVATE scenetree_render PkgConfig::CAIRO_T
+    target_link_libraries(scenetree-render-tests PRIVATE scenetree_render scenetree_grade PkgConfig::CAIRO_T
       GTest::gtest_main scenetree_warnings)
     target_compile_definitions(scenetree-render-tests PRIVATE SCENETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     scenetree_precompile(scenetree-render-tests <gtest/gtest.h> <nlohmann/json.hpp> <cairo.h>)

@@ -9,7 +9,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { writeFileSync, readdirSync } from 'node:fs';
+import { writeFileSync, readdirSync, readFileSync, mkdtempSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -19,7 +19,8 @@ const SCENE_PAGE = process.env.SCENETREE_PLAYGROUND_SCENE;
 const EXERCISE_PAGES = process.env.SCENETREE_PLAYGROUND_EXERCISES;
 const BINARY = process.env.SCENETREE_BINARY;
 const WORK = process.env.SCENETREE_WORK_DIR;
-const SHOTS = process.env.SCENETREE_PLAYGROUND_SHOTS;  // where the screenshots go
+const SHOTS = process.env.SCENETREE_PLAYGROUND_SHOTS;
+const SOURCE = process.env.SCENETREE_SOURCE_DIR;  // where the screenshots go
 if (PAGE === undefined || !BINARY || !WORK) throw new Error('run me through tests/browser/run.sh');
 const skip = PAGE === '' ? 'the binary was built without emscripten (no playground)' : false;
 
@@ -280,4 +281,53 @@ test('every exercise about a structure opens, and traces as the command does', {
     assert.deepEqual(problems, [], name);
     await context.close();
   }
+});
+
+// `scenetree grade` of the same text, as a student's file "submission.txt"
+// (the page grades the exercise with the reveal level it gives a student).
+function commandGrade(text, reveal, lang = 'en') {
+  const dir = mkdtempSync(join(WORK, 'pg-grade-'));
+  writeFileSync(join(dir, 'submission.txt'), text);
+  execFileSync(BINARY, ['grade', join(SOURCE, 'exercises', 'KD1.json'), 'submission.txt', '--reveal', reveal,
+    '--lang', lang, '-o', 'out'], { cwd: dir, encoding: 'utf8' });
+  const [student] = readdirSync(join(dir, 'out'));
+  return {
+    grade: JSON.parse(readFileSync(join(dir, 'out', student, 'grade.json'), 'utf8')),
+    feedback: readFileSync(join(dir, 'out', student, 'feedback.txt'), 'utf8'),
+    figures: readdirSync(join(dir, 'out', student)).filter((f) => f.endsWith('.png')).map((f) => f.replace(/\.png$/, '')),
+  };
+}
+
+test('check my simulation: the page grades as `scenetree grade` does', { skip: skip || !SOURCE }, async () => {
+  const { context, page, problems, requests } = await open(PAGE);
+  assert.equal(await page.locator('#check').isVisible(), true, 'an exercise can be checked');
+  const wrong = ['exercise KD1', 'student xnovak01', '1: both; push 2 A; stack 2 A', 'A: test A; stack 2',
+    '2: both; push 3 D; stack 3 D', '3: both; push 4 C; stack 4 C', 'C: test C; stack 4', 'result C'].join('\n');
+  const right = execFileSync(BINARY, ['exercise', 'solve', 'KD1', '--text'], { encoding: 'utf8' });
+  for (const [text, lang] of [[wrong, 'en'], [right, 'en'], [wrong, 'cs'], ['1: both; push 2 A\n2: ???', 'en']]) {
+    await page.locator('#language').selectOption(lang);
+    await page.locator('#submission').fill(text);
+    await page.locator('#check-button').click();
+    const got = await page.evaluate(() => window.scenetree.lastGrade());
+    const expected = commandGrade(text, got.reveal, lang);
+    assert.deepEqual(got.grade, expected.grade, `grade.json (${lang})`);
+    assert.equal(got.feedback, expected.feedback, `feedback.txt (${lang})`);
+    assert.equal(await page.locator('#score').textContent(),
+      `${expected.grade.score} / ${expected.grade.max_score} ${lang === 'cs' ? 'bodů' : 'points'}`);
+    if (expected.figures.length) {
+      assert.equal(got.figure.name, expected.figures[0], 'the figure of the first mistake');
+      assert.equal(await page.locator('#mistake-figure svg').count(), 1);
+    } else {
+      assert.equal(got.figure, null);
+    }
+  }
+  if (SHOTS) {
+    await page.locator('#language').selectOption('en');
+    await page.locator('#submission').fill(wrong);
+    await page.locator('#check-button').click();
+    await page.locator('#check').screenshot({ path: join(SHOTS, 'playground-check.png') });
+  }
+  assert.deepEqual(problems, []);
+  assert.equal(requests.length, 1);
+  await context.close();
 });

@@ -78,6 +78,7 @@ export SCENETREE_PLAYGROUND="$playground"
 export SCENETREE_PLAYGROUND_SCENE="$work/playground-scene.html"
 export SCENETREE_PLAYGROUND_EXERCISES="$work/playground-exercises"
 export SCENETREE_BINARY="$binary"
+export SCENETREE_SOURCE_DIR="$source_dir"
 if [ "${SCENETREE_UPDATE_SCREENSHOT:-0}" = 1 ]; then
   export SCENETREE_PLAYGROUND_SHOTS="$source_dir/docs/images"
 fi

@@ -26,7 +26,9 @@ io::Exercise kd1() {
   return io::read_exercise(path);
 }
 
-json kd1_document() { return io::exercise_to_json(kd1()); }
+json kd1_document() {
+  return io::exercise_to_json(kd1());
+}
 
 TEST(PlaygroundSession, LoadsAnExerciseOnItsOwnTreeInItsMode) {
   playground::Session session;
@@ -39,19 +41,22 @@ TEST(PlaygroundSession, LoadsAnExerciseOnItsOwnTreeInItsMode) {
 
   const io::Exercise ex = kd1();
   const Structure own = structure_from_model(*ex.tree, ex.scene, ex.leaf_objects_given);
-  const Trace expected = own.trace(ex.scene, ex.scene.rays.at(0), {ex.params.mode, ex.params.mailbox});
+  const Trace expected =
+      own.trace(ex.scene, ex.scene.rays.at(0), {ex.params.mode, ex.params.mailbox});
   EXPECT_EQ(answer.at("trace"), io::trace_to_json(expected));
 }
 
 TEST(PlaygroundSession, EveryChangeRetracesAsTheRegistryDoes) {
   playground::Session session;
-  ASSERT_FALSE(session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
+  ASSERT_FALSE(
+      session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
   const json ray = {{"origin", {1.5, 9}}, {"direction", {1, -0.8}}};
   for (const StructureKind kind : structure_kinds()) {
-    const json answer = session.handle(json{{"op", "update"},
-                                            {"structure", to_string(kind)},
-                                            {"options", {{"tree", "build"}, {"mode", "exact"}, {"max_depth", nullptr}}},
-                                            {"ray", ray}});
+    const json answer = session.handle(
+        json{{"op", "update"},
+             {"structure", to_string(kind)},
+             {"options", {{"tree", "build"}, {"mode", "exact"}, {"max_depth", nullptr}}},
+             {"ray", ray}});
     ASSERT_FALSE(answer.contains("error")) << to_string(kind) << ": " << answer.dump();
     const Scene scene = io::scene_from_json(answer.at("scene"), "scene");
     const Ray r = io::ray_from_json(ray, "ray", "");
@@ -63,24 +68,30 @@ TEST(PlaygroundSession, EveryChangeRetracesAsTheRegistryDoes) {
 
 TEST(PlaygroundSession, AWrongRequestNamesItsPointerAndChangesNothing) {
   playground::Session session;
-  ASSERT_FALSE(session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
+  ASSERT_FALSE(
+      session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
   const json before = session.handle(json{{"op", "state"}});
-  const json answer =
-      session.handle(json{{"op", "update"}, {"options", {{"max_depth", 99}}}, {"structure", "grid"}});
-  EXPECT_EQ(answer.at("error"), "/options/max_depth: expected a whole number from 0 to 64, got number 99");
+  const json answer = session.handle(
+      json{{"op", "update"}, {"options", {{"max_depth", 99}}}, {"structure", "grid"}});
+  EXPECT_EQ(answer.at("error"),
+            "/options/max_depth: expected a whole number from 0 to 64, got number 99");
   EXPECT_EQ(session.handle(json{{"op", "state"}}), before);
-  EXPECT_EQ(json::parse(session.handle(std::string("{broken"))).at("error").get<std::string>().rfind(
-                "request: line 1", 0),
+  EXPECT_EQ(json::parse(session.handle(std::string("{broken")))
+                .at("error")
+                .get<std::string>()
+                .rfind("request: line 1", 0),
             0u);
 }
 
 TEST(PlaygroundSession, TheFrameIsDrawStepAndItsViewMapsTheScene) {
   playground::Session session;
-  ASSERT_FALSE(session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
+  ASSERT_FALSE(
+      session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
   const json frame = session.handle(json{{"op", "frame"}, {"step", 2}});
   ASSERT_FALSE(frame.contains("error")) << frame.dump();
 
-  const Trace trace = io::trace_from_json(session.handle(json{{"op", "state"}}).at("trace"), "trace");
+  const Trace trace =
+      io::trace_from_json(session.handle(json{{"op", "state"}}).at("trace"), "trace");
   const render::ApproximateTextMeasurer measurer;
   EXPECT_EQ(frame.at("display_list"),
             render::to_json(render::draw_step(trace, 2, render::Theme{}, measurer)));
@@ -102,13 +113,34 @@ TEST(PlaygroundSession, TheFrameIsDrawStepAndItsViewMapsTheScene) {
 
 TEST(PlaygroundSession, ThePointQueryNamesTheBodiesThatHoldThePoint) {
   playground::Session session;
-  ASSERT_FALSE(session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
+  ASSERT_FALSE(
+      session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
   const json state = session.handle(json{{"op", "state"}});
   const json& circle = state.at("scene").at("objects").at(3).at("circle");
   const json answer = session.handle(json{{"op", "locate"}, {"point", circle.at("center")}});
   ASSERT_FALSE(answer.contains("error")) << answer.dump();
   EXPECT_EQ(answer.at("objects"), json::array({state.at("scene").at("objects").at(3).at("id")}));
   EXPECT_FALSE(answer.at("nodes_entered").empty());
+}
+
+TEST(PlaygroundSession, GradesASubmissionAsTheGraderDoes) {
+  playground::Session session;
+  ASSERT_FALSE(
+      session.handle(json{{"op", "load"}, {"document", kd1_document()}}).contains("error"));
+  const std::string wrong =
+      "exercise KD1\nstudent xnovak01\n1: both; push 2 A; stack 2 A\nA: test A; stack 2\n"
+      "2: both; push 3 D; stack 3 D\n3: both; push 4 C; stack 4 C\nC: test C; stack 4\nresult C\n";
+  const json answer = session.handle(json{{"op", "grade"}, {"submission", wrong}});
+  ASSERT_FALSE(answer.contains("error")) << answer.dump();
+  EXPECT_EQ(answer.at("grade").at("student"), "xnovak01");
+  EXPECT_EQ(answer.at("grade").at("score"), 6.8);
+  EXPECT_EQ(answer.at("grade").at("max_score"), 10);
+  EXPECT_EQ(answer.at("grade").at("first_mistake").at("step"), 4);
+  EXPECT_EQ(answer.at("figure").at("name"), "KD1-step-04-given");
+
+  const json broken = session.handle(json{{"op", "grade"}, {"submission", "1: both\n2: ???"}});
+  EXPECT_EQ(broken.at("grade").at("score"), 0);
+  EXPECT_EQ(broken.at("grade").at("read"), false);
 }
 
 // The shim's text is std::to_chars' where the library has it; here it is

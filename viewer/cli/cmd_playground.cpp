@@ -30,11 +30,16 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 std::string escape_html(const std::string& text) {
   std::string out;
   for (const char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -44,8 +49,10 @@ std::string escape_html(const std::string& text) {
 std::string json_for_script(const io::json& value) {
   std::string out;
   for (const char c : value.dump()) {
-    if (c == '<') out += "\\u003c";
-    else out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }
@@ -70,9 +77,9 @@ int run_playground(const PlaygroundOptions& options) {
     if (io::format_of(read) == io::kExerciseFormat) {
       const io::Exercise ex = io::read_exercise(options.input);
       if (!io::structure_kind_of(ex.kind))
-        throw InputError(options.input, "/kind",
-                         "the playground shows the structures; exercise kind \"" + ex.kind +
-                             "\" has none");
+        throw InputError(
+            options.input, "/kind",
+            "the playground shows the structures; exercise kind \"" + ex.kind + "\" has none");
       document = io::exercise_to_json(ex);
       title = ex.id + ": " + (cs ? ex.title.cs : ex.title.en);
     } else {

@@ -1,5 +1,5 @@
-# The playground's WebAssembly build: the std-only layers (core, io, draw)
-# and the session, compiled by emscripten into one JavaScript file with the
+# The playground's WebAssembly build: the std-only layers (core, io, draw),
+# the grader without its report writers and the session, compiled by emscripten into one JavaScript file with the
 # wasm inside (-sSINGLE_FILE), for the page that `scenetree playground`
 # writes. A project of its own, configured with emcmake:
 #   emcmake cmake -S viewer/playground -B build-wasm && cmake --build build-wasm
@@ -33,9 +33,11 @@ file(CREATE_LINK ${SCENETREE_NLOHMANN_INCLUDE}/nlohmann ${CMAKE_CURRENT_BINARY_D
 
 file(GLOB core_sources CONFIGURE_DEPENDS ${lib}/scenetree/core/*.cpp ${lib}/scenetree/structures/*.cpp
   ${lib}/scenetree/scenegraph/*.cpp ${lib}/scenetree/trace/*.cpp ${lib}/scenetree/io/*.cpp
-  ${lib}/scenetree/render/*.cpp)
-# Cairo and Pango stay out: the page paints the display lists itself.
-list(REMOVE_ITEM core_sources ${lib}/scenetree/render/cairo_backend.cpp ${lib}/scenetree/render/files.cpp)
+  ${lib}/scenetree/render/*.cpp ${lib}/scenetree/grade/*.cpp)
+# Cairo and Pango stay out: the page paints the display lists itself. The
+# grader's report writers paint its figures into files; the page draws them.
+list(REMOVE_ITEM core_sources ${lib}/scenetree/render/cairo_backend.cpp ${lib}/scenetree/render/files.cpp
+  ${lib}/scenetree/grade/report.cpp)
 
 add_executable(playground ${core_sources} session.cpp wasm_api.cpp)
 target_include_directories(playground PRIVATE ${lib} ${CMAKE_CURRENT_SOURCE_DIR})

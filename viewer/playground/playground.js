@@ -16,14 +16,18 @@
       play: 'Play', pause: 'Pause', forward: 'Forward', last: 'Last', exercise_tree: "the exercise's tree",
       hint: "Drag the ray's origin, its direction handle or a body; every change rebuilds the structure and casts the ray again. Keys: ← → step, Home / End first / last, space play / pause.",
       point_hint: 'Click a point: the point query.', origin: "the ray's origin", direction: "the ray's direction",
-      body: 'body', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg' },
+      body: 'body', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg',
+      check_title: 'Check my simulation', check_button: 'Check', points: 'points',
+      check_hint: 'Write the steps in the text notation (docs/notation.md), one line a step; the grader of `scenetree grade` marks them against the exercise as given.' },
     cs: { structure: 'Struktura', split: 'Pravidlo řezu', method: 'Stavba', volume: 'Obálka', cells: 'Buňky',
       max_depth: 'Max. hloubka', max_objects: 'Max. těles', mode: 'Režim', lecture: 'podle přednášky', exact: 'přesný',
       language: 'Jazyk', snap: 'přichytit k mřížce', point_mode: 'dotaz na bod', first: 'První', back: 'Zpět',
       play: 'Přehrát', pause: 'Pozastavit', forward: 'Vpřed', last: 'Poslední', exercise_tree: 'strom úlohy',
       hint: 'Táhněte počátek paprsku, úchyt jeho směru nebo těleso; každá změna znovu postaví strukturu a vrhne paprsek. Klávesy: ← → krok, Home / End první / poslední, mezerník přehrát / pozastavit.',
       point_hint: 'Klikněte na bod: dotaz na bod.', origin: 'počátek paprsku', direction: 'směr paprsku',
-      body: 'těleso', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg' },
+      body: 'těleso', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg',
+      check_title: 'Zkontrolovat moji simulaci', check_button: 'Zkontrolovat', points: 'bodů',
+      check_hint: 'Zapište kroky v textovém zápisu (docs/cs/notation.md), jeden řádek na krok; opravovač příkazu `scenetree grade` je obodová podle zadání úlohy.' },
   };
 
   let core = null;          // the WebAssembly module
@@ -33,6 +37,7 @@
   let frame = null;         // the last frame: {display_list, view, step}
   let pointAnswer = null;   // the point query's answer in point mode
   let playing = null;
+  let lastGrade = null;     // the grader's last answer: {grade, feedback, figure}
 
   const request = (body) => {
     const answer = JSON.parse(core.ccall('scenetree_request', 'string', ['string'], [JSON.stringify(body)]));
@@ -549,6 +554,18 @@
     document.addEventListener('pointercancel', end);
   }
 
+  // --- check my simulation: the grader in the WebAssembly ------------------------
+
+  function check() {
+    const answer = request({ op: 'grade', submission: $('submission').value });
+    if (!answer) return;
+    lastGrade = answer;
+    const g = answer.grade;
+    $('score').textContent = `${g.score} / ${g.max_score} ${strings().points}`;
+    $('feedback').textContent = answer.feedback;
+    $('mistake-figure').replaceChildren(...(answer.figure ? [paint(answer.figure.display_list)] : []));
+  }
+
   // --- downloads -----------------------------------------------------------------
 
   function download(name, text, type) {
@@ -566,6 +583,8 @@
     const answer = request({ op: 'load', document: document_, ...(options ? { options } : {}) });
     if (!answer) return false;
     exercise = answer.exercise;
+    $('check').hidden = !exercise?.gradable;
+    if (exercise?.gradable) $('submission').value = `exercise ${exercise.id}\n`;
     const select = $('structure');
     select.replaceChildren();
     if (exercise?.has_tree) select.append(new Option(`${exercise.id}`, 'exercise'));
@@ -594,6 +613,7 @@
     $('forward').addEventListener('click', () => go(current + 1));
     $('last').addEventListener('click', () => go(state.trace.steps.length - 1));
     $('play').addEventListener('click', togglePlay);
+    $('check-button').addEventListener('click', check);
     $('timeline').addEventListener('input', () => go(Number($('timeline').value) - 1));
     $('frame').addEventListener('pointerdown', startDrag);
     window.addEventListener('hashchange', () => {
@@ -635,6 +655,7 @@
         return true;
       },
       step: () => current,
+      lastGrade: () => lastGrade && JSON.parse(JSON.stringify(lastGrade)),
       request: (body) => request(body),
     };
     document.documentElement.classList.add('ready');

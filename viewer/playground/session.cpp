@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/io/json_io.hpp>
@@ -81,12 +83,12 @@ json frame_json(const render::DisplayList& list, const render::Theme& theme, con
     const render::detail::Canvas canvas(scratch, theme.width, theme.height);
     const render::detail::WorldView v =
         render::detail::scene_panel_view(canvas, theme, scene, marks, *box);
-    out["view"] = {{"world", json::array({v.world.min.x, v.world.min.y, v.world.max.x,
-                                          v.world.max.y})},
-                   {"scale", v.scale},
-                   {"left", v.left},
-                   {"top", v.top},
-                   {"panel", json::array({box->x, box->y, box->w, box->h})}};
+    out["view"] = {
+        {"world", json::array({v.world.min.x, v.world.min.y, v.world.max.x, v.world.max.y})},
+        {"scale", v.scale},
+        {"left", v.left},
+        {"top", v.top},
+        {"panel", json::array({box->x, box->y, box->w, box->h})}};
   } else {
     out["view"] = nullptr;
   }
@@ -161,9 +163,10 @@ Options options_from_json(const json& value, const Options& base) {
       o.density = v.get<double>();
     } else if (key == "mode") {
       o.mode = one_of(v, at, {"lecture", "exact"}) == "lecture" ? TraversalMode::lecture
-                                                                 : TraversalMode::exact;
+                                                                : TraversalMode::exact;
     } else if (key == "mailbox") {
-      if (!v.is_boolean()) throw InputError("", at, "expected true or false, got " + io::describe(v));
+      if (!v.is_boolean())
+        throw InputError("", at, "expected true or false, got " + io::describe(v));
       o.mailbox = v.get<bool>();
     } else if (key == "tree") {
       o.exercise_tree = one_of(v, at, {"exercise", "build"}) == "exercise";
@@ -195,8 +198,10 @@ json Session::handle(const json& request) {
     if (op == "update") return update(request);
     if (op == "frame") return frame(request);
     if (op == "locate") return locate(request);
+    if (op == "grade") return grade(request);
     if (op == "state") return state();
-    throw InputError("", "/op", "unknown op " + io::quote(op) + " (load, update, frame, locate, state)");
+    throw InputError(
+        "", "/op", "unknown op " + io::quote(op) + " (load, update, frame, locate, grade, state)");
   } catch (const InputError& e) {
     return json{{"error", e.message()}};
   } catch (const std::exception& e) {
@@ -212,7 +217,8 @@ json Session::load(const json& request) {
   if (format == io::kExerciseFormat) {
     io::Exercise ex = io::exercise_from_json(document, "document", "");
     const std::optional<StructureKind> kind = io::structure_kind_of(ex.kind);
-    if (!kind) throw InputError("document", "/kind", "the playground shows structures, not " + ex.kind);
+    if (!kind)
+      throw InputError("document", "/kind", "the playground shows structures, not " + ex.kind);
     next.scene_ = ex.scene;
     next.exercise_scene_ = io::scene_to_json(ex.scene);
     next.structure_ = to_string(*kind);
@@ -227,6 +233,12 @@ json Session::load(const json& request) {
     next.options_.exercise_tree = ex.tree.has_value();
     next.ray_ = ex.scene.rays.empty() ? default_ray(ex.scene)
                                       : ex.scene.rays.at(static_cast<std::size_t>(ex.ray));
+    // Grading is of the exercise as given, whatever the page moves since.
+    try {
+      next.grading_ = std::make_shared<const grade::GradingExercise>(grade::prepare(ex));
+    } catch (const InputError&) {
+      // An exercise the grader cannot solve is still shown; it is not graded.
+    }
     next.exercise_ = std::move(ex);
   } else {
     next.scene_ = io::scene_from_json(document, "document");
@@ -241,7 +253,8 @@ json Session::load(const json& request) {
     out["exercise"] = {{"id", exercise_->id},
                        {"kind", exercise_->kind},
                        {"title", {{"en", exercise_->title.en}, {"cs", exercise_->title.cs}}},
-                       {"has_tree", exercise_->tree.has_value()}};
+                       {"has_tree", exercise_->tree.has_value()},
+                       {"gradable", grading_ != nullptr}};
   } else {
     out["exercise"] = nullptr;
   }
@@ -254,7 +267,8 @@ json Session::load(const json& request) {
 json Session::update(const json& request) {
   // All or nothing: a wrong value leaves the session as it was.
   Session next = *this;
-  if (request.contains("scene")) next.scene_ = io::scene_from_json(request.at("scene"), "scene", "/scene");
+  if (request.contains("scene"))
+    next.scene_ = io::scene_from_json(request.at("scene"), "scene", "/scene");
   if (request.contains("structure")) {
     const json& s = request.at("structure");
     if (!s.is_string() || !parse_structure(s.get<std::string>()))
@@ -348,10 +362,60 @@ json Session::locate(const json& request) const {
   marks.query_point = point;
   json out = frame_json(list, theme, scene_, marks);
   json objects = json::array();
-  for (const int o : query.objects) objects.push_back(scene_.objects.at(static_cast<std::size_t>(o)).id);
+  for (const int o : query.objects)
+    objects.push_back(scene_.objects.at(static_cast<std::size_t>(o)).id);
   out["objects"] = objects;
   out["nodes_entered"] = query.nodes_entered;
   out["object_tests"] = query.object_tests;
+  return out;
+}
+
+json Session::grade(const json& request) const {
+  if (!grading_)
+    throw InputError("", "/op", "only an exercise is graded, and this page shows a scene");
+  if (!request.contains("submission") || !request.at("submission").is_string())
+    throw InputError("", "/submission", "expected the submission's text (the notation or JSON)");
+  const std::string lang = request.contains("language")
+                               ? one_of(request.at("language"), "/language", {"en", "cs"})
+                               : options_.language;
+  // Through a file, as `scenetree grade` reads one: the same reader, the
+  // same messages ("submission.txt: line 2, ..."), the same name for a
+  // submission that names no student. In the page the file lives in
+  // emscripten's memory file system, whose working folder is "/".
+  const std::filesystem::path path = "submission.txt";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << request.at("submission").get<std::string>();
+    if (!out) throw EnvironmentError("cannot write " + path.string());
+  }
+  grade::GradeResult result = grade::grade_file(*grading_, path.string());
+  std::filesystem::remove(path);
+  result = grade::revealed(result, grading_->reveal);
+  json out;
+  out["grade"] = grade::grade_to_json(result, lang);
+  out["feedback"] = grade::feedback_text(result, lang);
+  out["reveal"] = grade::to_string(grading_->reveal);
+  // The first figure (the step of the first mistake, or the tree), drawn
+  // by the library as every frame is.
+  out["figure"] = nullptr;
+  if (!result.figures.empty()) {
+    const grade::Figure& f = result.figures.front();
+    render::Theme theme = page_theme(request, options_);
+    theme.language = lang;
+    const render::ApproximateTextMeasurer measurer;
+    std::optional<render::DisplayList> list;
+    if (f.trace) {
+      list = render::draw_step(
+          *f.trace, std::clamp(f.step, 0, std::max(0, static_cast<int>(f.trace->steps.size()) - 1)),
+          theme, measurer);
+    } else if (f.tree && f.point) {
+      list = render::draw_point_query_figure(
+          f.scene, *f.tree, *f.point, locate_point(*f.tree, f.scene, *f.point), theme, measurer);
+    } else if (f.tree) {
+      list = render::draw_tree_figure(f.scene, *f.tree, theme, measurer);
+    }
+    if (list) out["figure"] = {{"name", f.name}, {"display_list", render::to_json(*list)}};
+  }
   return out;
 }
 

@@ -8,8 +8,10 @@
 //   session.handle(R"({"op": "load", "document": {...an exercise or a scene...}})");
 //   session.handle(R"({"op": "update", "ray": {"origin": [1, 2], "direction": [1, 0]}})");
 //   session.handle(R"({"op": "frame", "step": 3})");
+//   session.handle(R"({"op": "grade", "submission": "1: 6.3, stack 3 A\n..."})");
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +20,7 @@
 
 #include <scenetree/core/scene.hpp>
 #include <scenetree/core/tree_model.hpp>
+#include <scenetree/grade/grade.hpp>
 #include <scenetree/io/exercise_io.hpp>
 #include <scenetree/structures/registry.hpp>
 #include <scenetree/trace/trace.hpp>
@@ -62,11 +65,15 @@ class Session {
   json update(const json& request);
   json frame(const json& request) const;
   json locate(const json& request) const;
+  json grade(const json& request) const;
   json state() const;
   void retrace();
 
   std::optional<io::Exercise> exercise_;
-  json exercise_scene_;  ///< the exercise's scene as read: its tree's leaf lists hold while it is unchanged
+  /// The exercise prepared for grading (its reference solution), once.
+  std::shared_ptr<const grade::GradingExercise> grading_;
+  json exercise_scene_;  ///< the exercise's scene as read: its tree's leaf lists hold while it is
+                         ///< unchanged
   Scene scene_;
   std::string structure_ = "kdtree";
   Options options_;

@@ -1,7 +1,11 @@
 #include <scenetree/core/portability.hpp>
 
+#include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <system_error>
 
 namespace scenetree {
 
@@ -48,6 +52,56 @@ std::string shortest_number(double value) {
              digits.substr(static_cast<std::size_t>(exponent + 1));
   }
   return fixed.size() <= scientific.size() ? fixed : scientific;
+#endif
+}
+
+std::from_chars_result from_chars(const char* first, const char* last, double& value) {
+#if defined(__cpp_lib_to_chars)
+  return std::from_chars(first, last, value);
+#else
+  // The longest prefix the general format allows, then strtod on a copy
+  // (strtod would also take a '+', spaces and hexadecimal).
+  const char* p = first;
+  if (p != last && *p == '-') ++p;
+  const auto word = [&](const char* w) {
+    const char* q = p;
+    for (; *w && q != last; ++w, ++q)
+      if (std::tolower(static_cast<unsigned char>(*q)) != *w)
+        return static_cast<const char*>(nullptr);
+    return *w ? static_cast<const char*>(nullptr) : q;
+  };
+  const char* end = nullptr;
+  if (const char* q = word("infinity")) {
+    end = q;
+  } else if (const char* q2 = word("inf")) {
+    end = q2;
+  } else if (const char* q3 = word("nan")) {
+    end = q3;
+  } else {
+    const char* q = p;
+    bool digits = false;
+    while (q != last && std::isdigit(static_cast<unsigned char>(*q))) ++q, digits = true;
+    if (q != last && *q == '.') {
+      ++q;
+      while (q != last && std::isdigit(static_cast<unsigned char>(*q))) ++q, digits = true;
+    }
+    if (!digits) return {first, std::errc::invalid_argument};
+    if (q != last && (*q == 'e' || *q == 'E')) {
+      const char* e = q + 1;
+      if (e != last && (*e == '+' || *e == '-')) ++e;
+      if (e != last && std::isdigit(static_cast<unsigned char>(*e))) {
+        while (e != last && std::isdigit(static_cast<unsigned char>(*e))) ++e;
+        q = e;
+      }
+    }
+    end = q;
+  }
+  const std::string text(first, end);
+  errno = 0;
+  const double parsed = std::strtod(text.c_str(), nullptr);
+  if (errno == ERANGE && std::isinf(parsed)) return {end, std::errc::result_out_of_range};
+  value = parsed;
+  return {end, std::errc{}};
 #endif
 }
 

@@ -1,9 +1,10 @@
 // Small stand-ins for the parts of C++20 that not every standard library in
 // use has: libc++ 14 (emscripten 3.1.6, the playground's WebAssembly build)
-// lacks std::bit_cast and the floating-point std::to_chars. Where the
-// library has them, these are the library's own.
+// lacks std::bit_cast and the floating-point std::to_chars and
+// std::from_chars. Where the library has them, these are the library's own.
 #pragma once
 
+#include <charconv>
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -11,9 +12,6 @@
 #include <version>
 #ifdef __cpp_lib_bit_cast
 #include <bit>
-#endif
-#if defined(__cpp_lib_to_chars)
-#include <charconv>
 #endif
 
 namespace scenetree {
@@ -36,5 +34,10 @@ To bit_cast(const From& from) {
 /// last, value) writes it (fixed or scientific, whichever is shorter, fixed
 /// on a tie). `value` must be finite.
 std::string shortest_number(double value);
+
+/// std::from_chars(first, last, value) for a double in its general format:
+/// an optional '-', digits with an optional point and exponent, or inf /
+/// nan; no leading '+' or space. `value` is left alone on an error.
+std::from_chars_result from_chars(const char* first, const char* last, double& value);
 
 }  // namespace scenetree

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/core/portability.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
 #include <scenetree/io/scenegraph_io.hpp>
@@ -168,7 +169,7 @@ double NotationParser::number(const Token& t) const {
   const char* first = t.text.data();
   const char* last = first + t.text.size();
   if (first != last && *first == '+') ++first;
-  const auto [ptr, error] = std::from_chars(first, last, v);
+  const auto [ptr, error] = scenetree::from_chars(first, last, v);
   if (t.quoted || t.text.empty() || error != std::errc{} || ptr != last || !std::isfinite(v) ||
       std::fabs(v) > io::kMaxCoordinate)
     fail(t.offset,

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/core/portability.hpp>
 #include <scenetree/core/tree_model.hpp>
 #include <scenetree/io/json_io.hpp>
 #include <scenetree/io/json_reader.hpp>
@@ -422,7 +423,7 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
     const char* first = number.data();
     const char* last = number.data() + number.size();
     if (*first == '+') ++first;
-    const auto [ptr, error] = std::from_chars(first, last, node.at);
+    const auto [ptr, error] = scenetree::from_chars(first, last, node.at);
     if (error != std::errc{} || ptr != last || !std::isfinite(node.at) ||
         std::fabs(node.at) > io::kMaxCoordinate)
       fail(at_offset, "expected a number after \"" + compact.substr(0, 2) +
@@ -447,7 +448,7 @@ void TextParser::tree_line(std::size_t begin, std::size_t end, int indent) {
       double v = 0;
       const char* first = numbers.data() + k;
       if (*first == '+') ++first;
-      const auto [ptr, error] = std::from_chars(first, numbers.data() + e, v);
+      const auto [ptr, error] = scenetree::from_chars(first, numbers.data() + e, v);
       if (error != std::errc{} || ptr != numbers.data() + e || !std::isfinite(v) ||
           std::fabs(v) > io::kMaxCoordinate)
         fail(at_offset, "expected the group's box as four numbers [xmin, ymin, xmax, ymax], got " +

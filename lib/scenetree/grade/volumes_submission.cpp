@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <scenetree/core/error.hpp>
+#include <scenetree/core/portability.hpp>
 #include <scenetree/io/json_io.hpp>
 
 namespace scenetree::grade {
@@ -66,7 +67,7 @@ class LineReader {
     const char* first = w.text.data();
     const char* last = w.text.data() + w.text.size();
     if (first != last && *first == '+') ++first;
-    const auto [ptr, error] = std::from_chars(first, last, v);
+    const auto [ptr, error] = scenetree::from_chars(first, last, v);
     if (error != std::errc{} || ptr != last || !std::isfinite(v) ||
         std::fabs(v) > io::kMaxCoordinate)
       fail(w.offset, "expected " + what + " (a number, at most 1e15), got " + quote(w.text));
