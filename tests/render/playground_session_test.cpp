@@ -3,8 +3,12 @@
 // frames are draw_step's display lists, its view maps the scene onto them.
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <string>
+#include <vector>
 
 #include <scenetree/core/portability.hpp>
 #include <scenetree/io/exercise_io.hpp>
@@ -156,6 +160,52 @@ TEST(Portability, ShortestNumberReadsBackAndIsShortest) {
   EXPECT_EQ(shortest_number(1e21), "1e+21");
   EXPECT_EQ(shortest_number(-2.5e-7), "-2.5e-07");
   EXPECT_EQ(bit_cast<std::uint32_t>(1.0f), 0x3F800000u);
+}
+
+// The stand-ins that the WebAssembly build uses write and read as the
+// standard library does here (where it has the floating-point functions).
+TEST(Portability, TheStandInsAgreeWithTheStandardLibrary) {
+#if defined(__cpp_lib_to_chars)
+  std::mt19937_64 random(7);
+  std::vector<double> values = {
+      0.0, -0.0, 1.0,     100.0,   1e15, 1e16,   1e21,      1e22, 5e-324, 1.7976931348623157e308,
+      0.1, 0.3,  1.0 / 3, 123.456, 1e-7, 2.5e-5, 9.99999e20};
+  for (int i = 0; i < 20000; ++i) {
+    const std::uint64_t bits = random();
+    const double v = bit_cast<double>(bits);
+    if (std::isfinite(v)) values.push_back(v);
+    values.push_back(static_cast<double>(static_cast<std::int64_t>(bits >> 20)) / 1024);
+    values.push_back(
+        std::ldexp(static_cast<double>(bits % 100000), static_cast<int>(bits % 61) - 30));
+  }
+  for (const double v : values) {
+    char buffer[64];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+    const std::string expected(buffer, end);
+    ASSERT_EQ(detail::shortest_number_portable(v), expected) << v;
+    double a = 0;
+    double b = 0;
+    const auto ra = std::from_chars(expected.data(), expected.data() + expected.size(), a);
+    const auto rb =
+        detail::from_chars_portable(expected.data(), expected.data() + expected.size(), b);
+    ASSERT_EQ(a, b) << expected;
+    ASSERT_EQ(ra.ptr, rb.ptr) << expected;
+  }
+  for (const std::string text : {"", "-", ".", "+1", " 1", "1e", "1e+", "1.5e3x", "-.5", "5.",
+                                 "inf", "-infinity", "nan", "0x10", "1e400", "abc"}) {
+    double a = 42;
+    double b = 42;
+    const auto ra = std::from_chars(text.data(), text.data() + text.size(), a);
+    const auto rb = detail::from_chars_portable(text.data(), text.data() + text.size(), b);
+    EXPECT_EQ(ra.ptr - text.data(), rb.ptr - text.data()) << '"' << text << '"';
+    EXPECT_EQ(ra.ec, rb.ec) << '"' << text << '"';
+    if (ra.ec == std::errc{} && !std::isnan(a)) {
+      EXPECT_EQ(a, b) << text;
+    }
+  }
+#else
+  GTEST_SKIP() << "no floating-point std::to_chars to compare with";
+#endif
 }
 
 }  // namespace

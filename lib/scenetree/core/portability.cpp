@@ -9,12 +9,9 @@
 
 namespace scenetree {
 
-std::string shortest_number(double value) {
-#if defined(__cpp_lib_to_chars)
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-#else
+namespace detail {
+
+std::string shortest_number_portable(double value) {
   // The fewest significant digits that read back, from printf's %e; then
   // the digits written out in fixed or scientific form as to_chars would.
   char buffer[64];
@@ -33,32 +30,44 @@ std::string shortest_number(double value) {
   const std::string sign = negative ? "-" : "";
 
   // Scientific: d[.ddd]e±XX, at least two exponent digits.
-  std::string scientific = sign + digits.substr(0, 1);
-  if (digits.size() > 1) scientific += "." + digits.substr(1);
+  std::string scientific = sign;
+  scientific += digits.front();
+  if (digits.size() > 1) {
+    scientific += '.';
+    scientific += digits.substr(1);
+  }
   char exponent_text[16];
   std::snprintf(exponent_text, sizeof exponent_text, "e%c%02d", exponent < 0 ? '-' : '+',
                 exponent < 0 ? -exponent : exponent);
   scientific += exponent_text;
 
-  // Fixed: the digits around the decimal point, zeros filled in.
+  // Fixed: the digits around the decimal point. Past the shortest digits an
+  // integer is written exactly (its other digits as printf gives them):
+  // of the texts of that length that read back, the one nearest the value.
   const int count = static_cast<int>(digits.size());
   std::string fixed = sign;
   if (exponent < 0) {
-    fixed += "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + digits;
+    fixed += "0.";
+    fixed.append(static_cast<std::size_t>(-exponent - 1), '0');
+    fixed += digits;
   } else if (exponent + 1 >= count) {
-    fixed += digits + std::string(static_cast<std::size_t>(exponent + 1 - count), '0');
+    char whole[400];
+    std::snprintf(whole, sizeof whole, "%.0f", std::fabs(value));
+    if (std::strlen(whole) == static_cast<std::size_t>(exponent + 1)) {
+      fixed += whole;
+    } else {
+      fixed += digits;
+      fixed.append(static_cast<std::size_t>(exponent + 1 - count), '0');
+    }
   } else {
-    fixed += digits.substr(0, static_cast<std::size_t>(exponent + 1)) + "." +
-             digits.substr(static_cast<std::size_t>(exponent + 1));
+    fixed += digits.substr(0, static_cast<std::size_t>(exponent + 1));
+    fixed += '.';
+    fixed += digits.substr(static_cast<std::size_t>(exponent + 1));
   }
   return fixed.size() <= scientific.size() ? fixed : scientific;
-#endif
 }
 
-std::from_chars_result from_chars(const char* first, const char* last, double& value) {
-#if defined(__cpp_lib_to_chars)
-  return std::from_chars(first, last, value);
-#else
+std::from_chars_result from_chars_portable(const char* first, const char* last, double& value) {
   // The longest prefix the general format allows, then strtod on a copy
   // (strtod would also take a '+', spaces and hexadecimal).
   const char* p = first;
@@ -102,6 +111,25 @@ std::from_chars_result from_chars(const char* first, const char* last, double& v
   if (errno == ERANGE && std::isinf(parsed)) return {end, std::errc::result_out_of_range};
   value = parsed;
   return {end, std::errc{}};
+}
+
+}  // namespace detail
+
+std::string shortest_number(double value) {
+#if defined(__cpp_lib_to_chars)
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+#else
+  return detail::shortest_number_portable(value);
+#endif
+}
+
+std::from_chars_result from_chars(const char* first, const char* last, double& value) {
+#if defined(__cpp_lib_to_chars)
+  return std::from_chars(first, last, value);
+#else
+  return detail::from_chars_portable(first, last, value);
 #endif
 }
 

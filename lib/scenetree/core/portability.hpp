@@ -40,4 +40,11 @@ std::string shortest_number(double value);
 /// nan; no leading '+' or space. `value` is left alone on an error.
 std::from_chars_result from_chars(const char* first, const char* last, double& value);
 
+namespace detail {
+// The stand-ins themselves, built everywhere, so that the native tests
+// check them against the standard library's functions.
+std::string shortest_number_portable(double value);
+std::from_chars_result from_chars_portable(const char* first, const char* last, double& value);
+}  // namespace detail
+
 }  // namespace scenetree
