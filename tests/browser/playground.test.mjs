@@ -168,6 +168,33 @@ test('dragging the origin, the direction and a body rebuilds and retraces', { sk
   await context.close();
 });
 
+test('the URL holds the state: a link opens the same scene, structure, ray and step', { skip }, async () => {
+  const first = await open(PAGE);
+  assert.equal(new URL(first.page.url()).hash, '#step=1', 'an untouched page keeps its step only');
+  await drag(first.page, '[data-handle="ray-origin"]', 60, 40);
+  await first.page.locator('#language').selectOption('cs');
+  await first.page.keyboard.press('ArrowRight');
+  await first.page.keyboard.press('ArrowRight');
+  const shown = await state(first.page);
+  const hash = new URL(first.page.url()).hash;
+  assert.match(hash, /^#step=3&state=[A-Za-z0-9_-]+$/);
+  const second = await open(PAGE, { hash });
+  const opened = await state(second.page);
+  for (const key of ['scene', 'structure', 'options', 'ray', 'trace'])
+    assert.deepEqual(opened[key], shown[key], `the link's ${key}`);
+  assert.equal(await second.page.locator('#counter').textContent(), `3 / ${shown.trace.steps.length}`);
+  assert.match(await second.page.locator('svg [data-group="header"]').textContent(), /Krok 3/);
+  // A link whose state is damaged opens the page's own scene and says so.
+  const third = await open(PAGE, { hash: '#step=2&state=%%%' });
+  assert.match(await third.page.locator('#status').textContent(), /cannot be read/);
+  assert.equal(await third.page.locator('#counter').textContent().then((t) => t.split(' / ')[0]), '2');
+  for (const o of [first, second, third]) {
+    assert.deepEqual(o.problems, []);
+    assert.equal(o.requests.length, 1);
+    await o.context.close();
+  }
+});
+
 test('every structure of the registry traces as `scenetree trace` does', { skip }, async () => {
   const { context, page, problems } = await open(SCENE_PAGE);
   const names = await page.locator('#structure option').evaluateAll((options) => options.map((o) => o.value));

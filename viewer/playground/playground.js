@@ -18,7 +18,8 @@
       point_hint: 'Click a point: the point query.', origin: "the ray's origin", direction: "the ray's direction",
       body: 'body', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg',
       check_title: 'Check my simulation', check_button: 'Check', points: 'points',
-      check_hint: 'Write the steps in the text notation (docs/notation.md), one line a step; the grader of `scenetree grade` marks them against the exercise as given.' },
+      check_hint: 'Write the steps in the text notation (docs/notation.md), one line a step; the grader of `scenetree grade` marks them against the exercise as given.',
+      broken_link: "The link's state cannot be read; the page's own scene is shown." },
     cs: { structure: 'Struktura', split: 'Pravidlo řezu', method: 'Stavba', volume: 'Obálka', cells: 'Buňky',
       max_depth: 'Max. hloubka', max_objects: 'Max. těles', mode: 'Režim', lecture: 'podle přednášky', exact: 'přesný',
       language: 'Jazyk', snap: 'přichytit k mřížce', point_mode: 'dotaz na bod', first: 'První', back: 'Zpět',
@@ -27,7 +28,8 @@
       point_hint: 'Klikněte na bod: dotaz na bod.', origin: 'počátek paprsku', direction: 'směr paprsku',
       body: 'těleso', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg',
       check_title: 'Zkontrolovat moji simulaci', check_button: 'Zkontrolovat', points: 'bodů',
-      check_hint: 'Zapište kroky v textovém zápisu (docs/cs/notation.md), jeden řádek na krok; opravovač příkazu `scenetree grade` je obodová podle zadání úlohy.' },
+      check_hint: 'Zapište kroky v textovém zápisu (docs/cs/notation.md), jeden řádek na krok; opravovač příkazu `scenetree grade` je obodová podle zadání úlohy.',
+      broken_link: 'Stav v odkazu nelze přečíst; ukazuje se vlastní scéna stránky.' },
   };
 
   let core = null;          // the WebAssembly module
@@ -38,12 +40,46 @@
   let pointAnswer = null;   // the point query's answer in point mode
   let playing = null;
   let lastGrade = null;     // the grader's last answer: {grade, feedback, figure}
+  // Once the scene, structure, options or ray differ from the page's own
+  // document, the URL's fragment holds them (`#step=N&state=...`), so that
+  // a link reproduces what is shown.
+  let edited = false;
+  let encoded = null;       // the state's text in the fragment, made once per change
 
   const request = (body) => {
     const answer = JSON.parse(core.ccall('scenetree_request', 'string', ['string'], [JSON.stringify(body)]));
     $('status').textContent = answer.error ? answer.error : '';
+    if (!answer.error && body.op === 'update') edited = true;
     return answer.error ? null : answer;
   };
+
+  // The state in the fragment: its JSON (the project's formats) as base64url
+  // of its UTF-8 bytes.
+  function encodeState() {
+    const { scene, structure, options, ray } = state;
+    const bytes = new TextEncoder().encode(JSON.stringify({ scene, structure, options, ray }));
+    let binary = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+    return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+  }
+  function decodeState(text) {
+    const b64 = text.replace(/-/g, '+').replace(/_/g, '/');
+    const binary = atob(b64 + '='.repeat((4 - (b64.length % 4)) % 4));
+    return JSON.parse(new TextDecoder().decode(Uint8Array.from(binary, (c) => c.charCodeAt(0))));
+  }
+  // `#step=N`, `#step=N&state=...`: the step (from 1) and the state, if any.
+  function readFragment() {
+    const params = new URLSearchParams(location.hash.slice(1));
+    const step = /^\d+$/.test(params.get('step') ?? '') ? Number(params.get('step')) : null;
+    let saved = null;
+    let broken = false;
+    try {
+      if (params.get('state')) saved = decodeState(params.get('state'));
+    } catch {
+      broken = true;
+    }
+    return { step, saved, broken };
+  }
   const strings = () => STRINGS[state?.options.language === 'cs' ? 'cs' : 'en'];
   const narrow = () => window.matchMedia('(max-width: 700px)').matches;
   // A tall frame on a phone: the session lays it out in portrait.
@@ -352,13 +388,15 @@
     $('timeline').max = String(total);
     $('timeline').value = String(current + 1);
     $('counter').textContent = `${current + 1} / ${total}`;
-    const hash = `#step=${current + 1}`;
+    if (edited && encoded === null) encoded = encodeState();
+    const hash = `#step=${current + 1}` + (edited ? `&state=${encoded}` : '');
     if (location.hash !== hash) history.replaceState(null, '', hash);
   }
 
   function apply_answer(answer) {
     if (!answer) return false;
     state = { scene: answer.scene, structure: answer.structure, options: answer.options, ray: answer.ray, trace: answer.trace };
+    encoded = null;
     current = Math.min(current, state.trace.steps.length - 1);
     if ($('point-mode').checked && pointAnswer) pointAnswer = null;
     return true;
@@ -600,9 +638,17 @@
     core = await createScenetreeCore({ print: () => {}, printErr: () => {} });
     const initial = JSON.parse($('initial-document').textContent);
     if (!load(initial.document, initial.options)) return;
-    const match = /^#step=(\d+)$/.exec(location.hash);
-    current = match ? Math.max(0, Math.min(state.trace.steps.length - 1, Number(match[1]) - 1)) : 0;
+    const { step, saved, broken } = readFragment();
+    const answer = saved ? request({ op: 'update', ...saved }) : null;
+    if (answer) {
+      apply_answer(answer);
+      showSettings();
+    }
+    current = step ? Math.max(0, Math.min(state.trace.steps.length - 1, step - 1)) : 0;
     draw();
+    // Said after the first frame, whose request clears the status line.
+    if (broken || (saved && !answer))
+      $('status').textContent = strings().broken_link;
 
     for (const id of ['structure', 'split', 'method', 'volume', 'mode', 'language']) $(id).addEventListener('change', () => readSettings(id));
     for (const id of ['cells', 'max_depth', 'max_objects']) $(id).addEventListener('change', () => readSettings(id));
@@ -617,8 +663,8 @@
     $('timeline').addEventListener('input', () => go(Number($('timeline').value) - 1));
     $('frame').addEventListener('pointerdown', startDrag);
     window.addEventListener('hashchange', () => {
-      const m = /^#step=(\d+)$/.exec(location.hash);
-      if (m) go(Number(m[1]) - 1);
+      const { step } = readFragment();
+      if (step) go(step - 1);
     });
     let wasNarrow = narrow();
     window.addEventListener('resize', () => { if (narrow() !== wasNarrow) { wasNarrow = narrow(); pointAnswer = null; draw(); } });
