@@ -605,10 +605,7 @@ namespace {
 // Point 6: KD1 on the student's own kD-tree
 
 std::string own_tree_submission() {
-  std::ifstream in(std::string(SCENETREE_SOURCE_DIR) + "/docs/examples/grading/kd1-own-tree.txt");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return example_submission("kd1-own-tree.txt");
 }
 
 TEST(OwnTree, Kd1OnTheStudentsOwnTreeIsGradedAgainstItsTraversal) {

@@ -28,13 +28,6 @@ using render::Box;
 using testing::grade_text;
 using testing::load;
 
-std::string example(const std::string& name) {
-  std::ifstream in(std::string(SCENETREE_SOURCE_DIR) + "/docs/examples/grading/" + name);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::uint32_t rgb_of(const std::string& hex) {
   return static_cast<std::uint32_t>(std::stoul(hex.substr(1), nullptr, 16));
 }
@@ -124,7 +117,7 @@ const render::Theme kTheme;
 // near child D pushed on top. Their figure rings D in the diagram, outlines
 // the stack's top entry in red, and names the exercise and the student.
 TEST(MistakeFigure, Kd1WrongPushIsRedAtTheNodeAndTheStackEntry) {
-  const GradeResult r = grade_text(load("KD1"), example("xnovak01.txt"));
+  const GradeResult r = grade_text(load("KD1"), testing::example_submission("xnovak01.txt"));
   const Drawn given = draw(r, "KD1-step-04-given");
   // The ring around leaf D in the diagram, none around node 3 (rightly pushed).
   EXPECT_GT(given.count(kTheme.mistake, given.label("tree", "D", 14)), 150);
@@ -150,7 +143,7 @@ TEST(MistakeFigure, Kd1WrongPushIsRedAtTheNodeAndTheStackEntry) {
 
 // KD1: leaf A tested with C, which is not in it: C outlined red in the scene.
 TEST(MistakeFigure, Kd1BodyTestedOutsideItsLeafIsRed) {
-  const GradeResult r = grade_text(load("KD1"), example("kd1-two-mistakes.txt"));
+  const GradeResult r = grade_text(load("KD1"), testing::example_submission("kd1-two-mistakes.txt"));
   const Drawn given = draw(r, "KD1-step-03-given");
   const Box c = given.label("scene", "C", 0);
   EXPECT_GT(given.count(kTheme.mistake, {c.x - 150, c.y - 60, 300, 120}), 300);
@@ -162,7 +155,7 @@ TEST(MistakeFigure, Kd1BodyTestedOutsideItsLeafIsRed) {
 // that leaf ringed red; C, the body it misses, is outlined dashed in the
 // right colour; the figure carries no ray (a build).
 TEST(MistakeFigure, Sd1LeafWithoutItsBodyIsRedAndTheBodyRight) {
-  const GradeResult r = grade_text(load("SD1"), example("sd1-missing-reference.txt"));
+  const GradeResult r = grade_text(load("SD1"), testing::example_submission("sd1-missing-reference.txt"));
   const Drawn given = draw(r, "kdtree-given");
   EXPECT_GT(given.count(kTheme.mistake, given.label("tree", "\xE2\x88\x85", 14)), 150);
   // C's outline in the scene: the right colour near its label.
@@ -182,7 +175,7 @@ TEST(MistakeFigure, Sd1LeafWithoutItsBodyIsRedAndTheBodyRight) {
 // Reveal::where keeps the student's figure with the mistake marked, but not
 // the right answer beside it.
 TEST(MistakeFigure, WhereMarksTheMistakeButNotTheAnswer) {
-  const GradeResult full = grade_text(load("SD1"), example("sd1-missing-reference.txt"));
+  const GradeResult full = grade_text(load("SD1"), testing::example_submission("sd1-missing-reference.txt"));
   const GradeResult where = grade::revealed(full, grade::Reveal::where);
   const Drawn given = draw(where, "kdtree-given");
   EXPECT_GT(given.count(kTheme.mistake, given.label("tree", "\xE2\x88\x85", 14)), 150);

@@ -2,6 +2,8 @@
 // grading, and submissions graded or read from text.
 #pragma once
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <scenetree/core/error.hpp>
@@ -17,6 +19,15 @@ inline const std::string kExercises = std::string(SCENETREE_SOURCE_DIR) + "/exer
 /// A shipped exercise ("KD1"), prepared for grading.
 inline grade::GradingExercise load(const std::string& id) {
   return grade::prepare(io::read_exercise(kExercises + id + ".json"));
+}
+
+/// The text of an example submission of docs/grading.md
+/// (docs/examples/grading/NAME).
+inline std::string example_submission(const std::string& name) {
+  std::ifstream in(std::string(SCENETREE_SOURCE_DIR) + "/docs/examples/grading/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 /// A submission in the text notation, graded.

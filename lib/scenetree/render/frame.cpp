@@ -562,13 +562,9 @@ Box draw_mistake_legend(const Canvas& canvas, const Theme& theme, const MistakeM
   const double swatch = style.size * 1.6;
   // Only the colours the figure uses: a figure without the right answer
   // (Reveal::where) names none.
-  const bool wrong = !mistake.wrong_nodes.empty() || !mistake.wrong_stack.empty() ||
-                     !mistake.wrong_objects.empty() || !mistake.wrong_boxes.empty();
-  const bool correct = !mistake.right_nodes.empty() || !mistake.right_objects.empty() ||
-                       !mistake.right_boxes.empty();
   std::vector<std::pair<bool, std::string>> entries;
-  if (wrong) entries.emplace_back(true, tr(theme, "your answer", "vaše odpověď"));
-  if (correct) entries.emplace_back(false, tr(theme, "right", "správně"));
+  if (mistake.marks_wrong()) entries.emplace_back(true, tr(theme, "your answer", "vaše odpověď"));
+  if (mistake.marks_right()) entries.emplace_back(false, tr(theme, "right", "správně"));
   // From the right end leftwards, each text anchored at its right end, so
   // that the legend ends at `right` whatever the glyphs' overhang.
   double x = right;

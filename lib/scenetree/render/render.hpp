@@ -95,11 +95,14 @@ struct MistakeMarks {
   std::vector<Rect> right_boxes;
   bool show_rays = true;  ///< false: a build figure (no ray in it)
 
-  bool marks_anything() const {
-    return !wrong_nodes.empty() || !right_nodes.empty() || !wrong_stack.empty() ||
-           !wrong_objects.empty() || !right_objects.empty() || !wrong_boxes.empty() ||
-           !right_boxes.empty();
+  bool marks_wrong() const {
+    return !wrong_nodes.empty() || !wrong_stack.empty() || !wrong_objects.empty() ||
+           !wrong_boxes.empty();
   }
+  bool marks_right() const {
+    return !right_nodes.empty() || !right_objects.empty() || !right_boxes.empty();
+  }
+  bool marks_anything() const { return marks_wrong() || marks_right(); }
   bool empty() const {
     return !marks_anything() && exercise.empty() && student.empty() && show_rays;
   }
