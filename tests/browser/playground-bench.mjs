@@ -1,9 +1,10 @@
 // The playground's browser benchmark: how long a change takes in the page
-// (Debian's chromium, headless), median of 15 drags of the ray's origin (3 for 1,000 bodies).
+// (Debian's chromium, headless), median of 15 drags of the ray's origin (5 for 1,000 bodies).
 //   node tests/browser/playground-bench.mjs PAGE.html
 // For each scene and structure: the rebuild and retrace (the session's
 // "update"), the frame's layout ("frame", a display list) and the whole
-// setState (both, the JSON across, painting the SVG). Scenes: the page's
+// setState (both, the JSON across, the SVG painted into the page, and the
+// browser's style and layout of it, forced by reading its size). Scenes: the page's
 // own, and 1,000 random bodies in a 100 x 60 scene. Not a test: it prints
 // a table for docs/performance.md.
 import { chromium } from 'playwright-core';
@@ -31,8 +32,8 @@ const results = await page.evaluate(() => {
   }
   const own = st.state().scene;
   const rows = [];
-  for (const [name, scene, runs] of [[own.name || 'page', own, 15], ['1,000 bodies', many, 3]]) {
-    for (const structure of (runs > 3 ? ['kdtree', 'quadtree', 'bvh', 'grid', 'bsp', 'circletree', 'obbtree'] : ['kdtree', 'grid'])) {
+  for (const [name, scene, runs] of [[own.name || 'page', own, 15], ['1,000 bodies', many, 5]]) {
+    for (const structure of ['kdtree', 'quadtree', 'bvh', 'grid', 'bsp', 'circletree', 'obbtree']) {
       if (!st.setState({ scene, structure, options: { tree: 'build', max_depth: null, max_objects: 1 },
         ray: { origin: [scene.bounds[0] + 0.5, scene.bounds[3] - 0.5], direction: [1, -0.45] } })) continue;
       const update = [];
@@ -48,6 +49,7 @@ const results = await page.evaluate(() => {
         frame.push(performance.now() - t);
         t = performance.now();
         st.setState({ ray: { ...ray, origin: [ray.origin[0] + 0.005, ray.origin[1]] } });
+        document.getElementById('frame').getBoundingClientRect();
         whole.push(performance.now() - t);
       }
       rows.push({ scene: name, structure, steps: st.state().trace.steps.length,

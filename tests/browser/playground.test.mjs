@@ -170,12 +170,15 @@ test('dragging the origin, the direction and a body rebuilds and retraces', { sk
 
 test('the URL holds the state: a link opens the same scene, structure, ray and step', { skip }, async () => {
   const first = await open(PAGE);
+  // The address follows once the changes pause (150 ms).
+  await first.page.waitForFunction(() => location.hash === '#step=1');
   assert.equal(new URL(first.page.url()).hash, '#step=1', 'an untouched page keeps its step only');
   await drag(first.page, '[data-handle="ray-origin"]', 60, 40);
   await first.page.locator('#language').selectOption('cs');
   await first.page.keyboard.press('ArrowRight');
   await first.page.keyboard.press('ArrowRight');
   const shown = await state(first.page);
+  await first.page.waitForFunction(() => location.hash.startsWith('#step=3&'));
   const hash = new URL(first.page.url()).hash;
   assert.match(hash, /^#step=3&state=[A-Za-z0-9_-]+$/);
   const second = await open(PAGE, { hash });
@@ -242,7 +245,7 @@ test('keyboard stepping, #step=N, and the language', { skip }, async () => {
   assert.equal(await counter(), `3 / ${total}`);
   await page.keyboard.press('ArrowLeft');
   assert.equal(await counter(), `2 / ${total}`);
-  assert.equal(new URL(page.url()).hash, '#step=2');
+  await page.waitForFunction(() => location.hash === '#step=2');
   await page.locator('#forward').focus();
   await page.keyboard.press('Enter');
   assert.equal(await counter(), `3 / ${total}`);

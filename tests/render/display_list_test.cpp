@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 
 #include <scenetree/io/json_io.hpp>
@@ -82,6 +83,55 @@ TEST(DisplayList, ReplayRecordsTheSameList) {
     replay(frames, i, copy);
   }
   EXPECT_EQ(to_json(copy), to_json(frames));
+}
+
+// The text is written directly, without a JSON value: it must be what
+// nlohmann's dump() writes of the same list (numbers, escapes, order), and
+// read back as the list's values.
+TEST(DisplayList, JsonTextIsTheDumpOfTheJson) {
+  DisplayList list(100.5, 50, "DejaVu \"Sans\"", kMeasurer);
+  list.move_to(0.1, 1e-7);
+  list.line_to(1e21, -2.5e-300);
+  list.curve_to(1, 2, 3, 4, 5, 6);
+  list.arc(1, 1, 0.3333333333333333, 0, 6.283185307179586);
+  list.close_path();
+  list.new_sub_path();
+  list.set_line_width(std::numeric_limits<double>::quiet_NaN());
+  list.set_line_cap(LineCap::square);
+  list.set_line_join(LineJoin::bevel);
+  list.translate(-0.0, 3);
+  list.rotate(1.25);
+  list.transform({1, 0, 0, 1, 1e16, 123456789.123});
+  list.save();
+  list.clip();
+  list.restore();
+  list.fill();
+  TextStyle style;
+  style.italic = true;
+  style.halo = true;
+  style.align = 2;
+  style.wrap_width = 80;
+  // Quotes, a backslash, control characters, Czech letters, a line break,
+  // and bytes that are not UTF-8 (written as U+FFFD).
+  list.text("\"Č\\ř\" \t\x01\x1f\nž \xff\xc3 \xe2\x82\xac", style, {5, 6, 7, 8});
+  list.begin_group("a\"b");
+  list.end_group();
+  const std::string text = to_json_text(list);
+  const nlohmann::ordered_json value = to_json(list);
+  EXPECT_EQ(text, value.dump());
+  EXPECT_EQ(value["font"], "DejaVu \"Sans\"");
+  EXPECT_EQ(value["pages"][0][0]["d"][1][1], 1e21);
+  EXPECT_EQ(value["pages"][0][0]["d"][1][2], -2.5e-300);
+  EXPECT_TRUE(value["pages"][0][1]["width"].is_null()) << "a number that is not finite";
+  const nlohmann::ordered_json& label = value["pages"][0].at(value["pages"][0].size() - 3);
+  EXPECT_EQ(label["markup"], "\"Č\\ř\" \t\x01\x1f\nž \xef\xbf\xbd\xef\xbf\xbd \xe2\x82\xac");
+  EXPECT_EQ(label["align"], "right");
+  EXPECT_EQ(label["wrap"], 80);
+
+  // A whole walkthrough: every kind of frame the traversal draws.
+  const DisplayList frames = draw_trace(lecture_trace(), Theme{}, kMeasurer);
+  EXPECT_EQ(to_json_text(frames), to_json(frames).dump());
+  EXPECT_GT(to_json(frames)["pages"].size(), 5u);
 }
 
 TEST(DisplayList, TextRunsKnowTheirGroups) {

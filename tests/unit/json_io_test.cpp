@@ -13,6 +13,7 @@
 
 #include <scenetree/core/error.hpp>
 #include <scenetree/structures/kdtree.hpp>
+#include <scenetree/structures/registry.hpp>
 #include <scenetree/trace/trace.hpp>
 
 namespace scenetree::io {
@@ -505,6 +506,28 @@ TEST(JsonIoTree, RoundTripOfABuiltTree) {
     EXPECT_EQ(back.nodes[i].children, model.nodes[i].children) << "node " << i;
   }
   EXPECT_EQ(tree_to_json(back, scene), first);
+}
+
+// A circle hierarchy or OBB tree holds one hierarchy per body under the
+// scene's root: a scene of more than 64 bodies writes a root of as many
+// children, which the reader must take back.
+TEST(JsonIoTree, VolumeTreeRootHasOneChildPerBody) {
+  Scene scene;
+  scene.bounds = {{0, 0}, {100, 60}};
+  for (int i = 0; i < 100; ++i) {
+    SceneObject object;
+    object.id = "C" + std::to_string(i);
+    object.shape = Circle{{5.0 + (i % 10) * 9.5, 4.0 + (i / 10) * 5.5}, 1.5};
+    scene.objects.push_back(object);
+  }
+  for (const StructureKind kind : {StructureKind::circletree, StructureKind::obbtree}) {
+    const TreeModel model = build_structure(kind, scene, {}).to_model(scene);
+    ASSERT_EQ(model.nodes.front().children.size(), 100u);
+    const json written = tree_to_json(model, scene);
+    const TreeModel back = tree_from_json(written, scene, "tree.json");
+    EXPECT_EQ(back.nodes.size(), model.nodes.size());
+    EXPECT_EQ(tree_to_json(back, scene), written);
+  }
 }
 
 TEST(JsonIoTree, EmptyLeavesWriteAnEmptyList) {

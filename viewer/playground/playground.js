@@ -94,25 +94,31 @@
   const num = (v) => (Math.round(v * 1000) / 1000).toString();
   const rgba = (c) => `rgba(${Math.round(c[0] * 255)},${Math.round(c[1] * 255)},${Math.round(c[2] * 255)},${c[3]})`;
 
-  // Pango markup (<b>, <i>, <sub>, <sup>, <span>, entities) as SVG tspans or HTML.
-  function markupNodes(markup, html) {
+  // Text for markup and attributes: the labels come from the scene's file.
+  const escapeText = (text) => text.replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
+
+  // Pango markup (<b>, <i>, <sub>, <sup>, <span>, entities) as SVG tspans or
+  // HTML spans, as markup text.
+  function markupText(markup, html) {
+    // Most labels are plain text: no parser for them (a frame has thousands).
+    if (!/[<&]/.test(markup)) return escapeText(markup);
     const doc = new DOMParser().parseFromString(`<m>${markup}</m>`, 'application/xml');
-    const out = [];
-    if (doc.querySelector('parsererror')) return [document.createTextNode(markup.replace(/<[^>]*>/g, ''))];
+    if (doc.querySelector('parsererror')) return escapeText(markup.replace(/<[^>]*>/g, ''));
+    const tag = html ? 'span' : 'tspan';
     const convert = (node) => {
-      if (node.nodeType === 3) return document.createTextNode(node.nodeValue);
-      if (node.nodeType !== 1) return null;
-      const tag = node.nodeName;
-      const element = html ? document.createElementNS(XHTML, 'span') : document.createElementNS(SVG, 'tspan');
+      if (node.nodeType === 3) return escapeText(node.nodeValue);
+      if (node.nodeType !== 1) return '';
+      const name = node.nodeName;
       const style = [];
-      if (tag === 'b') style.push('font-weight:bold');
-      if (tag === 'i') style.push('font-style:italic');
-      if (tag === 'sub' || tag === 'sup') {
+      let shift = '';
+      if (name === 'b') style.push('font-weight:bold');
+      if (name === 'i') style.push('font-style:italic');
+      if (name === 'sub' || name === 'sup') {
         style.push('font-size:70%');
-        if (html) style.push(`vertical-align:${tag}`);
-        else element.setAttribute('baseline-shift', tag === 'sub' ? 'sub' : 'super');
+        if (html) style.push(`vertical-align:${name}`);
+        else shift = ` baseline-shift="${name === 'sub' ? 'sub' : 'super'}"`;
       }
-      if (tag === 'span') {
+      if (name === 'span') {
         const colour = node.getAttribute('foreground') || node.getAttribute('color') || node.getAttribute('fgcolor');
         if (colour) style.push(html ? `color:${colour}` : `fill:${colour}`);
         const weight = node.getAttribute('weight') || node.getAttribute('font_weight');
@@ -123,44 +129,28 @@
         if (size === 'smaller' || size === 'small') style.push('font-size:85%');
         if (size === 'larger' || size === 'large') style.push('font-size:115%');
       }
-      if (style.length) element.setAttribute('style', style.join(';'));
-      for (const child of node.childNodes) {
-        const c = convert(child);
-        if (c) element.append(c);
-      }
-      return element;
+      const styled = style.length ? ` style="${escapeText(style.join(';'))}"` : '';
+      return `<${tag}${styled}${shift}>${[...node.childNodes].map(convert).join('')}</${tag}>`;
     };
-    for (const child of doc.documentElement.childNodes) {
-      const c = convert(child);
-      if (c) out.push(c);
-    }
-    return out;
+    return [...doc.documentElement.childNodes].map(convert).join('');
   }
 
   // Cairo's model: a current path (kept in page coordinates, transformed as
   // it is made), a state stack; each fill or stroke an SVG path, each clip a
-  // clipPath inside the one before.
-  function paint(list, pageIndex = 0) {
-    const svg = document.createElementNS(SVG, 'svg');
-    svg.setAttribute('viewBox', `0 0 ${list.width} ${list.height}`);
-    svg.setAttribute('width', list.width);
-    svg.setAttribute('height', list.height);
-    svg.setAttribute('font-family', `${list.font}, Verdana, sans-serif`);
-    const defs = document.createElementNS(SVG, 'defs');
-    svg.append(defs);
+  // clipPath inside the one before. The SVG is written as markup and parsed
+  // once by the browser: a frame of 1,000 bodies has some 10,000 elements.
+  function svgMarkup(list, pageIndex = 0) {
+    const defs = [];
+    const body = [];
     let clipCount = 0;
     let s = { color: [0, 0, 0, 1], width: 2, dash: [], offset: 0, cap: 'round', join: 'round', m: [1, 0, 0, 1, 0, 0], clip: null };
     const stack = [];
-    const groups = [svg];
+    let openGroups = 0;
     let d = '';
     let hasPoint = false;  // Cairo's current point: an arc joins it by a line
     let cx = 0;
     let cy = 0;
-    const target = () => groups[groups.length - 1];
-    const put = (element) => {
-      if (s.clip) element.setAttribute('clip-path', `url(#${s.clip})`);
-      target().append(element);
-    };
+    const clipped = () => (s.clip ? ` clip-path="url(#${s.clip})"` : '');
     const moveTo = (x, y) => { [cx, cy] = apply(s.m, x, y); d += `M${num(cx)} ${num(cy)}`; hasPoint = true; };
     const lineTo = (x, y) => { [cx, cy] = apply(s.m, x, y); d += `L${num(cx)} ${num(cy)}`; };
     const arc = (x, y, r, a0, a1) => {
@@ -181,22 +171,18 @@
     };
     const scaleOf = () => Math.sqrt(Math.abs(s.m[0] * s.m[3] - s.m[1] * s.m[2]));
     const paintPath = (kind) => {
-      const path = document.createElementNS(SVG, 'path');
-      path.setAttribute('d', d || 'M0 0');
+      let attributes;
       if (kind === 'fill') {
-        path.setAttribute('fill', rgba(s.color));
+        attributes = `fill="${rgba(s.color)}"`;
       } else {
-        path.setAttribute('fill', 'none');
-        path.setAttribute('stroke', rgba(s.color));
-        path.setAttribute('stroke-width', num(s.width * scaleOf()));
-        path.setAttribute('stroke-linecap', s.cap);
-        path.setAttribute('stroke-linejoin', s.join);
+        attributes = `fill="none" stroke="${rgba(s.color)}" stroke-width="${num(s.width * scaleOf())}" ` +
+          `stroke-linecap="${s.cap}" stroke-linejoin="${s.join}"`;
         if (s.dash.length) {
-          path.setAttribute('stroke-dasharray', s.dash.map((v) => num(v * scaleOf())).join(' '));
-          if (s.offset) path.setAttribute('stroke-dashoffset', num(s.offset * scaleOf()));
+          attributes += ` stroke-dasharray="${s.dash.map((v) => num(v * scaleOf())).join(' ')}"`;
+          if (s.offset) attributes += ` stroke-dashoffset="${num(s.offset * scaleOf())}"`;
         }
       }
-      put(path);
+      body.push(`<path d="${d || 'M0 0'}" ${attributes}${clipped()}/>`);
     };
     const text = (op) => {
       const [x, y, w, h] = op.box;
@@ -205,46 +191,24 @@
       const matrix = s.m.map(num).join(' ');
       if (op.wrap) {
         // Wrapped text: the browser wraps it in the box the measurer gave.
-        const object = document.createElementNS(SVG, 'foreignObject');
-        object.setAttribute('x', num(x));
-        object.setAttribute('y', num(y));
-        object.setAttribute('width', num(w));
-        object.setAttribute('height', num(h + size));
-        object.setAttribute('transform', `matrix(${matrix})`);
-        const div = document.createElementNS(XHTML, 'div');
-        div.setAttribute('style', `font-size:${size}px;line-height:1.164;color:${color};` +
+        const style = `font-size:${size}px;line-height:1.164;color:${color};` +
           `text-align:${op.align || 'left'};${op.bold ? 'font-weight:bold;' : ''}${op.italic ? 'font-style:italic;' : ''}` +
-          'white-space:pre-wrap;overflow-wrap:break-word;font-family:inherit');
-        div.append(...markupNodes(op.markup, true));
-        object.append(div);
-        put(object);
+          'white-space:pre-wrap;overflow-wrap:break-word;font-family:inherit';
+        body.push(`<foreignObject x="${num(x)}" y="${num(y)}" width="${num(w)}" height="${num(h + size)}" ` +
+          `transform="matrix(${matrix})"${clipped()}><div xmlns="${XHTML}" style="${style}">` +
+          `${markupText(op.markup, true)}</div></foreignObject>`);
         return;
       }
-      const element = document.createElementNS(SVG, 'text');
-      element.setAttribute('transform', `matrix(${matrix})`);
-      element.setAttribute('font-size', num(size));
-      element.setAttribute('fill', color);
-      element.setAttribute('xml:space', 'preserve');
-      element.setAttribute('style', 'white-space:pre');
-      if (op.bold) element.setAttribute('font-weight', 'bold');
-      if (op.italic) element.setAttribute('font-style', 'italic');
-      if (op.halo) {
-        element.setAttribute('paint-order', 'stroke');
-        element.setAttribute('stroke', 'rgba(255,255,255,0.9)');
-        element.setAttribute('stroke-width', num(Math.max(2, 0.28 * size)));
-        element.setAttribute('stroke-linejoin', 'round');
-      }
+      let attributes = `transform="matrix(${matrix})" font-size="${num(size)}" fill="${color}" xml:space="preserve" style="white-space:pre"`;
+      if (op.bold) attributes += ' font-weight="bold"';
+      if (op.italic) attributes += ' font-style="italic"';
+      if (op.halo)
+        attributes += ` paint-order="stroke" stroke="rgba(255,255,255,0.9)" stroke-width="${num(Math.max(2, 0.28 * size))}" stroke-linejoin="round"`;
       const lines = op.markup.split('\n');
       const lineHeight = lines.length > 0 ? h / lines.length : h;
-      lines.forEach((line, i) => {
-        const span = document.createElementNS(SVG, 'tspan');
-        span.setAttribute('x', num(x));
-        // The baseline: DejaVu Sans' ascent in a line of 1.164 × its size.
-        span.setAttribute('y', num(y + i * lineHeight + lineHeight * 0.8));
-        span.append(...markupNodes(line, false));
-        element.append(span);
-      });
-      put(element);
+      // The baseline: DejaVu Sans' ascent in a line of 1.164 × its size.
+      const spans = lines.map((line, i) => `<tspan x="${num(x)}" y="${num(y + i * lineHeight + lineHeight * 0.8)}">${markupText(line, false)}</tspan>`);
+      body.push(`<text ${attributes}${clipped()}>${spans.join('')}</text>`);
     };
     for (const op of list.pages[pageIndex] || []) {
       switch (op.op) {
@@ -283,32 +247,34 @@
         case 'fill': paintPath('fill'); if (!op.preserve) { d = ''; hasPoint = false; } break;
         case 'stroke': paintPath('stroke'); if (!op.preserve) { d = ''; hasPoint = false; } break;
         case 'clip': {
-          const clip = document.createElementNS(SVG, 'clipPath');
           const id = `clip-${++clipCount}`;
-          clip.setAttribute('id', id);
-          if (s.clip) clip.setAttribute('clip-path', `url(#${s.clip})`);
-          const path = document.createElementNS(SVG, 'path');
-          path.setAttribute('d', d || 'M0 0');
-          clip.append(path);
-          defs.append(clip);
+          defs.push(`<clipPath id="${id}"${clipped()}><path d="${d || 'M0 0'}"/></clipPath>`);
           s.clip = id;
           d = '';
           hasPoint = false;
           break;
         }
         case 'text': text(op); break;
-        case 'group': {
-          const g = document.createElementNS(SVG, 'g');
-          g.setAttribute('data-group', op.id);
-          target().append(g);
-          groups.push(g);
+        case 'group':
+          body.push(`<g data-group="${escapeText(op.id)}">`);
+          openGroups++;
           break;
-        }
-        case 'end_group': if (groups.length > 1) groups.pop(); break;
+        case 'end_group':
+          if (openGroups > 0) { body.push('</g>'); openGroups--; }
+          break;
         default: break;
       }
     }
-    return svg;
+    body.push('</g>'.repeat(openGroups));
+    return `<svg xmlns="${SVG}" viewBox="0 0 ${list.width} ${list.height}" width="${list.width}" height="${list.height}" ` +
+      `font-family="${escapeText(`${list.font}, Verdana, sans-serif`)}"><defs>${defs.join('')}</defs>${body.join('')}</svg>`;
+  }
+
+  // The frame as an SVG element, parsed from its markup at once.
+  function paint(list, pageIndex = 0) {
+    const holder = document.createElement('div');
+    holder.innerHTML = svgMarkup(list, pageIndex);
+    return holder.firstElementChild;
   }
 
   // --- handles over the frame --------------------------------------------------
@@ -388,9 +354,21 @@
     $('timeline').max = String(total);
     $('timeline').value = String(current + 1);
     $('counter').textContent = `${current + 1} / ${total}`;
-    if (edited && encoded === null) encoded = encodeState();
-    const hash = `#step=${current + 1}` + (edited ? `&state=${encoded}` : '');
-    if (location.hash !== hash) history.replaceState(null, '', hash);
+    writeFragment();
+  }
+
+  // The address follows once the changes pause: each write costs the
+  // browser 5 ms or more (60 ms for the long address of 1,000 bodies), more
+  // than a whole change of the lecture's scene may take while a drag goes on.
+  let fragmentTimer = null;
+  function writeFragment() {
+    clearTimeout(fragmentTimer);
+    fragmentTimer = setTimeout(() => {
+      fragmentTimer = null;
+      if (edited && encoded === null) encoded = encodeState();
+      const hash = `#step=${current + 1}` + (edited ? `&state=${encoded}` : '');
+      if (location.hash !== hash) history.replaceState(null, '', hash);
+    }, 150);
   }
 
   function apply_answer(answer) {
@@ -682,9 +660,7 @@
     $('download-tree').addEventListener('click', () => download('tree.json', JSON.stringify(state.trace.tree, null, 2), 'application/json'));
     $('download-trace').addEventListener('click', () => download('trace.json', JSON.stringify(state.trace, null, 2), 'application/json'));
     $('download-svg').addEventListener('click', () => {
-      const svg = paint(frame.display_list);
-      svg.setAttribute('xmlns', SVG);
-      download(`step-${current + 1}.svg`, new XMLSerializer().serializeToString(svg), 'image/svg+xml');
+      download(`step-${current + 1}.svg`, svgMarkup(frame.display_list), 'image/svg+xml');
     });
 
     // For automated checks: the state in the project's formats, and a way to set it.

@@ -70,13 +70,28 @@ std::optional<render::Box> scene_panel_box(const render::DisplayList& list) {
   return std::nullopt;
 }
 
-// The display list and where its scene panel maps the world (y up) onto the
-// page (y down): page x = left + (x - world[0]) * scale, page y = top +
-// (world[3] - y) * scale. The page lays its handles over the frame with it.
-json frame_json(const render::DisplayList& list, const render::Theme& theme, const Scene& scene,
+// The JSON text of `fields` with one more member, `key`, whose value is JSON
+// text already: a display list, written directly (render::to_json_text),
+// which is most of a frame's answer.
+std::string with_text_member(const json& fields, const char* key, const std::string& value) {
+  std::string text = fields.dump();
+  text.pop_back();  // its closing brace
+  if (text.size() > 1) text += ',';
+  text += '"';
+  text += key;
+  text += "\":";
+  text += value;
+  text += '}';
+  return text;
+}
+
+// Where a frame's scene panel maps the world (y up) onto the page (y down):
+// page x = left + (x - world[0]) * scale, page y = top + (world[3] - y) *
+// scale. The page lays its handles over the frame with it; the display list
+// itself goes beside it (with_text_member).
+json frame_view(const render::DisplayList& list, const render::Theme& theme, const Scene& scene,
                 const render::detail::SceneMarks& marks) {
   json out;
-  out["display_list"] = render::to_json(list);
   if (const auto box = scene_panel_box(list)) {
     render::ApproximateTextMeasurer measurer;
     render::DisplayList scratch(theme.width, theme.height, theme.font, measurer);
@@ -179,33 +194,28 @@ Options options_from_json(const json& value, const Options& base) {
   return o;
 }
 
-std::string Session::handle(const std::string& request) {
-  json parsed;
-  try {
-    parsed = io::parse_json(request, "request");
-  } catch (const InputError& e) {
-    return json{{"error", e.message()}}.dump();
-  }
-  return handle(parsed).dump();
+json Session::handle(const json& request) {
+  return json::parse(handle(request.dump()));
 }
 
-json Session::handle(const json& request) {
+std::string Session::handle(const std::string& text) {
   try {
+    const json request = io::parse_json(text, "request");
     if (!request.is_object() || !request.contains("op") || !request.at("op").is_string())
       throw InputError("", "/op", "a request names its \"op\"");
     const std::string op = request.at("op").get<std::string>();
-    if (op == "load") return load(request);
-    if (op == "update") return update(request);
+    if (op == "load") return load(request).dump();
+    if (op == "update") return update(request).dump();
     if (op == "frame") return frame(request);
     if (op == "locate") return locate(request);
     if (op == "grade") return grade(request);
-    if (op == "state") return state();
+    if (op == "state") return state().dump();
     throw InputError(
         "", "/op", "unknown op " + io::quote(op) + " (load, update, frame, locate, grade, state)");
   } catch (const InputError& e) {
-    return json{{"error", e.message()}};
+    return json{{"error", e.message()}}.dump();
   } catch (const std::exception& e) {
-    return json{{"error", e.what()}};
+    return json{{"error", e.what()}}.dump();
   }
 }
 
@@ -328,7 +338,7 @@ json Session::state() const {
   return out;
 }
 
-json Session::frame(const json& request) const {
+std::string Session::frame(const json& request) const {
   int step = 0;
   const int count = static_cast<int>(trace_.steps.size());
   if (request.contains("step")) step = whole_number(request.at("step"), "/step", 0, 1 << 30);
@@ -339,12 +349,12 @@ json Session::frame(const json& request) const {
   render::detail::SceneMarks marks;
   marks.tree = &trace_.tree;
   marks.rays = {trace_.ray};
-  json out = frame_json(list, theme, trace_.scene, marks);
+  json out = frame_view(list, theme, trace_.scene, marks);
   out["step"] = step;
-  return out;
+  return with_text_member(out, "display_list", render::to_json_text(list));
 }
 
-json Session::locate(const json& request) const {
+std::string Session::locate(const json& request) const {
   if (!request.contains("point")) throw InputError("", "/point", "missing");
   const json& p = request.at("point");
   if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
@@ -360,17 +370,17 @@ json Session::locate(const json& request) const {
   marks.tree = &trace_.tree;
   marks.entered_nodes = query.nodes_entered;
   marks.query_point = point;
-  json out = frame_json(list, theme, scene_, marks);
+  json out = frame_view(list, theme, scene_, marks);
   json objects = json::array();
   for (const int o : query.objects)
     objects.push_back(scene_.objects.at(static_cast<std::size_t>(o)).id);
   out["objects"] = objects;
   out["nodes_entered"] = query.nodes_entered;
   out["object_tests"] = query.object_tests;
-  return out;
+  return with_text_member(out, "display_list", render::to_json_text(list));
 }
 
-json Session::grade(const json& request) const {
+std::string Session::grade(const json& request) const {
   if (!grading_)
     throw InputError("", "/op", "only an exercise is graded, and this page shows a scene");
   if (!request.contains("submission") || !request.at("submission").is_string())
@@ -398,7 +408,7 @@ json Session::grade(const json& request) const {
   // The first figure (the step of the first mistake, or the tree), drawn
   // by the library as the grader's files are: the mistake marked, headed by
   // the exercise and the student.
-  out["figure"] = nullptr;
+  std::string figure = "null";
   if (!result.figures.empty()) {
     const grade::Figure& f = result.figures.front();
     render::Theme theme = page_theme(request, options_);
@@ -406,9 +416,9 @@ json Session::grade(const json& request) const {
     const render::ApproximateTextMeasurer measurer;
     const render::DisplayList list =
         grade::draw_figure(grade::figure_for_student(f, result), theme, measurer);
-    out["figure"] = {{"name", f.name}, {"display_list", render::to_json(list)}};
+    figure = with_text_member({{"name", f.name}}, "display_list", render::to_json_text(list));
   }
-  return out;
+  return with_text_member(out, "figure", figure);
 }
 
 }  // namespace scenetree::playground

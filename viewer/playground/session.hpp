@@ -55,17 +55,21 @@ Options options_from_json(const json& value, const Options& base);
 
 class Session {
  public:
-  /// One request, one answer; never throws: a wrong request answers
-  /// {"error": "POINTER: what is wrong"} and leaves the state as it was.
+  /// One request, one answer, as JSON text; never throws: a wrong request
+  /// answers {"error": "POINTER: what is wrong"} and leaves the state as it
+  /// was.
   std::string handle(const std::string& request);
+  /// The same, read back as JSON (for the native tests).
   json handle(const json& request);
 
  private:
   json load(const json& request);
   json update(const json& request);
-  json frame(const json& request) const;
-  json locate(const json& request) const;
-  json grade(const json& request) const;
+  // The answers that carry a display list give their text: written
+  // directly, without a JSON value of thousands of operations in between.
+  std::string frame(const json& request) const;
+  std::string locate(const json& request) const;
+  std::string grade(const json& request) const;
   json state() const;
   void retrace();
 

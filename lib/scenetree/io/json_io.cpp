@@ -805,7 +805,8 @@ OrientedBox read_obb(const Reader& at) {
 // message of a node with neither.
 void add_node_with_children(const Reader& at, const ObjectReader& r, TreeNode node,
                             const char* leaf, TreeReading& reading,
-                            void (*read_child)(const Reader&, int, int, TreeReading&)) {
+                            void (*read_child)(const Reader&, int, int, TreeReading&),
+                            std::size_t max_children = kMaxBvhChildren) {
   const int id = node.id;
   const int depth = node.depth;
   reading.tree.nodes.push_back(std::move(node));
@@ -814,7 +815,7 @@ void add_node_with_children(const Reader& at, const ObjectReader& r, TreeNode no
   if (auto children = r.optional("children")) {
     if (auto objects = r.optional("objects"))
       objects->fail("only leaves list objects; this node has children");
-    const std::size_t n = children->array(1, kMaxBvhChildren);
+    const std::size_t n = children->array(1, max_children);
     for (std::size_t k = 0; k < n; ++k) {
       const int child = static_cast<int>(reading.tree.nodes.size());
       reading.tree.nodes[static_cast<std::size_t>(id)].children.push_back(child);
@@ -865,7 +866,10 @@ void read_volume_node(const Reader& at, int depth, int parent, TreeReading& read
     if (circle) node.cell = given;
   }
   if (auto body = r.optional("body")) node.body = object_index(*body, reading.ids);
-  add_node_with_children(at, r, std::move(node), "a leaf", reading, read_volume_node);
+  // The scene's root holds one hierarchy per body: as many children as
+  // the scene has bodies.
+  add_node_with_children(at, r, std::move(node), "a leaf", reading, read_volume_node,
+                         depth == 0 ? kMaxArrayLength : kMaxBvhChildren);
 }
 
 // The volume of a node besides its box: a BVH bounded by circles, oriented

@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+#include <utility>
 
 namespace scenetree::render {
 
 namespace {
-
-using json = nlohmann::ordered_json;
 
 // DejaVu Sans: the average advance of running text, in ems (its line
 // height is render::kLineHeight).
@@ -72,119 +72,237 @@ const char* join_name(LineJoin join) {
   return join == LineJoin::miter ? "miter" : join == LineJoin::round ? "round" : "bevel";
 }
 
-json color_json(const std::array<double, 6>& v) {
-  return json::array({v[0], v[1], v[2], v[3]});
-}
+// The display list's JSON text, written as it goes: a frame of 1,000 bodies
+// has some 12,000 operations, and building a JSON value of them first took
+// more time than drawing them. The text is that of nlohmann's dump(): its
+// own shortest round-trip numbers (non-finite ones as null), its escapes.
+class JsonText {
+ public:
+  std::string text;
 
-json segment_json(const PathSegment& s) {
-  json out = json::array({std::string(1, s.verb)});
-  const int count = s.verb == 'M' || s.verb == 'L' ? 2
-                    : s.verb == 'C'                ? 6
-                    : s.verb == 'A'                ? 5
-                    : s.verb == 'R'                ? 4
-                                                   : 0;
-  for (int i = 0; i < count; ++i) out.push_back(s.v[static_cast<std::size_t>(i)]);
-  return out;
-}
-
-json op_json(const DrawOp& op) {
-  json out;
-  auto numbers = [&](const char* name, int count) {
-    json values = json::array();
-    for (int i = 0; i < count; ++i) values.push_back(op.v[static_cast<std::size_t>(i)]);
-    out[name] = values;
-  };
-  switch (op.kind) {
-    case DrawOp::Kind::path: {
-      out["op"] = "path";
-      json d = json::array();
-      for (const PathSegment& s : op.path) d.push_back(segment_json(s));
-      out["d"] = d;
-      break;
+  void raw(std::string_view s) { text += s; }
+  void number(double v) {
+    if (!std::isfinite(v)) {
+      text += "null";
+      return;
     }
+    char buffer[64];
+    const char* end = nlohmann::detail::to_chars(buffer, buffer + sizeof buffer, v);
+    text.append(buffer, static_cast<std::size_t>(end - buffer));
+  }
+  void numbers(const double* v, int count) {
+    text += '[';
+    for (int i = 0; i < count; ++i) {
+      if (i) text += ',';
+      number(v[i]);
+    }
+    text += ']';
+  }
+  void string(std::string_view s) {
+    text += '"';
+    for (std::size_t i = 0; i < s.size();) {
+      const auto c = static_cast<unsigned char>(s[i]);
+      if (c >= 0x80) {
+        const std::size_t n = utf8_length(s, i);
+        if (n == 0) {
+          text += "\xEF\xBF\xBD";  // a byte that is not UTF-8: U+FFFD, as dump() would throw
+          ++i;
+        } else {
+          text.append(s.substr(i, n));
+          i += n;
+        }
+        continue;
+      }
+      switch (c) {
+        case '"':
+          text += "\\\"";
+          break;
+        case '\\':
+          text += "\\\\";
+          break;
+        case '\b':
+          text += "\\b";
+          break;
+        case '\f':
+          text += "\\f";
+          break;
+        case '\n':
+          text += "\\n";
+          break;
+        case '\r':
+          text += "\\r";
+          break;
+        case '\t':
+          text += "\\t";
+          break;
+        default:
+          if (c < 0x20) {
+            static constexpr char kHex[] = "0123456789abcdef";
+            text += "\\u00";
+            text += kHex[c >> 4];
+            text += kHex[c & 15];
+          } else {
+            text += static_cast<char>(c);
+          }
+      }
+      ++i;
+    }
+    text += '"';
+  }
+  // Every op is an object whose first member is "op"; the others follow it.
+  void begin_op(const char* name) {
+    text += "{\"op\":\"";
+    text += name;
+    text += '"';
+  }
+  void key(const char* name) {
+    text += ",\"";
+    text += name;
+    text += "\":";
+  }
+
+ private:
+  // The length of the UTF-8 sequence at `i`, or 0 when it is not one.
+  static std::size_t utf8_length(std::string_view s, std::size_t i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t n = c >= 0xF0 && c <= 0xF4   ? 4
+                          : c >= 0xE0              ? 3
+                          : c >= 0xC2 && c <= 0xDF ? 2
+                                                   : 0;
+    if (n == 0 || i + n > s.size()) return 0;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return 0;
+    const auto c1 = static_cast<unsigned char>(s[i + 1]);
+    if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 > 0x9F) || (c == 0xF0 && c1 < 0x90) ||
+        (c == 0xF4 && c1 > 0x8F))
+      return 0;  // overlong, a surrogate, or beyond U+10FFFF
+    return n;
+  }
+};
+
+int segment_numbers(char verb) {
+  return verb == 'M' || verb == 'L' ? 2 : verb == 'C' ? 6 : verb == 'A' ? 5 : verb == 'R' ? 4 : 0;
+}
+
+void write_op(JsonText& w, const DrawOp& op) {
+  const double* v = op.v.data();
+  switch (op.kind) {
+    case DrawOp::Kind::path:
+      w.begin_op("path");
+      w.key("d");
+      w.raw("[");
+      for (std::size_t i = 0; i < op.path.size(); ++i) {
+        const PathSegment& s = op.path[i];
+        w.raw(i ? ",[\"" : "[\"");
+        w.raw(std::string_view(&s.verb, 1));
+        w.raw("\"");
+        for (int k = 0; k < segment_numbers(s.verb); ++k) {
+          w.raw(",");
+          w.number(s.v[static_cast<std::size_t>(k)]);
+        }
+        w.raw("]");
+      }
+      w.raw("]");
+      break;
     case DrawOp::Kind::color:
-      out["op"] = "color";
-      out["rgba"] = color_json(op.v);
+      w.begin_op("color");
+      w.key("rgba");
+      w.numbers(v, 4);
       break;
     case DrawOp::Kind::line_width:
-      out["op"] = "line_width";
-      out["width"] = op.v[0];
+      w.begin_op("line_width");
+      w.key("width");
+      w.number(v[0]);
       break;
     case DrawOp::Kind::dash:
-      out["op"] = "dash";
-      out["dashes"] = op.dashes;
-      out["offset"] = op.v[0];
+      w.begin_op("dash");
+      w.key("dashes");
+      w.numbers(op.dashes.data(), static_cast<int>(op.dashes.size()));
+      w.key("offset");
+      w.number(v[0]);
       break;
     case DrawOp::Kind::line_cap:
-      out["op"] = "line_cap";
-      out["cap"] = cap_name(static_cast<LineCap>(op.v[0]));
+      w.begin_op("line_cap");
+      w.key("cap");
+      w.string(cap_name(static_cast<LineCap>(v[0])));
       break;
     case DrawOp::Kind::line_join:
-      out["op"] = "line_join";
-      out["join"] = join_name(static_cast<LineJoin>(op.v[0]));
+      w.begin_op("line_join");
+      w.key("join");
+      w.string(join_name(static_cast<LineJoin>(v[0])));
       break;
     case DrawOp::Kind::translate:
-      out["op"] = "translate";
-      numbers("by", 2);
+      w.begin_op("translate");
+      w.key("by");
+      w.numbers(v, 2);
       break;
     case DrawOp::Kind::scale:
-      out["op"] = "scale";
-      numbers("by", 2);
+      w.begin_op("scale");
+      w.key("by");
+      w.numbers(v, 2);
       break;
     case DrawOp::Kind::rotate:
-      out["op"] = "rotate";
-      out["radians"] = op.v[0];
+      w.begin_op("rotate");
+      w.key("radians");
+      w.number(v[0]);
       break;
     case DrawOp::Kind::transform:
-      out["op"] = "transform";
-      numbers("matrix", 6);
+      w.begin_op("transform");
+      w.key("matrix");
+      w.numbers(v, 6);
       break;
     case DrawOp::Kind::save:
-      out["op"] = "save";
+      w.begin_op("save");
       break;
     case DrawOp::Kind::restore:
-      out["op"] = "restore";
+      w.begin_op("restore");
       break;
     case DrawOp::Kind::fill:
-      out["op"] = "fill";
-      break;
     case DrawOp::Kind::fill_preserve:
-      out["op"] = "fill";
-      out["preserve"] = true;
+      w.begin_op("fill");
+      if (op.kind == DrawOp::Kind::fill_preserve) w.raw(",\"preserve\":true");
       break;
     case DrawOp::Kind::stroke:
-      out["op"] = "stroke";
-      break;
     case DrawOp::Kind::stroke_preserve:
-      out["op"] = "stroke";
-      out["preserve"] = true;
+      w.begin_op("stroke");
+      if (op.kind == DrawOp::Kind::stroke_preserve) w.raw(",\"preserve\":true");
       break;
     case DrawOp::Kind::clip:
-      out["op"] = "clip";
+      w.begin_op("clip");
       break;
     case DrawOp::Kind::text: {
-      out["op"] = "text";
-      out["markup"] = op.text;
-      out["box"] = json::array({op.box.x, op.box.y, op.box.w, op.box.h});
-      out["size"] = op.style.size;
-      if (op.style.bold) out["bold"] = true;
-      if (op.style.italic) out["italic"] = true;
-      out["rgba"] =
-          json::array({op.style.color.r, op.style.color.g, op.style.color.b, op.style.alpha});
-      if (op.style.wrap_width > 0) out["wrap"] = op.style.wrap_width;
-      if (op.style.align != 0) out["align"] = op.style.align == 1 ? "center" : "right";
-      if (op.style.halo) out["halo"] = true;
+      w.begin_op("text");
+      w.key("markup");
+      w.string(op.text);
+      const double box[] = {op.box.x, op.box.y, op.box.w, op.box.h};
+      w.key("box");
+      w.numbers(box, 4);
+      w.key("size");
+      w.number(op.style.size);
+      if (op.style.bold) w.raw(",\"bold\":true");
+      if (op.style.italic) w.raw(",\"italic\":true");
+      const double rgba[] = {op.style.color.r, op.style.color.g, op.style.color.b, op.style.alpha};
+      w.key("rgba");
+      w.numbers(rgba, 4);
+      if (op.style.wrap_width > 0) {
+        w.key("wrap");
+        w.number(op.style.wrap_width);
+      }
+      if (op.style.align != 0)
+        w.raw(op.style.align == 1 ? ",\"align\":\"center\"" : ",\"align\":\"right\"");
+      if (op.style.halo) w.raw(",\"halo\":true");
       break;
     }
     case DrawOp::Kind::begin_group:
-      out["op"] = "group";
-      out["id"] = op.text;
+      w.begin_op("group");
+      w.key("id");
+      w.string(op.text);
       break;
     case DrawOp::Kind::end_group:
-      out["op"] = "end_group";
+      w.begin_op("end_group");
       break;
   }
-  return out;
+  w.raw("}");
 }
 
 }  // namespace
@@ -425,20 +543,32 @@ void replay(const DisplayList& list, std::size_t page, Drawing& target) {
   }
 }
 
-nlohmann::ordered_json to_json(const DisplayList& list) {
-  json out;
-  out["format"] = kDisplayListFormat;
-  out["width"] = list.width();
-  out["height"] = list.height();
-  out["font"] = list.font();
-  json pages = json::array();
-  for (const DisplayPage& page : list.pages()) {
-    json ops = json::array();
-    for (const DrawOp& op : page.ops) ops.push_back(op_json(op));
-    pages.push_back(ops);
+std::string to_json_text(const DisplayList& list) {
+  JsonText w;
+  w.raw("{\"format\":");
+  w.string(kDisplayListFormat);
+  w.raw(",\"width\":");
+  w.number(list.width());
+  w.raw(",\"height\":");
+  w.number(list.height());
+  w.raw(",\"font\":");
+  w.string(list.font());
+  w.raw(",\"pages\":[");
+  for (std::size_t p = 0; p < list.pages().size(); ++p) {
+    w.raw(p ? ",[" : "[");
+    const std::vector<DrawOp>& ops = list.pages()[p].ops;
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (i) w.raw(",");
+      write_op(w, ops[i]);
+    }
+    w.raw("]");
   }
-  out["pages"] = pages;
-  return out;
+  w.raw("]}");
+  return std::move(w.text);
+}
+
+nlohmann::ordered_json to_json(const DisplayList& list) {
+  return nlohmann::ordered_json::parse(to_json_text(list));
 }
 
 std::vector<TextRun> text_runs(const DisplayList& list, std::size_t page) {

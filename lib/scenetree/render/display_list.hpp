@@ -130,6 +130,10 @@ void replay(const DisplayList& list, std::size_t page, Drawing& target);
 /// "pages": [[op, ...], ...]}: every op an object with "op" and its values,
 /// numbers at full precision (docs/formats.md, "Display lists").
 nlohmann::ordered_json to_json(const DisplayList& list);
+/// The same as compact JSON text, written directly (to_json(list).dump()
+/// byte for byte, without the JSON value in between: the playground sends a
+/// frame of 12,000 operations this way).
+std::string to_json_text(const DisplayList& list);
 
 /// A text run of a page, with the groups it lies in ("scene/labels").
 struct TextRun {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 #include <scenetree/render/canvas.hpp>
@@ -108,9 +109,14 @@ TickMargins tick_margins(const Canvas& canvas, const Theme& theme, const Rect& f
 // Labels find a free spot among candidates, so that they do not cover each other.
 class Placer {
  public:
-  explicit Placer(Box area) : area_(area) {}
+  explicit Placer(Box area) : area_(area) {
+    if (finite_box(area)) {
+      origin_ = {area.x, area.y};
+      if (const double side = std::max(area.w, area.h); side > 0) cell_ = side / kCells;
+    }
+  }
 
-  void reserve(const Box& box) { taken_.push_back(box); }
+  void reserve(const Box& box) { add(box); }
 
   // Candidates are anchor points with the text's anchor fractions; returns
   // the first free one, or else the one that covers the least.
@@ -133,25 +139,77 @@ class Placer {
         best_cost = c;
       }
     }
-    taken_.push_back(best);
+    add(best);
     return best;
   }
 
  private:
+  // The boxes taken are kept in buckets of a grid over the area, so that a
+  // candidate meets only its neighbours (a scene of 1,000 bodies has 1,000
+  // labels). A box beyond the grid counts in its border cells.
+  static constexpr int kCells = 32;
+
   static double overlap(const Box& a, const Box& b) {
     const double w = std::min(a.right(), b.right()) - std::max(a.x, b.x);
     const double h = std::min(a.bottom(), b.bottom()) - std::max(a.y, b.y);
     return w > 0 && h > 0 ? w * h : 0;
   }
-  // The area covered of other labels, plus the area outside the panel (worse).
+  static bool finite_box(const Box& b) {
+    return std::isfinite(b.x) && std::isfinite(b.y) && std::isfinite(b.w) && std::isfinite(b.h);
+  }
+  int cell_of(double v, double from) const {
+    const double c = std::floor((v - from) / cell_);
+    return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(kCells - 1)));
+  }
+  struct CellRange {
+    int x0, x1, y0, y1;
+  };
+  CellRange cells_of(const Box& b) const {
+    return {cell_of(b.x, origin_.x), cell_of(b.right(), origin_.x), cell_of(b.y, origin_.y),
+            cell_of(b.bottom(), origin_.y)};
+  }
+  void add(const Box& box) {
+    const int index = static_cast<int>(taken_.size());
+    taken_.push_back(box);
+    if (!finite_box(box)) {
+      anywhere_.push_back(index);
+      return;
+    }
+    const CellRange r = cells_of(box);
+    for (int y = r.y0; y <= r.y1; ++y)
+      for (int x = r.x0; x <= r.x1; ++x) buckets_[y * kCells + x].push_back(index);
+  }
+  // The area covered of other labels, plus the area outside the panel
+  // (worse). The overlaps are added in the order the boxes were taken, as
+  // if every box were visited: the same sum to the last bit.
   double cost(const Box& b) const {
     double c = 3 * (b.w * b.h - overlap(b, area_));
-    for (const Box& t : taken_) c += overlap(b, t);
+    if (!finite_box(b)) {
+      for (const Box& t : taken_) c += overlap(b, t);
+      return c;
+    }
+    // The buckets' lists are in the order taken: their union, merged, is too.
+    near_.assign(anywhere_.begin(), anywhere_.end());
+    const CellRange r = cells_of(b);
+    for (int y = r.y0; y <= r.y1; ++y)
+      for (int x = r.x0; x <= r.x1; ++x) {
+        const std::vector<int>& bucket = buckets_[y * kCells + x];
+        merged_.clear();
+        std::set_union(near_.begin(), near_.end(), bucket.begin(), bucket.end(),
+                       std::back_inserter(merged_));
+        near_.swap(merged_);
+      }
+    for (const int i : near_) c += overlap(b, taken_[static_cast<std::size_t>(i)]);
     return c;
   }
 
   Box area_;
+  Vec2 origin_;  ///< the grid's corner and its cells' side, in page units
+  double cell_ = 1;
   std::vector<Box> taken_;
+  std::array<std::vector<int>, kCells * kCells> buckets_;
+  std::vector<int> anywhere_;               ///< boxes with a coordinate that is not finite
+  mutable std::vector<int> near_, merged_;  ///< scratch of cost()
 };
 
 void shape_path(Drawing& pen, const WorldView& v, const Shape& shape) {
