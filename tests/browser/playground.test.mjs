@@ -361,3 +361,170 @@ test('check my simulation: the page grades as `scenetree grade` does', { skip: s
   assert.equal(requests.length, 1);
   await context.close();
 });
+
+// The body's bounding box in the scene, for comparing sizes.
+function extent(o) {
+  if (o.rect) return o.rect;
+  if (o.circle) {
+    const { center: [x, y], radius: r } = o.circle;
+    return [x - r, y - r, x + r, y + r];
+  }
+  const xs = o.polygon.map((p) => p[0]);
+  const ys = o.polygon.map((p) => p[1]);
+  return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+}
+const ids = async (page) => (await state(page)).scene.objects.map((o) => o.id);
+
+test('bodies are added, resized and deleted, and every change is undone and redone', { skip }, async () => {
+  const { context, page, problems, requests } = await open(PAGE);
+  const original = await state(page);
+  assert.equal(await page.locator('#undo').isDisabled(), true, 'nothing to undo yet');
+  assert.equal(await page.locator('#delete').isDisabled(), true, 'nothing selected');
+
+  // A rectangle: added where it covers no other body, selected, with four corner handles.
+  await page.locator('#add-rect').click();
+  let s = await state(page);
+  assert.deepEqual(s.scene.objects.map((o) => o.id), [...original.scene.objects.map((o) => o.id), 'E']);
+  const added = s.scene.objects.at(-1);
+  assert.ok(added.rect, 'a rectangle');
+  assert.equal(await page.locator('[data-handle="corner"]').count(), 4);
+  assert.equal(await page.locator('[data-selected]').count(), 1);
+  assert.equal(await page.locator('#delete').isDisabled(), false);
+  sameTrace(s.trace, commandTrace(s, { ownTree: true }), 'after adding a rectangle');
+  // On the exercise's tree the new body lies in the leaves its cells overlap.
+  const leaves = [];
+  const walk = (n) => { if (n.children) n.children.forEach(walk); else leaves.push(n.objects); };
+  walk(s.trace.tree.root);
+  assert.ok(leaves.some((objects) => objects.includes('E')), 'E is in a leaf');
+
+  // Its top-right corner (index 2) dragged right and up: the opposite corner stays.
+  await drag(page, '[data-handle="corner"][data-index="2"]', 40, -30);
+  s = await state(page);
+  const grown = s.scene.objects.find((o) => o.id === 'E');
+  assert.equal(grown.rect[0], added.rect[0]);
+  assert.equal(grown.rect[1], added.rect[1]);
+  assert.ok(grown.rect[2] > added.rect[2] + 0.5 && grown.rect[3] > added.rect[3] + 0.3, `grown: ${grown.rect}`);
+  if (SHOTS) await page.locator('#frame').screenshot({ path: join(SHOTS, 'playground-edit.png') });
+  sameTrace(s.trace, commandTrace(s, { ownTree: true }), 'after resizing');
+
+  // A circle (its radius handle) and a triangle (its vertices).
+  await page.locator('#add-circle').click();
+  const circle = (await state(page)).scene.objects.at(-1);
+  assert.ok(circle.circle);
+  // A new body is put where it covers no other (the lecture's scene has room).
+  const apart = (a, b) => a[0] >= b[2] || a[2] <= b[0] || a[1] >= b[3] || a[3] <= b[1];
+  for (const other of (await state(page)).scene.objects.slice(0, -1))
+    assert.ok(apart(extent(circle), extent(other)), `F apart from ${other.id}`);
+  await drag(page, '[data-handle="radius"]', 30, 0);
+  const wider = (await state(page)).scene.objects.at(-1);
+  assert.deepEqual(wider.circle.center, circle.circle.center);
+  assert.ok(wider.circle.radius > circle.circle.radius + 0.3, 'a larger radius');
+  await page.locator('#add-polygon').click();
+  const triangle = (await state(page)).scene.objects.at(-1);
+  assert.equal(triangle.polygon.length, 3);
+  assert.equal(await page.locator('[data-handle="vertex"]').count(), 3);
+  await drag(page, '[data-handle="vertex"][data-index="2"]', 0, -40);
+  const taller = (await state(page)).scene.objects.at(-1);
+  assert.ok(taller.polygon[2][1] > triangle.polygon[2][1] + 0.5, 'the apex moved up');
+  assert.deepEqual(taller.polygon.slice(0, 2), triangle.polygon.slice(0, 2));
+  s = await state(page);
+  sameTrace(s.trace, commandTrace(s, { ownTree: true }), 'after adding a circle and a triangle');
+
+  // Clicking a body selects it; Delete removes it.
+  await page.locator('[data-object="E"]').click();
+  assert.equal(await page.locator('[data-handle="corner"]').count(), 4);
+  await page.keyboard.press('Delete');
+  assert.deepEqual(await ids(page), [...original.scene.objects.map((o) => o.id), 'F', 'G']);
+  // Clicking beside every body: no selection.
+  const frameBox = await page.locator('#frame svg').boundingBox();
+  await page.mouse.click(frameBox.x + 8, frameBox.y + 8);
+  assert.equal(await page.locator('[data-selected]').count(), 0);
+  assert.equal(await page.locator('#delete').isDisabled(), true);
+
+  // Undo, step by step, back to the page's own scene; redo forward again.
+  // Seven changes: three bodies added, three resized, one deleted (selecting is none).
+  const history = [];
+  for (let i = 0; i < 7; i++) {
+    history.push(await ids(page));
+    await page.keyboard.press('Control+z');
+  }
+  s = await state(page);
+  assert.deepEqual(s.scene, original.scene, 'seven undos: the original scene');
+  assert.deepEqual(s.trace, original.trace);
+  assert.equal(await page.locator('#undo').isDisabled(), true);
+  await page.locator('#redo').click();
+  assert.deepEqual(await ids(page), history[6]);
+  await page.keyboard.press('Control+Shift+z');
+  await page.keyboard.press('Control+y');
+  const redone = (await state(page)).scene.objects.find((o) => o.id === 'E');
+  assert.deepEqual(redone.rect, grown.rect, 'redo brings the resized rectangle back');
+  // A new change drops what could be redone.
+  await page.locator('#undo').click();
+  await page.locator('#add-circle').click();
+  assert.equal(await page.locator('#redo').isDisabled(), true);
+  // A setting is a change too.
+  await page.locator('#mode').selectOption('exact');
+  await page.locator('#undo').click();
+  assert.equal((await state(page)).options.mode, 'lecture');
+  assert.deepEqual(problems, []);
+  assert.equal(requests.length, 1);
+  await context.close();
+});
+
+test('a scene or exercise file dropped onto the page, or opened, is shown there', { skip: skip || !SOURCE }, async () => {
+  const { context, page, problems, requests } = await open(PAGE);
+  const drop = (name, text) => page.evaluate(([name_, text_]) => {
+    const data = new DataTransfer();
+    data.items.add(new File([text_], name_, { type: 'application/json' }));
+    document.querySelector('#frame').dispatchEvent(new DragEvent('dragover', { dataTransfer: data, bubbles: true, cancelable: true }));
+    document.querySelector('#frame').dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+  }, [name, text]);
+  const sceneText = readFileSync(join(SOURCE, 'exercises/scenes/sd1.json'), 'utf8');
+  await drop('sd1.json', sceneText);
+  await page.waitForFunction(() => window.scenetree.state().scene.name === 'sd1');
+  const s = await state(page);
+  assert.equal(await page.locator('#check').isVisible(), false, 'a scene has nothing to check');
+  assert.match(await page.locator('#title').textContent(), /sd1/);
+  sameTrace(s.trace, commandTrace(s), 'the dropped scene');
+  assert.equal(await page.locator('#undo').isDisabled(), true, 'a new document starts a new history');
+
+  // A file that is not JSON, and JSON that is not a scene: one line naming the file; nothing changes.
+  await drop('notes.txt', 'hello');
+  await page.waitForFunction(() => /notes\.txt/.test(document.querySelector('#status').textContent));
+  assert.match(await page.locator('#status').textContent(), /^notes\.txt is not a JSON file/);
+  await drop('wrong.json', '{"format": "scenetree/scene@1", "objects": [{"id": "A"}]}');
+  await page.waitForFunction(() => /wrong\.json/.test(document.querySelector('#status').textContent));
+  assert.match(await page.locator('#status').textContent(), /^wrong\.json: .*objects\/0/);
+  assert.equal((await state(page)).scene.name, 'sd1', 'the scene shown stays');
+
+  // An exercise names its scene by a path: alone it cannot be opened, and the line says what to add.
+  await page.locator('#open-file').setInputFiles(join(SOURCE, 'exercises/KD2.json'));
+  await page.waitForFunction(() => /KD2\.json/.test(document.querySelector('#status').textContent));
+  assert.equal(await page.locator('#status').textContent(),
+    'KD2.json reads its scene from scenes/kd2.json: drop or open kd2.json together with it.');
+  // The file chooser with both: the exercise, with its check section.
+  await page.locator('#open-file').setInputFiles([join(SOURCE, 'exercises/scenes/kd2.json'), join(SOURCE, 'exercises/KD2.json')]);
+  await page.waitForFunction(() => /KD2/.test(document.querySelector('#title').textContent));
+  assert.equal(await page.locator('#check').isVisible(), true);
+  assert.match(await page.locator('#submission').inputValue(), /^exercise KD2/);
+  assert.deepEqual(problems, []);
+  assert.equal(requests.length, 1);
+  await context.close();
+});
+
+test('clicking the tree\'s nodes in order writes the simulation\'s lines', { skip }, async () => {
+  const { context, page, problems } = await open(PAGE);
+  const lines = [['1', 'both; stack 2 A'], ['A', 'test A; stack 2'], ['2', 'far; stack 3'], ['3', 'both; stack 4 C'], ['C', 'test C; stack 4']];
+  for (const [node, rest] of lines) {
+    await page.locator(`[data-node="${node}"]`).first().click();
+    await page.keyboard.type(rest);
+  }
+  await page.keyboard.type('\nresult C');
+  assert.equal(await page.locator('#submission').inputValue(),
+    `exercise KD1\n${lines.map(([node, rest]) => `${node}: ${rest}`).join('\n')}\nresult C`);
+  await page.locator('#check-button').click();
+  const g = (await page.evaluate(() => window.scenetree.lastGrade())).grade;
+  assert.equal(g.score, g.max_score, `the lecture's answer, clicked: ${JSON.stringify(g)}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -70,6 +70,32 @@ TEST(PlaygroundSession, EveryChangeRetracesAsTheRegistryDoes) {
   }
 }
 
+// On the exercise's own tree, the leaf lists of the exercise hold for its
+// scene only: a body added (or moved) lies in the leaves its cells overlap.
+TEST(PlaygroundSession, ABodyAddedOnTheExercisesTreeIsInItsLeaves) {
+  playground::Session session;
+  const json loaded = session.handle(json{{"op", "load"}, {"document", kd1_document()}});
+  ASSERT_FALSE(loaded.contains("error")) << loaded.dump();
+  json scene = loaded.at("scene");
+  // Left of the root's cut at x = 5, below A: in leaf A's cell only.
+  scene["objects"].push_back({{"id", "F"}, {"circle", {{"center", {2.4, 1.5}}, {"radius", 0.6}}}});
+  const json answer = session.handle(json{{"op", "update"}, {"scene", scene}, {"step", 1}});
+  ASSERT_FALSE(answer.contains("error")) << answer.dump();
+  EXPECT_EQ(answer.at("options").at("tree"), "exercise");
+  const json& leaf = answer.at("trace").at("tree").at("root").at("children").at(0);
+  EXPECT_EQ(leaf.at("objects"), json::parse(R"(["A", "F"])"));
+  // The same as a tree of that shape whose leaves take their bodies by the overlap rule.
+  const io::Exercise ex = kd1();
+  const Scene changed = io::scene_from_json(scene, "scene");
+  const Structure own =
+      structure_from_model(*ex.tree, changed, std::vector<bool>(ex.tree->nodes.size(), false));
+  EXPECT_EQ(answer.at("trace"),
+            io::trace_to_json(own.trace(changed, ex.scene.rays.at(0), {ex.params.mode, false})));
+  // With "step", the answer carries that step's frame (a display list, not its text).
+  EXPECT_EQ(answer.at("frame").at("step"), 1);
+  EXPECT_EQ(answer.at("frame").at("display_list").at("format"), render::kDisplayListFormat);
+}
+
 TEST(PlaygroundSession, AWrongRequestNamesItsPointerAndChangesNothing) {
   playground::Session session;
   ASSERT_FALSE(

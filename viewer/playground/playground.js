@@ -14,7 +14,11 @@
       max_depth: 'Max depth', max_objects: 'Max objects', mode: 'Mode', lecture: 'lecture', exact: 'exact',
       language: 'Language', snap: 'snap to grid', point_mode: 'point query', first: 'First', back: 'Back',
       play: 'Play', pause: 'Pause', forward: 'Forward', last: 'Last', exercise_tree: "the exercise's tree",
-      hint: "Drag the ray's origin, its direction handle or a body; every change rebuilds the structure and casts the ray again. Keys: ← → step, Home / End first / last, space play / pause.",
+      hint: "Drag the ray's origin, its direction handle or a body; click a body to resize or delete it; every change rebuilds the structure and casts the ray again. Keys: ← → step, Home / End first / last, space play / pause, Delete, Ctrl+Z / Ctrl+Shift+Z undo / redo. Drop a scene or exercise file onto the page to open it.",
+      add_rect: '+ rectangle', add_circle: '+ circle', add_polygon: '+ polygon', delete: 'Delete', undo: 'Undo', redo: 'Redo',
+      open: 'Open a file…', corner: 'corner', radius: 'radius', vertex: 'vertex', node: 'node',
+      not_json: 'is not a JSON file',
+      needs_file: (file, key, path, base) => `${file} reads its ${key} from ${path}: drop or open ${base} together with it.`, click_nodes: 'Or click the nodes of the tree in the order you take them: each click writes its line.',
       point_hint: 'Click a point: the point query.', origin: "the ray's origin", direction: "the ray's direction",
       body: 'body', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg',
       check_title: 'Check my simulation', check_button: 'Check', points: 'points',
@@ -24,7 +28,11 @@
       max_depth: 'Max. hloubka', max_objects: 'Max. těles', mode: 'Režim', lecture: 'podle přednášky', exact: 'přesný',
       language: 'Jazyk', snap: 'přichytit k mřížce', point_mode: 'dotaz na bod', first: 'První', back: 'Zpět',
       play: 'Přehrát', pause: 'Pozastavit', forward: 'Vpřed', last: 'Poslední', exercise_tree: 'strom úlohy',
-      hint: 'Táhněte počátek paprsku, úchyt jeho směru nebo těleso; každá změna znovu postaví strukturu a vrhne paprsek. Klávesy: ← → krok, Home / End první / poslední, mezerník přehrát / pozastavit.',
+      hint: 'Táhněte počátek paprsku, úchyt jeho směru nebo těleso; kliknutím na těleso ho vyberete ke změně velikosti nebo smazání; každá změna znovu postaví strukturu a vrhne paprsek. Klávesy: ← → krok, Home / End první / poslední, mezerník přehrát / pozastavit, Delete smazat, Ctrl+Z / Ctrl+Shift+Z zpět / znovu. Soubor scény nebo úlohy otevřete přetažením na stránku.',
+      add_rect: '+ obdélník', add_circle: '+ kruh', add_polygon: '+ mnohoúhelník', delete: 'Smazat', undo: 'Zpět', redo: 'Znovu',
+      open: 'Otevřít soubor…', corner: 'roh', radius: 'poloměr', vertex: 'vrchol', node: 'uzel',
+      not_json: 'není soubor JSON',
+      needs_file: (file, key, path, base) => `${file} čte ${key === 'scene' ? 'scénu' : 'strom'} ze souboru ${path}: přetáhněte nebo otevřete ${base} spolu s ním.`, click_nodes: 'Nebo klikejte na uzly stromu v pořadí, v jakém je berete: každé kliknutí zapíše svůj řádek.',
       point_hint: 'Klikněte na bod: dotaz na bod.', origin: 'počátek paprsku', direction: 'směr paprsku',
       body: 'těleso', dl_scene: 'scene.json', dl_tree: 'tree.json', dl_trace: 'trace.json', dl_svg: 'frame.svg',
       check_title: 'Zkontrolovat moji simulaci', check_button: 'Zkontrolovat', points: 'bodů',
@@ -45,6 +53,12 @@
   // a link reproduces what is shown.
   let edited = false;
   let encoded = null;       // the state's text in the fragment, made once per change
+  let selected = null;      // the id of the body selected for resizing or deleting
+  // The documents before each change ({scene, structure, options, ray}),
+  // for undo, and those undone, for redo.
+  const undoStack = [];
+  const redoStack = [];
+  let treeLabels = [];      // the shown tree diagram's node labels: {markup, box} in page units
 
   const request = (body) => {
     const answer = JSON.parse(core.ccall('scenetree_request', 'string', ['string'], [JSON.stringify(body)]));
@@ -139,13 +153,15 @@
   // it is made), a state stack; each fill or stroke an SVG path, each clip a
   // clipPath inside the one before. The SVG is written as markup and parsed
   // once by the browser: a frame of 1,000 bodies has some 10,000 elements.
-  function svgMarkup(list, pageIndex = 0) {
+  // `labelsOut`, if given, receives the tree diagram's one-line labels with
+  // their page boxes.
+  function svgMarkup(list, pageIndex = 0, labelsOut = null) {
     const defs = [];
     const body = [];
     let clipCount = 0;
     let s = { color: [0, 0, 0, 1], width: 2, dash: [], offset: 0, cap: 'round', join: 'round', m: [1, 0, 0, 1, 0, 0], clip: null };
     const stack = [];
-    let openGroups = 0;
+    const groupNames = [];
     let d = '';
     let hasPoint = false;  // Cairo's current point: an arc joins it by a line
     let cx = 0;
@@ -206,6 +222,13 @@
         attributes += ` paint-order="stroke" stroke="rgba(255,255,255,0.9)" stroke-width="${num(Math.max(2, 0.28 * size))}" stroke-linejoin="round"`;
       const lines = op.markup.split('\n');
       const lineHeight = lines.length > 0 ? h / lines.length : h;
+      if (labelsOut && groupNames.includes('tree') && lines.length === 1) {
+        // Where the label lies on the page (its box through the transform), for clicking it.
+        const corners = [[x, y], [x + w, y], [x, y + h], [x + w, y + h]].map(([px, py]) => apply(s.m, px, py));
+        const xs = corners.map((c) => c[0]);
+        const ys = corners.map((c) => c[1]);
+        labelsOut.push({ markup: op.markup, box: [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)] });
+      }
       // The baseline: DejaVu Sans' ascent in a line of 1.164 × its size.
       const spans = lines.map((line, i) => `<tspan x="${num(x)}" y="${num(y + i * lineHeight + lineHeight * 0.8)}">${markupText(line, false)}</tspan>`);
       body.push(`<text ${attributes}${clipped()}>${spans.join('')}</text>`);
@@ -257,23 +280,23 @@
         case 'text': text(op); break;
         case 'group':
           body.push(`<g data-group="${escapeText(op.id)}">`);
-          openGroups++;
+          groupNames.push(op.id);
           break;
         case 'end_group':
-          if (openGroups > 0) { body.push('</g>'); openGroups--; }
+          if (groupNames.length > 0) { body.push('</g>'); groupNames.pop(); }
           break;
         default: break;
       }
     }
-    body.push('</g>'.repeat(openGroups));
+    body.push('</g>'.repeat(groupNames.length));
     return `<svg xmlns="${SVG}" viewBox="0 0 ${list.width} ${list.height}" width="${list.width}" height="${list.height}" ` +
       `font-family="${escapeText(`${list.font}, Verdana, sans-serif`)}"><defs>${defs.join('')}</defs>${body.join('')}</svg>`;
   }
 
   // The frame as an SVG element, parsed from its markup at once.
-  function paint(list, pageIndex = 0) {
+  function paint(list, pageIndex = 0, labelsOut = null) {
     const holder = document.createElement('div');
-    holder.innerHTML = svgMarkup(list, pageIndex);
+    holder.innerHTML = svgMarkup(list, pageIndex, labelsOut);
     return holder.firstElementChild;
   }
 
@@ -282,58 +305,82 @@
   const toPage = (view, x, y) => [view.left + (x - view.world[0]) * view.scale, view.top + (view.world[3] - y) * view.scale];
   const toWorld = (view, px, py) => [view.world[0] + (px - view.left) / view.scale, view.world[3] - (py - view.top) / view.scale];
 
-  function shapeElement(object, view) {
-    let element;
+  // A body's outline in page units, as SVG markup with `attributes`.
+  function shapeMarkup(object, view, attributes) {
     if (object.rect) {
       const [x0, y0, x1, y1] = object.rect;
       const [px, py] = toPage(view, x0, y1);
-      element = document.createElementNS(SVG, 'rect');
-      element.setAttribute('x', num(px));
-      element.setAttribute('y', num(py));
-      element.setAttribute('width', num((x1 - x0) * view.scale));
-      element.setAttribute('height', num((y1 - y0) * view.scale));
-    } else if (object.circle) {
-      const [px, py] = toPage(view, ...object.circle.center);
-      element = document.createElementNS(SVG, 'circle');
-      element.setAttribute('cx', num(px));
-      element.setAttribute('cy', num(py));
-      element.setAttribute('r', num(object.circle.radius * view.scale));
-    } else {
-      const points = object.polygon || object.segment || [];
-      element = document.createElementNS(SVG, object.polygon ? 'polygon' : 'polyline');
-      element.setAttribute('points', points.map((p) => toPage(view, p[0], p[1]).map(num).join(',')).join(' '));
-      if (!object.polygon) element.setAttribute('stroke-width', '12');
+      return `<rect x="${num(px)}" y="${num(py)}" width="${num((x1 - x0) * view.scale)}" height="${num((y1 - y0) * view.scale)}" ${attributes}/>`;
     }
-    element.setAttribute('fill', object.segment ? 'none' : 'transparent');
-    element.setAttribute('stroke', 'transparent');
-    element.setAttribute('stroke-width', object.segment ? '12' : '2');
-    element.setAttribute('data-object', object.id);
-    element.setAttribute('aria-label', `${strings().body} ${object.id}`);
-    return element;
+    if (object.circle) {
+      const [px, py] = toPage(view, ...object.circle.center);
+      return `<circle cx="${num(px)}" cy="${num(py)}" r="${num(object.circle.radius * view.scale)}" ${attributes}/>`;
+    }
+    const points = (object.polygon || object.segment || []).map((p) => toPage(view, p[0], p[1]).map(num).join(',')).join(' ');
+    return `<${object.polygon ? 'polygon' : 'polyline'} points="${points}" ${attributes}/>`;
   }
 
-  function handles(svg, view) {
-    const layer = document.createElementNS(SVG, 'g');
-    layer.setAttribute('data-group', 'handles');
-    for (const object of state.scene.objects) layer.append(shapeElement(object, view));
+  // The handles that resize the selected body: a rectangle's corners, a
+  // circle's radius, a polygon's or segment's vertices (world points).
+  function resizePoints(object) {
+    if (object.rect) {
+      const [x0, y0, x1, y1] = object.rect;
+      return [[x0, y0], [x1, y0], [x1, y1], [x0, y1]].map((p, i) => ({ handle: 'corner', index: i, at: p }));
+    }
+    if (object.circle) {
+      const { center, radius } = object.circle;
+      return [{ handle: 'radius', index: 0, at: [center[0] + radius, center[1]] }];
+    }
+    return (object.polygon || object.segment || []).map((p, i) => ({ handle: 'vertex', index: i, at: p }));
+  }
+
+  // Every node label the tree has (the lecture's labels), to make the
+  // diagram's labels clickable.
+  function nodeLabels(node, out = new Set()) {
+    if (!node) return out;
+    if (node.label) out.add(node.label);
+    for (const child of node.children || []) nodeLabels(child, out);
+    return out;
+  }
+
+  // The layer over the frame: the bodies (drag), the selected body's
+  // outline and resize handles, the tree's nodes (click to write a line of
+  // the simulation) and the ray's two handles. Markup, parsed with the frame.
+  function handlesMarkup(view) {
+    const t = strings();
+    const parts = ['<g data-group="handles">'];
+    for (const object of state.scene.objects) {
+      const thin = object.segment ? 'fill="none" stroke="transparent" stroke-width="12"' : 'fill="transparent" stroke="transparent" stroke-width="2"';
+      parts.push(shapeMarkup(object, view, `${thin} data-object="${escapeText(object.id)}" aria-label="${escapeText(`${t.body} ${object.id}`)}"`));
+    }
+    const chosen = selected && state.scene.objects.find((o) => o.id === selected);
+    if (chosen) {
+      parts.push(shapeMarkup(chosen, view, 'fill="none" stroke="#e69f00" stroke-width="2" stroke-dasharray="6 4" pointer-events="none" data-selected="true"'));
+      for (const { handle, index, at } of resizePoints(chosen)) {
+        const [x, y] = toPage(view, at[0], at[1]);
+        parts.push(`<rect x="${num(x - 6)}" y="${num(y - 6)}" width="12" height="12" fill="#fff" stroke="#e69f00" stroke-width="2" ` +
+          `data-handle="${handle}" data-index="${index}" aria-label="${escapeText(`${t[handle]} ${index + 1}, ${t.body} ${chosen.id}`)}"/>`);
+      }
+    }
+    if (!$('check').hidden && treeLabels.length) {
+      const labels = nodeLabels(state.trace.tree?.root);
+      for (const { markup, box } of treeLabels) {
+        if (!labels.has(markup)) continue;
+        const [x0, y0, x1, y1] = box;
+        parts.push(`<rect x="${num(x0 - 4)}" y="${num(y0 - 3)}" width="${num(x1 - x0 + 8)}" height="${num(y1 - y0 + 6)}" rx="4" ` +
+          `fill="transparent" stroke="transparent" stroke-width="2" data-node="${escapeText(markup)}" aria-label="${escapeText(`${t.node} ${markup}`)}"/>`);
+      }
+    }
     const ray = state.ray;
     const [ox, oy] = toPage(view, ...ray.origin);
     const [dx, dy] = toPage(view, ray.origin[0] + ray.direction[0], ray.origin[1] + ray.direction[1]);
-    const handle = (name, x, y, label) => {
-      const c = document.createElementNS(SVG, 'circle');
-      c.setAttribute('cx', num(x));
-      c.setAttribute('cy', num(y));
-      c.setAttribute('r', '9');
-      c.setAttribute('fill', name === 'ray-origin' ? 'rgba(213,94,0,0.35)' : 'rgba(255,255,255,0.6)');
-      c.setAttribute('stroke', '#d55e00');
-      c.setAttribute('stroke-width', '2');
-      c.setAttribute('data-handle', name);
-      c.setAttribute('aria-label', label);
-      layer.append(c);
-    };
-    handle('ray-direction', dx, dy, strings().direction);
-    handle('ray-origin', ox, oy, strings().origin);
-    svg.append(layer);
+    const handle = (name, x, y, label) => parts.push(`<circle cx="${num(x)}" cy="${num(y)}" r="9" ` +
+      `fill="${name === 'ray-origin' ? 'rgba(213,94,0,0.35)' : 'rgba(255,255,255,0.6)'}" stroke="#d55e00" stroke-width="2" ` +
+      `data-handle="${name}" aria-label="${escapeText(label)}"/>`);
+    handle('ray-direction', dx, dy, t.direction);
+    handle('ray-origin', ox, oy, t.origin);
+    parts.push('</g>');
+    return parts.join('');
   }
 
   // --- drawing the current step -------------------------------------------------
@@ -346,10 +393,11 @@
     else answer = request({ op: 'frame', step: current, ...size });
     if (!answer) return;
     frame = answer;
-    const svg = paint(answer.display_list);
-    if (answer.view && !$('point-mode').checked) handles(svg, answer.view);
-    const holder = $('frame');
-    holder.replaceChildren(svg);
+    treeLabels = [];
+    let markup = svgMarkup(answer.display_list, 0, treeLabels);
+    if (answer.view && !$('point-mode').checked) markup = markup.replace(/<\/svg>$/, `${handlesMarkup(answer.view)}</svg>`);
+    $('frame').innerHTML = markup;
+    updateEditButtons();
     const total = state.trace.steps.length;
     $('timeline').max = String(total);
     $('timeline').value = String(current + 1);
@@ -381,10 +429,124 @@
   }
 
   function update(partial) {
-    if (apply_answer(request({ op: 'update', ...partial }))) {
-      showSettings();
-      draw();
+    if (!apply_answer(request({ op: 'update', ...partial }))) return false;
+    // The controls show the settings: a drag leaves them as they are.
+    if ('structure' in partial || 'options' in partial) showSettings();
+    draw();
+    return true;
+  }
+
+  // --- editing: undo, redo, adding and deleting bodies -------------------------
+
+  const kHistory = 200;  // changes kept for undo
+  const snapshot = () => ({ scene: state.scene, structure: state.structure, options: state.options, ray: state.ray });
+  const sameDocument = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+  function remember(before) {
+    undoStack.push(before);
+    if (undoStack.length > kHistory) undoStack.shift();
+    redoStack.length = 0;
+  }
+  // A change the user makes: undone by one Undo.
+  function change(partial) {
+    const before = snapshot();
+    if (update(partial) && !sameDocument(before, snapshot())) remember(before);
+    updateEditButtons();
+  }
+  function restore(document_) {
+    if (!apply_answer(request({ op: 'update', ...document_ }))) return false;
+    showSettings();
+    draw();
+    return true;
+  }
+  function undo() {
+    if (!undoStack.length) return;
+    const now = snapshot();
+    if (restore(undoStack[undoStack.length - 1])) {
+      undoStack.pop();
+      redoStack.push(now);
+      updateEditButtons();
     }
+  }
+  function redo() {
+    if (!redoStack.length) return;
+    const now = snapshot();
+    if (restore(redoStack[redoStack.length - 1])) {
+      redoStack.pop();
+      undoStack.push(now);
+      updateEditButtons();
+    }
+  }
+  function updateEditButtons() {
+    $('delete').disabled = !(selected && state.scene.objects.some((o) => o.id === selected));
+    $('undo').disabled = undoStack.length === 0;
+    $('redo').disabled = redoStack.length === 0;
+  }
+
+  // A new body's id: the first free letter, then A1, B1, ...
+  function freeId() {
+    const used = new Set(state.scene.objects.map((o) => o.id));
+    for (let round = 0; ; round++) {
+      for (let c = 0; c < 26; c++) {
+        const id = String.fromCharCode(65 + c) + (round ? String(round) : '');
+        if (!used.has(id)) return id;
+      }
+    }
+  }
+  // Coordinates people read: on the snap grid, or rounded to about a
+  // thousandth of the scene (0.01 in the lecture's 16 x 10).
+  function tidy(v) {
+    if ($('snap').checked) return snap(v);
+    const w = state.scene.bounds || frame.view.world;
+    const size = Math.max(w[2] - w[0], w[3] - w[1]);
+    const unit = 10 ** (Math.floor(Math.log10(size > 0 ? size : 1)) - 3);
+    return Number((Math.round(v / unit) * unit).toPrecision(12));
+  }
+  // A body's bounding box, [x0, y0, x1, y1].
+  function boxOf(object) {
+    if (object.rect) return object.rect;
+    if (object.circle) {
+      const { center: [x, y], radius: r } = object.circle;
+      return [x - r, y - r, x + r, y + r];
+    }
+    const points = object.polygon || object.segment || [];
+    const xs = points.map((p) => p[0]);
+    const ys = points.map((p) => p[1]);
+    return [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+  }
+
+  // A rectangle, circle or triangle an eighth of the scene's size, where it
+  // covers the least of the other bodies (the middle first).
+  function addBody(kind) {
+    const [x0, y0, x1, y1] = state.scene.bounds || frame.view.world;
+    const size = Math.min(x1 - x0, y1 - y0) / 8;
+    const half = size / 2;
+    const covered = (x, y) => state.scene.objects.reduce((sum, o) => {
+      const [a0, b0, a1, b1] = boxOf(o);
+      const w = Math.min(a1, x + half) - Math.max(a0, x - half);
+      const h = Math.min(b1, y + half) - Math.max(b0, y - half);
+      return sum + (w > 0 && h > 0 ? w * h : 0);
+    }, 0);
+    let best = null;
+    for (const [fx, fy] of [[0.5, 0.5], ...[0.15, 0.325, 0.5, 0.675, 0.85].flatMap((a) => [0.15, 0.325, 0.5, 0.675, 0.85].map((b) => [a, b]))]) {
+      const x = x0 + fx * (x1 - x0);
+      const y = y0 + fy * (y1 - y0);
+      const c = covered(x, y);
+      if (!best || c < best.c) best = { x, y, c };
+      if (c === 0) break;
+    }
+    const [cx, cy] = [tidy(best.x), tidy(best.y)];
+    const id = freeId();
+    const body = kind === 'rect' ? { id, rect: [tidy(cx - half), tidy(cy - half * 0.7), tidy(cx + half), tidy(cy + half * 0.7)] }
+      : kind === 'circle' ? { id, circle: { center: [cx, cy], radius: tidy(half) } }
+        : { id, polygon: [[tidy(cx - half), tidy(cy - half * 0.7)], [tidy(cx + half), tidy(cy - half * 0.7)], [cx, tidy(cy + half)]] };
+    selected = id;
+    change({ scene: { ...state.scene, objects: [...state.scene.objects, body] } });
+  }
+  function deleteSelected() {
+    if (!selected || !state.scene.objects.some((o) => o.id === selected)) return;
+    const id = selected;
+    selected = null;
+    change({ scene: { ...state.scene, objects: state.scene.objects.filter((o) => o.id !== id) } });
   }
 
   // --- the controls ------------------------------------------------------------
@@ -449,7 +611,7 @@
     if (changed === 'mode') o.mode = $('mode').value;
     if (changed === 'mailbox') o.mailbox = $('mailbox').checked;
     if (changed === 'language') o.language = $('language').value;
-    update(partial);
+    change(partial);
   }
 
   function go(step) {
@@ -485,13 +647,16 @@
   const snap = (v) => {
     if (!$('snap').checked) return v;
     const s = snapStep();
-    return Math.round(v / s) * s;
+    // Rounded so that a coordinate on the grid reads as one (0.3, not 0.30000000000000004).
+    return Number((Math.round(v / s) * s).toPrecision(12));
   };
 
   function moved(object, dx, dy) {
     const out = { ...object };
-    const shift = (p) => [p[0] + dx, p[1] + dy];
-    if (object.rect) out.rect = [object.rect[0] + dx, object.rect[1] + dy, object.rect[2] + dx, object.rect[3] + dy];
+    // Twelve digits: a shift of 0.5 leaves 7.88, not 7.880000000000001.
+    const fix = (v) => Number(v.toPrecision(12));
+    const shift = (p) => [fix(p[0] + dx), fix(p[1] + dy)];
+    if (object.rect) out.rect = [fix(object.rect[0] + dx), fix(object.rect[1] + dy), fix(object.rect[2] + dx), fix(object.rect[3] + dy)];
     if (object.circle) out.circle = { ...object.circle, center: shift(object.circle.center) };
     if (object.polygon) out.polygon = object.polygon.map(shift);
     if (object.segment) out.segment = object.segment.map(shift);
@@ -501,8 +666,36 @@
   const anchor = (object) => (object.rect ? [object.rect[0], object.rect[1]]
     : object.circle ? object.circle.center : (object.polygon || object.segment)[0]);
 
+  function moveResized(object, handle, index, to) {
+    const out = { ...object };
+    if (handle === 'corner') {
+      // The opposite corner stays where it is.
+      const [x0, y0, x1, y1] = object.rect;
+      const corners = [[x0, y0], [x1, y0], [x1, y1], [x0, y1]];
+      const fixed = corners[(index + 2) % 4];
+      out.rect = [Math.min(fixed[0], to[0]), Math.min(fixed[1], to[1]), Math.max(fixed[0], to[0]), Math.max(fixed[1], to[1])];
+    } else if (handle === 'radius') {
+      const [cx, cy] = object.circle.center;
+      out.circle = { ...object.circle, radius: Math.max(0, tidy(Math.hypot(to[0] - cx, to[1] - cy))) };
+    } else if (handle === 'vertex') {
+      const key = object.polygon ? 'polygon' : 'segment';
+      out[key] = object[key].map((p, i) => (i === index ? to : p));
+    }
+    return out;
+  }
+
+  // A click on a node of the tree (for an exercise): its line of the
+  // simulation, "LABEL: ", written at the end of the submission.
+  function writeNodeLine(label) {
+    const area = $('submission');
+    const text = area.value;
+    area.value = `${text}${text === '' || text.endsWith('\n') ? '' : '\n'}${label}: `;
+    area.focus();
+    area.setSelectionRange(area.value.length, area.value.length);
+  }
+
   function startDrag(event) {
-    const target = event.target.closest('[data-handle], [data-object]');
+    const target = event.target.closest('[data-handle], [data-object], [data-node]');
     if (!$('frame').querySelector('svg') || !frame?.view) return;
     // The frame is drawn anew at every change: map through the one shown now.
     const pointWorld = (e) => {
@@ -519,19 +712,36 @@
       }
       return;
     }
-    if (!target) return;
+    if (!target) {
+      // A click beside every body: nothing is selected any more.
+      if (selected) {
+        selected = null;
+        draw();
+      }
+      return;
+    }
+    if (target.dataset.node) {
+      event.preventDefault();
+      writeNodeLine(target.dataset.node);
+      return;
+    }
     event.preventDefault();
     const start = pointWorld(event);
     const ray = state.ray;
     const scene = state.scene;
     const handle = target.dataset.handle;
-    const id = target.dataset.object;
+    const index = Number(target.dataset.index);
+    const id = target.dataset.object || (['corner', 'radius', 'vertex'].includes(handle) ? selected : null);
     const original = id ? scene.objects.find((o) => o.id === id) : null;
+    const before = snapshot();
+    // A body pressed is selected: its resize handles show once it is let go.
+    const newlySelected = Boolean(target.dataset.object) && selected !== id;
+    if (target.dataset.object) selected = id;
     let pending = null;
     let scheduled = false;
     const flush = () => {
       scheduled = false;
-      if (pending) update({ ...pending, step: current });
+      if (pending) update(pending);
       pending = null;
     };
     const move = (e) => {
@@ -544,10 +754,16 @@
         const direction = [to[0] - ray.origin[0], to[1] - ray.origin[1]];
         if (direction[0] === 0 && direction[1] === 0) return;
         pending = { ray: { origin: ray.origin, direction } };
+      } else if (original && handle) {
+        const from = resizePoints(original)[index]?.at;
+        if (!from) return;
+        const to = [tidy(from[0] + x - start[0]), tidy(from[1] + y - start[1])];
+        pending = { scene: { ...scene, objects: scene.objects.map((o) => (o.id === id ? moveResized(o, handle, index, to) : o)) } };
       } else if (original) {
         const a = anchor(original);
-        const dx = snap(a[0] + x - start[0]) - a[0];
-        const dy = snap(a[1] + y - start[1]) - a[1];
+        const dx = tidy(a[0] + x - start[0]) - a[0];
+        const dy = tidy(a[1] + y - start[1]) - a[1];
+        if (dx === 0 && dy === 0 && !pending) return;
         pending = { scene: { ...scene, objects: scene.objects.map((o) => (o.id === id ? moved(o, dx, dy) : o)) } };
       }
       // One rebuild per animation frame, however fast the pointer moves.
@@ -562,7 +778,12 @@
       document.removeEventListener('pointercancel', end);
       document.body.classList.remove('dragging');
       move(e);
+      const changed = Boolean(pending) || scheduled;
       flush();
+      if (!sameDocument(before, snapshot())) remember(before);
+      // A click without a move: the selection's handles are drawn.
+      if (!changed && newlySelected) draw();
+      updateEditButtons();
     };
     document.body.classList.add('dragging');
     document.addEventListener('pointermove', move);
@@ -611,10 +832,59 @@
     return true;
   }
 
+  // Scene or exercise files from the user's disk, read here and opened by
+  // the session as the page's own document would be; a file's name heads
+  // any error. An exercise names its scene (and tree) by a path: a file of
+  // that name dropped or opened with it takes its place. The undo history
+  // belongs to the document before.
+  async function openFiles(fileList) {
+    const files = [...fileList];
+    const read = [];
+    for (const file of files) {
+      try {
+        read.push({ name: file.name, document: JSON.parse(await file.text()) });
+      } catch (error) {
+        $('status').textContent = `${file.name} ${strings().not_json}: ${error.message}`;
+        return false;
+      }
+    }
+    if (!read.length) return false;
+    const main = read.find((f) => String(f.document?.format).startsWith('scenetree/exercise')) || read[0];
+    const document_ = main.document;
+    for (const key of ['scene', 'tree']) {
+      if (typeof document_?.[key] !== 'string') continue;
+      const base = document_[key].split(/[\\/]/).pop();
+      const given = read.find((f) => f !== main && f.name === base);
+      if (!given) {
+        $('status').textContent = strings().needs_file(main.name, key, document_[key], base);
+        return false;
+      }
+      document_[key] = given.document;
+    }
+    if (!load(document_)) {
+      $('status').textContent = `${main.name}: ${$('status').textContent}`;
+      return false;
+    }
+    undoStack.length = 0;
+    redoStack.length = 0;
+    selected = null;
+    edited = true;
+    const title = exercise?.title ? exercise.title[state.options.language] || exercise.title.en : '';
+    const heading = exercise ? `${exercise.id}: ${title}` : state.scene.name || main.name;
+    $('title').textContent = `${titlePrefix}${heading}`;
+    document.title = $('title').textContent;
+    draw();
+    return true;
+  }
+
+  let titlePrefix = '';  // "Playground – " in the page's language
+
   async function start() {
     // No fetch in the module's scope: the wasm is read from its data URI, never requested.
     core = await createScenetreeCore({ print: () => {}, printErr: () => {} });
     const initial = JSON.parse($('initial-document').textContent);
+    const heading = $('title').textContent;
+    titlePrefix = heading.includes(' – ') ? heading.slice(0, heading.indexOf(' – ') + 3) : '';
     if (!load(initial.document, initial.options)) return;
     const { step, saved, broken } = readFragment();
     const answer = saved ? request({ op: 'update', ...saved }) : null;
@@ -647,14 +917,51 @@
     let wasNarrow = narrow();
     window.addEventListener('resize', () => { if (narrow() !== wasNarrow) { wasNarrow = narrow(); pointAnswer = null; draw(); } });
     document.addEventListener('keydown', (event) => {
-      if (event.altKey || event.ctrlKey || event.metaKey) return;
+      // In a field the browser's own keys (its undo too) are the field's.
       if (event.target.closest('input, select, textarea')) return;
+      if ((event.ctrlKey || event.metaKey) && !event.altKey) {
+        const key = event.key.toLowerCase();
+        const action = key === 'z' ? (event.shiftKey ? redo : undo) : key === 'y' ? redo : null;
+        if (action) {
+          event.preventDefault();
+          action();
+        }
+        return;
+      }
+      if (event.altKey || event.ctrlKey || event.metaKey) return;
       const actions = { ArrowLeft: () => go(current - 1), ArrowRight: () => go(current + 1),
-        Home: () => go(0), End: () => go(state.trace.steps.length - 1), ' ': togglePlay };
+        Home: () => go(0), End: () => go(state.trace.steps.length - 1), ' ': togglePlay,
+        Delete: deleteSelected, Backspace: deleteSelected };
       const action = actions[event.key];
       if (!action) return;
       event.preventDefault();
       action();
+    });
+    $('add-rect').addEventListener('click', () => addBody('rect'));
+    $('add-circle').addEventListener('click', () => addBody('circle'));
+    $('add-polygon').addEventListener('click', () => addBody('polygon'));
+    $('delete').addEventListener('click', deleteSelected);
+    $('undo').addEventListener('click', undo);
+    $('redo').addEventListener('click', redo);
+    $('open-file').addEventListener('change', () => {
+      openFiles($('open-file').files).finally(() => { $('open-file').value = ''; });
+    });
+    // A scene or exercise file dropped anywhere on the page opens there.
+    const carriesFiles = (event) => [...(event.dataTransfer?.types || [])].includes('Files');
+    document.addEventListener('dragover', (event) => {
+      if (!carriesFiles(event)) return;
+      event.preventDefault();
+      event.dataTransfer.dropEffect = 'copy';
+      document.body.classList.add('drop-target');
+    });
+    document.addEventListener('dragleave', (event) => {
+      if (!event.relatedTarget) document.body.classList.remove('drop-target');
+    });
+    document.addEventListener('drop', (event) => {
+      if (!carriesFiles(event)) return;
+      event.preventDefault();
+      document.body.classList.remove('drop-target');
+      openFiles(event.dataTransfer.files);
     });
     $('download-scene').addEventListener('click', () => download('scene.json', JSON.stringify(state.scene, null, 2), 'application/json'));
     $('download-tree').addEventListener('click', () => download('tree.json', JSON.stringify(state.trace.tree, null, 2), 'application/json'));

@@ -205,7 +205,12 @@ std::string Session::handle(const std::string& text) {
       throw InputError("", "/op", "a request names its \"op\"");
     const std::string op = request.at("op").get<std::string>();
     if (op == "load") return load(request).dump();
-    if (op == "update") return update(request).dump();
+    if (op == "update") {
+      // With "step": that step's frame too, as "frame".
+      const json out = update(request);
+      return request.contains("step") ? with_text_member(out, "frame", frame(request))
+                                      : out.dump();
+    }
     if (op == "frame") return frame(request);
     if (op == "locate") return locate(request);
     if (op == "grade") return grade(request);
@@ -291,12 +296,7 @@ json Session::update(const json& request) {
   if (request.contains("ray")) next.ray_ = io::ray_from_json(request.at("ray"), "ray", "/ray");
   next.retrace();
   *this = std::move(next);
-  json out = state();
-  if (request.contains("step")) {
-    json frame_request = request;
-    out["frame"] = frame(frame_request);
-  }
-  return out;
+  return state();
 }
 
 void Session::retrace() {
@@ -306,9 +306,12 @@ void Session::retrace() {
   if (own_tree) {
     // The exercise's leaf lists hold for its own scene; once a body moves,
     // every leaf takes its bodies by the overlap rule.
+    // (An empty list would mean "all given".)
     const bool unchanged = io::scene_to_json(scene_) == exercise_scene_;
-    built_ = structure_from_model(*exercise_->tree, scene_,
-                                  unchanged ? exercise_->leaf_objects_given : std::vector<bool>{});
+    built_ = structure_from_model(
+        *exercise_->tree, scene_,
+        unchanged ? exercise_->leaf_objects_given
+                  : std::vector<bool>(exercise_->tree->nodes.size(), false));
   } else {
     StructureOptions s;
     s.max_depth = options_.max_depth;
