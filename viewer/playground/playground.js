@@ -186,19 +186,33 @@
       }
     };
     const scaleOf = () => Math.sqrt(Math.abs(s.m[0] * s.m[3] - s.m[1] * s.m[2]));
-    const paintPath = (kind) => {
+    // A fill that keeps its path, then the stroke of that same path (Cairo's
+    // way to draw a body or a node) is one SVG element: SVG fills it, then
+    // strokes it, as Cairo did. Half the elements for the browser to style.
+    let preservedFill = null;  // {index in body, d, clip} of such a fill
+    const paintPath = (kind, preserve) => {
       let attributes;
       if (kind === 'fill') {
-        attributes = `fill="${rgba(s.color)}"`;
+        body.push(`<path d="${d || 'M0 0'}" fill="${rgba(s.color)}"${clipped()}/>`);
+        preservedFill = preserve ? { index: body.length - 1, d, clip: s.clip } : null;
+        return;
       } else {
-        attributes = `fill="none" stroke="${rgba(s.color)}" stroke-width="${num(s.width * scaleOf())}" ` +
-          `stroke-linecap="${s.cap}" stroke-linejoin="${s.join}"`;
+        // Round caps and joins are the root's: most strokes say nothing more.
+        attributes = `stroke="${rgba(s.color)}" stroke-width="${num(s.width * scaleOf())}"`;
+        if (s.cap !== 'round') attributes += ` stroke-linecap="${s.cap}"`;
+        if (s.join !== 'round') attributes += ` stroke-linejoin="${s.join}"`;
         if (s.dash.length) {
           attributes += ` stroke-dasharray="${s.dash.map((v) => num(v * scaleOf())).join(' ')}"`;
           if (s.offset) attributes += ` stroke-dashoffset="${num(s.offset * scaleOf())}"`;
         }
       }
-      body.push(`<path d="${d || 'M0 0'}" ${attributes}${clipped()}/>`);
+      const fill = preservedFill;
+      preservedFill = null;
+      if (fill && fill.d === d && fill.clip === s.clip && fill.index === body.length - 1) {
+        body[fill.index] = `${body[fill.index].slice(0, -2)} ${attributes}/>`;
+        return;
+      }
+      body.push(`<path d="${d || 'M0 0'}" fill="none" ${attributes}${clipped()}/>`);
     };
     const text = (op) => {
       const [x, y, w, h] = op.box;
@@ -215,7 +229,9 @@
           `${markupText(op.markup, true)}</div></foreignObject>`);
         return;
       }
-      let attributes = `transform="matrix(${matrix})" font-size="${num(size)}" fill="${color}" xml:space="preserve" style="white-space:pre"`;
+      // Spaces kept (the root's white-space: pre); most labels are drawn untransformed.
+      const identity = s.m[0] === 1 && s.m[1] === 0 && s.m[2] === 0 && s.m[3] === 1 && s.m[4] === 0 && s.m[5] === 0;
+      let attributes = `${identity ? '' : `transform="matrix(${matrix})" `}font-size="${num(size)}" fill="${color}"`;
       if (op.bold) attributes += ' font-weight="bold"';
       if (op.italic) attributes += ' font-style="italic"';
       if (op.halo)
@@ -230,6 +246,11 @@
         labelsOut.push({ markup: op.markup, box: [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)] });
       }
       // The baseline: DejaVu Sans' ascent in a line of 1.164 × its size.
+      if (lines.length === 1) {
+        // One line: the text element itself at the baseline, no tspan.
+        body.push(`<text x="${num(x)}" y="${num(y + lineHeight * 0.8)}" ${attributes}${clipped()}>${markupText(op.markup, false)}</text>`);
+        return;
+      }
       const spans = lines.map((line, i) => `<tspan x="${num(x)}" y="${num(y + i * lineHeight + lineHeight * 0.8)}">${markupText(line, false)}</tspan>`);
       body.push(`<text ${attributes}${clipped()}>${spans.join('')}</text>`);
     };
@@ -267,8 +288,8 @@
         case 'transform': s.m = multiply(s.m, op.matrix); break;
         case 'save': stack.push({ ...s, dash: [...s.dash] }); break;
         case 'restore': if (stack.length) s = stack.pop(); break;
-        case 'fill': paintPath('fill'); if (!op.preserve) { d = ''; hasPoint = false; } break;
-        case 'stroke': paintPath('stroke'); if (!op.preserve) { d = ''; hasPoint = false; } break;
+        case 'fill': paintPath('fill', op.preserve); if (!op.preserve) { d = ''; hasPoint = false; } break;
+        case 'stroke': paintPath('stroke', op.preserve); if (!op.preserve) { d = ''; hasPoint = false; } break;
         case 'clip': {
           const id = `clip-${++clipCount}`;
           defs.push(`<clipPath id="${id}"${clipped()}><path d="${d || 'M0 0'}"/></clipPath>`);
@@ -290,7 +311,8 @@
     }
     body.push('</g>'.repeat(groupNames.length));
     return `<svg xmlns="${SVG}" viewBox="0 0 ${list.width} ${list.height}" width="${list.width}" height="${list.height}" ` +
-      `font-family="${escapeText(`${list.font}, Verdana, sans-serif`)}"><defs>${defs.join('')}</defs>${body.join('')}</svg>`;
+      `font-family="${escapeText(`${list.font}, Verdana, sans-serif`)}" stroke-linecap="round" stroke-linejoin="round" ` +
+      `xml:space="preserve" style="white-space:pre"><defs>${defs.join('')}</defs>${body.join('')}</svg>`;
   }
 
   // The frame as an SVG element, parsed from its markup at once.
@@ -350,8 +372,9 @@
     const t = strings();
     const parts = ['<g data-group="handles">'];
     for (const object of state.scene.objects) {
-      const thin = object.segment ? 'fill="none" stroke="transparent" stroke-width="12"' : 'fill="transparent" stroke="transparent" stroke-width="2"';
-      parts.push(shapeMarkup(object, view, `${thin} data-object="${escapeText(object.id)}" aria-label="${escapeText(`${t.body} ${object.id}`)}"`));
+      // Invisible, as playground.css says of every [data-object]; a segment is grabbed by a wide stroke.
+      const thin = object.segment ? ' style="fill:none;stroke-width:12px"' : '';
+      parts.push(shapeMarkup(object, view, `data-object="${escapeText(object.id)}"${thin} aria-label="${escapeText(`${t.body} ${object.id}`)}"`));
     }
     const chosen = selected && state.scene.objects.find((o) => o.id === selected);
     if (chosen) {
