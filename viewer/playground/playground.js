@@ -481,24 +481,19 @@
     draw();
     return true;
   }
-  function undo() {
-    if (!undoStack.length) return;
+  // Undo and redo: the document on top of `from` is shown, and the one
+  // shown until then goes onto `to`.
+  function travel(from, to) {
+    if (!from.length) return;
     const now = snapshot();
-    if (restore(undoStack[undoStack.length - 1])) {
-      undoStack.pop();
-      redoStack.push(now);
+    if (restore(from[from.length - 1])) {
+      from.pop();
+      to.push(now);
       updateEditButtons();
     }
   }
-  function redo() {
-    if (!redoStack.length) return;
-    const now = snapshot();
-    if (restore(redoStack[redoStack.length - 1])) {
-      redoStack.pop();
-      undoStack.push(now);
-      updateEditButtons();
-    }
-  }
+  const undo = () => travel(undoStack, redoStack);
+  const redo = () => travel(redoStack, undoStack);
   function updateEditButtons() {
     $('delete').disabled = !(selected && state.scene.objects.some((o) => o.id === selected));
     $('undo').disabled = undoStack.length === 0;

@@ -208,8 +208,7 @@ std::string Session::handle(const std::string& text) {
     if (op == "update") {
       // With "step": that step's frame too, as "frame".
       const json out = update(request);
-      return request.contains("step") ? with_text_member(out, "frame", frame(request))
-                                      : out.dump();
+      return request.contains("step") ? with_text_member(out, "frame", frame(request)) : out.dump();
     }
     if (op == "frame") return frame(request);
     if (op == "locate") return locate(request);
@@ -308,10 +307,10 @@ void Session::retrace() {
     // every leaf takes its bodies by the overlap rule.
     // (An empty list would mean "all given".)
     const bool unchanged = io::scene_to_json(scene_) == exercise_scene_;
-    built_ = structure_from_model(
-        *exercise_->tree, scene_,
-        unchanged ? exercise_->leaf_objects_given
-                  : std::vector<bool>(exercise_->tree->nodes.size(), false));
+    built_ =
+        structure_from_model(*exercise_->tree, scene_,
+                             unchanged ? exercise_->leaf_objects_given
+                                       : std::vector<bool>(exercise_->tree->nodes.size(), false));
   } else {
     StructureOptions s;
     s.max_depth = options_.max_depth;
