@@ -128,6 +128,16 @@ TEST(DisplayList, JsonTextIsTheDumpOfTheJson) {
   EXPECT_EQ(label["align"], "right");
   EXPECT_EQ(label["wrap"], 80);
 
+  // Rounded for a page that paints: seven significant digits, the rest the same.
+  const nlohmann::ordered_json rounded = nlohmann::ordered_json::parse(to_json_text(list, 7));
+  EXPECT_EQ(rounded["pages"][0][0]["d"][3][3], 0.3333333);
+  EXPECT_EQ(rounded["pages"][0][0]["d"][3][5], 6.283185);
+  EXPECT_EQ(rounded["pages"][0][0]["d"][1][1], 1e21);
+  EXPECT_EQ(rounded["pages"][0][0]["d"][1][2], -2.5e-300);
+  EXPECT_EQ(rounded["pages"][0][6]["matrix"][5], 123456800.0);
+  EXPECT_EQ(rounded["font"], value["font"]);
+  EXPECT_EQ(rounded["pages"][0].size(), value["pages"][0].size());
+
   // A whole walkthrough: every kind of frame the traversal draws.
   const DisplayList frames = draw_trace(lecture_trace(), Theme{}, kMeasurer);
   EXPECT_EQ(to_json_text(frames), to_json(frames).dump());

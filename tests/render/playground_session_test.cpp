@@ -113,6 +113,28 @@ TEST(PlaygroundSession, AWrongRequestNamesItsPointerAndChangesNothing) {
             0u);
 }
 
+void expect_near_json(const json& got, const json& expected, const std::string& at) {
+  if (expected.is_number() && got.is_number()) {
+    const double e = expected.get<double>();
+    EXPECT_NEAR(got.get<double>(), e, 5e-7 * std::abs(e)) << at;
+    return;
+  }
+  ASSERT_EQ(got.type(), expected.type()) << at;
+  if (expected.is_object()) {
+    ASSERT_EQ(got.size(), expected.size()) << at;
+    for (auto it = expected.begin(); it != expected.end(); ++it) {
+      ASSERT_TRUE(got.contains(it.key())) << at << "/" << it.key();
+      expect_near_json(got.at(it.key()), it.value(), at + "/" + it.key());
+    }
+  } else if (expected.is_array()) {
+    ASSERT_EQ(got.size(), expected.size()) << at;
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      expect_near_json(got.at(i), expected.at(i), at + "/" + std::to_string(i));
+  } else {
+    EXPECT_EQ(got, expected) << at;
+  }
+}
+
 TEST(PlaygroundSession, TheFrameIsDrawStepAndItsViewMapsTheScene) {
   playground::Session session;
   ASSERT_FALSE(
@@ -123,8 +145,10 @@ TEST(PlaygroundSession, TheFrameIsDrawStepAndItsViewMapsTheScene) {
   const Trace trace =
       io::trace_from_json(session.handle(json{{"op", "state"}}).at("trace"), "trace");
   const render::ApproximateTextMeasurer measurer;
-  EXPECT_EQ(frame.at("display_list"),
-            render::to_json(render::draw_step(trace, 2, render::Theme{}, measurer)));
+  // Every member and string the same, every number to seven significant
+  // digits (what the page is sent: it paints to a thousandth of a pixel).
+  expect_near_json(frame.at("display_list"),
+                   render::to_json(render::draw_step(trace, 2, render::Theme{}, measurer)), "");
 
   // The scene's bounds, mapped by the view, are the panel's world box: the
   // tick line at x = 0 is drawn at the view's left edge.

@@ -70,6 +70,10 @@ std::optional<render::Box> scene_panel_box(const render::DisplayList& list) {
   return std::nullopt;
 }
 
+// The page paints to a thousandth of a pixel (a frame is at most 4000
+// wide): seven significant digits are more than it reads.
+constexpr int kPageDigits = 7;
+
 // The JSON text of `fields` with one more member, `key`, whose value is JSON
 // text already: a display list, written directly (render::to_json_text),
 // which is most of a frame's answer.
@@ -353,7 +357,7 @@ std::string Session::frame(const json& request) const {
   marks.rays = {trace_.ray};
   json out = frame_view(list, theme, trace_.scene, marks);
   out["step"] = step;
-  return with_text_member(out, "display_list", render::to_json_text(list));
+  return with_text_member(out, "display_list", render::to_json_text(list, kPageDigits));
 }
 
 std::string Session::locate(const json& request) const {
@@ -379,7 +383,7 @@ std::string Session::locate(const json& request) const {
   out["objects"] = objects;
   out["nodes_entered"] = query.nodes_entered;
   out["object_tests"] = query.object_tests;
-  return with_text_member(out, "display_list", render::to_json_text(list));
+  return with_text_member(out, "display_list", render::to_json_text(list, kPageDigits));
 }
 
 std::string Session::grade(const json& request) const {
@@ -418,7 +422,8 @@ std::string Session::grade(const json& request) const {
     const render::ApproximateTextMeasurer measurer;
     const render::DisplayList list =
         grade::draw_figure(grade::figure_for_student(f, result), theme, measurer);
-    figure = with_text_member({{"name", f.name}}, "display_list", render::to_json_text(list));
+    figure = with_text_member({{"name", f.name}}, "display_list",
+                              render::to_json_text(list, kPageDigits));
   }
   return with_text_member(out, "figure", figure);
 }

@@ -79,6 +79,7 @@ const char* join_name(LineJoin join) {
 class JsonText {
  public:
   std::string text;
+  int significant_digits = 0;  ///< 0: every number at full precision
 
   void raw(std::string_view s) { text += s; }
   void number(double v) {
@@ -86,9 +87,22 @@ class JsonText {
       text += "null";
       return;
     }
+    if (significant_digits > 0 && v != 0) v = rounded(v);
     char buffer[64];
     const char* end = nlohmann::detail::to_chars(buffer, buffer + sizeof buffer, v);
     text.append(buffer, static_cast<std::size_t>(end - buffer));
+  }
+  // `v` to `significant_digits` digits: the nearest double to the decimal
+  // (the powers of ten up to 1e22 are exact doubles); beyond them as it is.
+  double rounded(double v) const {
+    static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                         1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                         1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
+    const int places = significant_digits - 1 - exponent;
+    if (places >= 0 && places <= 22) return std::round(v * kPowers[places]) / kPowers[places];
+    if (places < 0 && -places <= 22) return std::round(v / kPowers[-places]) * kPowers[-places];
+    return v;
   }
   void numbers(const double* v, int count) {
     text += '[';
@@ -543,8 +557,9 @@ void replay(const DisplayList& list, std::size_t page, Drawing& target) {
   }
 }
 
-std::string to_json_text(const DisplayList& list) {
+std::string to_json_text(const DisplayList& list, int significant_digits) {
   JsonText w;
+  w.significant_digits = significant_digits;
   w.raw("{\"format\":");
   w.string(kDisplayListFormat);
   w.raw(",\"width\":");

@@ -132,8 +132,11 @@ void replay(const DisplayList& list, std::size_t page, Drawing& target);
 nlohmann::ordered_json to_json(const DisplayList& list);
 /// The same as compact JSON text, written directly (to_json(list).dump()
 /// byte for byte, without the JSON value in between: the playground sends a
-/// frame of 12,000 operations this way).
-std::string to_json_text(const DisplayList& list);
+/// frame of 12,000 operations this way). With `significant_digits` > 0,
+/// every number is rounded to that many digits first (the playground's
+/// page, which paints to a thousandth of a pixel, gets 7: a third of the
+/// text to write and to read); 0 keeps full precision, as files do.
+std::string to_json_text(const DisplayList& list, int significant_digits = 0);
 
 /// A text run of a page, with the groups it lies in ("scene/labels").
 struct TextRun {
