@@ -8,11 +8,11 @@
 // SCENETREE_WORK_DIR.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { writeFileSync, readdirSync, readFileSync, mkdtempSync } from 'node:fs';
+import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
+import { commandTrace, commandGrade, sameTrace, WRONG_KD1, rightKd1 } from './playground-command.mjs';
 
 const PAGE = process.env.SCENETREE_PLAYGROUND;
 const SCENE_PAGE = process.env.SCENETREE_PLAYGROUND_SCENE;
@@ -49,56 +49,6 @@ async function open(file, { viewport = { width: 1300, height: 950 }, hash = '' }
 }
 
 const state = (page) => page.evaluate(() => window.scenetree.state());
-let runs = 0;
-
-// `scenetree trace` on the page's scene, structure, options and ray: the
-// page's own tree (the exercise's) is handed in with --tree.
-function commandTrace(s, { ownTree = false } = {}) {
-  const n = ++runs;
-  const scene = join(WORK, `pg-scene-${n}.json`);
-  writeFileSync(scene, JSON.stringify(s.scene));
-  const args = ['trace', scene, '--ray', [...s.ray.origin, ...s.ray.direction].join(','), '--mode', s.options.mode];
-  if (s.options.mailbox) args.push('--mailbox');
-  if (ownTree) {
-    const tree = join(WORK, `pg-tree-${n}.json`);
-    writeFileSync(tree, JSON.stringify(s.trace.tree));
-    args.push('--tree', tree);
-  } else {
-    const o = s.options;
-    args.push('--structure', s.structure, '--max-objects', String(o.max_objects), '--split', o.split,
-      '--method', o.method, '--volume', o.volume, '--candidates', String(o.candidates),
-      '--leaf-edges', String(o.leaf_edges), '--density', String(o.density));
-    if (o.max_depth !== null) args.push('--max-depth', String(o.max_depth));
-    if (o.cells) args.push('--cells', o.cells.join(','));
-  }
-  return JSON.parse(execFileSync(BINARY, args, { encoding: 'utf8' }));
-}
-
-// Equal, numbers to 1e-12 of their size: emscripten's C library (musl)
-// rounds std::hypot differently from glibc in the last bit or two, so a
-// circle hierarchy's t can differ there. Everything else must be the same:
-// actions, nodes, stacks, cases, bodies tested, captions, the result.
-function close(got, expected, path) {
-  if (typeof expected === 'number' && typeof got === 'number') {
-    assert.ok(Math.abs(got - expected) <= 1e-12 * Math.max(1, Math.abs(expected)), `${path}: ${got} != ${expected}`);
-    return;
-  }
-  if (expected === null || typeof expected !== 'object') {
-    assert.equal(got, expected, path);
-    return;
-  }
-  assert.equal(typeof got, 'object', path);
-  assert.deepEqual(Object.keys(got ?? {}), Object.keys(expected), `${path}: the members`);
-  for (const key of Object.keys(expected)) close(got[key], expected[key], `${path}/${key}`);
-}
-
-function sameTrace(got, expected, what) {
-  assert.equal(got.steps.length, expected.steps.length, `${what}: the number of steps`);
-  got.steps.forEach((step, i) => close(step, expected.steps[i], `${what}: step ${i + 1}`));
-  close(got.result, expected.result, `${what}: the result`);
-  close(got, expected, what);
-}
-
 // A real drag: press on the element's centre, move in steps, release.
 async function drag(page, selector, dx, dy) {
   const box = await page.locator(selector).boundingBox();
@@ -310,27 +260,11 @@ test('every exercise about a structure opens, and traces as the command does', {
   }
 });
 
-// `scenetree grade` of the same text, as a student's file "submission.txt"
-// (the page grades the exercise with the reveal level it gives a student).
-function commandGrade(text, reveal, lang = 'en') {
-  const dir = mkdtempSync(join(WORK, 'pg-grade-'));
-  writeFileSync(join(dir, 'submission.txt'), text);
-  execFileSync(BINARY, ['grade', join(SOURCE, 'exercises', 'KD1.json'), 'submission.txt', '--reveal', reveal,
-    '--lang', lang, '-o', 'out'], { cwd: dir, encoding: 'utf8' });
-  const [student] = readdirSync(join(dir, 'out'));
-  return {
-    grade: JSON.parse(readFileSync(join(dir, 'out', student, 'grade.json'), 'utf8')),
-    feedback: readFileSync(join(dir, 'out', student, 'feedback.txt'), 'utf8'),
-    figures: readdirSync(join(dir, 'out', student)).filter((f) => f.endsWith('.png')).map((f) => f.replace(/\.png$/, '')),
-  };
-}
-
 test('check my simulation: the page grades as `scenetree grade` does', { skip: skip || !SOURCE }, async () => {
   const { context, page, problems, requests } = await open(PAGE);
   assert.equal(await page.locator('#check').isVisible(), true, 'an exercise can be checked');
-  const wrong = ['exercise KD1', 'student xnovak01', '1: both; push 2 A; stack 2 A', 'A: test A; stack 2',
-    '2: both; push 3 D; stack 3 D', '3: both; push 4 C; stack 4 C', 'C: test C; stack 4', 'result C'].join('\n');
-  const right = execFileSync(BINARY, ['exercise', 'solve', 'KD1', '--text'], { encoding: 'utf8' });
+  const wrong = WRONG_KD1;
+  const right = rightKd1();
   for (const [text, lang] of [[wrong, 'en'], [right, 'en'], [wrong, 'cs'], ['1: both; push 2 A\n2: ???', 'en']]) {
     await page.locator('#language').selectOption(lang);
     await page.locator('#submission').fill(text);

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Browser tests of the walkthrough player: Debian's chromium, headless, driven
-# by playwright-core (no browser download).
+# by playwright-core (no browser download); and the playground and the player
+# in Debian's firefox-esr (firefox.test.mjs, over WebDriver BiDi), when
+# /usr/bin/firefox-esr is there (scripts/bootstrap installs it for CI).
 #   bash tests/browser/run.sh SCENETREE_BINARY SOURCE_DIR
 # Installs chromium (apt) and playwright-core (npm ci) when missing, writes
 # walkthroughs with the binary into a temporary folder and runs
 # tests/browser/*.test.mjs with node's test runner. The screenshot goes to
-# docs/images/player.png only with SCENETREE_UPDATE_SCREENSHOT=1.
+# docs/images/player.png (and the playground's to docs/images/playground*.png)
+# only with SCENETREE_UPDATE_SCREENSHOT=1.
 set -euo pipefail
 
 if [ $# -ne 2 ]; then
@@ -21,6 +24,9 @@ if [ ! -x /usr/bin/chromium ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends chromium >/dev/null
+fi
+if [ ! -x /usr/bin/firefox-esr ]; then
+  echo "browser tests: no /usr/bin/firefox-esr, the Firefox tests are skipped"
 fi
 if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   echo "browser tests: node and npm are needed (Node.js 20 or later)" >&2
