@@ -82,9 +82,18 @@ class Socket {
   frame(opcode, payload) {
     const mask = randomBytes(4);
     const n = payload.length;
-    const head = n < 126 ? Buffer.from([0x80 | opcode, 0x80 | n])
-      : n < 65536 ? Buffer.from([0x80 | opcode, 0x80 | 126, n >> 8, n & 0xff])
-        : Buffer.concat([Buffer.from([0x80 | opcode, 0x80 | 127]), (() => { const l = Buffer.alloc(8); l.writeBigUInt64BE(BigInt(n)); return l; })()]);
+    // FIN and the opcode, then "masked" and the length in 7, 16 or 64 bits.
+    let head;
+    if (n < 126) {
+      head = Buffer.from([0x80 | opcode, 0x80 | n]);
+    } else if (n < 65536) {
+      head = Buffer.from([0x80 | opcode, 0x80 | 126, n >> 8, n & 0xff]);
+    } else {
+      head = Buffer.alloc(10);
+      head[0] = 0x80 | opcode;
+      head[1] = 0x80 | 127;
+      head.writeBigUInt64BE(BigInt(n), 2);
+    }
     const body = Buffer.from(payload);
     for (let i = 0; i < n; ++i) body[i] ^= mask[i & 3];
     this.socket.write(Buffer.concat([head, mask, body]));
@@ -114,27 +123,43 @@ export async function launchFirefox({ executable = FIREFOX } = {}) {
     'user_pref("browser.safebrowsing.phishing.enabled", false);',
     '',
   ].join('\n'));
-  const child = spawn(executable, ['--headless', '--no-remote', '--remote-debugging-port=0', '--profile', profile, 'about:blank'],
-    { env: { ...process.env, MOZ_CRASHREPORTER_DISABLE: '1', MOZ_HEADLESS: '1' }, stdio: ['ignore', 'ignore', 'pipe'] });
+  // Port 0: the agent takes a free port and says which on stderr.
+  const args = ['--headless', '--no-remote', '--remote-debugging-port=0', '--profile', profile, 'about:blank'];
+  const child = spawn(executable, args, {
+    env: { ...process.env, MOZ_CRASHREPORTER_DISABLE: '1', MOZ_HEADLESS: '1' },
+    stdio: ['ignore', 'ignore', 'pipe'],
+  });
   let log = '';
-  const url = await new Promise((resolve, reject) => {
+  const started = new Promise((resolve, reject) => {
     const timer = setTimeout(() => reject(new Error(`firefox-esr did not start its remote agent:\n${log}`)), 60000);
-    child.stderr.on('data', (chunk) => {
+    const read = (chunk) => {
       log += chunk;
       const found = /WebDriver BiDi listening on (ws:\/\/\S+)/.exec(log);
       if (found) {
         clearTimeout(timer);
+        child.stderr.off('data', read);
+        child.stderr.resume();  // the rest of its log is not needed
         resolve(found[1]);
       }
-    });
+    };
+    child.stderr.on('data', read);
     child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`firefox-esr ended (${code}):\n${log}`)); });
   });
-  child.stderr.resume();
-  const socket = await connect(`${url}/session`);
-  const browser = new Browser(socket, child, profile);
-  const { capabilities } = await browser.send('session.new', { capabilities: {} });
-  browser.version = capabilities.browserVersion;
-  await browser.send('session.subscribe', { events: ['log.entryAdded', 'network.beforeRequestSent'] });
+  let browser;
+  try {
+    const socket = await connect(`${await started}/session`);
+    browser = new Browser(socket, child, profile);
+    const { capabilities } = await browser.send('session.new', { capabilities: {} });
+    browser.version = capabilities.browserVersion;
+    await browser.send('session.subscribe', { events: ['log.entryAdded', 'network.beforeRequestSent'] });
+  } catch (error) {
+    if (browser) await browser.close();
+    else {
+      child.kill('SIGKILL');
+      rmSync(profile, { recursive: true, force: true });
+    }
+    throw error;
+  }
   return browser;
 }
 
@@ -193,7 +218,8 @@ class Browser {
     } catch { /* the connection ends with the browser */ }
     this.socket.close();
     if (this.child.exitCode === null) {
-      await Promise.race([new Promise((resolve) => this.child.once('exit', resolve)), new Promise((resolve) => setTimeout(resolve, 5000))]);
+      const exited = new Promise((resolve) => this.child.once('exit', resolve));
+      await Promise.race([exited, new Promise((resolve) => setTimeout(resolve, 5000))]);
       if (this.child.exitCode === null) this.child.kill('SIGKILL');
     }
     rmSync(this.profile, { recursive: true, force: true });
@@ -260,9 +286,12 @@ class Page {
     const x = Math.round(b.x + b.width / 2);
     const y = Math.round(b.y + b.height / 2);
     const moves = [];
-    for (let i = 1; i <= 8; ++i)
-      moves.push({ type: 'pointerMove', x: Math.round(x + (dx * i) / 8), y: Math.round(y + (dy * i) / 8), duration: 16 });
-    await this.pointer([{ type: 'pointerMove', x, y }, { type: 'pointerDown', button: 0 }, ...moves, { type: 'pointerUp', button: 0 }]);
+    for (let i = 1; i <= 8; ++i) {
+      const to = { x: Math.round(x + (dx * i) / 8), y: Math.round(y + (dy * i) / 8) };
+      moves.push({ type: 'pointerMove', ...to, duration: 16 });
+    }
+    await this.pointer([{ type: 'pointerMove', x, y }, { type: 'pointerDown', button: 0 }, ...moves,
+      { type: 'pointerUp', button: 0 }]);
     // The last rebuild waits for an animation frame.
     await this.evaluate('new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)))');
   }
@@ -272,7 +301,8 @@ class Page {
     if (!b) throw new Error(`${selector} is not on the page`);
     const x = Math.round(b.x + b.width / 2);
     const y = Math.round(b.y + b.height / 2);
-    await this.pointer([{ type: 'pointerMove', x, y }, { type: 'pointerDown', button: 0 }, { type: 'pointerUp', button: 0 }]);
+    await this.pointer([{ type: 'pointerMove', x, y }, { type: 'pointerDown', button: 0 },
+      { type: 'pointerUp', button: 0 }]);
   }
 
   async press(key) {

@@ -147,8 +147,9 @@ test('Firefox: a 390-pixel phone, nothing wider than the screen, the origin drag
   const page = await open(PAGE, { width: 390, height: 844 });
   const width = await page.evaluate('document.scrollingElement.scrollWidth');
   assert.ok(width <= 390, `the page is ${width} px wide`);
-  const [, , w, h] = (await page.evaluate("document.querySelector('#frame svg').getAttribute('viewBox')")).split(' ').map(Number);
-  assert.ok(h > w, 'a portrait frame');
+  const viewBox = await page.evaluate("document.querySelector('#frame svg').getAttribute('viewBox')");
+  const [, , w, h] = viewBox.split(' ').map(Number);
+  assert.ok(h > w, `a portrait frame (${viewBox})`);
   for (const button of ['#frame svg', '#first', '#back', '#play', '#forward', '#last']) {
     const box = await page.box(button);
     assert.ok(box.x >= 0 && box.x + box.width <= 390, `${button} on the screen`);
