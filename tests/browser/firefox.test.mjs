@@ -145,8 +145,11 @@ test('Firefox: the Check button grades as `scenetree grade` does', { skip }, asy
 
 test('Firefox: a 390-pixel phone, nothing wider than the screen, the origin draggable', { skip }, async () => {
   const page = await open(PAGE, { width: 390, height: 844 });
-  const width = await page.evaluate('document.scrollingElement.scrollWidth');
-  assert.ok(width <= 390, `the page is ${width} px wide`);
+  // Firefox's scroll bar takes its width off the layout: nothing may be wider
+  // than what is left.
+  const { width, room } = await page.evaluate(
+    '({ width: document.scrollingElement.scrollWidth, room: document.scrollingElement.clientWidth })');
+  assert.ok(width <= room && room <= 390, `the page is ${width} px wide in ${room} px`);
   const viewBox = await page.evaluate("document.querySelector('#frame svg').getAttribute('viewBox')");
   const [, , w, h] = viewBox.split(' ').map(Number);
   assert.ok(h > w, `a portrait frame (${viewBox})`);
