@@ -60,6 +60,8 @@ test('Firefox: the KD1 page opens offline, traces as the command does, and the k
   assert.match(await page.text('svg [data-group="header"]'), new RegExp(`Step 3 / ${total}`));
   await page.press('ArrowLeft');
   assert.equal(await page.text('#counter'), `2 / ${total}`);
+  // The address follows once the changes pause (150 ms).
+  await page.waitFor("location.hash === '#step=2'");
   assert.equal(await page.evaluate('location.hash'), '#step=2');
   await page.press('End');
   assert.equal(await page.text('#counter'), `${total} / ${total}`);
