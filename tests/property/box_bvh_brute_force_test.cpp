@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include <scenetree/core/geometry.hpp>
@@ -222,6 +224,63 @@ TEST(BoxBvhBruteForce, EmptyAndSingle) {
   EXPECT_EQ(hit.t, 1.0);
   EXPECT_FALSE(bvh.closest_hit(one, {{0, 0}, {1, 0}}, 0.5).hit());
   EXPECT_FALSE(bvh.closest_hit(one, {{0, 2}, {1, 0}}).hit());
+}
+
+// The build keeps its scratch arrays per thread for small builds: a build
+// after a larger one, or beside one on another thread, is the tree a build
+// alone makes (the same nodes and leaf boxes, byte for byte), and every
+// float leaf box is its box rounded outwards by one float step at most.
+bool same_tree(const BoxBvh& a, const BoxBvh& b) {
+  const auto bytes_equal = [](const auto& x, const auto& y) {
+    return x.size() == y.size() &&
+           std::memcmp(x.data(), y.data(), x.size() * sizeof(x.front())) == 0;
+  };
+  return bytes_equal(a.nodes(), b.nodes()) && bytes_equal(a.leaf_boxes(), b.leaf_boxes()) &&
+         a.depth() == b.depth();
+}
+
+TEST(BoxBvhBuild, ScratchReuseAndThreadsGiveTheSameTree) {
+  std::mt19937 engine(41);
+  std::uniform_real_distribution<double> at(-500, 500);
+  std::uniform_real_distribution<double> side(0.01, 9);
+  const auto scene = [&](int n) {
+    std::vector<Rect> boxes;
+    for (int i = 0; i < n; ++i) {
+      const double x = at(engine);
+      const double y = at(engine);
+      boxes.push_back(Rect{{x, y}, {x + side(engine), y + side(engine)}});
+    }
+    return boxes;
+  };
+  const std::vector<Rect> small = scene(300);
+  const std::vector<Rect> large = scene(9000);
+  const BoxBvh small_first = BoxBvh::build(small);
+  const BoxBvh large_first = BoxBvh::build(large);
+  EXPECT_TRUE(same_tree(BoxBvh::build(small), small_first));  // after a larger build
+  EXPECT_TRUE(same_tree(BoxBvh::build(large), large_first));
+  BoxBvh small_there;
+  BoxBvh large_there;
+  std::thread other([&] {
+    small_there = BoxBvh::build(small);
+    large_there = BoxBvh::build(large);
+  });
+  BoxBvh large_here = BoxBvh::build(large);
+  other.join();
+  EXPECT_TRUE(same_tree(small_there, small_first));
+  EXPECT_TRUE(same_tree(large_there, large_first));
+  EXPECT_TRUE(same_tree(large_here, large_first));
+  for (const BoxBvh::LeafBox& b : large_first.leaf_boxes()) {
+    const Rect& exact = large[static_cast<std::size_t>(b.id)];
+    const double bound[4] = {exact.min.x, exact.min.y, exact.max.x, exact.max.y};
+    const float rounded[4] = {b.lo[0], b.lo[1], b.hi[0], b.hi[1]};
+    for (int k = 0; k < 4; ++k) {
+      const bool below = k < 2;
+      ASSERT_TRUE(below ? rounded[k] <= bound[k] : rounded[k] >= bound[k]);
+      constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
+      const float inward = std::nextafter(rounded[k], below ? kFloatInfinity : -kFloatInfinity);
+      ASSERT_TRUE(below ? inward > bound[k] : inward < bound[k]) << bound[k];  // the tightest
+    }
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include <scenetree/core/portability.hpp>
 
@@ -13,36 +14,67 @@ namespace {
 
 constexpr float kFloatInfinity = std::numeric_limits<float>::infinity();
 
-// The next float towards -inf / +inf, by its bits (std::nextafter is a
-// library call, and the build rounds four bounds per box).
-float float_down(float f) {
-  if (f == 0) return -std::numeric_limits<float>::denorm_min();
-  auto bits = bit_cast<std::uint32_t>(f);
-  bits = f > 0 ? bits - 1 : bits + 1;
-  return bit_cast<float>(bits);
-}
-float float_up(float f) {
-  if (f == 0) return std::numeric_limits<float>::denorm_min();
-  auto bits = bit_cast<std::uint32_t>(f);
-  bits = f > 0 ? bits + 1 : bits - 1;
-  return bit_cast<float>(bits);
-}
 // Rounded outwards: the float bounds hold the double ones exactly. Beyond
-// float's range (a conversion there is undefined): the largest float
-// towards the box, infinity away from it.
+// float's range (a conversion there is undefined, so the value is clamped
+// first): the largest float towards the box, infinity away from it. The
+// next float is found by its bits (std::nextafter is a library call, and
+// the build rounds four bounds per box): one step away from zero for the
+// sign that rounding kept (a negative value rounded down to -0.0 becomes
+// the negative float nearest zero), one step towards zero otherwise.
 constexpr double kFloatMax = std::numeric_limits<float>::max();
-float float_below(double v) {
-  if (!(v <= kFloatMax)) return v > kFloatMax ? std::numeric_limits<float>::max() : -kFloatInfinity;
-  if (v < -kFloatMax) return -kFloatInfinity;
-  const auto f = static_cast<float>(v);
-  return static_cast<double>(f) > v ? float_down(f) : f;
+[[maybe_unused]] float float_below(double v) {
+  const auto f = static_cast<float>(std::clamp(v, -kFloatMax, kFloatMax));
+  const auto bits = bit_cast<std::uint32_t>(f);
+  const std::uint32_t down = bits >> 31 ? bits + 1 : bits - 1;  // never for +0.0
+  return static_cast<double>(f) > v ? bit_cast<float>(down) : f;
 }
-float float_above(double v) {
-  if (!(v >= -kFloatMax))
-    return v < -kFloatMax ? -std::numeric_limits<float>::max() : kFloatInfinity;
-  if (v > kFloatMax) return kFloatInfinity;
-  const auto f = static_cast<float>(v);
-  return static_cast<double>(f) < v ? float_up(f) : f;
+[[maybe_unused]] float float_above(double v) {
+  const auto f = static_cast<float>(std::clamp(v, -kFloatMax, kFloatMax));
+  const auto bits = bit_cast<std::uint32_t>(f);
+  const std::uint32_t up = bits >> 31 ? bits - 1 : bits + 1;  // never for -0.0
+  return static_cast<double>(f) < v ? bit_cast<float>(up) : f;
+}
+
+// A box in float, rounded outwards: float_below and float_above of its
+// four bounds; with GCC's and Clang's vector extensions two bounds at a
+// time, the same operations lane by lane.
+BoxBvh::LeafBox leaf_box_of(const Rect& b, std::int32_t id) {
+  BoxBvh::LeafBox box;
+  box.id = id;
+#if defined(__GNUC__) || defined(__clang__)
+  using Doubles = double __attribute__((vector_size(16)));
+  using Floats = float __attribute__((vector_size(8)));
+  using Ints = std::int32_t __attribute__((vector_size(8)));
+  const Doubles lo{b.min.x, b.min.y};
+  const Doubles hi{b.max.x, b.max.y};
+  const auto to_float = [](Doubles v) {
+    v = v < -kFloatMax ? Doubles{-kFloatMax, -kFloatMax} : v;
+    v = v > kFloatMax ? Doubles{kFloatMax, kFloatMax} : v;
+    return __builtin_convertvector(v, Floats);
+  };
+  const Floats lo_f = to_float(lo);
+  const Floats hi_f = to_float(hi);
+  // The mask is -1 where the float is on the wrong side of the bound.
+  const Ints lo_wrong = __builtin_convertvector(__builtin_convertvector(lo_f, Doubles) > lo, Ints);
+  const Ints hi_wrong = __builtin_convertvector(__builtin_convertvector(hi_f, Doubles) < hi, Ints);
+  Ints lo_bits;
+  Ints hi_bits;
+  std::memcpy(&lo_bits, &lo_f, sizeof(lo_bits));
+  std::memcpy(&hi_bits, &hi_f, sizeof(hi_bits));
+  // Down: +1 on a negative float's bits, -1 on a positive one's; up: the reverse.
+  const Ints down = -((lo_bits >> 31) | 1);
+  const Ints up = (hi_bits >> 31) | 1;
+  lo_bits += down & lo_wrong;
+  hi_bits += up & hi_wrong;
+  std::memcpy(box.lo, &lo_bits, sizeof(box.lo));
+  std::memcpy(box.hi, &hi_bits, sizeof(box.hi));
+#else
+  box.lo[0] = float_below(b.min.x);
+  box.lo[1] = float_below(b.min.y);
+  box.hi[0] = float_above(b.max.x);
+  box.hi[1] = float_above(b.max.y);
+#endif
+  return box;
 }
 
 // Bounds in float, rounded outwards: the union of boxes rounded outwards is
@@ -59,69 +91,118 @@ struct Bounds {
   void add(const Bounds& b) { add(b.lo, b.hi); }
 };
 
-// 16 bits per axis, interleaved: x in the even bits, y in the odd ones.
+// 16 bits per axis, interleaved: x in the even bits, y in the odd ones; a
+// byte at a time from a table (two loads instead of a dozen operations).
+constexpr std::array<std::uint16_t, 256> kSpreadByte = [] {
+  std::array<std::uint16_t, 256> table{};
+  for (std::uint32_t v = 0; v < 256; ++v) {
+    std::uint32_t spread = 0;
+    for (int bit = 0; bit < 8; ++bit) spread |= (v >> bit & 1) << (2 * bit);
+    table[v] = static_cast<std::uint16_t>(spread);
+  }
+  return table;
+}();
 std::uint32_t spread_bits(std::uint32_t v) {
-  v &= 0xffff;
-  v = (v | (v << 8)) & 0x00ff00ff;
-  v = (v | (v << 4)) & 0x0f0f0f0f;
-  v = (v | (v << 2)) & 0x33333333;
-  v = (v | (v << 1)) & 0x55555555;
-  return v;
+  return static_cast<std::uint32_t>(kSpreadByte[v & 0xff]) |
+         static_cast<std::uint32_t>(kSpreadByte[(v >> 8) & 0xff]) << 16;
 }
 
 // Sorts (code << 32 | index) by the code, `code_bytes` long: least
-// significant byte first, a pass left out when every key has the same byte.
-void radix_sort_by_code(std::vector<std::uint64_t>& keys, std::vector<std::uint64_t>& scratch,
-                        int code_bytes) {
+// significant byte first, a pass left out when every key has the same
+// byte. Returns where the sorted keys are: `keys` or `spare`.
+std::uint64_t* radix_sort_by_code(std::uint64_t* keys, std::uint64_t* spare, std::size_t count,
+                                  int code_bytes) {
   std::array<std::array<std::uint32_t, 256>, 4> histogram{};
   const auto byte_of = [](std::uint64_t key, int pass) {
     return static_cast<std::size_t>((key >> (32 + 8 * pass)) & 0xff);
   };
+  const std::span<const std::uint64_t> all(keys, count);
   if (code_bytes <= 2) {
-    for (const std::uint64_t key : keys) {
+    for (const std::uint64_t key : all) {
       ++histogram[0][byte_of(key, 0)];
       ++histogram[1][byte_of(key, 1)];
     }
   } else {
-    for (const std::uint64_t key : keys)
+    for (const std::uint64_t key : all)
       for (int pass = 0; pass < 4; ++pass)
         ++histogram[static_cast<std::size_t>(pass)][byte_of(key, pass)];
   }
-  scratch.resize(keys.size());
   for (int pass = 0; pass < std::min(code_bytes, 4); ++pass) {
     std::array<std::uint32_t, 256>& h = histogram[static_cast<std::size_t>(pass)];
-    if (h[byte_of(keys[0], pass)] == keys.size()) continue;
+    if (h[byte_of(keys[0], pass)] == count) continue;
     std::uint32_t sum = 0;
     for (std::uint32_t& c : h) {
       const std::uint32_t here = c;
       c = sum;
       sum += here;
     }
-    for (const std::uint64_t key : keys) scratch[h[byte_of(key, pass)]++] = key;
-    keys.swap(scratch);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::uint64_t key = keys[i];
+      spare[h[byte_of(key, pass)]++] = key;
+    }
+    std::swap(keys, spare);
   }
+  return keys;
 }
 
+// The build's scratch arrays (sort keys, their spare, the sorted codes),
+// uninitialised. A thread keeps those of builds up to kKeptBoxes boxes, so
+// that small builds, where an allocation and its zero fill are a large
+// part of the cost, allocate nothing but the tree itself.
+struct BuildScratch {
+  std::unique_ptr<std::uint64_t[]> keys;
+  std::unique_ptr<std::uint64_t[]> spare;
+  std::unique_ptr<std::uint32_t[]> codes;
+  std::size_t capacity = 0;
+  void reserve(std::size_t count) {
+    if (count <= capacity) return;
+    keys.reset(new std::uint64_t[count]);
+    spare.reset(new std::uint64_t[count]);
+    codes.reset(new std::uint32_t[count]);
+    capacity = count;
+  }
+};
+constexpr std::size_t kKeptBoxes = 16'384;
+
 // The bounds of twice the boxes' centres (the same order as the centres',
-// one operation less), for the quantisation. A function of its own, so
-// that the four bounds stay in registers.
+// one operation less), for the quantisation. Not inlined, so that the
+// bounds stay in registers (inlined into the build, they were kept in
+// memory: a store and a load in every step of the loop's dependency
+// chain); two sets of bounds, for the even and the odd boxes, halve the chain.
 struct CentreBounds {
   double lo_x, lo_y, hi_x, hi_y;
 };
-CentreBounds centre_bounds(std::span<const Rect> boxes) {
-  double lo_x = boxes[0].min.x + boxes[0].max.x;
-  double lo_y = boxes[0].min.y + boxes[0].max.y;
-  double hi_x = lo_x;
-  double hi_y = lo_y;
-  for (const Rect& b : boxes) {
+[[gnu::noinline]] CentreBounds centre_bounds(std::span<const Rect> boxes) {
+  double lo[2][2];
+  double hi[2][2];
+  for (int set = 0; set < 2; ++set) {
+    lo[set][0] = hi[set][0] = boxes[0].min.x + boxes[0].max.x;
+    lo[set][1] = hi[set][1] = boxes[0].min.y + boxes[0].max.y;
+  }
+  const std::size_t count = boxes.size();
+  std::size_t i = 0;
+  for (; i + 1 < count; i += 2) {
+    for (int set = 0; set < 2; ++set) {
+      const Rect& b = boxes[i + static_cast<std::size_t>(set)];
+      const double cx = b.min.x + b.max.x;
+      const double cy = b.min.y + b.max.y;
+      lo[set][0] = cx < lo[set][0] ? cx : lo[set][0];
+      hi[set][0] = cx > hi[set][0] ? cx : hi[set][0];
+      lo[set][1] = cy < lo[set][1] ? cy : lo[set][1];
+      hi[set][1] = cy > hi[set][1] ? cy : hi[set][1];
+    }
+  }
+  if (i < count) {
+    const Rect& b = boxes[i];
     const double cx = b.min.x + b.max.x;
     const double cy = b.min.y + b.max.y;
-    lo_x = cx < lo_x ? cx : lo_x;
-    hi_x = cx > hi_x ? cx : hi_x;
-    lo_y = cy < lo_y ? cy : lo_y;
-    hi_y = cy > hi_y ? cy : hi_y;
+    lo[0][0] = cx < lo[0][0] ? cx : lo[0][0];
+    hi[0][0] = cx > hi[0][0] ? cx : hi[0][0];
+    lo[0][1] = cy < lo[0][1] ? cy : lo[0][1];
+    hi[0][1] = cy > hi[0][1] ? cy : hi[0][1];
   }
-  return {lo_x, lo_y, hi_x, hi_y};
+  return {std::min(lo[0][0], lo[1][0]), std::min(lo[0][1], lo[1][1]), std::max(hi[0][0], hi[1][0]),
+          std::max(hi[0][1], hi[1][1])};
 }
 
 struct Run {
@@ -132,7 +213,7 @@ struct Run {
 
 class Builder {
  public:
-  Builder(const std::vector<std::uint32_t>& codes, std::vector<BoxBvh::LeafBox>& boxes,
+  Builder(std::span<const std::uint32_t> codes, std::vector<BoxBvh::LeafBox>& boxes,
           std::vector<BoxBvh::Node>& nodes, int max_leaf)
       : codes_(codes), boxes_(boxes), nodes_(nodes), max_leaf_(max_leaf) {}
 
@@ -229,8 +310,9 @@ class Builder {
     int count = 0;
     std::int32_t begin = run.begin;
     for (std::uint32_t digit = 0; digit < 4 && begin < run.end; ++digit) {
-      // The end of this digit's run: codes sorted, same bits above the level.
-      std::int32_t lo = begin;
+      // The end of this digit's run: codes sorted, same bits above the
+      // level (the last digit's is the run's end).
+      std::int32_t lo = digit == 3 ? run.end : begin;
       std::int32_t hi = run.end;
       while (lo < hi) {
         const std::int32_t mid = lo + (hi - lo) / 2;
@@ -245,7 +327,7 @@ class Builder {
     return count;
   }
 
-  const std::vector<std::uint32_t>& codes_;
+  std::span<const std::uint32_t> codes_;
   std::vector<BoxBvh::LeafBox>& boxes_;
   std::vector<BoxBvh::Node>& nodes_;
   int max_leaf_;
@@ -294,28 +376,26 @@ BoxBvh BoxBvh::build(std::span<const Rect> boxes, const BoxBvhBuildOptions& opti
     const double q = (v - lo) * scale;
     return q > 0 ? static_cast<std::uint32_t>(std::min(q, cells)) : 0u;
   };
-  std::vector<std::uint64_t> keys(count);
+  thread_local BuildScratch kept;
+  BuildScratch own;
+  BuildScratch& scratch = count <= kKeptBoxes ? kept : own;
+  scratch.reserve(count);
+  std::uint64_t* keys = scratch.keys.get();
   for (std::size_t i = 0; i < count; ++i) {
     const Rect& b = boxes[i];
     const std::uint32_t code = spread_bits(quantise(b.min.x + b.max.x, lo_x, scale_x)) |
                                spread_bits(quantise(b.min.y + b.max.y, lo_y, scale_y)) << 1;
     keys[i] = static_cast<std::uint64_t>(code) << 32 | static_cast<std::uint32_t>(i);
   }
-  {
-    std::vector<std::uint64_t> scratch;
-    radix_sort_by_code(keys, scratch, (2 * bits + 7) / 8);
-  }
-  std::vector<std::uint32_t> codes(count);
+  keys = radix_sort_by_code(keys, scratch.spare.get(), count, (2 * bits + 7) / 8);
+  const std::span<const std::uint32_t> codes(scratch.codes.get(), count);
   bvh.boxes_.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
-    codes[k] = static_cast<std::uint32_t>(keys[k] >> 32);
+    scratch.codes[k] = static_cast<std::uint32_t>(keys[k] >> 32);
     const auto id = static_cast<std::uint32_t>(keys[k]);
     const Rect& b = boxes[id];
-    bvh.boxes_[k] = {{float_below(b.min.x), float_below(b.min.y)},
-                     {float_above(b.max.x), float_above(b.max.y)},
-                     static_cast<std::int32_t>(id)};
+    bvh.boxes_[k] = leaf_box_of(b, static_cast<std::int32_t>(id));
   }
-  keys = {};
 
   bvh.nodes_.reserve(count / static_cast<std::size_t>(std::max(2, max_leaf)) + 1);
   Builder builder(codes, bvh.boxes_, bvh.nodes_, max_leaf);
