@@ -38,6 +38,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -302,8 +303,11 @@ Answer cast_bvh_recording(const Workload& w, const Ray& ray, double t_max) {
 }
 
 // BoxBvh::closest_hit written again without the tracer's hooks: the
-// yardstick for the null tracer's cost.
-Answer cast_bvh_hookfree(const Workload& w, const Ray& ray, double t_max) {
+// yardstick for the null tracer's cost. Built twice and chosen as the
+// library's untraced query is (BoxBvh::query_build), so that both sides of
+// the pair run the same instruction set.
+[[gnu::always_inline]] inline Answer hookfree_query(const Workload& w, const Ray& ray,
+                                                    double t_max) {
   using Node = BoxBvh::Node;
   Answer best;
   const std::vector<Node>& nodes = w.bvh.nodes();
@@ -385,6 +389,26 @@ Answer cast_bvh_hookfree(const Workload& w, const Ray& ray, double t_max) {
       }
     }
   }
+}
+
+[[gnu::flatten]] Answer hookfree_baseline(const Workload& w, const Ray& ray, double t_max) {
+  return hookfree_query(w, ray, t_max);
+}
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+[[gnu::flatten, gnu::target("avx2,fma")]] Answer hookfree_avx2(const Workload& w, const Ray& ray,
+                                                               double t_max) {
+  return hookfree_query(w, ray, t_max);
+}
+#endif
+
+Answer cast_bvh_hookfree(const Workload& w, const Ray& ray, double t_max) {
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+  static const auto chosen =
+      std::string_view(BoxBvh::query_build()) == "avx2-fma" ? hookfree_avx2 : hookfree_baseline;
+  return chosen(w, ray, t_max);
+#else
+  return hookfree_baseline(w, ray, t_max);
+#endif
 }
 
 Answer cast_brute(const std::vector<Rect>& boxes, const Ray& ray, double t_max) {
@@ -714,6 +738,8 @@ void register_paired(int distribution, int n) {
 }
 
 void register_benchmarks() {
+  // Which build of BoxBvh's untraced query this CPU runs (chosen at run time).
+  benchmark::AddCustomContext("box_bvh_query", BoxBvh::query_build());
   for (int d = 0; d < 4; ++d) {
     for (const int n : kSizes) {
       register_build<BoxBvh>(

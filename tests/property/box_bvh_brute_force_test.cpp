@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -84,6 +85,16 @@ void expect_matches(const std::vector<Rect>& boxes, const std::vector<Ray>& rays
     const BoxHit truth = brute_force(boxes, ray, t_max);
     BoxQueryStats stats;
     const BoxHit hit = bvh.closest_hit(boxes, ray, t_max, stats);
+    // The build of the untraced query chosen for this CPU (AVX2 or the
+    // baseline) gives what this file's baseline instance of it gives.
+    NullTracer null_tracer;
+    BoxQueryStats inline_stats;
+    const BoxHit inline_hit = bvh.closest_hit(boxes, ray, t_max, inline_stats, null_tracer);
+    ASSERT_EQ(inline_hit.box, hit.box);
+    ASSERT_EQ(inline_hit.t, hit.t);
+    ASSERT_EQ(inline_stats.nodes_visited, stats.nodes_visited);
+    ASSERT_EQ(inline_stats.boxes_tested, stats.boxes_tested);
+    ASSERT_EQ(inline_stats.exact_tests, stats.exact_tests);
     ASSERT_EQ(hit.hit(), truth.hit()) << "ray (" << ray.origin.x << ", " << ray.origin.y << ") ("
                                       << ray.direction.x << ", " << ray.direction.y << ")";
     if (!hit.hit()) continue;
@@ -212,6 +223,15 @@ TEST(BoxBvhBruteForce, HugeScenesAndTinyDirectionsMatchToTheBit) {
       expect_matches(boxes, rays, {.max_leaf_boxes = leaf}, kInfinity, hits);
   }
   EXPECT_GT(hits, 2000);
+}
+
+TEST(BoxBvhBruteForce, QueryBuildIsNamed) {
+  const std::string_view build = BoxBvh::query_build();
+  EXPECT_TRUE(build == "baseline" || build == "avx2-fma") << build;
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  __builtin_cpu_init();
+  EXPECT_EQ(build == "avx2-fma", __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+#endif
 }
 
 TEST(BoxBvhBruteForce, EmptyAndSingle) {

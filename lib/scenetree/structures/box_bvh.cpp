@@ -334,7 +334,59 @@ class Builder {
   int depth_ = 0;
 };
 
+// The untraced query, flattened (everything it calls inlined) into each
+// build of it, so that the AVX2 build's node and box tests are AVX2 code.
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+#define SCENETREE_BOX_BVH_DISPATCH 1
+#else
+#define SCENETREE_BOX_BVH_DISPATCH 0
+#endif
+
+using UntracedQuery = BoxHit (*)(const BoxBvh&, std::span<const Rect>, const Ray&, double,
+                                 BoxQueryStats&);
+
+[[gnu::flatten]] BoxHit query_baseline(const BoxBvh& bvh, std::span<const Rect> boxes,
+                                       const Ray& ray, double t_max, BoxQueryStats& stats) {
+  NullTracer tracer;
+  return bvh.closest_hit(boxes, ray, t_max, stats, tracer);
+}
+
+#if SCENETREE_BOX_BVH_DISPATCH
+[[gnu::flatten, gnu::target("avx2,fma")]] BoxHit query_avx2(const BoxBvh& bvh,
+                                                            std::span<const Rect> boxes,
+                                                            const Ray& ray, double t_max,
+                                                            BoxQueryStats& stats) {
+  NullTracer tracer;
+  return bvh.closest_hit(boxes, ray, t_max, stats, tracer);
+}
+
+bool cpu_has_avx2_fma() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+#endif
+
+// Chosen at the first call (not at static initialisation, so that a query
+// made from another file's static initialiser finds it set).
+UntracedQuery untraced_query() {
+#if SCENETREE_BOX_BVH_DISPATCH
+  static const UntracedQuery chosen = cpu_has_avx2_fma() ? query_avx2 : query_baseline;
+  return chosen;
+#else
+  return query_baseline;
+#endif
+}
+
 }  // namespace
+
+BoxHit BoxBvh::closest_hit(std::span<const Rect> boxes, const Ray& ray, double t_max,
+                           BoxQueryStats& stats) const {
+  return untraced_query()(*this, boxes, ray, t_max, stats);
+}
+
+const char* BoxBvh::query_build() {
+  return untraced_query() == query_baseline ? "baseline" : "avx2-fma";
+}
 
 BoxBvh::RayTest::RayTest(const Ray& ray, const Rect& reach) {
   for (int axis = 0; axis < 2; ++axis) {

@@ -125,11 +125,14 @@ class BoxBvh {
   template <class Tracer = NullTracer>
   BoxHit closest_hit(std::span<const Rect> boxes, const Ray& ray, double t_max,
                      BoxQueryStats& stats, Tracer& tracer) const;
+  /// The untraced query, compiled twice: for the baseline and, on x86-64,
+  /// for AVX2 with FMA; the first call checks the CPU and picks one for the
+  /// process. The same results, bit for bit: the query has no multiply-add
+  /// that the FMA build could fuse, and the same operations in the same order.
   BoxHit closest_hit(std::span<const Rect> boxes, const Ray& ray, double t_max,
-                     BoxQueryStats& stats) const {
-    NullTracer tracer;
-    return closest_hit(boxes, ray, t_max, stats, tracer);
-  }
+                     BoxQueryStats& stats) const;
+  /// Which build of the untraced query this CPU runs: "avx2-fma" or "baseline".
+  static const char* query_build();
   BoxHit closest_hit(std::span<const Rect> boxes, const Ray& ray,
                      double t_max = std::numeric_limits<double>::infinity()) const {
     BoxQueryStats stats;
