@@ -26,19 +26,26 @@ endfunction()
 # editing one file).
 option(SCENETREE_UNITY "Compile each target's sources in unity groups" ON)
 
-# scenetree_unity(TARGET GROUP file... [GROUP file...]): paths relative to
-# the calling CMakeLists.txt.
+# scenetree_unity(TARGET [BASE DIR] GROUP file... [GROUP file...]): paths
+# relative to DIR, or else to the calling CMakeLists.txt.
 function(scenetree_unity target)
   if(NOT SCENETREE_UNITY)
     return()
   endif()
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set(index 0)
+  set(base "")
+  set(next_is_base FALSE)
   foreach(arg ${ARGN})
-    if(arg STREQUAL "GROUP")
+    if(next_is_base)
+      set(base "${arg}/")
+      set(next_is_base FALSE)
+    elseif(arg STREQUAL "BASE")
+      set(next_is_base TRUE)
+    elseif(arg STREQUAL "GROUP")
       math(EXPR index "${index} + 1")
     else()
-      set_source_files_properties(${arg} PROPERTIES UNITY_GROUP "${target}_${index}")
+      set_source_files_properties(${base}${arg} PROPERTIES UNITY_GROUP "${target}_${index}")
     endif()
   endforeach()
 endfunction()

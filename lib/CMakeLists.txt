@@ -1,6 +1,7 @@
 # One library per group of layers, so that a programmer can use the
 # algorithms with the standard library alone (scenetree::core).
 find_package(nlohmann_json 3 REQUIRED)
+include(unity_groups.cmake)
 
 file(GLOB SCENETREE_CORE_SOURCES CONFIGURE_DEPENDS
   scenetree/core/*.cpp scenetree/structures/*.cpp scenetree/scenegraph/*.cpp scenetree/trace/*.cpp)
@@ -11,13 +12,7 @@ target_include_directories(scenetree_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include>)
 target_link_libraries(scenetree_core PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
 target_compile_features(scenetree_core PUBLIC cxx_std_20)
-scenetree_unity(scenetree_core
-  GROUP scenetree/core/geometry.cpp scenetree/core/point_query.cpp scenetree/core/scene.cpp
-    scenetree/core/tree_model.cpp scenetree/scenegraph/evaluation.cpp scenetree/structures/box_bvh.cpp
-    scenetree/structures/bvh.cpp scenetree/structures/leaf_visit.cpp
-  GROUP scenetree/core/volumes.cpp scenetree/scenegraph/scenegraph.cpp scenetree/structures/kdtree.cpp
-    scenetree/structures/quadtree.cpp scenetree/trace/captions.cpp scenetree/trace/trace.cpp
-  GROUP scenetree/structures/bsp.cpp scenetree/structures/grid.cpp)
+scenetree_unity(scenetree_core ${SCENETREE_UNITY_CORE})
 
 file(GLOB SCENETREE_IO_SOURCES CONFIGURE_DEPENDS scenetree/io/*.cpp)
 add_library(scenetree_io ${SCENETREE_IO_SOURCES})
@@ -26,8 +21,7 @@ set_target_properties(scenetree_io PROPERTIES EXPORT_NAME io OUTPUT_NAME scenetr
 target_link_libraries(scenetree_io PUBLIC scenetree_core nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
 scenetree_precompile(scenetree_io <nlohmann/json.hpp>)
-scenetree_unity(scenetree_io GROUP scenetree/io/exercise_io.cpp scenetree/io/json_io.cpp
-  scenetree/io/json_reader.cpp scenetree/io/scenegraph_io.cpp scenetree/io/volumes_io.cpp)
+scenetree_unity(scenetree_io ${SCENETREE_UNITY_IO})
 
 # The figures' layout: every view draws onto the drawing interface
 # (render/drawing.hpp) and records a display list; text is measured by a
@@ -41,12 +35,7 @@ add_library(scenetree::draw ALIAS scenetree_draw)
 set_target_properties(scenetree_draw PROPERTIES EXPORT_NAME draw OUTPUT_NAME scenetree-draw)
 target_link_libraries(scenetree_draw PUBLIC scenetree_io PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
 scenetree_precompile(scenetree_draw <nlohmann/json.hpp>)
-scenetree_unity(scenetree_draw
-  GROUP scenetree/render/canvas.cpp scenetree/render/frame.cpp scenetree/render/scene_view.cpp
-    scenetree/render/theme.cpp scenetree/render/tree_view.cpp
-  GROUP scenetree/render/scenegraph_view.cpp scenetree/render/walk_view.cpp
-  GROUP scenetree/render/display_list.cpp scenetree/render/sheet.cpp scenetree/render/sheet_page.cpp
-    scenetree/render/volumes_view.cpp)
+scenetree_unity(scenetree_draw ${SCENETREE_UNITY_DRAW})
 
 set(SCENETREE_EXPORTED scenetree_core scenetree_io scenetree_draw)
 
@@ -60,8 +49,7 @@ if(SCENETREE_BUILD_RENDER)
   target_link_libraries(scenetree_render PUBLIC scenetree_draw PRIVATE PkgConfig::CAIRO
     $<BUILD_INTERFACE:scenetree_warnings>)
   scenetree_precompile(scenetree_render <nlohmann/json.hpp> <cairo.h> <pango/pangocairo.h>)
-  scenetree_unity(scenetree_render
-    GROUP scenetree/render/cairo_backend.cpp scenetree/render/files.cpp)
+  scenetree_unity(scenetree_render ${SCENETREE_UNITY_RENDER})
   list(APPEND SCENETREE_EXPORTED scenetree_render)
 
   # Grading: reference solutions, submissions, comparison, feedback, reports
@@ -72,15 +60,7 @@ if(SCENETREE_BUILD_RENDER)
   set_target_properties(scenetree_grade PROPERTIES EXPORT_NAME grade OUTPUT_NAME scenetree-grade)
   target_link_libraries(scenetree_grade PUBLIC scenetree_render PRIVATE $<BUILD_INTERFACE:scenetree_warnings>)
   scenetree_precompile(scenetree_grade <nlohmann/json.hpp>)
-  scenetree_unity(scenetree_grade
-    GROUP scenetree/grade/figures.cpp scenetree/grade/grade.cpp scenetree/grade/report.cpp
-      scenetree/grade/scenegraph_notation.cpp
-      scenetree/grade/steps.cpp scenetree/grade/structures.cpp scenetree/grade/traversal.cpp
-      scenetree/grade/variants.cpp
-    GROUP scenetree/grade/bvh_build.cpp scenetree/grade/lms.cpp scenetree/grade/scenegraph_grade.cpp
-      scenetree/grade/subdivision_build.cpp scenetree/grade/volumes_submission.cpp
-    GROUP scenetree/grade/point_query.cpp scenetree/grade/sheets.cpp scenetree/grade/submission.cpp
-      scenetree/grade/volumes_grade.cpp)
+  scenetree_unity(scenetree_grade ${SCENETREE_UNITY_GRADE})
   list(APPEND SCENETREE_EXPORTED scenetree_grade)
 endif()
 

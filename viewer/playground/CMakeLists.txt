@@ -51,3 +51,10 @@ target_link_options(playground PRIVATE -fexceptions -sSINGLE_FILE=1 -sMODULARIZE
   -sDISABLE_EXCEPTION_CATCHING=0)
 set_target_properties(playground PROPERTIES OUTPUT_NAME scenetree-core SUFFIX .js
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The library's unity groups (lib/unity_groups.cmake), as the native build
+# compiles them: each group one translation unit, nlohmann_json's templates
+# instantiated once a group. This build is the release build's longest step.
+include(${SCENETREE_ROOT}/cmake/ScenetreeBuild.cmake)
+include(${lib}/unity_groups.cmake)
+scenetree_unity(playground BASE ${lib} ${SCENETREE_UNITY_CORE} ${SCENETREE_UNITY_IO}
+  ${SCENETREE_UNITY_DRAW} ${SCENETREE_UNITY_GRADE})
