@@ -475,18 +475,13 @@
     if (update(partial) && !sameDocument(before, snapshot())) remember(before);
     updateEditButtons();
   }
-  function restore(document_) {
-    if (!apply_answer(request({ op: 'update', ...document_ }))) return false;
-    showSettings();
-    draw();
-    return true;
-  }
   // Undo and redo: the document on top of `from` is shown, and the one
   // shown until then goes onto `to`.
   function travel(from, to) {
     if (!from.length) return;
     const now = snapshot();
-    if (restore(from[from.length - 1])) {
+    // A snapshot names the structure and options: update shows them in the controls.
+    if (update(from[from.length - 1])) {
       from.pop();
       to.push(now);
       updateEditButtons();
@@ -517,7 +512,7 @@
     const w = state.scene.bounds || frame.view.world;
     const size = Math.max(w[2] - w[0], w[3] - w[1]);
     const unit = 10 ** (Math.floor(Math.log10(size > 0 ? size : 1)) - 3);
-    return Number((Math.round(v / unit) * unit).toPrecision(12));
+    return readable(Math.round(v / unit) * unit);
   }
   // A body's bounding box, [x0, y0, x1, y1].
   function boxOf(object) {
@@ -655,6 +650,10 @@
 
   // --- dragging ----------------------------------------------------------------
 
+  // Twelve digits, so that a coordinate reads as people wrote it: a point on
+  // the grid is 0.3, not 0.30000000000000004; a shift of 0.5 leaves 7.88.
+  const readable = (v) => Number(v.toPrecision(12));
+
   function snapStep() {
     const w = frame.view.world;
     const size = Math.max(w[2] - w[0], w[3] - w[1]);
@@ -665,16 +664,13 @@
   const snap = (v) => {
     if (!$('snap').checked) return v;
     const s = snapStep();
-    // Rounded so that a coordinate on the grid reads as one (0.3, not 0.30000000000000004).
-    return Number((Math.round(v / s) * s).toPrecision(12));
+    return readable(Math.round(v / s) * s);
   };
 
   function moved(object, dx, dy) {
     const out = { ...object };
-    // Twelve digits: a shift of 0.5 leaves 7.88, not 7.880000000000001.
-    const fix = (v) => Number(v.toPrecision(12));
-    const shift = (p) => [fix(p[0] + dx), fix(p[1] + dy)];
-    if (object.rect) out.rect = [fix(object.rect[0] + dx), fix(object.rect[1] + dy), fix(object.rect[2] + dx), fix(object.rect[3] + dy)];
+    const shift = (p) => [readable(p[0] + dx), readable(p[1] + dy)];
+    if (object.rect) out.rect = [readable(object.rect[0] + dx), readable(object.rect[1] + dy), readable(object.rect[2] + dx), readable(object.rect[3] + dy)];
     if (object.circle) out.circle = { ...object.circle, center: shift(object.circle.center) };
     if (object.polygon) out.polygon = object.polygon.map(shift);
     if (object.segment) out.segment = object.segment.map(shift);
